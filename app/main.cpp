@@ -1,0 +1,39 @@
+// stride: reactive planning for bipedal robots with safe corridors and sequential MPC (Narkhede et al., RA-L 2022).
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include "app/commands.h"
+#include "planner/core/input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace stride::app;
+  CLI::App app{"stride: safe-corridor planning and sequential MPC for bipedal robots"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, Runner> runners;
+  CLI::App* corridor = app.add_subcommand("corridor", "RRT* seed path and safe corridor (Algorithm 1) for a scene");
+  runners[corridor] = addCorridor(*corridor);
+  CLI::App* gen = app.add_subcommand("gen-maps", "generate the paper's 600 random benchmark maps");
+  runners[gen] = addGenMaps(*gen);
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks (results go to docs/RESULTS.md)");
+  bench->require_subcommand(1);
+  CLI::App* bench_corridor = bench->add_subcommand("corridor", "corridor construction over a folder of maps");
+  runners[bench_corridor] = addBenchCorridor(*bench_corridor);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : kBadInput;
+  }
+  try {
+    for (auto& [cmd, run] : runners)
+      if (cmd->parsed()) return run();
+  } catch (const stride::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kFailure;
+  }
+  return kFailure;
+}

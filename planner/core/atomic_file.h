@@ -1,0 +1,20 @@
+#pragma once
+// The one way stride writes a file: into a temporary file in the target's folder, fsync, rename over the target,
+// fsync the folder. A reader sees either the old file or the complete new one, never a half-written one.
+#include <functional>
+#include <string>
+
+namespace stride {
+
+/// Writes `content` to `path` atomically. Throws std::runtime_error naming the path on failure; on failure the
+/// target is untouched and no temporary file is left behind.
+void writeFileAtomic(const std::string& path, const std::string& content);
+
+/// Same, for writers that produce their output into a file themselves (encoders, image writers): `produce` is
+/// called with the temporary path and must write the complete file there.
+void writeFileAtomicWith(const std::string& path, const std::function<void(const std::string& tmp_path)>& produce);
+
+/// Reads a whole file; throws InputError(path, "", reason) if it cannot be read.
+std::string readFile(const std::string& path);
+
+}  // namespace stride

@@ -1,0 +1,32 @@
+#include "planner/corridor/obstacle_set.h"
+
+namespace stride {
+
+ObstacleSet inflateObstacles(const Scene& scene, double clearance, const InflateOptions& options) {
+  ObstacleSet set;
+  set.bounds = scene.freeBox();
+  for (const auto& o : scene.static_obstacles) {
+    set.polygons.push_back(inflate(o, scene.robot_radius + clearance, options));
+    set.boxes.push_back(boundingBox(set.polygons.back().vertices));
+  }
+  return set;
+}
+
+bool ObstacleSet::pointFree(const Vec2& p) const {
+  if (!bounds.contains(p)) return false;
+  for (size_t i = 0; i < polygons.size(); ++i) {
+    const Box2& b = boxes[i];
+    if (p.x() < b.min.x() || p.x() > b.max.x() || p.y() < b.min.y() || p.y() > b.max.y()) continue;
+    if (contains(polygons[i], p, -1e-12)) return false;  // strictly inside
+  }
+  return true;
+}
+
+bool ObstacleSet::segmentFree(const Vec2& p, const Vec2& q) const {
+  if (!bounds.contains(p) || !bounds.contains(q)) return false;
+  for (size_t i = 0; i < polygons.size(); ++i)
+    if (segmentIntersects(polygons[i], boxes[i], p, q)) return false;
+  return true;
+}
+
+}  // namespace stride

@@ -1,0 +1,37 @@
+#pragma once
+// Algorithm 1 of the paper (PolyFsGen) with its functions Intersecting_Polytopes, Poly_Line_Intersect and
+// Chebyshev_Center: a chain of IRIS polytopes along a seed path, bridged where consecutive polytopes do not
+// intersect (paper Fig. 3).
+#include <string>
+
+#include "planner/corridor/corridor.h"
+#include "planner/corridor/iris.h"
+
+namespace stride {
+
+struct CorridorOptions {
+  IrisOptions iris;
+  /// Two polytopes count as intersecting for Intersecting_Polytopes when the largest disc in their intersection
+  /// has at least this radius (m). The paper uses "non-empty" (radius > 0); a small positive value keeps every
+  /// waypoint inside a real overlap the LIP can pass through.
+  double min_overlap_radius = 0.05;
+  /// Bound on the corridor's length; hitting it is a reported failure.
+  int max_polytopes = 1000;
+  /// Bound on the bridging polytopes of one Intersecting_Polytopes call.
+  int max_bridge_polytopes = 200;
+};
+
+struct CorridorResult {
+  bool ok = false;
+  std::string reason;  ///< why construction failed
+  Corridor corridor;
+  int iris_calls = 0;
+};
+
+/// PolyFsGen: `seed_path` is y0, p_1, ..., p_K, w_g (at least two points, each in the free space). Every
+/// returned polytope is obstacle-free, consecutive ones intersect, waypoints satisfy (6), y0 is in H_0 and the goal
+/// in H_{M-1}.
+CorridorResult polyFsGen(const ObstacleSet& obstacles, const std::vector<Vec2>& seed_path,
+                         const CorridorOptions& options = {}, CorridorObserver* observer = nullptr);
+
+}  // namespace stride

@@ -1,0 +1,45 @@
+#pragma once
+// The seed path Π = {p_1, ..., p_K} of Algorithm 1 (paper Sec. III-A): RRT* (Karaman & Frazzoli 2011, OMPL's
+// ompl::geometric::RRTstar) in the robot centre's free space, each segment checked exactly against the inflated
+// obstacles, then shortened by greedy shortcutting. Deterministic for a given seed: sampling uses an RNG seeded
+// from `seed` only, and the planner runs for a fixed number of iterations rather than a wall-clock time.
+#include <string>
+#include <vector>
+
+#include "planner/corridor/obstacle_set.h"
+
+namespace stride {
+
+struct SeedPathOptions {
+  /// RRT* iterations (samples). The tree keeps improving after the first solution; 3000 iterations on the
+  /// 50 m x 50 m benchmark maps give paths within a few percent of the best found with 20000 (docs/RESULTS.md).
+  int iterations = 3000;
+  /// If no path was found after `iterations`, continue up to this many in total before reporting "no path".
+  int max_iterations = 30000;
+  /// Wall-clock bound (s) on the whole search; hitting it is reported, never a hang.
+  double time_limit = 5.0;
+  /// RRT* extension range (m); 0 lets OMPL choose (20% of the space's extent).
+  double range = 0.0;
+  /// Probability of sampling the goal (OMPL's RRT* default 0.05).
+  double goal_bias = 0.05;
+  /// Extra clearance (m) beyond the robot radius kept by the seed path, so that every seed point of IRIS lies
+  /// strictly inside the free space. Dropped (set to 0) automatically if start or goal is closer than this.
+  double clearance = 0.1;
+  /// RNG seed.
+  unsigned seed = 1;
+};
+
+struct SeedPathResult {
+  bool found = false;
+  std::string reason;        ///< why not found
+  std::vector<Vec2> path;    ///< start, p_1..p_K, goal (simplified)
+  std::vector<Vec2> raw_path;///< RRT*'s path before shortcutting
+  int iterations = 0;
+  double clearance_used = 0;
+  double length() const;
+};
+
+/// Plans the seed path in `scene` (obstacles inflated here by radius + options.clearance).
+SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options = {});
+
+}  // namespace stride

@@ -1,0 +1,108 @@
+#include "planner/geometry/hpolytope.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/geometry/polygon.h"
+
+namespace stride {
+
+void HPolytope::addFace(const Vec2& a, double c) {
+  const double n = a.norm();
+  const int l = faces();
+  P.conservativeResize(l + 1, 2);
+  b.conservativeResize(l + 1);
+  P.row(l) = (a / n).transpose();
+  b(l) = c / n;
+}
+
+double HPolytope::margin(const Vec2& y) const {
+  if (faces() == 0) return std::numeric_limits<double>::infinity();
+  return (b - P * y).minCoeff();
+}
+
+HPolytope boxPolytope(const Box2& box) {
+  HPolytope h;
+  h.addFace(Vec2(1, 0), box.max.x());
+  h.addFace(Vec2(-1, 0), -box.min.x());
+  h.addFace(Vec2(0, 1), box.max.y());
+  h.addFace(Vec2(0, -1), -box.min.y());
+  return h;
+}
+
+namespace {
+
+// Clips the big box by every face, remembering which face made each edge (-1: the box).
+struct TaggedPolygon {
+  std::vector<Vec2> v;
+  std::vector<int> edge_face;  // edge i runs v[i] -> v[i+1]
+};
+
+TaggedPolygon clipAll(const HPolytope& h, double extent) {
+  TaggedPolygon poly;
+  poly.v = {Vec2(-extent, -extent), Vec2(extent, -extent), Vec2(extent, extent), Vec2(-extent, extent)};
+  poly.edge_face = {-1, -1, -1, -1};
+  for (int f = 0; f < h.faces() && !poly.v.empty(); ++f) {
+    const Vec2 a = h.P.row(f).transpose();
+    const double c = h.b(f);
+    TaggedPolygon out;
+    const size_t n = poly.v.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2& p = poly.v[i];
+      const Vec2& q = poly.v[(i + 1) % n];
+      double sp = a.dot(p) - c, sq = a.dot(q) - c;
+      if (sp <= 0) {
+        out.v.push_back(p);
+        out.edge_face.push_back(poly.edge_face[i]);
+      }
+      if ((sp < 0 && sq > 0) || (sp > 0 && sq < 0)) {
+        out.v.push_back(p + (sp / (sp - sq)) * (q - p));
+        // Leaving (sp<0, sq>0): the next edge runs along face f. Entering: continues the old edge.
+        out.edge_face.push_back(sp < 0 ? f : poly.edge_face[i]);
+      }
+    }
+    poly = std::move(out);
+    if (poly.v.size() < 3) poly.v.clear(), poly.edge_face.clear();
+  }
+  return poly;
+}
+
+}  // namespace
+
+std::vector<Vec2> vertices(const HPolytope& h, double extent) {
+  auto poly = clipAll(h, extent);
+  if (polygonArea(poly.v) <= 0) return {};
+  return poly.v;
+}
+
+HPolytope withoutRedundantFaces(const HPolytope& h, double extent) {
+  auto poly = clipAll(h, extent);
+  std::vector<bool> keep(h.faces(), false);
+  double scale = 1.0;
+  for (const auto& p : poly.v) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  for (size_t i = 0, n = poly.v.size(); i < n; ++i) {
+    int f = poly.edge_face[i];
+    if (f >= 0 && (poly.v[(i + 1) % n] - poly.v[i]).norm() > 1e-12 * scale) keep[f] = true;
+  }
+  HPolytope out;
+  for (int f = 0; f < h.faces(); ++f)
+    if (keep[f]) out.addFace(h.P.row(f).transpose(), h.b(f));
+  return out;
+}
+
+double polygonArea(const std::vector<Vec2>& v) { return v.size() < 3 ? 0.0 : signedArea(v); }
+
+double exitParameter(const HPolytope& h, const Vec2& p1, const Vec2& p2) {
+  const Vec2 d = p2 - p1;
+  double s = 1.0;
+  for (int f = 0; f < h.faces(); ++f) {
+    double rate = h.P.row(f).dot(d);
+    if (rate <= 0) continue;
+    double slack = h.b(f) - h.P.row(f).dot(p1);
+    s = std::min(s, std::max(0.0, slack / rate));
+  }
+  return s;
+}
+
+}  // namespace stride

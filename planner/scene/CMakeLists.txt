@@ -1,0 +1,4 @@
+add_library(stride_scene scene.cpp scene_io.cpp json_reader.cpp)
+target_link_libraries(stride_scene PUBLIC stride_geometry nlohmann_json::nlohmann_json)
+add_library(stride_mapgen map_generator.cpp)
+target_link_libraries(stride_mapgen PUBLIC stride_scene)

@@ -1,0 +1,66 @@
+#include "planner/scene/json_reader.h"
+
+#include <cmath>
+
+namespace stride {
+namespace {
+
+std::string typeName(const nlohmann::json& v) { return v.type_name(); }
+
+}  // namespace
+
+nlohmann::json JsonField::parse(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    size_t line = 1, col = 1;
+    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    std::string what = e.what();
+    auto pos = what.find("syntax error");
+    throw InputError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
+                                   ": " + (pos != std::string::npos ? what.substr(pos) : what));
+  }
+}
+
+bool JsonField::has(const std::string& key) const { return v_->is_object() && v_->contains(key); }
+
+void JsonField::fail(const std::string& problem) const { throw InputError(file_, path_, problem); }
+
+JsonField JsonField::operator[](const std::string& key) const {
+  if (!v_->is_object()) fail("expected an object, got " + typeName(*v_));
+  auto it = v_->find(key);
+  std::string p = path_.empty() ? key : path_ + "." + key;
+  if (it == v_->end()) throw InputError(file_, p, "missing field");
+  return JsonField(*it, file_, p);
+}
+
+JsonField JsonField::operator[](size_t index) const {
+  return JsonField(v_->at(index), file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+size_t JsonField::arraySize() const {
+  if (!v_->is_array()) fail("expected an array, got " + typeName(*v_));
+  return v_->size();
+}
+
+double JsonField::number() const {
+  if (!v_->is_number()) fail("expected a number, got " + typeName(*v_));
+  double x = v_->get<double>();
+  if (!std::isfinite(x)) fail("number is not finite");
+  return x;
+}
+
+std::string JsonField::string() const {
+  if (!v_->is_string()) fail("expected a string, got " + typeName(*v_));
+  return v_->get<std::string>();
+}
+
+Vec2 JsonField::point() const {
+  if (arraySize() != 2) fail("expected [x, y] (2 numbers), got " + std::to_string(v_->size()) + " elements");
+  return Vec2((*this)[0].number(), (*this)[1].number());
+}
+
+}  // namespace stride

@@ -1,0 +1,43 @@
+#include "planner/scene/scene.h"
+
+#include <cmath>
+
+namespace stride {
+
+const char* toString(LoopMode m) {
+  switch (m) {
+    case LoopMode::Once: return "once";
+    case LoopMode::Repeat: return "repeat";
+    case LoopMode::PingPong: return "pingpong";
+  }
+  return "once";
+}
+
+Box2 Scene::freeBox() const {
+  return Box2{workspace.min + Vec2::Constant(robot_radius), workspace.max - Vec2::Constant(robot_radius)};
+}
+
+ObstaclePose MovingObstacle::poseAt(double t) const {
+  if (path.empty()) return {};
+  if (path.size() == 1) return {path[0].p, path[0].yaw};
+  const double t0 = path.front().t, t1 = path.back().t, period = t1 - t0;
+  double s = t;
+  if (s > t1 && period > 0) {
+    if (loop == LoopMode::Repeat) {
+      s = t0 + std::fmod(s - t0, period);
+    } else if (loop == LoopMode::PingPong) {
+      double k = std::fmod(s - t0, 2 * period);
+      s = k <= period ? t0 + k : t1 - (k - period);
+    }
+  }
+  if (s <= t0) return {path.front().p, path.front().yaw};
+  if (s >= t1) return {path.back().p, path.back().yaw};
+  size_t i = 1;
+  while (path[i].t < s) ++i;
+  const PathPoint &a = path[i - 1], &b = path[i];
+  double u = (s - a.t) / (b.t - a.t);
+  double dyaw = std::remainder(b.yaw - a.yaw, 2 * M_PI);
+  return {a.p + u * (b.p - a.p), a.yaw + u * dyaw};
+}
+
+}  // namespace stride

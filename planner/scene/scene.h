@@ -1,0 +1,50 @@
+#pragma once
+// The scene: the problem definition of one planning run (format sc-scene/1, documented in docs/scene-format.md).
+// Pure data; the planner's algorithms take it by const reference.
+#include <string>
+#include <vector>
+
+#include "planner/geometry/polygon.h"
+
+namespace stride {
+
+enum class LoopMode { Once, Repeat, PingPong };
+
+/// A key pose of a moving obstacle's known trajectory.
+struct PathPoint {
+  double t = 0;      ///< s
+  Vec2 p{0, 0};      ///< centre, m
+  double yaw = 0;    ///< rad, orientation of the first semi-axis
+};
+
+/// Pose of a moving obstacle at one instant.
+struct ObstaclePose {
+  Vec2 center{0, 0};
+  double yaw = 0;
+};
+
+/// An elliptical obstacle with a known trajectory (paper Sec. III-B-2), NOT inflated by the robot radius.
+struct MovingObstacle {
+  Vec2 semi_axes{0.5, 0.5};        ///< m, along the obstacle's own x and y axes
+  std::vector<PathPoint> path;     ///< times strictly increasing
+  LoopMode loop = LoopMode::Once;  ///< after the last point: stay (once), restart (repeat), run backwards (pingpong)
+
+  /// Pose at time t: piecewise-linear in position and (shortest-way) yaw between path points.
+  ObstaclePose poseAt(double t) const;
+};
+
+struct Scene {
+  std::string name;
+  Box2 workspace{{0, 0}, {10, 10}};
+  double robot_radius = 0.5;  ///< m: Digit enclosed in a 0.5 m disc (paper Sec. III-A)
+  Vec2 start{1, 1}, goal{9, 9};
+  std::vector<ConvexPolygon> static_obstacles;  ///< convex, counter-clockwise, NOT inflated
+  std::vector<MovingObstacle> moving_obstacles;
+
+  /// The free box for the robot's centre: the workspace shrunk by the robot radius.
+  Box2 freeBox() const;
+};
+
+const char* toString(LoopMode m);
+
+}  // namespace stride

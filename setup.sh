@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# One command for a fresh Debian 12 machine: install every package stride uses, configure, build.
+#   ./setup.sh            (as root, or with sudo available)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# The one list of Debian packages the project uses (see docs/dependencies.md for why each).
+PACKAGES=(
+  cmake g++ make pkg-config
+  libeigen3-dev            # linear algebra
+  nlohmann-json3-dev       # scene / corridor / trace JSON
+  libcli11-dev             # command line
+  libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev   # RRT* seed path (OMPL links these)
+  coinor-libipopt-dev      # reference NLP solver (MVIE reference, MPC reference)
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev   # exact predicates, Boolean operations
+  libgtest-dev             # tests
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"

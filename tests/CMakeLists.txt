@@ -1,0 +1,7 @@
+include(GoogleTest)
+set(STRIDE_SAMPLE_MAPS "${PROJECT_SOURCE_DIR}/../shared/data/maps-sample" CACHE PATH "sample maps folder")
+add_executable(stride_tests test_geometry.cpp)
+target_link_libraries(stride_tests PRIVATE stride_corridor stride_exact stride_mapgen GTest::gtest_main)
+target_compile_definitions(stride_tests PRIVATE STRIDE_SAMPLE_MAPS="${STRIDE_SAMPLE_MAPS}"
+                           STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(stride_tests DISCOVERY_TIMEOUT 60)
