@@ -15,5 +15,6 @@ using Runner = std::function<int()>;
 Runner addCorridor(CLI::App& app);
 Runner addGenMaps(CLI::App& app);
 Runner addBenchCorridor(CLI::App& bench);
+Runner addPlan(CLI::App& app);
 
 }  // namespace stride::app

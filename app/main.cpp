@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   runners[corridor] = addCorridor(*corridor);
   CLI::App* gen = app.add_subcommand("gen-maps", "generate the paper's 600 random benchmark maps");
   runners[gen] = addGenMaps(*gen);
+  CLI::App* plan = app.add_subcommand("plan", "seed path, corridor and sequential MPC (LIP closed loop) for a scene");
+  runners[plan] = addPlan(*plan);
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (results go to docs/RESULTS.md)");
   bench->require_subcommand(1);
   CLI::App* bench_corridor = bench->add_subcommand("corridor", "corridor construction over a folder of maps");

@@ -9,54 +9,69 @@
 namespace stride {
 namespace {
 
-struct Candidate {
-  double dist2;   // squared distance to the origin in ellipse coordinates
-  Vec2 closest;   // closest point in world coordinates
+// An obstacle waiting in the queue of (a): its key is a lower bound on its squared distance to the ellipse
+// centre in ellipse coordinates until `exact`, then the exact value.
+struct Entry {
+  double key;
   int index;
+  bool exact;
+  int planes_checked;  // hyperplanes this obstacle is known not to be cut off by
+  Vec2 closest;        // world closest point (exact entries)
+  bool operator>(const Entry& o) const { return key > o.key; }
 };
 
-bool cutOff(const ConvexPolygon& poly, const Box2& box, const Vec2& a, double b) {
-  // Fast accept via the box corners, exact via the vertices.
-  const Vec2 corners[4] = {box.min, {box.max.x(), box.min.y()}, box.max, {box.min.x(), box.max.y()}};
-  bool all = true;
-  for (const auto& c : corners) all = all && a.dot(c) >= b;
-  if (all) return true;
-  for (const auto& v : poly.vertices)
+bool cutOff(const ObstacleSet& obs, int i, const Vec2& a, double b) {
+  if (a.dot(obs.circle_centers[i]) - obs.circle_radii[i] >= b) return true;
+  for (const auto& v : obs.polygons[i].vertices)
     if (a.dot(v) < b) return false;
   return true;
 }
 
-// (a) of IRIS: the separating hyperplanes of ellipse e. Returns false if an obstacle contains the ellipse centre.
-bool separatingHyperplanes(const ObstacleSet& obs, const Ellipse& e, double face_margin, HPolytope& out,
-                           std::vector<int>* order_used) {
+// (a) of IRIS: the separating hyperplanes of ellipse e, obstacles taken in the order of their distance in
+// ellipse coordinates. Exact distances are computed lazily: an obstacle whose lower bound (from its bounding
+// circle and the largest semi-axis) already puts it behind a hyperplane is never transformed. Returns false if an
+// obstacle contains the ellipse centre.
+bool separatingHyperplanes(const ObstacleSet& obs, const Ellipse& e, double face_margin, HPolytope& out) {
   const Eigen::Matrix2d Cinv = e.C.inverse();
-  std::vector<Candidate> cands;
-  cands.reserve(obs.polygons.size());
-  ConvexPolygon local;
-  for (size_t i = 0; i < obs.polygons.size(); ++i) {
-    const auto& v = obs.polygons[i].vertices;
-    local.vertices.resize(v.size());
-    for (size_t k = 0; k < v.size(); ++k) local.vertices[k] = Cinv * (v[k] - e.d);
-    Vec2 u = closestPoint(local, Vec2::Zero());
-    cands.push_back({u.squaredNorm(), e.C * u + e.d, static_cast<int>(i)});
-  }
-  std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.dist2 < b.dist2; });
-  std::vector<bool> excluded(obs.polygons.size(), false);
   const Eigen::Matrix2d CinvTCinv = Cinv.transpose() * Cinv;
-  for (const auto& c : cands) {
-    if (excluded[c.index]) continue;
-    if (c.dist2 <= 0) return false;
-    // Normal: gradient of |C^-1 (x - d)|^2 at x*, i.e. C^-T C^-1 (x* - d).
-    Vec2 a = CinvTCinv * (c.closest - e.d);
-    a.normalize();
-    const double b = a.dot(c.closest) - face_margin;
-    out.addFace(a, b);
-    if (order_used) order_used->push_back(c.index);
-    excluded[c.index] = true;
-    for (const auto& other : cands)
-      if (!excluded[other.index] &&
-          cutOff(obs.polygons[other.index], obs.boxes[other.index], a, b + face_margin))
-        excluded[other.index] = true;
+  const double half_trace = 0.5 * e.C.trace();
+  const double sigma_max = half_trace + std::sqrt(std::max(0.0, half_trace * half_trace - e.C.determinant()));
+  std::vector<Entry> heap;
+  heap.reserve(obs.polygons.size());
+  for (size_t i = 0; i < obs.polygons.size(); ++i) {
+    double gap = std::max(0.0, (obs.circle_centers[i] - e.d).norm() - obs.circle_radii[i]) / sigma_max;
+    heap.push_back({gap * gap, static_cast<int>(i), false, 0, Vec2::Zero()});
+  }
+  std::make_heap(heap.begin(), heap.end(), std::greater<Entry>());
+  std::vector<std::pair<Vec2, double>> planes;  // a.x >= b cuts an obstacle off (b without the margin)
+  ConvexPolygon local;
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<Entry>());
+    Entry en = heap.back();
+    heap.pop_back();
+    bool excluded = false;
+    for (size_t k = en.planes_checked; k < planes.size() && !excluded; ++k)
+      excluded = cutOff(obs, en.index, planes[k].first, planes[k].second);
+    if (excluded) continue;
+    en.planes_checked = static_cast<int>(planes.size());
+    if (!en.exact) {
+      const auto& v = obs.polygons[en.index].vertices;
+      local.vertices.resize(v.size());
+      for (size_t k = 0; k < v.size(); ++k) local.vertices[k] = Cinv * (v[k] - e.d);
+      const Vec2 u = closestPoint(local, Vec2::Zero());
+      en.key = u.squaredNorm();
+      en.exact = true;
+      en.closest = e.C * u + e.d;
+      heap.push_back(en);
+      std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
+      continue;
+    }
+    if (en.key <= 0) return false;
+    // Normal: gradient of |C^-1 (x - d)|^2 at the closest point x*, i.e. C^-T C^-1 (x* - d).
+    const Vec2 a = (CinvTCinv * (en.closest - e.d)).normalized();
+    const double b = a.dot(en.closest);
+    out.addFace(a, b - face_margin);
+    planes.push_back({a, b});
   }
   return true;
 }
@@ -78,8 +93,7 @@ std::optional<IrisResult> generatePolytope(const ObstacleSet& obs, const Vec2& s
   double best_det = e.C.determinant();
   for (int iter = 0; iter < opt.max_iterations; ++iter) {
     HPolytope h;
-    std::vector<int> used;
-    if (!separatingHyperplanes(obs, e, opt.face_margin, h, observer ? &used : nullptr)) {
+    if (!separatingHyperplanes(obs, e, opt.face_margin, h)) {
       if (error) *error = "an obstacle contains the ellipse centre";
       if (have_best) return best;
       return std::nullopt;

@@ -33,7 +33,7 @@ struct IrisOptions {
   /// The seed must keep at least this distance (m) to every face of the returned polytope (paper: strictly inside).
   double seed_margin = 1e-4;
   /// Accuracy of the ellipse step; 1e-6 on log det C is far below the 2% termination threshold.
-  MvieOptions mvie{1e-6, 16, 300};
+  MvieOptions mvie{1e-5, 50, 300};
 };
 
 struct IrisResult {

@@ -8,6 +8,11 @@ ObstacleSet inflateObstacles(const Scene& scene, double clearance, const Inflate
   for (const auto& o : scene.static_obstacles) {
     set.polygons.push_back(inflate(o, scene.robot_radius + clearance, options));
     set.boxes.push_back(boundingBox(set.polygons.back().vertices));
+    const Vec2 c = 0.5 * (set.boxes.back().min + set.boxes.back().max);
+    double r = 0;
+    for (const auto& v : set.polygons.back().vertices) r = std::max(r, (v - c).norm());
+    set.circle_centers.push_back(c);
+    set.circle_radii.push_back(r);
   }
   return set;
 }

@@ -12,6 +12,8 @@ struct ObstacleSet {
   Box2 bounds;                           ///< the workspace shrunk by the robot radius
   std::vector<ConvexPolygon> polygons;   ///< inflated obstacles (convex, CCW)
   std::vector<Box2> boxes;               ///< their bounding boxes
+  std::vector<Vec2> circle_centers;      ///< bounding circles (centre of the box, radius to the farthest vertex)
+  std::vector<double> circle_radii;
 
   /// p is inside `bounds` and outside every inflated obstacle (boundary counts as free).
   bool pointFree(const Vec2& p) const;

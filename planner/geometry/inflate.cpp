@@ -21,7 +21,7 @@ ConvexPolygon inflate(const ConvexPolygon& poly_in, double r, const InflateOptio
     // the tangent lines at the piece's ends meet: at distance r / cos(step / 2) along the piece's mid direction.
     int m = std::max(1, static_cast<int>(std::ceil(turn / options.max_arc_step - 1e-9)));
     double step = turn / m;
-    double reach = r / std::cos(step / 2);
+    double reach = (r + options.rounding_margin) / std::cos(step / 2);
     for (int j = 0; j < m; ++j) {
       double a = a0 + (j + 0.5) * step;
       out.vertices.push_back(v[i] + reach * Vec2(std::cos(a), std::sin(a)));

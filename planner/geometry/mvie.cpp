@@ -12,24 +12,23 @@ namespace {
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
 
-// v = (C11, C12, C22, d1, d2).
+// v = (C11, C12, C22, d1, d2). The barrier of face j is the standard second-order-cone barrier
+// -log((b_j - a_j.d)^2 - |C a_j|^2) on b_j - a_j.d > 0 (self-concordant, parameter 2), and -log det C is
+// self-concordant, so t f0 + barrier is minimized by damped Newton steps without a line search (Nesterov &
+// Nemirovski; Boyd & Vandenberghe Sec. 9.6.4).
 struct Barrier {
   const HPolytope& h;
   double t = 1;
 
-  // phi(v) = t (-log det C) - sum log s_j; +inf outside the domain.
-  double value(const Vec5& v) const {
-    const double D = v(0) * v(2) - v(1) * v(1);
-    if (v(0) <= 0 || D <= 0) return std::numeric_limits<double>::infinity();
-    double phi = -t * std::log(D);
+  bool feasible(const Vec5& v) const {
+    if (v(0) <= 0 || v(0) * v(2) - v(1) * v(1) <= 0) return false;
     for (int j = 0; j < h.faces(); ++j) {
       const double a1 = h.P(j, 0), a2 = h.P(j, 1);
       const double g1 = v(0) * a1 + v(1) * a2, g2 = v(1) * a1 + v(2) * a2;
-      const double s = h.b(j) - a1 * v(3) - a2 * v(4) - std::hypot(g1, g2);
-      if (s <= 0) return std::numeric_limits<double>::infinity();
-      phi -= std::log(s);
+      const double r = h.b(j) - a1 * v(3) - a2 * v(4);
+      if (r <= 0 || r * r - g1 * g1 - g2 * g2 <= 0) return false;
     }
-    return phi;
+    return true;
   }
 
   void derivatives(const Vec5& v, Vec5& grad, Mat5& hess) const {
@@ -43,21 +42,26 @@ struct Barrier {
     hess.topLeftCorner<3, 3>() = t * (dD * dD.transpose() / (D * D) - ddD / D);
     for (int j = 0; j < h.faces(); ++j) {
       const double a1 = h.P(j, 0), a2 = h.P(j, 1);
-      Eigen::Matrix<double, 2, 3> M;
-      M << a1, a2, 0, 0, a1, a2;  // g = C a = M (C11, C12, C22)
-      const Eigen::Vector2d g = M * v.head<3>();
-      const double ng = g.norm();
-      const double s = h.b(j) - a1 * v(3) - a2 * v(4) - ng;
-      const Eigen::Vector2d gh = g / ng;
-      Vec5 ds;  // gradient of s
-      ds.head<3>() = -M.transpose() * gh;
-      ds(3) = -a1;
-      ds(4) = -a2;
-      grad -= ds / s;
-      hess += ds * ds.transpose() / (s * s);
-      // -d2s / s = + M^T (I - gh gh^T) M / (|g| s)
-      hess.topLeftCorner<3, 3>() +=
-          M.transpose() * (Eigen::Matrix2d::Identity() - gh * gh.transpose()) * M / (ng * s);
+      const double g1 = v(0) * a1 + v(1) * a2, g2 = v(1) * a1 + v(2) * a2;  // g = C a = M (C11, C12, C22)
+      const double r = h.b(j) - a1 * v(3) - a2 * v(4);
+      const double q = r * r - g1 * g1 - g2 * g2;
+      Vec5 dq;  // gradient of q
+      dq << -2 * a1 * g1, -2 * (a2 * g1 + a1 * g2), -2 * a2 * g2, -2 * r * a1, -2 * r * a2;
+      grad -= dq / q;
+      hess += dq * dq.transpose() / (q * q);
+      // -hess(q) / q: hess(q) = diag(-2 M^T M, 2 a a^T).
+      const double k = 2.0 / q;
+      hess(0, 0) += k * a1 * a1;
+      hess(0, 1) += k * a1 * a2;
+      hess(1, 0) += k * a1 * a2;
+      hess(1, 1) += k * (a1 * a1 + a2 * a2);
+      hess(1, 2) += k * a1 * a2;
+      hess(2, 1) += k * a1 * a2;
+      hess(2, 2) += k * a2 * a2;
+      hess(3, 3) -= k * a1 * a1;
+      hess(3, 4) -= k * a1 * a2;
+      hess(4, 3) -= k * a1 * a2;
+      hess(4, 4) -= k * a2 * a2;
     }
   }
 };
@@ -88,44 +92,40 @@ std::optional<MvieResult> solveFrom(const HPolytope& h, const Ellipse& start, co
   Barrier bar{h};
   Vec5 v = pack(start);
   MvieResult res;
-  const int m = std::max(1, h.faces());
-  // Start t where the two parts of the barrier gradient are of comparable size.
+  const double theta = 2.0 * std::max(1, h.faces());  // barrier parameter: duality gap = theta / t
   bar.t = 1.0;
   while (true) {
-    // Centering: damped Newton with backtracking line search.
-    for (;;) {
+    for (;;) {  // centering
       if (res.newton_iterations >= options.max_newton_iterations) {
         res.ellipse = unpack(v);
-        res.gap = m / bar.t;
+        res.gap = theta / bar.t;
         return res;
       }
       Vec5 g;
       Mat5 H;
       bar.derivatives(v, g, H);
-      Vec5 dv = H.ldlt().solve(-g);
-      if (!dv.allFinite()) dv = H.fullPivLu().solve(-g);
-      const double decrement2 = -g.dot(dv);
+      Eigen::LLT<Mat5> llt(H);
+      const Vec5 dv = llt.info() == Eigen::Success ? Vec5(llt.solve(-g)) : Vec5(H.ldlt().solve(-g));
+      const double lambda2 = -g.dot(dv);
       ++res.newton_iterations;
-      if (!(decrement2 > 2e-14)) break;
-      const double phi0 = bar.value(v);
-      double alpha = 1.0;
-      Vec5 next = v + dv;
-      double phi1 = bar.value(next);
-      while (!(phi1 <= phi0 - 0.25 * alpha * decrement2) && alpha > 1e-12) {
+      if (!(lambda2 > 1e-18)) break;
+      // Damped Newton: 1 / (1 + lambda) keeps the iterate in the Dikin ellipsoid, hence feasible.
+      double alpha = lambda2 > 0.0625 ? 1.0 / (1.0 + std::sqrt(lambda2)) : 1.0;
+      Vec5 next = v + alpha * dv;
+      while (!bar.feasible(next) && alpha > 1e-12) {  // guards rounding only
         alpha *= 0.5;
         next = v + alpha * dv;
-        phi1 = bar.value(next);
       }
-      if (!(phi1 < phi0)) break;  // no progress possible at this precision
+      if (!bar.feasible(next)) break;
       v = next;
-      if (decrement2 < 1e-10) break;
+      if (lambda2 < 1e-12) break;
     }
-    if (m / bar.t < options.gap_tolerance) break;
+    if (theta / bar.t < options.gap_tolerance) break;
     bar.t *= options.t_growth;
   }
   res.ellipse = unpack(v);
   res.converged = true;
-  res.gap = m / bar.t;
+  res.gap = theta / bar.t;
   return res;
 }
 
@@ -142,8 +142,14 @@ std::optional<MvieResult> maximumVolumeInscribedEllipse(const HPolytope& h, cons
 
 std::optional<MvieResult> maximumVolumeInscribedEllipse(const HPolytope& h, const Ellipse& start,
                                                        const MvieOptions& options) {
-  if (!strictlyInside(h, start)) return maximumVolumeInscribedEllipse(h, options);
-  return solveFrom(h, start, options);
+  // IRIS hands over the previous MVIE, which touches the new hyperplanes: shrink it about its centre until it
+  // is strictly inside.
+  Ellipse e = start;
+  for (double shrink : {0.95, 0.8, 0.5}) {
+    e.C = shrink * start.C;
+    if (strictlyInside(h, e)) return solveFrom(h, e, options);
+  }
+  return maximumVolumeInscribedEllipse(h, options);
 }
 
 }  // namespace stride

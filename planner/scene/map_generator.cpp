@@ -5,6 +5,8 @@
 #include <queue>
 #include <random>
 #include <stdexcept>
+#include <cstdlib>
+#include <cstdio>
 
 #include "planner/geometry/inflate.h"
 
@@ -46,12 +48,12 @@ std::vector<Vec2> unitShape(MapType type, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> U(0, 1);
   std::vector<Vec2> v;
   if (type == MapType::Poly) {
-    int k = 3 + static_cast<int>(U(rng) * 6);  // 3..8 vertices on a random ellipse: always in convex position
-    double ax = 1.0, ay = 0.4 + 0.6 * U(rng), rot = U(rng) * 2 * M_PI;
-    std::vector<double> ang;
-    for (int i = 0; i < k; ++i) ang.push_back(U(rng) * 2 * M_PI);
-    std::sort(ang.begin(), ang.end());
-    for (double a : ang) {
+    // 3..8 vertices on a random ellipse (always in convex position), at evenly spaced angles with jitter so
+    // that no vertex angles cluster into slivers.
+    int k = 3 + static_cast<int>(U(rng) * 6);
+    double ax = 1.0, ay = 0.5 + 0.5 * U(rng), rot = U(rng) * 2 * M_PI, phase = U(rng) * 2 * M_PI;
+    for (int i = 0; i < k; ++i) {
+      double a = phase + 2 * M_PI * (i + 0.6 * (U(rng) - 0.5)) / k;
       Vec2 p(ax * std::cos(a), ay * std::sin(a));
       v.push_back(Vec2(std::cos(rot) * p.x() - std::sin(rot) * p.y(), std::sin(rot) * p.x() + std::cos(rot) * p.y()));
     }
@@ -83,17 +85,20 @@ std::vector<ConvexPolygon> realize(const std::vector<Template>& ts, double scale
                                    const MapGenOptions& opt) {
   std::vector<ConvexPolygon> out;
   for (const auto& t : ts) {
-    double s = std::sqrt(scale * t.area_factor);
+    const double s = std::sqrt(scale * t.area_factor);
+    // An obstacle too close to start or goal is pushed radially away from it in 0.25 m steps.
+    Vec2 centre = t.centre;
     ConvexPolygon p;
-    for (int tries = 0; tries < 30; ++tries, s *= 0.85) {
+    for (int tries = 0; tries < 200; ++tries) {
       p.vertices.clear();
-      for (const auto& q : t.shape) {
-        Vec2 x = t.centre + s * q;
-        p.vertices.push_back(Vec2(std::round(x.x() * 1000) / 1000, std::round(x.y() * 1000) / 1000));
-      }
+      for (const auto& q : t.shape) p.vertices.push_back(centre + s * q);
       p = simplified(clipToBox(p, box));
       if (p.vertices.size() < 3) break;
-      if (distanceTo(p, opt.start) >= opt.keepout && distanceTo(p, opt.goal) >= opt.keepout) break;
+      const double ds = distanceTo(p, opt.start), dg = distanceTo(p, opt.goal);
+      if (ds >= opt.keepout && dg >= opt.keepout) break;
+      const Vec2& from = ds < opt.keepout ? opt.start : opt.goal;
+      Vec2 dir = centre - from;
+      centre += 0.25 * (dir.norm() > 1e-9 ? dir.normalized() : Vec2(1, 0).eval());
     }
     if (p.vertices.size() < 3 || distanceTo(p, opt.start) < opt.keepout || distanceTo(p, opt.goal) < opt.keepout)
       continue;
@@ -186,10 +191,12 @@ Scene generateMap(MapType type, int count, int index, unsigned seed, const MapGe
     for (int it = 0; it < 30; ++it) {
       double mid = 0.5 * (lo + hi);
       s.static_obstacles = realize(ts, mid, box, opt);
-      cov = coverageFraction(s);
+      cov = coverageFraction(s, 0.2);
       if (std::abs(cov - opt.coverage) <= opt.coverage_tolerance / 2) break;
       (cov < opt.coverage ? lo : hi) = mid;
     }
+    cov = coverageFraction(s);
+    if (std::getenv("STRIDE_DEBUG_MAPGEN")) std::fprintf(stderr, "attempt %d cov %.3f n %zu pass %d\n", attempt, cov, s.static_obstacles.size(), (int)passable(s, opt.passage_clearance));
     if (std::abs(cov - opt.coverage) > opt.coverage_tolerance) continue;
     if (static_cast<int>(s.static_obstacles.size()) != count) continue;
     if (!passable(s, opt.passage_clearance)) continue;

@@ -1,0 +1,60 @@
+// stride plan SCENE.json [-o plan.json] [--horizon N] [--solver fast|ipopt] [--seed N] [--quiet]
+#include <cstdio>
+
+#include "app/commands.h"
+#include "app/stats.h"
+#include "planner/core/atomic_file.h"
+#include "planner/corridor/pipeline.h"
+#include "planner/mpc/plan_io.h"
+#include "planner/scene/scene_io.h"
+
+namespace stride::app {
+
+Runner addPlan(CLI::App& cmd) {
+  struct Args {
+    std::string scene, out, solver = "fast";
+    int horizon = MpcParams{}.N;
+    unsigned seed = 1;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
+  cmd.add_option("-o,--output", args->out, "write the plan (sc-plan/1) here");
+  cmd.add_option("--horizon", args->horizon, "MPC horizon N (steps)");
+  cmd.add_option("--solver", args->solver, "fast (our SQP) or ipopt (reference)");
+  cmd.add_option("--seed", args->seed, "RRT* random seed");
+  cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
+  return [args]() {
+    SequentialMpcOptions opt;
+    opt.mpc.N = args->horizon;
+    try {
+      opt.solver = solverKindFromString(args->solver);
+      validate(opt.mpc);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", args->solver != "fast" && args->solver != "ipopt" ? "--solver" : "--horizon", e.what());
+    }
+    Scene scene = loadScene(args->scene);
+    CorridorPipelineOptions copt;
+    copt.seed_path.seed = args->seed;
+    auto cres = buildCorridorForScene(scene, copt);
+    if (!cres.ok) {
+      std::fprintf(stderr, "%s: %s\n", args->scene.c_str(), cres.reason.c_str());
+      return static_cast<int>(kNoResult);
+    }
+    const Corridor& corridor = cres.corridor.corridor;
+    PlanResult plan = runSequentialMpc(scene, corridor, opt);
+    if (!args->out.empty())
+      writeFileAtomic(args->out,
+                      planToJson(plan, opt, scene.name, corridorToJson(corridor, scene.name, cres.timing)).dump(1) +
+                          "\n");
+    std::vector<double> ms;
+    for (const PlanStep& s : plan.steps) ms.push_back(s.solve_ms);
+    if (!args->quiet)
+      std::printf("%s: %s, %zu steps, %.2f m, %s solve p50 %.3f ms p90 %.3f ms p99 %.3f ms%s%s\n", scene.name.c_str(),
+                  toString(plan.status), plan.steps.size(), plan.distance, toString(opt.solver), quantile(ms, 0.5),
+                  quantile(ms, 0.9), quantile(ms, 0.99), plan.reason.empty() ? "" : "; ", plan.reason.c_str());
+    return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
+  };
+}
+
+}  // namespace stride::app

@@ -1,0 +1,2 @@
+add_library(stride_lip lip_model.cpp)
+target_link_libraries(stride_lip PUBLIC stride_geometry)

@@ -1,0 +1,29 @@
+#include "planner/mpc/mpc_params.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace stride {
+
+const char* toString(Foot f) { return f == Foot::Left ? "left" : "right"; }
+
+void validate(const MpcParams& p) {
+  auto fail = [](const std::string& m) { throw std::invalid_argument("MPC parameter " + m); };
+  if (p.N <= 0) fail("N (horizon) must be >= 1, got " + std::to_string(p.N));
+  auto rate = [&](double g, const char* name) {
+    if (!(g > 0 && g <= 1)) fail(std::string(name) + " must be in (0, 1], got " + std::to_string(g));
+  };
+  rate(p.gamma, "gamma");
+  rate(p.gamma_nu, "gamma_nu");
+  rate(p.recovery_gamma, "recovery_gamma");
+  if (!(p.reach_x_min < p.reach_x_max)) fail("reach_x_min must be < reach_x_max");
+  if (!(p.reach_y_inner >= 0 && p.reach_y_inner < p.reach_y_outer)) fail("need 0 <= reach_y_inner < reach_y_outer");
+  if (!(p.delta_min >= 0 && p.delta_min < p.delta_max)) fail("need 0 <= delta_min < delta_max");
+  if (!(p.utheta_max > 0 && p.utheta_max < M_PI)) fail("utheta_max must be in (0, pi)");
+  if ((p.W1.array() < 0).any() || (p.W2.array() < 0).any() || !(p.W3.array() > 0).all())
+    fail("weights: W1, W2 must be >= 0 and W3 > 0");
+  if (!(p.moving_inclusion_distance >= 0)) fail("moving_inclusion_distance must be >= 0");
+}
+
+}  // namespace stride

@@ -1,0 +1,53 @@
+#pragma once
+// Parameters of the MPC(i) programs (paper Sec. II (5) and III-B (9)-(14)), Digit-like; each default's source is
+// given at the field. Frames: the heading frame of a foot is rotated by its heading theta from the world frame,
+// x forward, y to the LEFT.
+#include <Eigen/Core>
+
+#include "planner/lip/lip_params.h"
+
+namespace stride {
+
+/// Which foot is placed (becomes the stance foot) at a step. Feet alternate every step.
+enum class Foot { Left, Right };
+inline Foot other(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
+const char* toString(Foot f);
+
+struct MpcParams {
+  /// Horizon N (steps). Paper Fig. 5 compares 2, 3, 4 and picks N = 3 as the trade-off.
+  int N = 3;
+  /// Reachability rectangle (5) for the placed foot relative to the COM, u^{x,y} = foot - COM, in the frame of the
+  /// new heading theta_k + u^theta_k. Source: a public Digit footstep MPC bounds the foot in the heading frame to
+  /// x in [-0.2, 0.6] m and y in [0.1, 0.5] m "on right stance" ([-0.5, -0.1] on left). There the stance named is
+  /// the current one, so the foot being placed is the other one: on right stance the LEFT foot is placed, to the
+  /// left of the COM (y > 0 with y to the left). Here we name the placed foot: Left -> y in [0.1, 0.5],
+  /// Right -> y in [-0.5, -0.1]. Check: with u^y > 0, ydd = -(g/H) u^y < 0, the COM is pushed away from the foot
+  /// to the right, as a pendulum over a left foot does.
+  double reach_x_min = -0.2, reach_x_max = 0.6;
+  double reach_y_inner = 0.1, reach_y_outer = 0.5;  ///< |y| range, sign by foot
+  /// COM travel per step (5), m. delta_max = 0.3 m/s (the same public Digit MPC's speed bound) x T (0.35 s).
+  /// delta_min = 0.01 m keeps the plan moving (the paper uses a positive delta_min, value not given); Remark 3
+  /// sets it to 0 on infeasibility.
+  double delta_min = 0.01, delta_max = 0.105;
+  /// Heading change per step, rad: +-10 degrees (the same public Digit MPC).
+  double utheta_max = 10.0 * M_PI / 180.0;
+  /// Diagonal weights on S x - S x_des = [x, y, theta, xd, yd] (13)-(14) and on u (14). Our choice (the paper gives
+  /// no values): position dominates; heading 1 so the feet face the waypoint; velocity 1 damps the LIP as the
+  /// paper asks ("minimizing (13)-(14) also penalizes the velocity"); the input weight 0.1 regularizes.
+  Eigen::Matrix<double, 5, 1> W1 = (Eigen::Matrix<double, 5, 1>() << 10, 10, 1, 1, 1).finished();
+  Eigen::Matrix<double, 5, 1> W2 = (Eigen::Matrix<double, 5, 1>() << 1, 1, 0.5, 0.5, 0.5).finished();
+  Eigen::Vector3d W3 = Eigen::Vector3d(0.1, 0.1, 0.1);
+  /// CBF rates, 0 < gamma <= 1: (9) static faces and (10) moving obstacles. Small gamma is conservative (Remark 3);
+  /// 0.3 lets the LIP approach a face to 70% of its distance per step. Our choice.
+  double gamma = 0.3;
+  double gamma_nu = 0.3;
+  /// Moving obstacles enter MPC(i) only while their centre is within this distance of the robot (paper: 5 m).
+  double moving_inclusion_distance = 5.0;
+  /// Remark 3 recovery: the gamma (both kinds) of the first retry.
+  double recovery_gamma = 1.0;
+};
+
+/// Throws std::invalid_argument with a clear message for N <= 0, gamma outside (0, 1], empty or inverted ranges.
+void validate(const MpcParams& p);
+
+}  // namespace stride

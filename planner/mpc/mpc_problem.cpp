@@ -1,0 +1,203 @@
+#include "planner/mpc/mpc_problem.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace stride {
+
+double desiredHeading(const LipState& x0, const Vec2& w) {
+  Vec2 d = w - outputOf(x0);
+  double a = d.norm() > 1e-12 ? std::atan2(d.y(), d.x()) : x0(4);
+  return x0(4) + std::remainder(a - x0(4), 2 * M_PI);
+}
+
+MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const MpcParams& params)
+    : N_(params.N), n_(3 * params.N), first_(inst.first_foot), params_(params), theta0_(inst.x0(4)) {
+  validate(params);
+  if (inst.polytope.faces() == 0) throw std::invalid_argument("MPC instance: polytope H_i has no faces");
+  for (const auto& m : inst.moving)
+    if (static_cast<int>(m.size()) != N_ + 1)
+      throw std::invalid_argument("MPC instance: a moving obstacle needs N + 1 predicted ellipses");
+  // (3) condensed: x_{kappa+1} = A x_kappa + B u_kappa.
+  xbar_.assign(N_ + 1, inst.x0);
+  G_.assign(N_ + 1, Eigen::MatrixXd::Zero(5, n_));
+  for (int k = 0; k < N_; ++k) {
+    xbar_[k + 1] = lip.A * xbar_[k];
+    G_[k + 1] = lip.A * G_[k];
+    G_[k + 1].middleCols(3 * k, 3) += lip.B;
+  }
+  // (12)-(14): x_des in state order [wx, 0, wy, 0, theta_des]; S^T W S is diagonal in state order.
+  LipState xdes;
+  xdes << inst.waypoint.x(), 0, inst.waypoint.y(), 0, desiredHeading(inst.x0, inst.waypoint);
+  auto stateWeights = [](const Eigen::Matrix<double, 5, 1>& w) {  // w is in S order [x, y, theta, xd, yd]
+    Eigen::Matrix<double, 5, 1> s;
+    s << w(0), w(3), w(1), w(4), w(2);
+    return s;
+  };
+  Q_ = Eigen::MatrixXd::Zero(n_, n_);
+  q_ = Eigen::VectorXd::Zero(n_);
+  f0_ = 0;
+  for (int k = 0; k <= N_; ++k) {
+    Eigen::Matrix<double, 5, 1> w = stateWeights(k == N_ ? params.W1 : params.W2);  // (13) terminal, (14) running
+    Eigen::Matrix<double, 5, 1> e = xbar_[k] - xdes;
+    Q_ += 2 * G_[k].transpose() * w.asDiagonal() * G_[k];
+    q_ += 2 * G_[k].transpose() * w.asDiagonal() * e;
+    f0_ += e.dot(w.asDiagonal() * e);
+  }
+  for (int k = 0; k < N_; ++k) Q_.block<3, 3>(3 * k, 3 * k) += 2 * Eigen::Matrix3d(params.W3.asDiagonal());  // (14)
+
+  const HPolytope& H = inst.polytope;
+  const int l = H.faces();
+  const Eigen::Matrix<double, 2, 5> C = outputMatrix();
+  lin_A_ = Eigen::MatrixXd::Zero(N_ * (2 + l), n_);
+  lin_b_ = Eigen::VectorXd::Zero(N_ * (2 + l));
+  int r = 0;
+  for (int k = 0; k < N_; ++k) {
+    // (5) lb^theta <= u^theta <= ub^theta
+    lin_A_(r, 3 * k + 2) = 1;
+    lin_b_(r++) = -params.utheta_max;
+    lin_A_(r, 3 * k + 2) = -1;
+    lin_b_(r++) = -params.utheta_max;
+    // (9) discrete-time CBF of each face: (1 - gamma) h_ij(x_k) - h_ij(x_{k+1}) <= 0, h_ij = b_j - r_j^T C x (7).
+    for (int j = 0; j < l; ++j) {
+      Eigen::Matrix<double, 1, 5> rc = H.P.row(j) * C;
+      double hk = H.b(j) - rc * xbar_[k], hk1 = H.b(j) - rc * xbar_[k + 1];
+      lin_A_.row(r) = -(1 - params.gamma) * rc * G_[k] + rc * G_[k + 1];
+      lin_b_(r++) = (1 - params.gamma) * hk - hk1;
+    }
+  }
+  for (int k = 0; k < N_; ++k) {
+    // (5) delta_min <= |C x_{k+1} - C x_k| <= delta_max, squared so that it is smooth.
+    Eigen::Vector2d d0 = C * (xbar_[k + 1] - xbar_[k]);
+    Eigen::MatrixXd D = C * (G_[k + 1] - G_[k]);
+    QuadRow up{2 * D.transpose() * D, 2 * D.transpose() * d0, d0.squaredNorm() - params.delta_max * params.delta_max};
+    quad_.push_back(up);
+    if (params.delta_min > 0) {
+      QuadRow lo{-up.H, -up.g, params.delta_min * params.delta_min - d0.squaredNorm()};
+      quad_.push_back(lo);
+    }
+    // (10) moving obstacles: (1 - gamma_nu) h^d_k(x_k) - h^d_{k+1}(x_{k+1}) <= 0 with h^d of (11).
+    for (const auto& traj : inst.moving) {
+      QuadRow row{Eigen::MatrixXd::Zero(n_, n_), Eigen::VectorXd::Zero(n_), 0.0};
+      addQuadForm(row, 1 - params.gamma_nu, k, traj[k].center, traj[k].P);
+      row.c0 -= (1 - params.gamma_nu);
+      addQuadForm(row, -1, k + 1, traj[k + 1].center, traj[k + 1].P);
+      row.c0 += 1;
+      quad_.push_back(row);
+    }
+  }
+}
+
+void MpcProblem::addQuadForm(QuadRow& row, double s, int k, const Vec2& p, const Eigen::Matrix2d& P) const {
+  // s * (z - p)^T P (z - p) with z = C xbar_k + C G_k u
+  const Eigen::Matrix<double, 2, 5> C = outputMatrix();
+  Eigen::Vector2d e = C * xbar_[k] - p;
+  Eigen::MatrixXd Z = C * G_[k];
+  row.H += 2 * s * Z.transpose() * P * Z;
+  row.g += 2 * s * Z.transpose() * P * e;
+  row.c0 += s * e.dot(P * e);
+}
+
+double MpcProblem::cost(const Eigen::VectorXd& u) const { return 0.5 * u.dot(Q_ * u) + q_.dot(u) + f0_; }
+
+Eigen::VectorXd MpcProblem::costGradient(const Eigen::VectorXd& u) const { return Q_ * u + q_; }
+
+double MpcProblem::phiAt(const Eigen::VectorXd& u, int k) const {
+  double phi = theta0_;
+  for (int j = 0; j <= k; ++j) phi += u(3 * j + 2);
+  return phi;
+}
+
+void MpcProblem::constraints(const Eigen::VectorXd& u, Eigen::VectorXd* c, Eigen::MatrixXd* J) const {
+  const int m = numConstraints(), nl = static_cast<int>(lin_b_.size()), nq = static_cast<int>(quad_.size());
+  if (c) c->resize(m);
+  if (J) J->setZero(m, n_);
+  if (c) c->head(nl) = lin_A_ * u + lin_b_;
+  if (J) J->topRows(nl) = lin_A_;
+  for (int i = 0; i < nq; ++i) {
+    const QuadRow& q = quad_[i];
+    Eigen::VectorXd Hu = q.H * u;
+    if (c) (*c)(nl + i) = 0.5 * u.dot(Hu) + q.g.dot(u) + q.c0;
+    if (J) J->row(nl + i) = (Hu + q.g).transpose();
+  }
+  // (5) lb <= R(theta_k + u^theta_k)^T [u^x, u^y] <= ub, rectangle by foot.
+  int r = nl + nq;
+  for (int k = 0; k < N_; ++k) {
+    double phi = phiAt(u, k), cs = std::cos(phi), sn = std::sin(phi);
+    double ux = u(3 * k), uy = u(3 * k + 1);
+    double rx = cs * ux + sn * uy, ry = -sn * ux + cs * uy;
+    bool left = footAt(k) == Foot::Left;
+    double ylo = left ? params_.reach_y_inner : -params_.reach_y_outer;
+    double yhi = left ? params_.reach_y_outer : -params_.reach_y_inner;
+    if (c) {
+      (*c)(r) = rx - params_.reach_x_max;
+      (*c)(r + 1) = params_.reach_x_min - rx;
+      (*c)(r + 2) = ry - yhi;
+      (*c)(r + 3) = ylo - ry;
+    }
+    if (J) {
+      // d rx = (cs, sn, ry), d ry = (-sn, cs, -rx) in (u^x, u^y, phi); phi depends on u^theta_0..u^theta_k.
+      for (int s = 0; s < 2; ++s) {
+        double sg = s == 0 ? 1 : -1;
+        (*J)(r + s, 3 * k) = sg * cs;
+        (*J)(r + s, 3 * k + 1) = sg * sn;
+        (*J)(r + 2 + s, 3 * k) = -sg * sn;
+        (*J)(r + 2 + s, 3 * k + 1) = sg * cs;
+        for (int j = 0; j <= k; ++j) {
+          (*J)(r + s, 3 * j + 2) = sg * ry;
+          (*J)(r + 2 + s, 3 * j + 2) = -sg * rx;
+        }
+      }
+    }
+    r += 4;
+  }
+}
+
+Eigen::MatrixXd MpcProblem::constraintHessian(const Eigen::VectorXd& u, const Eigen::VectorXd& lambda) const {
+  Eigen::MatrixXd Hs = Eigen::MatrixXd::Zero(n_, n_);
+  const int nl = static_cast<int>(lin_b_.size()), nq = static_cast<int>(quad_.size());
+  for (int i = 0; i < nq; ++i)
+    if (lambda(nl + i) != 0) Hs += lambda(nl + i) * quad_[i].H;
+  int r = nl + nq;
+  for (int k = 0; k < N_; ++k, r += 4) {
+    double wx = lambda(r) - lambda(r + 1), wy = lambda(r + 2) - lambda(r + 3);  // weights of rx and ry
+    if (wx == 0 && wy == 0) continue;
+    double phi = phiAt(u, k), cs = std::cos(phi), sn = std::sin(phi);
+    double ux = u(3 * k), uy = u(3 * k + 1);
+    double rx = cs * ux + sn * uy, ry = -sn * ux + cs * uy;
+    // local Hessians in (u^x, u^y, phi): rx: [0 0 -sn; 0 0 cs; -sn cs -rx], ry: [0 0 -cs; 0 0 -sn; -cs -sn -ry]
+    Eigen::Matrix3d Hl;
+    Hl << 0, 0, -wx * sn - wy * cs, 0, 0, wx * cs - wy * sn, -wx * sn - wy * cs, wx * cs - wy * sn,
+        -wx * rx - wy * ry;
+    Eigen::MatrixXd Jl = Eigen::MatrixXd::Zero(3, n_);
+    Jl(0, 3 * k) = 1;
+    Jl(1, 3 * k + 1) = 1;
+    for (int j = 0; j <= k; ++j) Jl(2, 3 * j + 2) = 1;
+    Hs += Jl.transpose() * Hl * Jl;
+  }
+  return Hs;
+}
+
+double MpcProblem::maxViolation(const Eigen::VectorXd& u) const {
+  Eigen::VectorXd c;
+  constraints(u, &c, nullptr);
+  return std::max(0.0, c.size() ? c.maxCoeff() : 0.0);
+}
+
+std::vector<LipState> MpcProblem::states(const Eigen::VectorXd& u) const {
+  std::vector<LipState> xs;
+  for (int k = 1; k <= N_; ++k) xs.push_back(xbar_[k] + G_[k] * u);
+  return xs;
+}
+
+Eigen::VectorXd MpcProblem::nominalInputs() const {
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n_);
+  for (int k = 0; k < N_; ++k) {
+    double y = (footAt(k) == Foot::Left ? 1 : -1) * 0.5 * (params_.reach_y_inner + params_.reach_y_outer);
+    u(3 * k) = -std::sin(theta0_) * y;  // lateral offset in the heading frame, rotated to the world
+    u(3 * k + 1) = std::cos(theta0_) * y;
+  }
+  return u;
+}
+
+}  // namespace stride

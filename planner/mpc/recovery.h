@@ -1,0 +1,32 @@
+#pragma once
+// One MPC solve with the paper's Remark 3 recovery. A failed solve is retried (1) with gamma and gamma_nu raised to
+// recovery_gamma, then (2) additionally with delta_min = 0; (3) else the previous plan's next input is kept if it
+// is still safe now (reachability, heading bound, travel bound and h(x_{k+1}) >= 0 for every face of H_i and every
+// included moving ellipse); (4) else the step has no input.
+#include <optional>
+
+#include "planner/mpc/mpc_solver.h"
+
+namespace stride {
+
+enum class Recovery { None, RaisedGamma, RaisedGammaNoDeltaMin, PreviousPlan, Failed };
+const char* toString(Recovery r);
+
+struct StepSolve {
+  Recovery recovery = Recovery::Failed;
+  Eigen::VectorXd plan;      ///< the 3N inputs now in force (empty when Failed)
+  SolveResult solve;         ///< the last solver call
+  double solve_ms = 0;       ///< all solver calls of this step
+  int solver_calls = 0;
+};
+
+/// `previous_shifted` is the previous plan shifted by one step (its first input is the previous plan's next input);
+/// it is also the warm start. Empty on the first step.
+StepSolve solveWithRecovery(const MpcInstance& inst, const LipDiscrete& lip, const MpcParams& params,
+                            SolverKind kind, const SolveOptions& options, const Eigen::VectorXd& previous_shifted);
+
+/// The plan U of step k shifted to step k + 1: [u_1 .. u_{N-1}, u_N'] where u_N' is u_{N-1} mirrored across its
+/// heading axis (the feet alternate) with no heading change. `theta0` is the heading at step k.
+Eigen::VectorXd shiftPlan(const Eigen::VectorXd& U, double theta0);
+
+}  // namespace stride

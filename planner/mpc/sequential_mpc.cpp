@@ -1,0 +1,129 @@
+#include "planner/mpc/sequential_mpc.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace stride {
+
+const char* toString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Reached: return "reached";
+    case PlanStatus::Collided: return "collided";
+    case PlanStatus::Stuck: return "stuck";
+    case PlanStatus::Infeasible: return "infeasible";
+  }
+  return "stuck";
+}
+
+int containingPolytope(const Corridor& c, const Vec2& y) {
+  for (int i = 0; i < c.size(); ++i)
+    if (c.polytopes[i].polytope.contains(y, 1e-9)) return i;
+  return -1;
+}
+
+PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt) {
+  validate(opt.mpc);
+  if (corridor.empty()) throw std::invalid_argument("sequential MPC: the corridor is empty (no polytopes)");
+  if (static_cast<int>(corridor.waypoints.size()) != corridor.size())
+    throw std::invalid_argument("sequential MPC: the corridor needs one waypoint per polytope");
+  const LipDiscrete lip = discretize(opt.lip);
+  const double T = opt.lip.T;
+  const int M = corridor.size();
+  const Vec2 goal = corridor.waypoints.back();
+
+  double path_length = 0;
+  for (size_t j = 1; j < corridor.seed_path.size(); ++j)
+    path_length += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
+  path_length = std::max(path_length, (goal - scene.start).norm());
+  const int max_steps = opt.max_steps > 0 ? opt.max_steps : static_cast<int>(3 * path_length / opt.mpc.delta_max) + 200;
+
+  PlanResult out;
+  LipState x;
+  x << scene.start.x(), 0, scene.start.y(), 0, 0;
+  x(4) = desiredHeading(x, corridor.waypoints[0]);
+  Foot foot = opt.first_foot;
+  int i = 0;
+  Eigen::VectorXd shifted;  // previous plan shifted by one step
+  double best = 1e300;
+  int best_k = 0, best_i = 0;
+  out.status = PlanStatus::Stuck;
+  out.reason = "step bound reached";
+  for (int k = 0; k < max_steps; ++k) {
+    const Vec2 y = outputOf(x);
+    while (i + 1 < M && corridor.polytopes[i + 1].polytope.contains(y, 0.0)) ++i;  // MPC(i) -> MPC(i+1)
+    if (i == M - 1 && (y - goal).norm() <= opt.goal_tolerance) {
+      out.status = PlanStatus::Reached;
+      out.reason.clear();
+      break;
+    }
+    double dist = (y - corridor.waypoints[i]).norm();
+    if (i != best_i || dist < best - 0.05) best = dist, best_k = k, best_i = i;
+    if (k - best_k > opt.stuck_steps) {
+      out.status = PlanStatus::Stuck;
+      out.reason = "no progress toward waypoint " + std::to_string(i + 1) + " for " + std::to_string(opt.stuck_steps) +
+                   " steps";
+      break;
+    }
+    const double t = k * T;
+    MpcInstance inst;
+    inst.x0 = x;
+    inst.first_foot = foot;
+    inst.polytope = corridor.polytopes[i].polytope;
+    inst.waypoint = corridor.waypoints[i];
+    for (const MovingObstacle& o : scene.moving_obstacles) {
+      if ((o.poseAt(t).center - y).norm() > opt.mpc.moving_inclusion_distance) continue;
+      std::vector<BarrierEllipse> traj;
+      for (int q = 0; q <= opt.mpc.N; ++q) traj.push_back(barrierAt(o, scene.robot_radius, t + q * T));
+      inst.moving.push_back(std::move(traj));
+    }
+    if (opt.on_instance) opt.on_instance(inst, shifted);
+    StepSolve s = solveWithRecovery(inst, lip, opt.mpc, opt.solver, opt.solve, shifted);
+    PlanStep st;
+    st.k = k;
+    st.t = t;
+    st.x = x;
+    st.side = foot;
+    st.mpc_index = i;
+    st.solve_ms = s.solve_ms;
+    st.solver_status = s.solve.status;
+    st.recovery = s.recovery;
+    st.iterations = s.solve.iterations;
+    if (s.recovery == Recovery::Failed) {
+      st.u.setZero();
+      st.foot << y.x(), y.y(), x(4);
+      out.steps.push_back(st);
+      out.status = PlanStatus::Infeasible;
+      out.reason = std::string("MPC(") + std::to_string(i) + ") infeasible at step " + std::to_string(k) +
+                   " and no recovery applied (last solver status " + toString(s.solve.status) + ")";
+      break;
+    }
+    st.u = s.plan.head<3>();
+    st.foot << y.x() + st.u(0), y.y() + st.u(1), x(4) + st.u(2);
+    out.steps.push_back(st);
+    shifted = shiftPlan(s.plan, x(4));
+    LipState next = lip.A * x + lip.B * st.u;  // (3)
+    out.distance += (outputOf(next) - y).norm();
+    x = next;
+    foot = other(foot);
+    // Safety at the step instant (k+1) T: inside the corridor's union (obstacle-free by construction) and outside
+    // every inflated moving ellipse.
+    const Vec2 yn = outputOf(x);
+    if (containingPolytope(corridor, yn) < 0) {
+      out.status = PlanStatus::Collided;
+      out.reason = "left the corridor at step " + std::to_string(k + 1);
+      break;
+    }
+    bool hit = false;
+    for (const MovingObstacle& o : scene.moving_obstacles)
+      if (barrierValue(barrierAt(o, scene.robot_radius, (k + 1) * T), yn) < 0) hit = true;
+    if (hit) {
+      out.status = PlanStatus::Collided;
+      out.reason = "inside an inflated moving obstacle at step " + std::to_string(k + 1);
+      break;
+    }
+  }
+  out.final_state = x;
+  return out;
+}
+
+}  // namespace stride

@@ -1,0 +1,62 @@
+#pragma once
+// The sequential MPC (paper Sec. III-B-3): MPC(i) runs until the output C x_k enters H_{i+1}, then MPC(i+1), until
+// the goal; moving obstacles move along their known trajectories (poseAt(k T)).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planner/corridor/corridor.h"
+#include "planner/mpc/recovery.h"
+#include "planner/scene/scene.h"
+
+namespace stride {
+
+struct SequentialMpcOptions {
+  LipParams lip;
+  MpcParams mpc;
+  SolverKind solver = SolverKind::Fast;
+  SolveOptions solve;
+  Foot first_foot = Foot::Left;  ///< the foot the first step places (convention; either works)
+  /// m, the goal counts as reached within this distance (less than half a Digit foot length, 0.235 m, plus the
+  /// 0.01 m delta_min the LIP may keep walking).
+  double goal_tolerance = 0.15;
+  /// Stuck: no 0.05 m of progress toward the current waypoint within this many steps (35 s at T = 0.35 s).
+  int stuck_steps = 100;
+  /// Step bound; 0 means 3 x (seed path length / delta_max) + 200.
+  int max_steps = 0;
+  /// Called with every MPC instance and its warm start before it is solved (solver comparisons, benchmarks).
+  std::function<void(const MpcInstance&, const Eigen::VectorXd& warm)> on_instance;
+};
+
+enum class PlanStatus { Reached, Collided, Stuck, Infeasible };
+const char* toString(PlanStatus s);
+
+struct PlanStep {
+  int k = 0;
+  double t = 0;                 ///< s, k T
+  LipState x;                   ///< state at the start of the step
+  LipInput u;                   ///< input applied during the step
+  Eigen::Vector3d foot;         ///< [x, y, theta] of the placed foot: C x + (u^x, u^y), theta + u^theta
+  Foot side = Foot::Left;
+  int mpc_index = 0;            ///< i of MPC(i)
+  double solve_ms = 0;
+  SolveStatus solver_status = SolveStatus::Failed;
+  Recovery recovery = Recovery::None;
+  int iterations = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::Stuck;
+  std::string reason;
+  std::vector<PlanStep> steps;
+  LipState final_state;
+  double distance = 0;          ///< m, COM path length at the step instants
+};
+
+/// Throws std::invalid_argument for bad parameters or an empty corridor.
+PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& options);
+
+/// Index of a corridor polytope containing y (tolerance 1e-9), or -1: "inside the corridor's union".
+int containingPolytope(const Corridor& c, const Vec2& y);
+
+}  // namespace stride

@@ -1,0 +1,123 @@
+// The fast solver: SQP with an exact Lagrangian Hessian (made positive definite by eigenvalue reflection when
+// needed), one dense interior-point QP per iteration (dense_qp.h), an elastic variable that keeps every QP
+// feasible (an l-infinity penalty, Fletcher's Sl1QP idea with the l-inf norm) and a backtracking line search on the
+// merit f + rho * max(0, max_i c_i). Warm starts come from the caller (the shifted previous plan).
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "planner/mpc/dense_qp.h"
+#include "planner/mpc/mpc_solver.h"
+
+namespace stride {
+namespace {
+
+/// Trust box of each QP step: |d_i| <= 0.5 (m for the foot offsets, rad for the heading change whose bound is
+/// 0.17 rad anyway); it only keeps early steps inside the region where the rotation in (5) is well modelled.
+constexpr double kStepBox = 0.5;
+/// Weight of the elastic variable's quadratic term (keeps the QP Hessian positive definite).
+constexpr double kElasticCurvature = 1e-6;
+/// Converged when the QP step is below this (relative): the QP's own accuracy is ~1e-10 relative, and a step of
+/// 1e-8 changes the cost by |grad| 1e-8, ~1e-9 relative on these costs.
+constexpr double kStepTolerance = 1e-8;
+/// A stationary step whose elastic variable is above this means the linearized constraints are inconsistent.
+constexpr double kInfeasibleElastic = 1e-8;
+
+Eigen::MatrixXd positiveDefinite(const Eigen::MatrixXd& H) {
+  Eigen::LLT<Eigen::MatrixXd> llt(H);
+  if (llt.info() == Eigen::Success) return H;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+  Eigen::VectorXd ev = es.eigenvalues().cwiseAbs().cwiseMax(1e-3);
+  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+}
+
+}  // namespace
+
+SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveOptions& opt) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
+  const int n = p.numVars(), m = p.numConstraints();
+  SolveResult res;
+  Eigen::VectorXd u = u0, lambda = Eigen::VectorXd::Zero(m), c;
+  Eigen::MatrixXd J;
+  double rho = 1e3;
+  auto merit = [&](const Eigen::VectorXd& v) { return p.cost(v) + rho * p.maxViolation(v); };
+
+  DenseQp qp;
+  qp.A = Eigen::MatrixXd::Zero(m + 1 + 2 * n, n + 1);
+  qp.b = Eigen::VectorXd::Zero(m + 1 + 2 * n);
+  qp.H = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  qp.g = Eigen::VectorXd::Zero(n + 1);
+  res.status = SolveStatus::IterationLimit;
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    res.iterations = it + 1;
+    if (elapsed() > opt.max_time_ms) {
+      res.status = SolveStatus::TimeLimit;
+      break;
+    }
+    p.constraints(u, &c, &J);
+    Eigen::VectorXd grad = p.costGradient(u);
+    double v0 = std::max(0.0, c.maxCoeff());
+    // QP in (d, tau): min 1/2 d^T H d + grad^T d + rho tau + eps tau^2 / 2  s.t.  c + J d <= tau, tau >= 0, |d| <= box
+    qp.H.topLeftCorner(n, n) = positiveDefinite(p.costHessian() + p.constraintHessian(u, lambda));
+    qp.H(n, n) = kElasticCurvature;
+    qp.g.head(n) = grad;
+    qp.g(n) = rho;
+    qp.A.setZero();
+    qp.A.topLeftCorner(m, n) = J;
+    qp.A.block(0, n, m, 1).setConstant(-1);
+    qp.b.head(m) = -c;
+    qp.A(m, n) = -1;
+    qp.b(m) = 0;
+    qp.A.block(m + 1, 0, n, n).setIdentity();
+    qp.A.block(m + 1 + n, 0, n, n) = -Eigen::MatrixXd::Identity(n, n);
+    qp.b.tail(2 * n).setConstant(kStepBox);
+    DenseQpResult sub = solveDenseQp(qp);
+    if (!sub.converged) {
+      fprintf(stderr, "QP fail it %d qpit %d v0 %g rho %g\n", it, sub.iterations, v0, rho);
+      res.status = SolveStatus::Failed;
+      break;
+    }
+    Eigen::VectorXd d = sub.x.head(n);
+    double tau = std::max(0.0, sub.x(n));
+    Eigen::VectorXd lambda_qp = sub.lambda.head(m);
+    double dmax = d.lpNorm<Eigen::Infinity>();
+    rho = std::max(rho, 2 * lambda_qp.lpNorm<1>() + 10);
+    double phi0 = p.cost(u) + rho * v0;
+    double dphi = grad.dot(d) - rho * (v0 - tau);
+    double alpha = 1;
+    if (dmax > 1e-6) {  // far from the solution: globalize; close to it, take the full (locally quadratic) step
+      while (alpha > 1e-10 && merit(u + alpha * d) > phi0 + 1e-4 * alpha * std::min(dphi, 0.0)) alpha *= 0.5;
+      if (alpha <= 1e-10) { if (getenv("SQPDBG")) fprintf(stderr, "LSFAIL dmax %.3g v0 %.3g dphi %.3g\n", dmax, v0, dphi);
+        res.status = v0 > opt.feasibility_tolerance ? SolveStatus::Infeasible : SolveStatus::Failed;
+        break;
+      }
+    }
+    if (getenv("SQPDBG")) fprintf(stderr, "it %d dmax %.3g alpha %.3g v0 %.3g tau %.3g f %.12g dphi %.3g\n", it, dmax, alpha, v0, tau, p.cost(u), dphi);
+    u += alpha * d;
+    lambda += alpha * (lambda_qp - lambda);
+    if (dmax <= kStepTolerance * (1 + u.lpNorm<Eigen::Infinity>())) {
+      // Stationary for the QP model: a KKT point of the NLP if feasible; a stationary point of the violation if the
+      // elastic variable stays positive; else keep iterating (the violation is still shrinking).
+      double v = p.maxViolation(u);
+      if (v <= opt.feasibility_tolerance) {
+        res.status = SolveStatus::Optimal;
+        break;
+      }
+      if (tau > kInfeasibleElastic) {
+        res.status = SolveStatus::Infeasible;
+        break;
+      }
+    }
+  }
+  res.u = u;
+  res.cost = p.cost(u);
+  res.max_violation = p.maxViolation(u);
+  if (res.status == SolveStatus::Optimal && res.max_violation > opt.feasibility_tolerance)
+    res.status = SolveStatus::Infeasible;
+  res.time_ms = elapsed();
+  return res;
+}
+
+}  // namespace stride
