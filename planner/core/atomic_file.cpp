@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -22,7 +23,7 @@ std::string folderOf(const std::string& path) {
 }
 
 std::string tempPathFor(const std::string& path) {
-  static unsigned counter = 0;
+  static std::atomic<unsigned> counter{0};
   return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(++counter);
 }
 

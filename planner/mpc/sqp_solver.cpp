@@ -59,14 +59,15 @@ SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const Solve
     p.constraints(u, &c, &J);
     Eigen::VectorXd grad = p.costGradient(u);
     double v0 = std::max(0.0, c.maxCoeff());
-    // QP in (d, tau): min 1/2 d^T H d + grad^T d + rho tau + eps tau^2 / 2  s.t.  c + J d <= tau, tau >= 0, |d| <= box
+    // QP in (d, sigma), sigma = rho tau the scaled elastic variable, so that rho does not dominate the QP's scale:
+    // min 1/2 d^T H d + grad^T d + sigma + eps sigma^2 / 2  s.t.  c + J d <= sigma / rho, sigma >= 0, |d| <= box
     qp.H.topLeftCorner(n, n) = positiveDefinite(p.costHessian() + p.constraintHessian(u, lambda));
     qp.H(n, n) = kElasticCurvature;
     qp.g.head(n) = grad;
-    qp.g(n) = rho;
+    qp.g(n) = 1;
     qp.A.setZero();
     qp.A.topLeftCorner(m, n) = J;
-    qp.A.block(0, n, m, 1).setConstant(-1);
+    qp.A.block(0, n, m, 1).setConstant(-1 / rho);
     qp.b.head(m) = -c;
     qp.A(m, n) = -1;
     qp.b(m) = 0;
@@ -80,13 +81,18 @@ SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const Solve
       break;
     }
     Eigen::VectorXd d = sub.x.head(n);
-    double tau = std::max(0.0, sub.x(n));
+    double tau = std::max(0.0, sub.x(n)) / rho;
     Eigen::VectorXd lambda_qp = sub.lambda.head(m);
     double dmax = d.lpNorm<Eigen::Infinity>();
     rho = std::max(rho, 2 * lambda_qp.lpNorm<1>() + 10);
     double phi0 = p.cost(u) + rho * v0;
     double dphi = grad.dot(d) - rho * (v0 - tau);
     double alpha = 1;
+    if (dphi >= 0 && v0 <= opt.feasibility_tolerance && dmax <= 1e-4) {
+      // The QP finds no descent left at round-off level: a KKT point to the QP's accuracy.
+      res.status = SolveStatus::Optimal;
+      break;
+    }
     if (dmax > 1e-6) {  // far from the solution: globalize; close to it, take the full (locally quadratic) step
       while (alpha > 1e-10 && merit(u + alpha * d) > phi0 + 1e-4 * alpha * std::min(dphi, 0.0)) alpha *= 0.5;
       if (alpha <= 1e-10) { if (getenv("SQPDBG")) fprintf(stderr, "LSFAIL dmax %.3g v0 %.3g dphi %.3g\n", dmax, v0, dphi);

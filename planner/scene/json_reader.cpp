@@ -7,6 +7,37 @@ namespace {
 
 std::string typeName(const nlohmann::json& v) { return v.type_name(); }
 
+/// "line L, column C" of the 0-based byte offset `offset` in `text`.
+std::string lineColumn(const std::string& text, size_t offset) {
+  size_t line = 1, col = 1;
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, col = 1;
+    else ++col;
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+/// Locates the failing token: nlohmann reports an overflowing number (1e999) as out_of_range, without a position.
+struct ErrorLocator : nlohmann::json_sax<nlohmann::json> {
+  size_t token_start = 0;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception&) override {
+    token_start = position >= last_token.size() ? position - last_token.size() : 0;
+    return false;
+  }
+};
+
 }  // namespace
 
 nlohmann::json JsonField::parse(const std::string& text, const std::string& file) {
@@ -22,6 +53,13 @@ nlohmann::json JsonField::parse(const std::string& text, const std::string& file
     auto pos = what.find("syntax error");
     throw InputError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
                                    ": " + (pos != std::string::npos ? what.substr(pos) : what));
+  } catch (const nlohmann::json::out_of_range& e) {  // 406: a number literal overflows a double, e.g. 1e999
+    ErrorLocator locator;
+    nlohmann::json::sax_parse(text, &locator);
+    std::string what = e.what();
+    auto pos = what.find("number overflow");
+    throw InputError(file, "", "number is not finite at " + lineColumn(text, locator.token_start) + ": " +
+                                   (pos != std::string::npos ? what.substr(pos) : what));
   }
 }
 
