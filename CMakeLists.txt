@@ -25,8 +25,10 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(GTest REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
 
 add_subdirectory(planner)
+add_subdirectory(render)
 add_subdirectory(app)
 
 enable_testing()

@@ -14,6 +14,10 @@ PACKAGES=(
   coinor-libipopt-dev      # reference NLP solver (MVIE reference, MPC reference)
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev   # exact predicates, Boolean operations
   libgtest-dev             # tests
+  libmujoco-dev libqhull-dev   # MuJoCo 2.2 (its CMake config names qhull's include folder)
+  libosmesa6-dev           # headless OpenGL (software rendering)
+  libpng-dev               # PNG output
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # MP4 (H.264) output
 )
 
 SUDO=""

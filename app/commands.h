@@ -15,6 +15,7 @@ using Runner = std::function<int()>;
 Runner addCorridor(CLI::App& app);
 Runner addGenMaps(CLI::App& app);
 Runner addBenchCorridor(CLI::App& bench);
+Runner addRender(CLI::App& app);
 Runner addPlan(CLI::App& app);
 
 }  // namespace stride::app

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   std::map<CLI::App*, Runner> runners;
   CLI::App* corridor = app.add_subcommand("corridor", "RRT* seed path and safe corridor (Algorithm 1) for a scene");
   runners[corridor] = addCorridor(*corridor);
+  CLI::App* render = app.add_subcommand("render", "render a scene (and its corridor) to PNG, headless (OSMesa)");
+  runners[render] = addRender(*render);
   CLI::App* gen = app.add_subcommand("gen-maps", "generate the paper's 600 random benchmark maps");
   runners[gen] = addGenMaps(*gen);
   CLI::App* plan = app.add_subcommand("plan", "seed path, corridor and sequential MPC (LIP closed loop) for a scene");

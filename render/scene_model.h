@@ -1,0 +1,53 @@
+#pragma once
+// The MuJoCo model of a scene, for pictures: ground, the static obstacles as prisms of their true polygons, the
+// moving obstacles as mocap bodies of their elliptic shape, the robot marker (a mocap body), and, when a corridor
+// is given, its polytopes as thin translucent prisms (each at its own height, so overlaps never z-fight), its
+// waypoints and the seed path.
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+#include "planner/corridor/corridor.h"
+#include "planner/scene/scene.h"
+
+namespace stride {
+
+struct SceneModelOptions {
+  double obstacle_height = 0.8;   ///< m, height of the static obstacle prisms
+  double moving_height = 1.2;     ///< m, height of the moving obstacle cylinders
+  double com_height = 0.95;       ///< m, the LIP's COM height H (Digit's standing COM, reference/digit README)
+  int offscreen_width = 1920;     ///< MuJoCo offscreen buffer size (the largest frame rendered)
+  int offscreen_height = 1080;
+};
+
+class SceneModel {
+ public:
+  SceneModel(const Scene& scene, const Corridor* corridor, const SceneModelOptions& options = {});
+  ~SceneModel();
+  SceneModel(const SceneModel&) = delete;
+  SceneModel& operator=(const SceneModel&) = delete;
+
+  /// Moves the moving obstacles to their poses at time t and the robot marker to `com`; updates kinematics.
+  void update(double t, const Vec2& com);
+
+  mjModel* model() const { return model_; }
+  mjData* data() const { return data_; }
+  const Scene& scene() const { return scene_; }
+  int corridorSize() const { return static_cast<int>(polytope_geoms_.size()); }
+  /// Highlights polytope `index` (-1: none).
+  void highlightPolytope(int index);
+  const std::string& xml() const { return xml_; }
+
+ private:
+  Scene scene_;
+  SceneModelOptions options_;
+  std::string xml_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  int robot_mocap_ = -1;
+  std::vector<int> moving_mocap_;
+  std::vector<int> polytope_geoms_;
+};
+
+}  // namespace stride

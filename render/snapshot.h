@@ -1,0 +1,34 @@
+#pragma once
+// What one frame shows, beyond the scene model: a read-only snapshot taken from the simulation loop (the renderer
+// never reaches into the planner or controller).
+#include <string>
+#include <vector>
+
+#include "planner/geometry/vec2.h"
+
+namespace stride {
+
+struct Footprint {
+  Vec2 position{0, 0};
+  double yaw = 0;
+  bool left = true;
+};
+
+struct FrameSnapshot {
+  double t = 0;                         ///< s, scene time (moving obstacles are drawn at their pose at t)
+  Vec2 com{0, 0};                       ///< robot COM (ground projection)
+  bool show_robot = true;
+  bool has_stance = false;
+  Vec2 stance_foot{0, 0};               ///< the leg line runs from the COM to here
+  std::vector<Footprint> footsteps;     ///< executed and planned footprints
+  std::vector<Vec2> executed_path;      ///< COM path so far
+  std::vector<Vec2> predicted_path;     ///< the MPC's prediction over its horizon
+  std::vector<std::vector<Vec2>> moving_predictions;  ///< per moving obstacle, centres over the horizon
+  int active_polytope = -1;             ///< the polytope of the running MPC(i)
+  std::vector<std::string> hud_left;    ///< HUD lines: labels
+  std::vector<std::string> hud_right;   ///< HUD lines: values
+  std::vector<float> tracking_error_t;  ///< strip chart: times (s) ...
+  std::vector<float> tracking_error;    ///< ... and COM tracking error (m)
+};
+
+}  // namespace stride

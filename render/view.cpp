@@ -1,0 +1,148 @@
+#include "render/view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace stride {
+namespace {
+
+void addGeom(mjvScene& scn, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4]) {
+  if (scn.ngeom >= scn.maxgeom) return;
+  mjvGeom* g = scn.geoms + scn.ngeom++;
+  mjv_initGeom(g, type, size, pos, mat, rgba);
+  g->category = mjCAT_DECOR;
+}
+
+void addSegment(mjvScene& scn, const Vec2& a, double za, const Vec2& b, double zb, double width, const float rgba[4]) {
+  if (scn.ngeom >= scn.maxgeom || (a - b).norm() < 1e-9) return;
+  mjvGeom* g = scn.geoms + scn.ngeom++;
+  mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
+  mjv_makeConnector(g, mjGEOM_CAPSULE, width, a.x(), a.y(), za, b.x(), b.y(), zb);
+  g->category = mjCAT_DECOR;
+}
+
+void addPolyline(mjvScene& scn, const std::vector<Vec2>& pts, double z, double width, const float rgba[4]) {
+  for (size_t i = 1; i < pts.size(); ++i) addSegment(scn, pts[i - 1], z, pts[i], z, width, rgba);
+}
+
+}  // namespace
+
+CameraPreset cameraFromString(const std::string& s) {
+  if (s == "top") return CameraPreset::Top;
+  if (s == "follow") return CameraPreset::Follow;
+  throw std::invalid_argument("unknown camera \"" + s + "\" (expected top or follow)");
+}
+
+FrameRenderer::FrameRenderer(SceneModel& model, int width, int height)
+    : model_(model), width_(width), height_(height) {
+  if (width > model.model()->vis.global.offwidth || height > model.model()->vis.global.offheight)
+    throw std::runtime_error("frame size exceeds the model's offscreen buffer");
+  mjv_defaultScene(&scn_);
+  mjv_defaultCamera(&cam_);
+  mjv_defaultOption(&opt_);
+  mjr_defaultContext(&con_);
+  mjv_makeScene(model.model(), &scn_, 4000);
+  mjr_makeContext(model.model(), &con_, mjFONTSCALE_150);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  if (con_.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: no offscreen framebuffer");
+}
+
+FrameRenderer::~FrameRenderer() {
+  mjr_freeContext(&con_);
+  mjv_freeScene(&scn_);
+}
+
+void FrameRenderer::setCamera(const FrameSnapshot& snap, const ViewOptions& options) {
+  const Scene& s = model_.scene();
+  cam_.type = mjCAMERA_FREE;
+  if (options.camera == CameraPreset::Top) {
+    const Vec2 c = 0.5 * (s.workspace.min + s.workspace.max);
+    const double fovy = model_.model()->vis.global.fovy * M_PI / 180.0;
+    const double aspect = static_cast<double>(width_) / height_;
+    const double need_h = std::max(s.workspace.size().y(), s.workspace.size().x() / aspect) * 1.06;
+    cam_.lookat[0] = c.x(), cam_.lookat[1] = c.y(), cam_.lookat[2] = 0;
+    cam_.distance = 0.5 * need_h / std::tan(fovy / 2);
+    cam_.elevation = -90;
+    cam_.azimuth = 90;
+  } else {
+    cam_.lookat[0] = snap.com.x(), cam_.lookat[1] = snap.com.y(), cam_.lookat[2] = 0.5;
+    cam_.distance = options.follow_distance;
+    cam_.elevation = -35;
+    // Look along the robot's way: towards the goal (the camera's azimuth is its viewing direction).
+    const Vec2 dir = model_.scene().goal - snap.com;
+    cam_.azimuth = dir.norm() > 1e-6 ? std::atan2(dir.y(), dir.x()) * 180.0 / M_PI : 45.0;
+  }
+}
+
+void FrameRenderer::addOverlays(const FrameSnapshot& snap) {
+  const float exec_rgba[4] = {0.1f, 0.3f, 0.9f, 1.0f};
+  const float pred_rgba[4] = {0.95f, 0.15f, 0.6f, 1.0f};
+  const float leg_rgba[4] = {0.15f, 0.15f, 0.15f, 1.0f};
+  const float moving_rgba[4] = {0.85f, 0.22f, 0.2f, 0.35f};
+  addPolyline(scn_, snap.executed_path, 0.04, 0.03, exec_rgba);
+  addPolyline(scn_, snap.predicted_path, 0.05, 0.035, pred_rgba);
+  for (const auto& pred : snap.moving_predictions)
+    for (const auto& p : pred) {
+      const mjtNum size[3] = {0.06, 0, 0}, pos[3] = {p.x(), p.y(), 0.06};
+      addGeom(scn_, mjGEOM_SPHERE, size, pos, nullptr, moving_rgba);
+    }
+  for (const auto& f : snap.footsteps) {
+    const float rgba[4] = {f.left ? 0.2f : 0.9f, f.left ? 0.7f : 0.75f, f.left ? 0.3f : 0.1f, 0.9f};
+    const mjtNum size[3] = {0.12, 0.04, 0.008}, pos[3] = {f.position.x(), f.position.y(), 0.012};
+    const double c = std::cos(f.yaw), s = std::sin(f.yaw);
+    const mjtNum mat[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+    addGeom(scn_, mjGEOM_BOX, size, pos, mat, rgba);
+  }
+  if (snap.has_stance && snap.show_robot)
+    addSegment(scn_, snap.com, 0.95, snap.stance_foot, 0.0, 0.02, leg_rgba);
+}
+
+Image FrameRenderer::render(const FrameSnapshot& snap, const ViewOptions& options) {
+  model_.update(snap.t, snap.com);
+  model_.highlightPolytope(snap.active_polytope);
+  setCamera(snap, options);
+  mjv_updateScene(model_.model(), model_.data(), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
+  addOverlays(snap);
+  const mjrRect viewport{0, 0, width_, height_};
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  mjr_render(viewport, &scn_, &con_);
+  if (options.hud && !snap.hud_left.empty()) {
+    std::string l, r;
+    for (size_t i = 0; i < snap.hud_left.size(); ++i) {
+      l += (i ? "\n" : "") + snap.hud_left[i];
+      r += (i ? "\n" : "") + (i < snap.hud_right.size() ? snap.hud_right[i] : std::string());
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, l.c_str(), r.c_str(), &con_);
+  }
+  if (options.chart) {
+    mjvFigure fig;
+    mjv_defaultFigure(&fig);
+    std::snprintf(fig.title, sizeof fig.title, "COM tracking error (m)");
+    std::snprintf(fig.xlabel, sizeof fig.xlabel, "t (s)");
+    fig.figurergba[3] = 0.6f;
+    fig.linergb[0][0] = 0.9f, fig.linergb[0][1] = 0.2f, fig.linergb[0][2] = 0.2f;
+    const int n = std::min<int>(mjMAXLINEPNT, static_cast<int>(snap.tracking_error.size()));
+    const int first = static_cast<int>(snap.tracking_error.size()) - n;
+    for (int i = 0; i < n; ++i) {
+      fig.linedata[0][2 * i] = snap.tracking_error_t[first + i];
+      fig.linedata[0][2 * i + 1] = snap.tracking_error[first + i];
+    }
+    fig.linepnt[0] = n;
+    fig.range[1][0] = 0, fig.range[1][1] = 0.05;
+    fig.flg_extend = 1;
+    const mjrRect chart{width_ - width_ / 3 - 10, 10, width_ / 3, height_ / 4};
+    mjr_figure(chart, &fig, &con_);
+  }
+  Image img;
+  img.width = width_;
+  img.height = height_;
+  img.rgb.resize(static_cast<size_t>(width_) * height_ * 3);
+  std::vector<unsigned char> raw(img.rgb.size());
+  mjr_readPixels(raw.data(), nullptr, viewport, &con_);
+  for (int y = 0; y < height_; ++y)  // OpenGL rows are bottom-up
+    std::copy_n(raw.data() + static_cast<size_t>(height_ - 1 - y) * width_ * 3, width_ * 3, img.pixel(0, y));
+  return img;
+}
+
+}  // namespace stride
