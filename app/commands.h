@@ -16,6 +16,9 @@ Runner addCorridor(CLI::App& app);
 Runner addGenMaps(CLI::App& app);
 Runner addBenchCorridor(CLI::App& bench);
 Runner addRender(CLI::App& app);
+Runner addRun(CLI::App& app);
+Runner addBenchRender(CLI::App& bench);
 Runner addPlan(CLI::App& app);
+Runner addBenchMpc(CLI::App& bench);
 
 }  // namespace stride::app

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   runners[corridor] = addCorridor(*corridor);
   CLI::App* render = app.add_subcommand("render", "render a scene (and its corridor) to PNG, headless (OSMesa)");
   runners[render] = addRender(*render);
+  CLI::App* run = app.add_subcommand("run", "the LIP closed loop of `plan`, rendered to MP4 / PNG (headless)");
+  runners[run] = addRun(*run);
   CLI::App* gen = app.add_subcommand("gen-maps", "generate the paper's 600 random benchmark maps");
   runners[gen] = addGenMaps(*gen);
   CLI::App* plan = app.add_subcommand("plan", "seed path, corridor and sequential MPC (LIP closed loop) for a scene");
@@ -23,6 +25,10 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   CLI::App* bench_corridor = bench->add_subcommand("corridor", "corridor construction over a folder of maps");
   runners[bench_corridor] = addBenchCorridor(*bench_corridor);
+  CLI::App* bench_render = bench->add_subcommand("render", "ms per frame of the headless render + encode path");
+  runners[bench_render] = addBenchRender(*bench_render);
+  CLI::App* bench_mpc = bench->add_subcommand("mpc", "sequential MPC over a folder of maps (paper Fig. 5)");
+  runners[bench_mpc] = addBenchMpc(*bench_mpc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,7 +45,7 @@ SceneModel::SceneModel(const Scene& scene, const Corridor* corridor, const Scene
   x.precision(9);
   x << "<mujoco model=\"stride\">\n"
     << "<visual><global offwidth=\"" << opt.offscreen_width << "\" offheight=\"" << opt.offscreen_height
-    << "\"/><quality shadowsize=\"4096\"/><headlight ambient=\".45 .45 .45\" diffuse=\".5 .5 .5\"/>"
+    << "\"/><quality offsamples=\"" << opt.offscreen_samples << "\" shadowsize=\"" << opt.shadow_size << "\"/><headlight ambient=\".45 .45 .45\" diffuse=\".5 .5 .5\"/>"
     << "<map znear=\"0.01\" zfar=\"500\"/></visual>\n<asset>\n"
     << "<texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".93 .93 .91\" rgb2=\".87 .87 .85\" "
        "width=\"256\" height=\"256\"/>\n"
@@ -66,9 +66,9 @@ SceneModel::SceneModel(const Scene& scene, const Corridor* corridor, const Scene
   }
   x << "</asset>\n<worldbody>\n"
     << "<light directional=\"true\" pos=\"" << c.x() << " " << c.y() << " 30\" dir=\"0.2 0.3 -1\" diffuse=\".5 .5 .5\" "
-       "castshadow=\"true\"/>\n"
+       "castshadow=\"" << (opt.shadow_size > 0 ? "true" : "false") << "\"/>\n"
     << "<geom name=\"ground\" type=\"plane\" pos=\"" << c.x() << " " << c.y() << " 0\" size=\"" << half.x() << " "
-    << half.y() << " 0.1\" material=\"ground\"/>\n";
+    << half.y() << " 2\" material=\"ground\"/>\n";
   // Workspace border.
   const double w = 0.04;
   const Vec2 lo = scene.workspace.min, hi = scene.workspace.max;

@@ -19,6 +19,10 @@ struct SceneModelOptions {
   double com_height = 0.95;       ///< m, the LIP's COM height H (Digit's standing COM, reference/digit README)
   int offscreen_width = 1920;     ///< MuJoCo offscreen buffer size (the largest frame rendered)
   int offscreen_height = 1080;
+  /// Multisample anti-aliasing of the offscreen buffer (MuJoCo's default is 4; software rendering pays per sample).
+  int offscreen_samples = 0;
+  /// Shadow map size; 0 disables shadows (they cost most of a software-rendered frame).
+  int shadow_size = 0;
 };
 
 class SceneModel {

@@ -54,7 +54,8 @@ TaggedPolygon clipAll(const HPolytope& h, double extent) {
       double sp = a.dot(p) - c, sq = a.dot(q) - c;
       if (sp <= 0) {
         out.v.push_back(p);
-        out.edge_face.push_back(poly.edge_face[i]);
+        // p exactly on the line and q beyond it: the edge leaving p now runs along face f.
+        out.edge_face.push_back(sp == 0 && sq > 0 ? f : poly.edge_face[i]);
       }
       if ((sp < 0 && sq > 0) || (sp > 0 && sq < 0)) {
         out.v.push_back(p + (sp / (sp - sq)) * (q - p));
@@ -64,6 +65,16 @@ TaggedPolygon clipAll(const HPolytope& h, double extent) {
     }
     poly = std::move(out);
     if (poly.v.size() < 3) poly.v.clear(), poly.edge_face.clear();
+  }
+  // The clipped points carry errors of order eps * extent (they are interpolated along edges of the big box);
+  // recompute each vertex between two faces as the intersection of their lines, accurate to eps * |vertex|.
+  for (size_t i = 0, n = poly.v.size(); i < n; ++i) {
+    const int f1 = poly.edge_face[(i + n - 1) % n], f2 = poly.edge_face[i];
+    if (f1 < 0 || f2 < 0 || f1 == f2) continue;
+    const Vec2 a1 = h.P.row(f1).transpose(), a2 = h.P.row(f2).transpose();
+    const double det = cross(a1, a2);
+    if (std::abs(det) < 1e-9) continue;  // nearly parallel: keep the clipped point
+    poly.v[i] = Vec2(h.b(f1) * a2.y() - h.b(f2) * a1.y(), a1.x() * h.b(f2) - a2.x() * h.b(f1)) / det;
   }
   return poly;
 }

@@ -117,8 +117,11 @@ std::optional<MvieResult> solveFrom(const HPolytope& h, const Ellipse& start, co
         next = v + alpha * dv;
       }
       if (!bar.feasible(next)) break;
+      // A step below 1e-12 |v| is round-off (the centre is found to far better than the gap needs): further
+      // steps cycle at the round-off floor of lambda^2, which can stay above 1e-12 at large t.
+      const bool negligible = (next - v).norm() <= 1e-12 * v.norm();
       v = next;
-      if (lambda2 < 1e-12) break;
+      if (lambda2 < 1e-12 || negligible) break;
     }
     if (theta / bar.t < options.gap_tolerance) break;
     bar.t *= options.t_growth;

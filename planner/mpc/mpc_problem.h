@@ -31,7 +31,6 @@ class MpcProblem {
 
   int numVars() const { return n_; }
   int numConstraints() const { return static_cast<int>(lin_b_.size() + quad_.size()) + 4 * N_; }
-  int horizon() const { return N_; }
 
   /// (13)-(14): f(u) = 1/2 u^T Q u + q^T u + f0 (exactly quadratic).
   double cost(const Eigen::VectorXd& u) const;

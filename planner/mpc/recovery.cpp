@@ -53,10 +53,9 @@ StepSolve solveWithRecovery(const MpcInstance& inst, const LipDiscrete& lip, con
     if (r == Recovery::RaisedGamma) attempt.gamma = attempt.gamma_nu = params.recovery_gamma;
     if (r == Recovery::RaisedGammaNoDeltaMin) attempt.delta_min = 0;
     MpcProblem problem(inst, lip, attempt);
-    Eigen::VectorXd warm = previous_shifted.size() == problem.numVars() ? previous_shifted : problem.nominalInputs();
-    out.solve = solveMpc(problem, warm, kind, options);
+    bool warm = previous_shifted.size() == problem.numVars();
+    out.solve = solveMpc(problem, warm ? previous_shifted : problem.nominalInputs(), kind, options);
     out.solve_ms += out.solve.time_ms;
-    ++out.solver_calls;
     if (out.solve.ok()) {
       out.recovery = r;
       out.plan = out.solve.u;

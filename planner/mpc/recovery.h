@@ -1,9 +1,9 @@
 #pragma once
-// One MPC solve with the paper's Remark 3 recovery. A failed solve is retried (1) with gamma and gamma_nu raised to
+// One MPC solve with the paper's Remark 3 recovery, warm-started from the shifted previous plan. A failed solve is
+// retried (1) with gamma and gamma_nu raised to
 // recovery_gamma, then (2) additionally with delta_min = 0; (3) else the previous plan's next input is kept if it
 // is still safe now (reachability, heading bound, travel bound and h(x_{k+1}) >= 0 for every face of H_i and every
 // included moving ellipse); (4) else the step has no input.
-#include <optional>
 
 #include "planner/mpc/mpc_solver.h"
 
@@ -17,7 +17,6 @@ struct StepSolve {
   Eigen::VectorXd plan;      ///< the 3N inputs now in force (empty when Failed)
   SolveResult solve;         ///< the last solver call
   double solve_ms = 0;       ///< all solver calls of this step
-  int solver_calls = 0;
 };
 
 /// `previous_shifted` is the previous plan shifted by one step (its first input is the previous plan's next input);

@@ -1,11 +1,11 @@
 // The fast solver: SQP with an exact Lagrangian Hessian (made positive definite by eigenvalue reflection when
 // needed), one dense interior-point QP per iteration (dense_qp.h), an elastic variable that keeps every QP
 // feasible (an l-infinity penalty, Fletcher's Sl1QP idea with the l-inf norm) and a backtracking line search on the
-// merit f + rho * max(0, max_i c_i). Warm starts come from the caller (the shifted previous plan).
+// merit f + rho * max(0, max_i c_i). Warm starts come from the caller (the shifted previous plan); a failed warm
+// start is retried once from the nominal inputs.
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include "planner/mpc/dense_qp.h"
 #include "planner/mpc/mpc_solver.h"
@@ -23,6 +23,8 @@ constexpr double kElasticCurvature = 1e-6;
 constexpr double kStepTolerance = 1e-8;
 /// A stationary step whose elastic variable is above this means the linearized constraints are inconsistent.
 constexpr double kInfeasibleElastic = 1e-8;
+constexpr double kAcceptableStep = 1e-7;
+constexpr double kAcceptableViolation = 1e-8;
 
 Eigen::MatrixXd positiveDefinite(const Eigen::MatrixXd& H) {
   Eigen::LLT<Eigen::MatrixXd> llt(H);
@@ -34,7 +36,9 @@ Eigen::MatrixXd positiveDefinite(const Eigen::MatrixXd& H) {
 
 }  // namespace
 
-SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveOptions& opt) {
+namespace {
+
+SolveResult sqpFrom(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveOptions& opt) {
   auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
   const int n = p.numVars(), m = p.numConstraints();
@@ -42,6 +46,7 @@ SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const Solve
   Eigen::VectorXd u = u0, lambda = Eigen::VectorXd::Zero(m), c;
   Eigen::MatrixXd J;
   double rho = 1e3;
+  double last_step = 1e300;
   auto merit = [&](const Eigen::VectorXd& v) { return p.cost(v) + rho * p.maxViolation(v); };
 
   DenseQp qp;
@@ -76,7 +81,6 @@ SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const Solve
     qp.b.tail(2 * n).setConstant(kStepBox);
     DenseQpResult sub = solveDenseQp(qp);
     if (!sub.converged) {
-      fprintf(stderr, "QP fail it %d qpit %d v0 %g rho %g\n", it, sub.iterations, v0, rho);
       res.status = SolveStatus::Failed;
       break;
     }
@@ -95,13 +99,13 @@ SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const Solve
     }
     if (dmax > 1e-6) {  // far from the solution: globalize; close to it, take the full (locally quadratic) step
       while (alpha > 1e-10 && merit(u + alpha * d) > phi0 + 1e-4 * alpha * std::min(dphi, 0.0)) alpha *= 0.5;
-      if (alpha <= 1e-10) { if (getenv("SQPDBG")) fprintf(stderr, "LSFAIL dmax %.3g v0 %.3g dphi %.3g\n", dmax, v0, dphi);
+      if (alpha <= 1e-10) {
         res.status = v0 > opt.feasibility_tolerance ? SolveStatus::Infeasible : SolveStatus::Failed;
         break;
       }
     }
-    if (getenv("SQPDBG")) fprintf(stderr, "it %d dmax %.3g alpha %.3g v0 %.3g tau %.3g f %.12g dphi %.3g\n", it, dmax, alpha, v0, tau, p.cost(u), dphi);
     u += alpha * d;
+    last_step = alpha * dmax;
     lambda += alpha * (lambda_qp - lambda);
     if (dmax <= kStepTolerance * (1 + u.lpNorm<Eigen::Infinity>())) {
       // Stationary for the QP model: a KKT point of the NLP if feasible; a stationary point of the violation if the
@@ -120,10 +124,30 @@ SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const Solve
   res.u = u;
   res.cost = p.cost(u);
   res.max_violation = p.maxViolation(u);
-  if (res.status == SolveStatus::Optimal && res.max_violation > opt.feasibility_tolerance)
+  // Like Ipopt's "solved to acceptable level": stopped (iteration bound, stalled line search) after a tiny last
+  // step with a violation within the acceptable tolerance counts as solved (round-off keeps some instances cycling
+  // at ~1e-9 violation).
+  if (res.status != SolveStatus::Optimal && last_step <= kAcceptableStep && res.max_violation <= kAcceptableViolation)
+    res.status = SolveStatus::Optimal;
+  if (res.status == SolveStatus::Optimal && res.max_violation > kAcceptableViolation)
     res.status = SolveStatus::Infeasible;
   res.time_ms = elapsed();
   return res;
+}
+
+}  // namespace
+
+SolveResult solveSqp(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveOptions& opt) {
+  SolveResult res = sqpFrom(p, u0, opt);
+  if (res.ok() || res.status == SolveStatus::TimeLimit) return res;
+  // A warm start can sit where the line search stalls or the linearized constraints are inconsistent although the
+  // program is feasible: restart once from the nominal inputs, within what is left of the time bound.
+  SolveOptions rest = opt;
+  rest.max_time_ms = opt.max_time_ms - res.time_ms;
+  SolveResult cold = sqpFrom(p, p.nominalInputs(), rest);
+  cold.time_ms += res.time_ms;
+  cold.iterations += res.iterations;
+  return cold;
 }
 
 }  // namespace stride

@@ -1,0 +1,109 @@
+// stride bench mpc --maps DIR [--horizons 2,3,4] [--solver fast|ipopt] [--moving K] [--seed N] [--limit L]
+// Per horizon and static-obstacle count: median / p99 time per MPC solve (all solver calls of a step, recovery
+// included) and the success rate (goal reached without collision), the paper's Fig. 5.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include "app/commands.h"
+#include "app/stats.h"
+#include "planner/core/progress.h"
+#include "planner/corridor/pipeline.h"
+#include "planner/mpc/crossing_obstacles.h"
+#include "planner/mpc/sequential_mpc.h"
+#include "planner/scene/scene_io.h"
+
+namespace stride::app {
+
+Runner addBenchMpc(CLI::App& cmd) {
+  struct Args {
+    std::string maps, solver = "fast";
+    std::vector<int> horizons{2, 3, 4};
+    int moving = 0, limit = 0;
+    unsigned seed = 1;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd.add_option("--maps", args->maps, "folder of sc-scene/1 maps")->required();
+  cmd.add_option("--horizons", args->horizons, "comma-separated horizons N")->delimiter(',');
+  cmd.add_option("--solver", args->solver, "fast (our SQP) or ipopt (reference)");
+  cmd.add_option("--moving", args->moving, "random moving obstacles crossing each seed path");
+  cmd.add_option("--seed", args->seed, "RRT* and moving-obstacle random seed");
+  cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
+  cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
+  return [args]() {
+    SolverKind solver;
+    try {
+      solver = solverKindFromString(args->solver);
+      for (int N : args->horizons) {
+        MpcParams p;
+        p.N = N;
+        validate(p);
+      }
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", "--solver/--horizons", e.what());
+    }
+    if (args->moving < 0) throw InputError("", "--moving", "must be >= 0");
+    std::vector<std::string> files;
+    if (!std::filesystem::is_directory(args->maps)) throw InputError(args->maps, "", "not a folder");
+    for (const auto& e : std::filesystem::directory_iterator(args->maps))
+      if (e.path().extension() == ".json") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    if (args->limit > 0 && static_cast<int>(files.size()) > args->limit) files.resize(args->limit);
+    if (files.empty()) throw InputError(args->maps, "", "no .json maps");
+    struct Cell {
+      std::vector<double> ms;
+      int runs = 0, reached = 0, collided = 0;
+    };
+    std::map<std::pair<int, int>, Cell> cells;  // (N, obstacles); obstacles -1 = all
+    Progress progress("bench mpc", files.size() * args->horizons.size(), args->quiet);
+    for (const std::string& f : files) {
+      Scene scene = loadScene(f);
+      CorridorPipelineOptions copt;
+      copt.seed_path.seed = args->seed;
+      auto cres = buildCorridorForScene(scene, copt);
+      int obstacles = static_cast<int>(scene.static_obstacles.size());
+      std::mt19937 rng(args->seed);
+      if (cres.ok) addCrossingObstacles(scene, cres.corridor.corridor.seed_path, args->moving, rng);
+      for (int N : args->horizons) {
+        SequentialMpcOptions opt;
+        opt.mpc.N = N;
+        opt.solver = solver;
+        for (int key : {obstacles, -1}) {
+          Cell& c = cells[{N, key}];
+          ++c.runs;
+        }
+        if (cres.ok) {
+          PlanResult plan = runSequentialMpc(scene, cres.corridor.corridor, opt);
+          for (int key : {obstacles, -1}) {
+            Cell& c = cells[{N, key}];
+            c.reached += plan.status == PlanStatus::Reached;
+            c.collided += plan.status == PlanStatus::Collided;
+            for (const PlanStep& s : plan.steps) c.ms.push_back(s.solve_ms);
+          }
+        }
+        progress.advance();
+      }
+    }
+    progress.finish();
+    std::printf("solver %s, %d moving obstacle(s), %zu maps\n", toString(solver), args->moving, files.size());
+    std::printf("| N | obstacles | runs | reached | success %% | collided | solves | solve ms median | p90 | p99 |\n");
+    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& [key, c] : cells) {
+      if (key.second < 0) continue;
+      std::printf("| %d | %d | %d | %d | %.1f | %d | %zu | %.3f | %.3f | %.3f |\n", key.first, key.second, c.runs,
+                  c.reached, 100.0 * c.reached / c.runs, c.collided, c.ms.size(), quantile(c.ms, 0.5),
+                  quantile(c.ms, 0.9), quantile(c.ms, 0.99));
+    }
+    for (const auto& [key, c] : cells)
+      if (key.second < 0)
+        std::printf("| %d | all | %d | %d | %.1f | %d | %zu | %.3f | %.3f | %.3f |\n", key.first, c.runs, c.reached,
+                    100.0 * c.reached / c.runs, c.collided, c.ms.size(), quantile(c.ms, 0.5), quantile(c.ms, 0.9),
+                    quantile(c.ms, 0.99));
+    return static_cast<int>(kOk);
+  };
+}
+
+}  // namespace stride::app

@@ -1,0 +1,106 @@
+// stride run SCENE.json [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow] [--png-at T out.png]
+// The closed loop of `stride plan` (the LIP is the robot), rendered headless and encoded to H.264 MP4.
+#include <chrono>
+#include <cstdio>
+
+#include "app/commands.h"
+#include "render/lip_snapshot.h"
+#include "app/size_option.h"
+#include "app/stats.h"
+#include "planner/core/progress.h"
+#include "planner/corridor/pipeline.h"
+#include "planner/scene/scene_io.h"
+#include "render/offscreen_context.h"
+#include "render/video_encoder.h"
+#include "render/view.h"
+
+namespace stride::app {
+
+Runner addRun(CLI::App& cmd) {
+  struct Args {
+    std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast";
+    int fps = 30;
+    double png_at = -1;
+    unsigned seed = 1;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
+  cmd.add_option("--video", args->video, "output MP4 (H.264, yuv420p)");
+  cmd.add_option("--fps", args->fps, "frames per second")->check(CLI::Range(1, 120));
+  cmd.add_option("--size", args->size, "frame size WxH (even)");
+  cmd.add_option("--camera", args->camera, "top | follow");
+  cmd.add_option("--solver", args->solver, "fast | ipopt");
+  cmd.add_option("--png-at", args->png_at, "also write the frame at this time (s) ...");
+  cmd.add_option("--png", args->png, "... to this PNG");
+  cmd.add_option("--seed", args->seed, "RRT* random seed");
+  cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
+  return [args]() {
+    Scene scene = loadScene(args->scene);
+    auto [w, h] = parseSize(args->size);
+    ViewOptions view;
+    try {
+      view.camera = cameraFromString(args->camera);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", "--camera", e.what());
+    }
+    SequentialMpcOptions opt;
+    try {
+      opt.solver = solverKindFromString(args->solver);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", "--solver", e.what());
+    }
+    if (args->video.empty() && args->png.empty()) throw InputError("", "--video", "nothing to write: give --video and/or --png");
+    CorridorPipelineOptions copt;
+    copt.seed_path.seed = args->seed;
+    auto cres = buildCorridorForScene(scene, copt);
+    if (!cres.ok) {
+      std::fprintf(stderr, "%s: %s\n", args->scene.c_str(), cres.reason.c_str());
+      return static_cast<int>(kNoResult);
+    }
+    const Corridor& corridor = cres.corridor.corridor;
+    const auto wall0 = std::chrono::steady_clock::now();
+    PlanResult plan = runSequentialMpc(scene, corridor, opt);
+
+    OffscreenContext gl(w, h);
+    SceneModelOptions mopt;
+    mopt.offscreen_width = w, mopt.offscreen_height = h;
+    mopt.com_height = opt.lip.H;
+    SceneModel model(scene, &corridor, mopt);
+    FrameRenderer renderer(model, w, h);
+    if (!args->png.empty()) {
+      const double t = args->png_at >= 0 ? args->png_at : planDuration(plan, opt.lip);
+      writePng(renderer.render(lipSnapshot(scene, corridor, plan, opt, t), view), args->png);
+    }
+    double frame_ms_total = 0;
+    int frames = 0;
+    if (!args->video.empty()) {
+      VideoOptions vopt;
+      vopt.fps = args->fps;
+      VideoEncoder enc(args->video, w, h, vopt);
+      const double duration = planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
+      frames = static_cast<int>(std::ceil(duration * args->fps));
+      Progress progress("run: frames", frames, args->quiet);
+      for (int f = 0; f < frames; ++f) {
+        const auto t0 = std::chrono::steady_clock::now();
+        enc.addFrame(renderer.render(lipSnapshot(scene, corridor, plan, opt, f / double(args->fps)), view));
+        frame_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        progress.advance();
+      }
+      enc.finish();
+      progress.finish();
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::vector<double> ms;
+    for (const PlanStep& s : plan.steps) ms.push_back(s.solve_ms);
+    if (!args->quiet)
+      std::printf("%s: %s, %zu steps, %.2f m, solve p50 %.3f ms p99 %.3f ms; %d frames at %.1f ms/frame (render + "
+                  "read-back + encode), wall %.1f s%s%s\n",
+                  scene.name.c_str(), toString(plan.status), plan.steps.size(), plan.distance, quantile(ms, 0.5),
+                  quantile(ms, 0.99), frames, frames ? frame_ms_total / frames : 0.0, wall,
+                  plan.reason.empty() ? "" : "; ", plan.reason.c_str());
+    return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
+  };
+}
+
+}  // namespace stride::app

@@ -1,0 +1,255 @@
+// The MPC(i) programs and the sequential MPC (paper Sec. III-B): solver agreement (SQP vs Ipopt), CBF invariance
+// at step instants, goal reached on the sample maps, parameter errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <stdexcept>
+
+#include "planner/corridor/pipeline.h"
+#include "planner/mpc/crossing_obstacles.h"
+#include "planner/mpc/sequential_mpc.h"
+#include "planner/scene/scene_io.h"
+
+using namespace stride;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> sampleMaps() {
+  std::vector<std::string> maps;
+  for (const auto& e : fs::directory_iterator(STRIDE_SAMPLE_MAPS))
+    if (e.path().extension() == ".json") maps.push_back(e.path().string());
+  std::sort(maps.begin(), maps.end());
+  return maps;
+}
+
+Corridor corridorOf(const Scene& s) {
+  auto r = buildCorridorForScene(s, {});
+  EXPECT_TRUE(r.ok) << r.reason;
+  return r.corridor.corridor;
+}
+
+struct Violations {
+  int step_instants = 0, outside_union = 0, inside_moving = 0;          // at the step instants (guaranteed)
+  int between_samples = 0, between_outside = 0, between_moving = 0;     // between them (not guaranteed)
+};
+
+Violations checkPlan(const Scene& s, const Corridor& c, const PlanResult& plan, const LipParams& lip) {
+  Violations v;
+  auto inMoving = [&](const Vec2& y, double t) {
+    for (const auto& o : s.moving_obstacles)
+      if (barrierValue(barrierAt(o, s.robot_radius, t), y) < 0) return true;
+    return false;
+  };
+  std::vector<std::pair<LipState, double>> instants;
+  for (const auto& st : plan.steps) instants.push_back({st.x, st.t});
+  // The final state is one step after the last record, unless that record is the failed solve the run stopped at.
+  if (!plan.steps.empty() && plan.steps.back().recovery != Recovery::Failed)
+    instants.push_back({plan.final_state, plan.steps.back().t + lip.T});
+  for (const auto& [x, t] : instants) {
+    ++v.step_instants;
+    if (containingPolytope(c, outputOf(x)) < 0) ++v.outside_union;
+    if (inMoving(outputOf(x), t)) ++v.inside_moving;
+  }
+  for (const auto& st : plan.steps)
+    for (int q = 1; q < 10; ++q) {
+      double tau = lip.T * q / 10;
+      Vec2 y = outputOf(lipStateAt(lip, st.x, st.u, tau));
+      ++v.between_samples;
+      if (containingPolytope(c, y) < 0) ++v.between_outside;
+      if (inMoving(y, st.t + tau)) ++v.between_moving;
+    }
+  return v;
+}
+
+}  // namespace
+
+TEST(Mpc, BadParametersGiveClearErrors) {
+  MpcParams p;
+  p.N = 0;
+  try {
+    validate(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("N (horizon)"), std::string::npos) << e.what();
+  }
+  for (double g : {0.0, -0.1, 1.5, std::nan("")}) {
+    MpcParams q;
+    q.gamma = g;
+    EXPECT_THROW(validate(q), std::invalid_argument);
+    q = MpcParams{};
+    q.gamma_nu = g;
+    EXPECT_THROW(validate(q), std::invalid_argument);
+  }
+  Scene s;
+  try {
+    runSequentialMpc(s, Corridor{}, {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("corridor is empty"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Mpc, CliRejectsBadHorizonAndSolver) {
+  std::string map = sampleMaps().front();
+  std::string exe = STRIDE_EXE;
+  EXPECT_EQ(WEXITSTATUS(std::system((exe + " plan " + map + " --horizon 0 -q 2>/dev/null").c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system((exe + " plan " + map + " --solver foo -q 2>/dev/null").c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system((exe + " plan /nonexistent.json -q 2>/dev/null").c_str())), 2);
+}
+
+TEST(Mpc, InflatedEllipseContainsTheMinkowskiSum) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    MovingObstacle o;
+    o.semi_axes = Vec2(0.05 + 3 * U(rng), 0.05 + 3 * U(rng));
+    double yaw = 6 * U(rng), r = 0.5;
+    o.path = {{0, Vec2(1, 2), yaw}};
+    BarrierEllipse e = barrierAt(o, r, 0);
+    Eigen::Matrix2d R;
+    R << std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw);
+    for (int q = 0; q < 64; ++q) {
+      double a = 2 * M_PI * q / 64;
+      Vec2 local(o.semi_axes.x() * std::cos(a), o.semi_axes.y() * std::sin(a));
+      Vec2 n(std::cos(a) / o.semi_axes.x(), std::sin(a) / o.semi_axes.y());  // outward normal, local frame
+      Vec2 y = Vec2(1, 2) + R * (local + r * n.normalized());                // boundary of E + disc(r)
+      EXPECT_LE(barrierValue(e, y), 1e-12);
+    }
+  }
+}
+
+namespace {
+
+/// Realistic random instances: the closed loop (fast solver) on sample maps with random moving obstacles, every
+/// 7th MPC instance, with its warm start; plus a random perturbation of the initial velocity.
+std::vector<std::pair<MpcInstance, Eigen::VectorXd>> agreementInstances(size_t count, const SequentialMpcOptions& base) {
+  std::vector<std::pair<MpcInstance, Eigen::VectorXd>> out;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> G(0, 0.05);
+  auto maps = sampleMaps();
+  for (size_t m = 0; out.size() < count; ++m) {
+    Scene s = loadScene(maps[m % maps.size()]);
+    Corridor c = corridorOf(s);
+    addCrossingObstacles(s, c.seed_path, 2, rng);
+    SequentialMpcOptions opt = base;
+    int k = 0;
+    opt.on_instance = [&](const MpcInstance& inst, const Eigen::VectorXd& warm) {
+      if (k++ % 7 != 0 || out.size() >= count) return;
+      MpcInstance perturbed = inst;
+      perturbed.x0(1) += G(rng);
+      perturbed.x0(3) += G(rng);
+      out.push_back({perturbed, warm});
+    };
+    runSequentialMpc(s, c, opt);
+  }
+  return out;
+}
+
+void checkAgreement(size_t count) {
+  SequentialMpcOptions base;
+  LipDiscrete lip = discretize(base.lip);
+  SolveOptions so;
+  so.max_time_ms = 2000;  // agreement, not speed: no time limit in effect
+  auto instances = agreementInstances(count, base);
+  int both = 0, agree = 0, only_sqp = 0, only_ipopt = 0, neither = 0, local_minima = 0, unexplained = 0;
+  std::vector<double> t_sqp, t_ipopt;
+  for (const auto& [inst, warm0] : instances) {
+    MpcProblem p(inst, lip, base.mpc);
+    Eigen::VectorXd warm = warm0.size() == p.numVars() ? warm0 : p.nominalInputs();
+    SolveResult a = solveSqp(p, warm, so), b = solveIpopt(p, warm, so);
+    if (a.ok() && b.ok()) {
+      ++both;
+      t_sqp.push_back(a.time_ms);
+      t_ipopt.push_back(b.time_ms);
+      EXPECT_LE(a.max_violation, 1e-8);
+      EXPECT_LE(b.max_violation, 1e-8);
+      double rel = std::abs(a.cost - b.cost) / std::max(1.0, std::abs(b.cost));
+      if (rel <= 1e-6) {
+        ++agree;
+      } else {
+        // Explained difference: the program is non-convex ((5) rotation, delta_min, (10)), so both may be local
+        // solutions. Explained if either solver, started at the other's point, stays at that point's cost.
+        auto same = [](double x, double y) { return std::abs(x - y) / std::max(1.0, std::abs(y)) <= 1e-6; };
+        SolveResult a2 = solveSqp(p, b.u, so), b2 = solveIpopt(p, a.u, so);
+        if ((a2.ok() && same(a2.cost, b.cost)) || (b2.ok() && same(b2.cost, a.cost))) {
+          ++local_minima;
+        } else {
+          ++unexplained;
+          std::printf("unexplained cost difference: sqp %.12g ipopt %.12g\n", a.cost, b.cost);
+        }
+      }
+    } else if (a.ok()) {
+      ++only_sqp;
+      EXPECT_LE(a.max_violation, 1e-8);
+    } else if (b.ok()) {
+      ++only_ipopt;
+    } else {
+      ++neither;
+    }
+  }
+  std::sort(t_sqp.begin(), t_sqp.end());
+  std::sort(t_ipopt.begin(), t_ipopt.end());
+  std::printf("agreement over %zu instances: both optimal %d (same cost %d, different stationary points %d, unexplained %d), only sqp %d, "
+              "only ipopt %d, neither %d; median solve sqp %.3f ms ipopt %.3f ms\n",
+              instances.size(), both, agree, local_minima, unexplained, only_sqp, only_ipopt, neither,
+              t_sqp.empty() ? 0 : t_sqp[t_sqp.size() / 2], t_ipopt.empty() ? 0 : t_ipopt[t_ipopt.size() / 2]);
+  EXPECT_GE(both, static_cast<int>(0.95 * instances.size()));
+  EXPECT_LE(unexplained, static_cast<int>(0.002 * instances.size()));
+  EXPECT_LE(only_ipopt, static_cast<int>(0.01 * instances.size()) + 1);
+}
+
+}  // namespace
+
+TEST(Mpc, FastSolverAgreesWithIpopt) { checkAgreement(200); }
+
+// The full 1000-instance run (~30 s): stride_tests --gtest_also_run_disabled_tests --gtest_filter='*Agree*1000*'
+TEST(Mpc, DISABLED_FastSolverAgreesWithIpopt1000) { checkAgreement(1000); }
+
+TEST(Mpc, GoalReachedOnSampleMapsInsideTheCorridor) {
+  SequentialMpcOptions opt;
+  long between = 0, between_out = 0;
+  for (const auto& f : sampleMaps()) {
+    Scene s = loadScene(f);
+    Corridor c = corridorOf(s);
+    PlanResult plan = runSequentialMpc(s, c, opt);
+    EXPECT_EQ(plan.status, PlanStatus::Reached) << f << ": " << plan.reason;
+    EXPECT_LE((outputOf(plan.final_state) - s.goal).norm(), opt.goal_tolerance + 1e-12);
+    Violations v = checkPlan(s, c, plan, opt.lip);
+    EXPECT_EQ(v.outside_union, 0) << f;
+    between += v.between_samples;
+    between_out += v.between_outside;
+  }
+  std::printf("between step instants (not guaranteed by (9)): %ld of %ld samples outside the corridor's union\n",
+              between_out, between);
+}
+
+TEST(Mpc, CbfInvarianceWithMovingObstacles) {
+  SequentialMpcOptions opt;
+  std::mt19937 rng(7);
+  auto maps = sampleMaps();
+  int reached = 0, runs = 0;
+  long between = 0, between_out = 0, between_moving = 0;
+  for (size_t m = 0; m < maps.size(); m += 3) {
+    Scene s = loadScene(maps[m]);
+    Corridor c = corridorOf(s);
+    addCrossingObstacles(s, c.seed_path, 3, rng);
+    PlanResult plan = runSequentialMpc(s, c, opt);
+    ++runs;
+    reached += plan.status == PlanStatus::Reached;
+    EXPECT_NE(plan.status, PlanStatus::Collided) << maps[m] << ": " << plan.reason;
+    Violations v = checkPlan(s, c, plan, opt.lip);
+    EXPECT_EQ(v.outside_union, 0) << maps[m];
+    EXPECT_EQ(v.inside_moving, 0) << maps[m];
+    between += v.between_samples;
+    between_out += v.between_outside;
+    between_moving += v.between_moving;
+  }
+  std::printf("moving obstacles: %d of %d runs reached the goal; between step instants %ld of %ld samples outside "
+              "the union, %ld inside an inflated moving ellipse\n",
+              reached, runs, between_out, between, between_moving);
+}

@@ -1,0 +1,153 @@
+// Screenshot-diff tests of the headless render path (OSMesa), and the MP4 writer decoded back with libavformat.
+// Regenerate the goldens after an intended visual change with:
+//   STRIDE_UPDATE_GOLDENS=1 ./build/tests/stride_tests --gtest_filter='RenderGolden*'
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "render/lip_snapshot.h"
+#include "image_compare.h"
+#include "planner/corridor/pipeline.h"
+#include "planner/scene/scene_io.h"
+#include "render/offscreen_context.h"
+#include "render/video_encoder.h"
+#include "render/view.h"
+
+using namespace stride;
+
+namespace {
+
+constexpr int kW = 480, kH = 270;
+
+std::string sourcePath(const std::string& rel) { return std::string(STRIDE_SOURCE_DIR) + "/" + rel; }
+
+// Compares with the golden (or rewrites it when STRIDE_UPDATE_GOLDENS is set). Tolerances: a channel may differ
+// by 24/255 (antialiasing, rasterizer rounding), at most 0.5 % of the pixels may exceed that.
+void expectMatchesGolden(const Image& img, const std::string& name) {
+  const std::string golden = sourcePath("tests/golden/" + name + ".png");
+  if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
+    writePng(img, golden);
+    GTEST_SKIP() << "golden rewritten: " << golden;
+  }
+  ASSERT_TRUE(std::filesystem::exists(golden)) << "missing golden " << golden;
+  const Image ref = readPng(golden);
+  auto d = test::compareImages(img, ref, 24);
+  if (!d.same_size || d.fraction > 0.005) {
+    const std::string out = std::filesystem::current_path().string() + "/" + name;
+    writePng(img, out + ".actual.png");
+    if (d.same_size) writePng(d.diff, out + ".diff.png");
+    ADD_FAILURE() << name << ": " << (d.same_size ? "" : "size differs; ") << 100 * d.fraction
+                  << " % of pixels differ by more than 24 (limit 0.5 %), max channel difference " << d.max_channel_diff
+                  << "; wrote " << out << ".actual.png and .diff.png";
+  }
+}
+
+struct Gl {
+  OffscreenContext ctx{kW, kH};
+};
+
+SceneModelOptions small() {
+  SceneModelOptions o;
+  o.offscreen_width = kW, o.offscreen_height = kH;
+  return o;
+}
+
+}  // namespace
+
+TEST(RenderGolden, EmptyMap) {
+  Gl gl;
+  Scene s = loadScene(sourcePath("scenes/empty.json"));
+  SceneModel model(s, nullptr, small());
+  FrameRenderer r(model, kW, kH);
+  FrameSnapshot snap;
+  snap.com = s.start;
+  expectMatchesGolden(r.render(snap, ViewOptions{}), "empty_top");
+}
+
+TEST(RenderGolden, Fig7WithCorridor) {
+  Gl gl;
+  Scene s = loadScene(sourcePath("scenes/fig7.json"));
+  auto res = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(res.ok) << res.reason;
+  SceneModel model(s, &res.corridor.corridor, small());
+  FrameRenderer r(model, kW, kH);
+  FrameSnapshot snap;
+  snap.com = s.start;
+  expectMatchesGolden(r.render(snap, ViewOptions{}), "fig7_corridor_top");
+}
+
+TEST(RenderGolden, LipRunMidFrame) {
+  Gl gl;
+  Scene s = loadScene(sourcePath("scenes/fig7.json"));
+  auto res = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(res.ok) << res.reason;
+  SequentialMpcOptions opt;
+  PlanResult plan = runSequentialMpc(s, res.corridor.corridor, opt);
+  ASSERT_GT(plan.steps.size(), 20u);
+  SceneModel model(s, &res.corridor.corridor, small());
+  FrameRenderer r(model, kW, kH);
+  const double t = 0.5 * planDuration(plan, opt.lip);
+  ViewOptions view;
+  view.camera = CameraPreset::Follow;
+  expectMatchesGolden(r.render(lipSnapshot(s, res.corridor.corridor, plan, opt, t), view), "fig7_lip_mid_follow");
+}
+
+TEST(RenderGolden, DetectsAChange) {
+  // The comparison itself must be able to fail: a frame with an extra obstacle differs from the empty map.
+  Gl gl;
+  Scene s = loadScene(sourcePath("scenes/empty.json"));
+  SceneModel empty(s, nullptr, small());
+  Image a = FrameRenderer(empty, kW, kH).render(FrameSnapshot{}, ViewOptions{});
+  s.static_obstacles.push_back(ConvexPolygon{{{4, 4}, {6, 4}, {6, 6}, {4, 6}}});
+  SceneModel one(s, nullptr, small());
+  Image b = FrameRenderer(one, kW, kH).render(FrameSnapshot{}, ViewOptions{});
+  auto d = test::compareImages(a, b, 24);
+  EXPECT_GT(d.fraction, 0.01);
+}
+
+TEST(Video, DecodesToTheRequestedFramesSizeAndDuration) {
+  Gl gl;
+  Scene s = loadScene(sourcePath("scenes/fig7.json"));
+  SceneModel model(s, nullptr, small());
+  FrameRenderer r(model, kW, kH);
+  const std::string path = std::filesystem::temp_directory_path().string() + "/stride_video_test_" +
+                           std::to_string(::getpid()) + ".mp4";
+  VideoOptions vo;
+  vo.fps = 15;
+  {
+    VideoEncoder enc(path, kW, kH, vo);
+    for (int f = 0; f < 45; ++f) {
+      FrameSnapshot snap;
+      snap.t = f / 15.0;
+      snap.com = s.start + Vec2(0.1 * f, 0.1 * f);
+      enc.addFrame(r.render(snap, ViewOptions{}));
+    }
+    EXPECT_FALSE(std::filesystem::exists(path)) << "the target must not exist before finish()";
+    enc.finish();
+  }
+  VideoInfo info = probeVideo(path);
+  EXPECT_EQ(info.frames, 45);
+  EXPECT_EQ(info.width, kW);
+  EXPECT_EQ(info.height, kH);
+  EXPECT_NEAR(info.duration, 3.0, 1.0 / 15 + 1e-6);
+  EXPECT_EQ(info.codec, "h264");
+  EXPECT_EQ(info.pixel_format, "yuv420p");
+  std::filesystem::remove(path);
+}
+
+TEST(Video, AnUnfinishedVideoLeavesNothingBehind) {
+  const auto dir = std::filesystem::temp_directory_path() / ("stride_video_abort_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    VideoEncoder enc((dir / "out.mp4").string(), 64, 64);
+    Image img;
+    img.width = img.height = 64;
+    img.rgb.assign(64 * 64 * 3, 128);
+    enc.addFrame(img);
+  }  // destroyed without finish(), as when rendering fails midway
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  EXPECT_THROW(VideoEncoder((dir / "no/such/folder/out.mp4").string(), 64, 64), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
