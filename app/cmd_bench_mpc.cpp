@@ -1,4 +1,5 @@
 // stride bench mpc --maps DIR [--horizons 2,3,4] [--solver fast|ipopt] [--moving K] [--seed N] [--limit L]
+//                 [--continuous-safety] [--continuous-samples S]
 // Per horizon and static-obstacle count: median / p99 time per MPC solve (all solver calls of a step, recovery
 // included) and the success rate (goal reached without collision), the paper's Fig. 5.
 #include <algorithm>
@@ -23,7 +24,8 @@ Runner addBenchMpc(CLI::App& cmd) {
     std::vector<int> horizons{2, 3, 4};
     int moving = 0, limit = 0;
     unsigned seed = 1;
-    bool quiet = false;
+    bool quiet = false, continuous = false;
+    int continuous_samples = 3;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("--maps", args->maps, "folder of sc-scene/1 maps")->required();
@@ -32,6 +34,8 @@ Runner addBenchMpc(CLI::App& cmd) {
   cmd.add_option("--moving", args->moving, "random moving obstacles crossing each seed path");
   cmd.add_option("--seed", args->seed, "RRT* and moving-obstacle random seed");
   cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
+  cmd.add_flag("--continuous-safety", args->continuous, "CBF conditions also at interior instants of each step");
+  cmd.add_option("--continuous-samples", args->continuous_samples, "interior instants per step (default 3)");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
   return [args]() {
     SolverKind solver;
@@ -45,6 +49,8 @@ Runner addBenchMpc(CLI::App& cmd) {
     } catch (const std::invalid_argument& e) {
       throw InputError("", "--solver/--horizons", e.what());
     }
+    if (args->continuous && args->continuous_samples < 1)
+      throw InputError("", "--continuous-samples", "must be >= 1");
     if (args->moving < 0) throw InputError("", "--moving", "must be >= 0");
     std::vector<std::string> files;
     if (!std::filesystem::is_directory(args->maps)) throw InputError(args->maps, "", "not a folder");
@@ -56,6 +62,7 @@ Runner addBenchMpc(CLI::App& cmd) {
     struct Cell {
       std::vector<double> ms;
       int runs = 0, reached = 0, collided = 0;
+      long between = 0, between_out = 0, between_moving = 0;  // LIP output sampled 9 times inside each step
     };
     std::map<std::pair<int, int>, Cell> cells;  // (N, obstacles); obstacles -1 = all
     Progress progress("bench mpc", files.size() * args->horizons.size(), args->quiet);
@@ -71,37 +78,44 @@ Runner addBenchMpc(CLI::App& cmd) {
         SequentialMpcOptions opt;
         opt.mpc.N = N;
         opt.solver = solver;
+        if (args->continuous) opt.mpc.continuous_safety_samples = args->continuous_samples;
         for (int key : {obstacles, -1}) {
           Cell& c = cells[{N, key}];
           ++c.runs;
         }
         if (cres.ok) {
           PlanResult plan = runSequentialMpc(scene, cres.corridor.corridor, opt);
+          BetweenStepViolations v = checkBetweenSteps(scene, cres.corridor.corridor, plan, opt.lip);
           for (int key : {obstacles, -1}) {
             Cell& c = cells[{N, key}];
             c.reached += plan.status == PlanStatus::Reached;
             c.collided += plan.status == PlanStatus::Collided;
             for (const PlanStep& s : plan.steps) c.ms.push_back(s.solve_ms);
+            c.between += v.samples;
+            c.between_out += v.outside_corridor;
+            c.between_moving += v.inside_moving;
           }
         }
         progress.advance();
       }
     }
     progress.finish();
-    std::printf("solver %s, %d moving obstacle(s), %zu maps\n", toString(solver), args->moving, files.size());
-    std::printf("| N | obstacles | runs | reached | success %% | collided | solves | solve ms median | p90 | p99 |\n");
-    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    for (const auto& [key, c] : cells) {
-      if (key.second < 0) continue;
-      std::printf("| %d | %d | %d | %d | %.1f | %d | %zu | %.3f | %.3f | %.3f |\n", key.first, key.second, c.runs,
-                  c.reached, 100.0 * c.reached / c.runs, c.collided, c.ms.size(), quantile(c.ms, 0.5),
-                  quantile(c.ms, 0.9), quantile(c.ms, 0.99));
-    }
+    std::printf("solver %s, %d moving obstacle(s), %zu maps, continuous safety %s\n", toString(solver), args->moving,
+                files.size(), args->continuous ? std::to_string(args->continuous_samples).c_str() : "off");
+    std::printf("| N | obstacles | runs | reached | success %% | collided | solves | solve ms median | p90 | p99 "
+                "| between: outside corridor %% | inside moving %% |\n");
+    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    auto row = [](const std::string& obst, int N, const Cell& c) {
+      double nb = std::max<long>(c.between, 1);
+      std::printf("| %d | %s | %d | %d | %.1f | %d | %zu | %.3f | %.3f | %.3f | %.3f | %.3f |\n", N, obst.c_str(),
+                  c.runs, c.reached, 100.0 * c.reached / c.runs, c.collided, c.ms.size(), quantile(c.ms, 0.5),
+                  quantile(c.ms, 0.9), quantile(c.ms, 0.99), 100.0 * c.between_out / nb,
+                  100.0 * c.between_moving / nb);
+    };
     for (const auto& [key, c] : cells)
-      if (key.second < 0)
-        std::printf("| %d | all | %d | %d | %.1f | %d | %zu | %.3f | %.3f | %.3f |\n", key.first, c.runs, c.reached,
-                    100.0 * c.reached / c.runs, c.collided, c.ms.size(), quantile(c.ms, 0.5), quantile(c.ms, 0.9),
-                    quantile(c.ms, 0.99));
+      if (key.second >= 0) row(std::to_string(key.second), key.first, c);
+    for (const auto& [key, c] : cells)
+      if (key.second < 0) row("all", key.first, c);
     return static_cast<int>(kOk);
   };
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/size_option.h"
 #include "app/stats.h"
@@ -32,7 +33,7 @@ Runner addBenchRender(CLI::App& cmd) {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
     ViewOptions view;
-    view.camera = cameraFromString(args->camera);
+    view.camera = parseCameraOption(args->camera);
     auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
     if (!cres.ok) return static_cast<int>(kNoResult);
     SequentialMpcOptions opt;

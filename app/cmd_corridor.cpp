@@ -1,17 +1,26 @@
 // stride corridor SCENE.json [-o corridor.json] [--seed N] [--trace trace.json]
+//                 [--video build.mp4] [--fps 30] [--size 1280x720] [--png-at T --png frame.png]
+#include <chrono>
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/size_option.h"
+#include "planner/core/progress.h"
 #include "planner/core/atomic_file.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/corridor/trace.h"
 #include "planner/scene/scene_io.h"
+#include "render/offscreen_context.h"
+#include "render/trace_animation.h"
+#include "render/view.h"
 
 namespace stride::app {
 
 Runner addCorridor(CLI::App& cmd) {
   struct Args {
-    std::string scene, out, trace;
+    std::string scene, out, trace, video, png, size = "1280x720";
+    int fps = 30;
+    double png_at = -1;
     unsigned seed = 1;
     int iterations = SeedPathOptions{}.iterations;
     double min_overlap = CorridorOptions{}.min_overlap_radius;
@@ -22,18 +31,51 @@ Runner addCorridor(CLI::App& cmd) {
   cmd.add_option("-o,--output", args->out, "write the corridor (sc-corridor/1) here");
   cmd.add_option("--seed", args->seed, "RRT* random seed");
   cmd.add_option("--trace", args->trace, "write the construction trace (sc-trace/1) here");
+  cmd.add_option("--video", args->video, "write an MP4 animation of the construction (from the trace) here");
+  cmd.add_option("--fps", args->fps, "video frames per second")->check(CLI::Range(1, 120));
+  cmd.add_option("--size", args->size, "video frame size WxH (even)");
+  cmd.add_option("--png-at", args->png_at, "also write the animation's frame at this time (s; default: the last) ...");
+  cmd.add_option("--png", args->png, "... to this PNG (--size)");
   cmd.add_option("--rrt-iterations", args->iterations, "RRT* iterations");
   cmd.add_option("--min-overlap", args->min_overlap, "minimum Chebyshev radius (m) of consecutive overlaps");
   cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
   return [args]() {
     Scene scene = loadScene(args->scene);
+    const auto [w, h] = parseSize(args->size);
     CorridorPipelineOptions opt;
     opt.seed_path.seed = args->seed;
     opt.seed_path.iterations = args->iterations;
     opt.corridor.min_overlap_radius = args->min_overlap;
     TraceRecorder trace;
-    auto res = buildCorridorForScene(scene, opt, args->trace.empty() ? nullptr : &trace);
+    const bool record = !args->trace.empty() || !args->video.empty() || !args->png.empty();
+    auto res = buildCorridorForScene(scene, opt, record ? &trace : nullptr);
     if (!args->trace.empty()) writeFileAtomic(args->trace, trace.document(scene.name).dump(1) + "\n");
+    if (!args->video.empty() || !args->png.empty()) {  // also when construction failed: shows how far it got
+      const auto t0 = std::chrono::steady_clock::now();
+      OffscreenContext gl(w, h);
+      TraceVideoOptions vopt;
+      vopt.width = w, vopt.height = h;
+      vopt.animation.fps = args->fps;
+      if (!args->png.empty()) {
+        TraceAnimation anim(scene, trace.events(), vopt.animation);
+        SceneModelOptions mopt;
+        mopt.offscreen_width = w, mopt.offscreen_height = h;
+        SceneModel model(scene, nullptr, mopt);
+        FrameRenderer renderer(model, w, h);
+        const int f = args->png_at >= 0 ? static_cast<int>(args->png_at * args->fps) : anim.frames() - 1;
+        writePng(renderer.render(anim.snapshotAtFrame(f), ViewOptions{}), args->png);
+      }
+      if (!args->video.empty()) {
+        Progress progress("corridor video: frames", TraceAnimation(scene, trace.events(), vopt.animation).frames(),
+                          args->quiet);
+        const int frames = writeTraceVideo(scene, trace.events(), args->video, vopt, [&](int, int) { progress.advance(); });
+        progress.finish();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!args->quiet)
+          std::printf("%s: %d frames (%zu trace events, %.1f s at %d fps) in %.1f s\n", args->video.c_str(), frames,
+                      trace.events().size(), frames / double(args->fps), args->fps, wall);
+      }
+    }
     if (!res.ok) {
       std::fprintf(stderr, "%s: %s\n", args->scene.c_str(), res.reason.c_str());
       return static_cast<int>(kNoResult);

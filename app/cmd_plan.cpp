@@ -1,4 +1,5 @@
-// stride plan SCENE.json [-o plan.json] [--horizon N] [--solver fast|ipopt] [--seed N] [--quiet]
+// stride plan SCENE.json [-o plan.json] [--horizon N] [--solver fast|ipopt] [--seed N] [--continuous-safety]
+//             [--continuous-samples S] [--quiet]
 #include <cstdio>
 
 #include "app/commands.h"
@@ -15,7 +16,8 @@ Runner addPlan(CLI::App& cmd) {
     std::string scene, out, solver = "fast";
     int horizon = MpcParams{}.N;
     unsigned seed = 1;
-    bool quiet = false;
+    bool quiet = false, continuous = false;
+    int continuous_samples = 3;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
@@ -23,10 +25,17 @@ Runner addPlan(CLI::App& cmd) {
   cmd.add_option("--horizon", args->horizon, "MPC horizon N (steps)");
   cmd.add_option("--solver", args->solver, "fast (our SQP) or ipopt (reference)");
   cmd.add_option("--seed", args->seed, "RRT* random seed");
+  cmd.add_flag("--continuous-safety", args->continuous,
+               "also impose the CBF conditions at interior instants of every step (docs/mpc.md)");
+  cmd.add_option("--continuous-samples", args->continuous_samples,
+                 "interior instants per step for --continuous-safety (default 3)");
   cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
   return [args]() {
     SequentialMpcOptions opt;
     opt.mpc.N = args->horizon;
+    if (args->continuous) opt.mpc.continuous_safety_samples = args->continuous_samples;
+    if (args->continuous && args->continuous_samples < 1)
+      throw InputError("", "--continuous-samples", "must be >= 1");
     try {
       opt.solver = solverKindFromString(args->solver);
       validate(opt.mpc);
@@ -53,6 +62,26 @@ Runner addPlan(CLI::App& cmd) {
       std::printf("%s: %s, %zu steps, %.2f m, %s solve p50 %.3f ms p90 %.3f ms p99 %.3f ms%s%s\n", scene.name.c_str(),
                   toString(plan.status), plan.steps.size(), plan.distance, toString(opt.solver), quantile(ms, 0.5),
                   quantile(ms, 0.9), quantile(ms, 0.99), plan.reason.empty() ? "" : "; ", plan.reason.c_str());
+    if (!args->quiet && !scene.moving_obstacles.empty()) {
+      // Closest approach of the robot's centre (COM output) to a moving obstacle's centre, the LIP sampled at 20
+      // instants per step by (1); and the between-step safety check.
+      double closest = 1e300, closest_t = 0;
+      for (const PlanStep& s : plan.steps) {
+        if (s.recovery == Recovery::Failed) continue;
+        for (int q = 0; q < 20; ++q) {
+          double tau = opt.lip.T * q / 20;
+          Vec2 y = outputOf(lipStateAt(opt.lip, s.x, s.u, tau));
+          for (const MovingObstacle& o : scene.moving_obstacles) {
+            double d = (o.poseAt(s.t + tau).center - y).norm();
+            if (d < closest) closest = d, closest_t = s.t + tau;
+          }
+        }
+      }
+      BetweenStepViolations v = checkBetweenSteps(scene, corridor, plan, opt.lip);
+      std::printf("  closest approach to a moving obstacle: %.3f m (centre to centre) at t = %.2f s; between step "
+                  "instants %ld of %ld samples outside the corridor, %ld inside an inflated moving ellipse\n",
+                  closest, closest_t, v.outside_corridor, v.samples, v.inside_moving);
+    }
     return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
   };
 }

@@ -1,6 +1,7 @@
 // stride render SCENE.json [--corridor] --png out.png [--size WxH] [--camera top|follow] [--seed N]
 #include <cstdio>
 
+#include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/size_option.h"
 #include "planner/corridor/pipeline.h"
@@ -27,21 +28,12 @@ Runner addRender(CLI::App& cmd) {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
     ViewOptions view;
-    try {
-      view.camera = cameraFromString(args->camera);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("", "--camera", e.what());
-    }
+    view.camera = parseCameraOption(args->camera);
     Corridor corridor;
     if (args->corridor) {
-      CorridorPipelineOptions opt;
-      opt.seed_path.seed = args->seed;
-      auto res = buildCorridorForScene(scene, opt);
-      if (!res.ok) {
-        std::fprintf(stderr, "%s: %s\n", args->scene.c_str(), res.reason.c_str());
-        return static_cast<int>(kNoResult);
-      }
-      corridor = res.corridor.corridor;
+      auto res = corridorOrReport(scene, args->scene, args->seed);
+      if (!res) return static_cast<int>(kNoResult);
+      corridor = res->corridor.corridor;
     }
     OffscreenContext gl(w, h);
     SceneModelOptions mopt;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "app/cli_common.h"
 #include "app/commands.h"
 #include "render/lip_snapshot.h"
 #include "app/size_option.h"
@@ -39,26 +40,14 @@ Runner addRun(CLI::App& cmd) {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
     ViewOptions view;
-    try {
-      view.camera = cameraFromString(args->camera);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("", "--camera", e.what());
-    }
+    view.camera = parseCameraOption(args->camera);
+    view.chart = true;  // tracking-error strip chart
     SequentialMpcOptions opt;
-    try {
-      opt.solver = solverKindFromString(args->solver);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("", "--solver", e.what());
-    }
+    opt.solver = parseSolverOption(args->solver);
     if (args->video.empty() && args->png.empty()) throw InputError("", "--video", "nothing to write: give --video and/or --png");
-    CorridorPipelineOptions copt;
-    copt.seed_path.seed = args->seed;
-    auto cres = buildCorridorForScene(scene, copt);
-    if (!cres.ok) {
-      std::fprintf(stderr, "%s: %s\n", args->scene.c_str(), cres.reason.c_str());
-      return static_cast<int>(kNoResult);
-    }
-    const Corridor& corridor = cres.corridor.corridor;
+    auto cres = corridorOrReport(scene, args->scene, args->seed);
+    if (!cres) return static_cast<int>(kNoResult);
+    const Corridor& corridor = cres->corridor.corridor;
     const auto wall0 = std::chrono::steady_clock::now();
     PlanResult plan = runSequentialMpc(scene, corridor, opt);
 

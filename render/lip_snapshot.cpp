@@ -33,6 +33,11 @@ FrameSnapshot lipSnapshot(const Scene& scene, const Corridor& corridor, const Pl
     snap.executed_path.push_back(outputOf(s.x));
   }
   snap.executed_path.push_back(snap.com);
+  // The LIP is its own reference: its tracking error is zero (the Digit runs fill this chart).
+  for (int j = 0; j <= k; ++j) {
+    snap.tracking_error_t.push_back(static_cast<float>(j * T));
+    snap.tracking_error.push_back(0.0f);
+  }
   // Prediction over the horizon: the COM at the next N step instants of the executed plan.
   snap.predicted_path.push_back(snap.com);
   for (int j = k + 1; j <= std::min(n - 1, k + options.mpc.N); ++j) snap.predicted_path.push_back(outputOf(plan.steps[j].x));

@@ -37,6 +37,8 @@ void hue(int i, double& r, double& g, double& b) {
 
 }  // namespace
 
+void polytopeColor(int index, double& r, double& g, double& b) { hue(index, r, g, b); }
+
 SceneModel::SceneModel(const Scene& scene, const Corridor* corridor, const SceneModelOptions& opt)
     : scene_(scene), options_(opt) {
   const Vec2 c = 0.5 * (scene.workspace.min + scene.workspace.max);

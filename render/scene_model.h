@@ -13,6 +13,9 @@
 
 namespace stride {
 
+/// The colour (rgb in 0..1) of corridor polytope H_index, as the model draws it (overlays use the same hues).
+void polytopeColor(int index, double& r, double& g, double& b);
+
 struct SceneModelOptions {
   double obstacle_height = 0.8;   ///< m, height of the static obstacle prisms
   double moving_height = 1.2;     ///< m, height of the moving obstacle cylinders

@@ -1,6 +1,7 @@
 #pragma once
 // What one frame shows, beyond the scene model: a read-only snapshot taken from the simulation loop (the renderer
 // never reaches into the planner or controller).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,27 @@ struct Footprint {
   Vec2 position{0, 0};
   double yaw = 0;
   bool left = true;
+};
+
+/// A generic overlay: a polyline of capsules at height z (closed: the last point joins the first). `tag` names
+/// what it shows (for tests and tools; the renderer ignores it).
+struct OverlayPolyline {
+  std::vector<Vec2> points;
+  bool closed = false;
+  std::array<float, 4> rgba{0, 0, 0, 1};
+  double width = 0.02;  ///< m, capsule radius
+  double z = 0.05;      ///< m
+  std::string tag;
+};
+
+/// A generic marker: a sphere of `radius` centred at height z, or (flat) a thin disc lying at height z.
+struct OverlayDisc {
+  Vec2 center{0, 0};
+  double radius = 0.1;  ///< m
+  bool flat = false;
+  std::array<float, 4> rgba{0, 0, 0, 1};
+  double z = 0.1;       ///< m
+  std::string tag;
 };
 
 struct FrameSnapshot {
@@ -29,6 +51,8 @@ struct FrameSnapshot {
   std::vector<std::string> hud_right;   ///< HUD lines: values
   std::vector<float> tracking_error_t;  ///< strip chart: times (s) ...
   std::vector<float> tracking_error;    ///< ... and COM tracking error (m)
+  std::vector<OverlayPolyline> polylines;  ///< generic overlays (drawn in order, before the robot's)
+  std::vector<OverlayDisc> discs;
 };
 
 }  // namespace stride

@@ -46,6 +46,9 @@ struct VideoEncoder::Impl {
       r = avcodec_receive_packet(codec, packet);
       if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) break;
       if (r < 0) fail("encoding failed", r);
+      // Every frame lasts 1/fps: without a duration the last packet gets 0 and demuxers applying the MP4 edit
+      // list drop that frame.
+      if (packet->duration <= 0) packet->duration = 1;
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
       r = av_interleaved_write_frame(fmt, packet);

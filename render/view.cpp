@@ -80,6 +80,15 @@ void FrameRenderer::addOverlays(const FrameSnapshot& snap) {
   const float pred_rgba[4] = {0.95f, 0.15f, 0.6f, 1.0f};
   const float leg_rgba[4] = {0.15f, 0.15f, 0.15f, 1.0f};
   const float moving_rgba[4] = {0.85f, 0.22f, 0.2f, 0.35f};
+  for (const auto& pl : snap.polylines) {
+    addPolyline(scn_, pl.points, pl.z, pl.width, pl.rgba.data());
+    if (pl.closed && pl.points.size() > 2)
+      addSegment(scn_, pl.points.back(), pl.z, pl.points.front(), pl.z, pl.width, pl.rgba.data());
+  }
+  for (const auto& d : snap.discs) {
+    const mjtNum size[3] = {d.radius, d.flat ? 0.002 : 0.0, 0}, pos[3] = {d.center.x(), d.center.y(), d.z};
+    addGeom(scn_, d.flat ? mjGEOM_CYLINDER : mjGEOM_SPHERE, size, pos, nullptr, d.rgba.data());
+  }
   addPolyline(scn_, snap.executed_path, 0.04, 0.03, exec_rgba);
   addPolyline(scn_, snap.predicted_path, 0.05, 0.035, pred_rgba);
   for (const auto& pred : snap.moving_predictions)

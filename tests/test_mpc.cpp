@@ -150,8 +150,9 @@ std::vector<std::pair<MpcInstance, Eigen::VectorXd>> agreementInstances(size_t c
   return out;
 }
 
-void checkAgreement(size_t count) {
+void checkAgreement(size_t count, int continuous_samples = 0) {
   SequentialMpcOptions base;
+  base.mpc.continuous_safety_samples = continuous_samples;
   LipDiscrete lip = discretize(base.lip);
   SolveOptions so;
   so.max_time_ms = 2000;  // agreement, not speed: no time limit in effect
@@ -206,6 +207,7 @@ void checkAgreement(size_t count) {
 }  // namespace
 
 TEST(Mpc, FastSolverAgreesWithIpopt) { checkAgreement(200); }
+TEST(Mpc, FastSolverAgreesWithIpoptContinuousSafety) { checkAgreement(100, 3); }
 
 // The full 1000-instance run (~30 s): stride_tests --gtest_also_run_disabled_tests --gtest_filter='*Agree*1000*'
 TEST(Mpc, DISABLED_FastSolverAgreesWithIpopt1000) { checkAgreement(1000); }
@@ -252,4 +254,44 @@ TEST(Mpc, CbfInvarianceWithMovingObstacles) {
   std::printf("moving obstacles: %d of %d runs reached the goal; between step instants %ld of %ld samples outside "
               "the union, %ld inside an inflated moving ellipse\n",
               reached, runs, between_out, between, between_moving);
+}
+
+TEST(Mpc, ContinuousSafetyHoldsAtTheInteriorSamples) {
+  // --continuous-safety: at the S interior instants of every step the output is in the corridor's union and
+  // outside every inflated moving ellipse (the imposed rows); between them it is measured, not guaranteed.
+  SequentialMpcOptions opt;
+  const int S = 3;
+  opt.mpc.continuous_safety_samples = S;
+  std::mt19937 rng(7);
+  auto maps = sampleMaps();
+  int reached = 0, runs = 0;
+  long fine = 0, fine_out = 0, fine_moving = 0;
+  for (size_t m = 0; m < maps.size(); m += 3) {
+    Scene s = loadScene(maps[m]);
+    Corridor c = corridorOf(s);
+    addCrossingObstacles(s, c.seed_path, 3, rng);
+    PlanResult plan = runSequentialMpc(s, c, opt);
+    ++runs;
+    reached += plan.status == PlanStatus::Reached;
+    EXPECT_NE(plan.status, PlanStatus::Collided) << maps[m] << ": " << plan.reason;
+    for (const auto& st : plan.steps) {
+      if (st.recovery == Recovery::Failed) continue;
+      for (int q = 1; q <= S; ++q) {
+        double tau = opt.lip.T * q / (S + 1);
+        Vec2 y = outputOf(lipStateAt(opt.lip, st.x, st.u, tau));
+        EXPECT_GE(containingPolytope(c, y), 0) << maps[m] << " step " << st.k << " tau " << tau;
+        for (const auto& o : s.moving_obstacles)
+          EXPECT_GE(barrierValue(barrierAt(o, s.robot_radius, st.t + tau), y), -1e-7) << maps[m] << " step " << st.k;
+      }
+    }
+    BetweenStepViolations v = checkBetweenSteps(s, c, plan, opt.lip);
+    fine += v.samples;
+    fine_out += v.outside_corridor;
+    fine_moving += v.inside_moving;
+  }
+  // Not asserted: the success rate with the extra rows (measured, docs/RESULTS.md; 5 of 8 here on 2026-12-13).
+  EXPECT_GE(reached, 1);
+  std::printf("continuous safety (S = %d): %d of %d runs reached; on 9 samples per step %ld of %ld outside the union, "
+              "%ld inside an inflated moving ellipse\n",
+              S, reached, runs, fine_out, fine, fine_moving);
 }

@@ -3,9 +3,9 @@
 namespace stride {
 
 static std::string compose(const std::string& file, const std::string& field, const std::string& problem) {
-  std::string s = file.empty() ? std::string("<input>") : file;
-  if (!field.empty()) s += ": " + field;
-  return s + ": " + problem;
+  std::string s = file;
+  if (!field.empty()) s += (s.empty() ? "" : ": ") + field;
+  return s + (s.empty() ? "" : ": ") + problem;
 }
 
 InputError::InputError(std::string file, std::string field, std::string problem)

@@ -12,7 +12,6 @@ struct Builder {
   CorridorObserver* observer;
   CorridorResult res;
   int next_id = 0;
-  std::vector<int> ids;  // generation id of each corridor polytope
 
   struct Generated {
     CorridorPolytope poly;
@@ -57,7 +56,6 @@ struct Builder {
       c.overlap_radius.push_back(entry->radius);
     }
     c.polytopes.push_back(g.poly);
-    ids.push_back(g.id);
     if (observer)
       observer->chainAppended(c.size() - 1, g.id, entry ? std::optional<Vec2>(entry->center) : std::nullopt);
   }
@@ -142,7 +140,7 @@ struct Builder {
 
 CorridorResult polyFsGen(const ObstacleSet& obstacles, const std::vector<Vec2>& seed_path,
                          const CorridorOptions& options, CorridorObserver* observer) {
-  Builder b{obstacles, options, observer, {}};
+  Builder b{obstacles, options, observer, {}, 0};
   b.res.ok = b.run(seed_path);
   if (observer) observer->finished(b.res.ok, b.res.ok ? "corridor of " + std::to_string(b.res.corridor.size()) +
                                                              " polytopes"

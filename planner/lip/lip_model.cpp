@@ -43,6 +43,8 @@ LipDiscrete discretize(const LipParams& p) {
   d.B.block<2, 1>(0, 0) = Bhat;
   d.B.block<2, 1>(2, 1) = Bhat;
   d.B(4, 2) = 1;
+  d.omega = p.omega();
+  d.T = p.T;
   return d;
 }
 

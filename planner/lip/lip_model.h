@@ -16,6 +16,8 @@ using LipInput = Eigen::Vector3d;
 struct LipDiscrete {
   Eigen::Matrix<double, 5, 5> A;
   Eigen::Matrix<double, 5, 3> B;
+  double omega = 0;  ///< sqrt(g / H) of the parameters it came from (intermediate times of (1))
+  double T = 0;      ///< step duration it came from
 };
 
 LipDiscrete discretize(const LipParams& p);

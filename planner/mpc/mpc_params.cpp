@@ -23,6 +23,8 @@ void validate(const MpcParams& p) {
   if (!(p.utheta_max > 0 && p.utheta_max < M_PI)) fail("utheta_max must be in (0, pi)");
   if ((p.W1.array() < 0).any() || (p.W2.array() < 0).any() || !(p.W3.array() > 0).all())
     fail("weights: W1, W2 must be >= 0 and W3 > 0");
+  if (p.continuous_safety_samples < 0 || p.continuous_safety_samples > 50)
+    fail("continuous_safety_samples must be in [0, 50], got " + std::to_string(p.continuous_safety_samples));
   if (!(p.moving_inclusion_distance >= 0)) fail("moving_inclusion_distance must be >= 0");
 }
 

@@ -45,6 +45,12 @@ struct MpcParams {
   double moving_inclusion_distance = 5.0;
   /// Remark 3 recovery: the gamma (both kinds) of the first retry.
   double recovery_gamma = 1.0;
+  /// Continuous-time safety (beyond the paper, whose CBFs hold only at the step instants): when > 0, the CBF
+  /// conditions (9) and (10) are also imposed between x_k and the LIP output at this many interior instants
+  /// tau_s = s T / (S + 1), s = 1..S, of every step of the horizon, through (1):
+  /// (1 - gamma) h(x_k) - h(C x(k T + tau_s)) <= 0. C x(tau) is affine in u, so the static rows stay linear and
+  /// the moving rows quadratic. 0 = off (the paper). `--continuous-safety` sets 3.
+  int continuous_safety_samples = 0;
 };
 
 /// Throws std::invalid_argument with a clear message for N <= 0, gamma outside (0, 1], empty or inverted ranges.

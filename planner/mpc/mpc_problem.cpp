@@ -12,8 +12,19 @@ double desiredHeading(const LipState& x0, const Vec2& w) {
 }
 
 MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const MpcParams& params)
-    : N_(params.N), n_(3 * params.N), first_(inst.first_foot), params_(params), theta0_(inst.x0(4)) {
+    : N_(params.N), n_(3 * params.N), first_(inst.first_foot), params_(params), theta0_(inst.x0(4)),
+      omega_(lip.omega) {
   validate(params);
+  const int S = params.continuous_safety_samples;
+  if (S > 0) {
+    if (!(lip.omega > 0 && lip.T > 0))
+      throw std::invalid_argument("MPC instance: continuous safety needs the LIP's omega and T (use discretize())");
+    if (inst.moving_between.size() != inst.moving.size())
+      throw std::invalid_argument("MPC instance: continuous safety needs interior predictions of every moving obstacle");
+    for (const auto& m : inst.moving_between)
+      if (static_cast<int>(m.size()) != N_ * S)
+        throw std::invalid_argument("MPC instance: a moving obstacle needs N * S interior predicted ellipses");
+  }
   if (inst.polytope.faces() == 0) throw std::invalid_argument("MPC instance: polytope H_i has no faces");
   for (const auto& m : inst.moving)
     if (static_cast<int>(m.size()) != N_ + 1)
@@ -49,8 +60,8 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
   const HPolytope& H = inst.polytope;
   const int l = H.faces();
   const Eigen::Matrix<double, 2, 5> C = outputMatrix();
-  lin_A_ = Eigen::MatrixXd::Zero(N_ * (2 + l), n_);
-  lin_b_ = Eigen::VectorXd::Zero(N_ * (2 + l));
+  lin_A_ = Eigen::MatrixXd::Zero(N_ * (2 + l) + N_ * S * l, n_);
+  lin_b_ = Eigen::VectorXd::Zero(N_ * (2 + l) + N_ * S * l);
   int r = 0;
   for (int k = 0; k < N_; ++k) {
     // (5) lb^theta <= u^theta <= ub^theta
@@ -64,6 +75,19 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
       double hk = H.b(j) - rc * xbar_[k], hk1 = H.b(j) - rc * xbar_[k + 1];
       lin_A_.row(r) = -(1 - params.gamma) * rc * G_[k] + rc * G_[k + 1];
       lin_b_(r++) = (1 - params.gamma) * hk - hk1;
+    }
+    // Continuous safety: the same CBF condition between x_k and the output at each interior instant tau_s,
+    // (1 - gamma) h_ij(x_k) - h_ij(y(tau_s)) <= 0 with y(tau_s) = e0 + Z u affine in u by (1).
+    for (int s = 1; s <= S; ++s) {
+      Eigen::Vector2d e0;
+      Eigen::MatrixXd Z;
+      outputBetween(k, lip.T * s / (S + 1), &e0, &Z);
+      for (int j = 0; j < l; ++j) {
+        Eigen::Matrix<double, 1, 5> rc = H.P.row(j) * C;
+        double hk = H.b(j) - rc * xbar_[k], hs = H.b(j) - H.P.row(j) * e0;
+        lin_A_.row(r) = -(1 - params.gamma) * rc * G_[k] + H.P.row(j) * Z;
+        lin_b_(r++) = (1 - params.gamma) * hk - hs;
+      }
     }
   }
   for (int k = 0; k < N_; ++k) {
@@ -85,7 +109,43 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
       row.c0 += 1;
       quad_.push_back(row);
     }
+    // Continuous safety: (1 - gamma_nu) h^d(x_k) - h^d(y(tau_s)) <= 0 against the ellipse at k T + tau_s.
+    for (int s = 1; s <= S; ++s) {
+      if (inst.moving.empty()) break;
+      Eigen::Vector2d e0;
+      Eigen::MatrixXd Z;
+      outputBetween(k, lip.T * s / (S + 1), &e0, &Z);
+      for (size_t o = 0; o < inst.moving.size(); ++o) {
+        const BarrierEllipse& now = inst.moving[o][k];
+        const BarrierEllipse& mid = inst.moving_between[o][k * S + s - 1];
+        QuadRow row{Eigen::MatrixXd::Zero(n_, n_), Eigen::VectorXd::Zero(n_), 0.0};
+        addQuadForm(row, 1 - params.gamma_nu, k, now.center, now.P);
+        row.c0 -= (1 - params.gamma_nu);
+        addQuadForm(row, -1, e0, Z, mid.center, mid.P);
+        row.c0 += 1;
+        quad_.push_back(row);
+      }
+    }
   }
+}
+
+void MpcProblem::outputBetween(int k, double tau, Eigen::Vector2d* e0, Eigen::MatrixXd* Z) const {
+  // (1) per axis: p(tau) = p + sinh(w tau)/w pd + (1 - cosh(w tau)) u.
+  const double w = omega_, sh = std::sinh(w * tau) / w, one_c = 1 - std::cosh(w * tau);
+  Eigen::Matrix<double, 2, 5> Ct = Eigen::Matrix<double, 2, 5>::Zero();
+  Ct(0, 0) = 1, Ct(0, 1) = sh, Ct(1, 2) = 1, Ct(1, 3) = sh;
+  *e0 = Ct * xbar_[k];
+  *Z = Ct * G_[k];
+  (*Z)(0, 3 * k) += one_c;
+  (*Z)(1, 3 * k + 1) += one_c;
+}
+
+void MpcProblem::addQuadForm(QuadRow& row, double s, const Eigen::Vector2d& e0, const Eigen::MatrixXd& Z,
+                             const Vec2& p, const Eigen::Matrix2d& P) {
+  Eigen::Vector2d e = e0 - p;
+  row.H += 2 * s * Z.transpose() * P * Z;
+  row.g += 2 * s * Z.transpose() * P * e;
+  row.c0 += s * e.dot(P * e);
 }
 
 void MpcProblem::addQuadForm(QuadRow& row, double s, int k, const Vec2& p, const Eigen::Matrix2d& P) const {

@@ -19,6 +19,10 @@ struct MpcInstance {
   Vec2 waypoint{0, 0};             ///< w_{i+1}
   /// Included moving obstacles: for each, its inflated ellipse at the step instants kappa = 0..N of the horizon.
   std::vector<std::vector<BarrierEllipse>> moving;
+  /// Only with MpcParams::continuous_safety_samples S > 0: for each included moving obstacle (same order as
+  /// `moving`), its inflated ellipse at the interior instants k T + s T / (S + 1), index k S + s - 1, k = 0..N-1,
+  /// s = 1..S (times relative to x0).
+  std::vector<std::vector<BarrierEllipse>> moving_between;
 };
 
 /// theta_des of (12): the angle of w - C x0, unwrapped to within pi of x0's theta.
@@ -57,6 +61,11 @@ class MpcProblem {
     double c0 = 0;
   };
   void addQuadForm(QuadRow& row, double scale, int kappa, const Vec2& p, const Eigen::Matrix2d& P) const;
+  /// s * (y - p)^T P (y - p) for an output y = e0 + Z u affine in u.
+  static void addQuadForm(QuadRow& row, double scale, const Eigen::Vector2d& e0, const Eigen::MatrixXd& Z,
+                          const Vec2& p, const Eigen::Matrix2d& P);
+  /// The LIP output at time tau in (0, T) of step kappa, (1), as e0 + Z u.
+  void outputBetween(int kappa, double tau, Eigen::Vector2d* e0, Eigen::MatrixXd* Z) const;
   /// Reachability rows of step kappa: local (u^x, u^y, phi) with phi = theta_kappa + u^theta_kappa.
   double phiAt(const Eigen::VectorXd& u, int kappa) const;
 
@@ -72,6 +81,7 @@ class MpcProblem {
   Eigen::VectorXd lin_b_;
   std::vector<QuadRow> quad_;
   double theta0_;
+  double omega_ = 0;
 };
 
 }  // namespace stride

@@ -39,6 +39,7 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
                  {"gamma_nu", m.gamma_nu},
                  {"recovery_gamma", m.recovery_gamma},
                  {"moving_inclusion_distance", m.moving_inclusion_distance},
+                 {"continuous_safety_samples", m.continuous_safety_samples},
                  {"goal_tolerance", o.goal_tolerance}};
   j["corridor"] = corridor;
   nlohmann::ordered_json steps = nlohmann::ordered_json::array();

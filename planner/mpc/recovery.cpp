@@ -38,6 +38,7 @@ bool stillSafe(const MpcInstance& inst, const LipDiscrete& lip, MpcParams params
   params.delta_min = 0;
   MpcInstance one = inst;
   for (auto& traj : one.moving) traj.resize(2);
+  for (auto& traj : one.moving_between) traj.resize(params.continuous_safety_samples);
   MpcProblem p(one, lip, params);
   return p.maxViolation(shifted.head(3)) <= 1e-9;
 }

@@ -1,5 +1,6 @@
 #include "planner/mpc/sequential_mpc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,6 +14,28 @@ const char* toString(PlanStatus s) {
     case PlanStatus::Infeasible: return "infeasible";
   }
   return "stuck";
+}
+
+BetweenStepViolations checkBetweenSteps(const Scene& scene, const Corridor& corridor, const PlanResult& plan,
+                                        const LipParams& lip, int samples_per_step) {
+  BetweenStepViolations v;
+  for (const PlanStep& st : plan.steps) {
+    if (st.recovery == Recovery::Failed) continue;  // the step the run stopped at is never walked
+    for (int q = 1; q < samples_per_step; ++q) {
+      double tau = lip.T * q / samples_per_step;
+      Vec2 y = outputOf(lipStateAt(lip, st.x, st.u, tau));
+      ++v.samples;
+      if (containingPolytope(corridor, y) < 0) ++v.outside_corridor;
+      bool inside = false;
+      for (const MovingObstacle& o : scene.moving_obstacles) {
+        double h = barrierValue(barrierAt(o, scene.robot_radius, st.t + tau), y);
+        v.min_moving_barrier = std::min(v.min_moving_barrier, h);
+        inside = inside || h < 0;
+      }
+      v.inside_moving += inside;
+    }
+  }
+  return v;
 }
 
 int containingPolytope(const Corridor& c, const Vec2& y) {
@@ -75,6 +98,14 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
       std::vector<BarrierEllipse> traj;
       for (int q = 0; q <= opt.mpc.N; ++q) traj.push_back(barrierAt(o, scene.robot_radius, t + q * T));
       inst.moving.push_back(std::move(traj));
+      const int S = opt.mpc.continuous_safety_samples;
+      if (S > 0) {
+        std::vector<BarrierEllipse> mid;
+        for (int q = 0; q < opt.mpc.N; ++q)
+          for (int s = 1; s <= S; ++s)
+            mid.push_back(barrierAt(o, scene.robot_radius, t + q * T + T * s / (S + 1)));
+        inst.moving_between.push_back(std::move(mid));
+      }
     }
     if (opt.on_instance) opt.on_instance(inst, shifted);
     StepSolve s = solveWithRecovery(inst, lip, opt.mpc, opt.solver, opt.solve, shifted);

@@ -56,6 +56,18 @@ struct PlanResult {
 /// Throws std::invalid_argument for bad parameters or an empty corridor.
 PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& options);
 
+/// Safety between the step instants (not guaranteed by the paper's CBFs): the LIP output of every step sampled at
+/// the interior instants tau = q T / samples_per_step, q = 1..samples_per_step - 1, by (1).
+struct BetweenStepViolations {
+  long samples = 0;
+  long outside_corridor = 0;  ///< output outside the corridor's union
+  long inside_moving = 0;     ///< output inside an inflated moving ellipse (at time t + tau)
+  /// The smallest h^d of (11) over the samples and moving obstacles (< 0 inside; +inf without obstacles).
+  double min_moving_barrier = 1e300;
+};
+BetweenStepViolations checkBetweenSteps(const Scene& scene, const Corridor& corridor, const PlanResult& plan,
+                                        const LipParams& lip, int samples_per_step = 10);
+
 /// Index of a corridor polytope containing y (tolerance 1e-9), or -1: "inside the corridor's union".
 int containingPolytope(const Corridor& c, const Vec2& y);
 
