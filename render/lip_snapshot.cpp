@@ -38,10 +38,9 @@ FrameSnapshot lipSnapshot(const Scene& scene, const Corridor& corridor, const Pl
     snap.tracking_error_t.push_back(static_cast<float>(j * T));
     snap.tracking_error.push_back(0.0f);
   }
-  // Prediction over the horizon: the COM at the next N step instants of the executed plan.
-  snap.predicted_path.push_back(snap.com);
-  for (int j = k + 1; j <= std::min(n - 1, k + options.mpc.N); ++j) snap.predicted_path.push_back(outputOf(plan.steps[j].x));
-  if (k + options.mpc.N >= n) snap.predicted_path.push_back(outputOf(plan.final_state));
+  // The running MPC's prediction over its horizon, from the step's start.
+  snap.predicted_path.push_back(outputOf(st.x));
+  for (const Vec2& p : st.predicted) snap.predicted_path.push_back(p);
   for (const auto& m : scene.moving_obstacles) {
     std::vector<Vec2> pred;
     for (int j = 1; j <= options.mpc.N; ++j) pred.push_back(m.poseAt((k + j) * T).center);

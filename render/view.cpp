@@ -68,7 +68,7 @@ void FrameRenderer::setCamera(const FrameSnapshot& snap, const ViewOptions& opti
   } else {
     cam_.lookat[0] = snap.com.x(), cam_.lookat[1] = snap.com.y(), cam_.lookat[2] = 0.5;
     cam_.distance = options.follow_distance;
-    cam_.elevation = -35;
+    cam_.elevation = -55;
     // Look along the robot's way: towards the goal (the camera's azimuth is its viewing direction).
     const Vec2 dir = model_.scene().goal - snap.com;
     cam_.azimuth = dir.norm() > 1e-6 ? std::atan2(dir.y(), dir.x()) * 180.0 / M_PI : 45.0;

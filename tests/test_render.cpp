@@ -91,7 +91,10 @@ TEST(RenderGolden, LipRunMidFrame) {
   const double t = 0.5 * planDuration(plan, opt.lip);
   ViewOptions view;
   view.camera = CameraPreset::Follow;
-  expectMatchesGolden(r.render(lipSnapshot(s, res.corridor.corridor, plan, opt, t), view), "fig7_lip_mid_follow");
+  FrameSnapshot snap = lipSnapshot(s, res.corridor.corridor, plan, opt, t);
+  for (size_t i = 0; i < snap.hud_left.size(); ++i)
+    if (snap.hud_left[i] == "solve") snap.hud_right[i] = "-";  // wall-clock time: not reproducible
+  expectMatchesGolden(r.render(snap, view), "fig7_lip_mid_follow");
 }
 
 TEST(RenderGolden, DetectsAChange) {

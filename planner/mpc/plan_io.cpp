@@ -55,6 +55,9 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
                      {"solver_status", toString(s.solver_status)},
                      {"recovery", toString(s.recovery)},
                      {"iterations", s.iterations}});
+    nlohmann::ordered_json pred = nlohmann::ordered_json::array();
+    for (const Vec2& p : s.predicted) pred.push_back({p.x(), p.y()});
+    steps.back()["predicted"] = pred;
   }
   j["steps"] = steps;
   j["final_state"] = arr(plan.final_state);

@@ -130,6 +130,13 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
     }
     st.u = s.plan.head<3>();
     st.foot << y.x() + st.u(0), y.y() + st.u(1), x(4) + st.u(2);
+    {
+      LipState xp = x;
+      for (int q = 0; q + 2 < static_cast<int>(s.plan.size()); q += 3) {
+        xp = lip.A * xp + lip.B * s.plan.segment<3>(q);  // (3) over the horizon
+        st.predicted.push_back(outputOf(xp));
+      }
+    }
     out.steps.push_back(st);
     shifted = shiftPlan(s.plan, x(4));
     LipState next = lip.A * x + lip.B * st.u;  // (3)

@@ -43,6 +43,7 @@ struct PlanStep {
   SolveStatus solver_status = SolveStatus::Failed;
   Recovery recovery = Recovery::None;
   int iterations = 0;
+  std::vector<Vec2> predicted;  ///< the solution's predicted outputs C x_{k+1} .. C x_{k+N} (for the view)
 };
 
 struct PlanResult {
