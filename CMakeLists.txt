@@ -15,6 +15,18 @@ if(STRIDE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (tests/fuzz, docs/RELIABILITY.md): opt-in, clang only. Instruments the whole tree for coverage
+# and builds it with ASan + UBSan; build only the fuzz_* targets in such a tree.
+option(STRIDE_FUZZ "Build the libFuzzer targets in tests/fuzz (requires CMAKE_CXX_COMPILER=clang++)" OFF)
+if(STRIDE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STRIDE_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every dependency is a Debian 12 package; setup.sh lists them in one place.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)

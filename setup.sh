@@ -18,6 +18,7 @@ PACKAGES=(
   libosmesa6-dev           # headless OpenGL (software rendering)
   libpng-dev               # PNG output
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # MP4 (H.264) output
+  libplplot-dev            # Fig. 4 bar chart (stride bench corridor --png)
 )
 
 SUDO=""

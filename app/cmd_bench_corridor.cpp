@@ -1,6 +1,10 @@
-// stride bench corridor --maps DIR [--csv out.csv] [--jobs N] [--shard K/N] [--repeat R]
+// stride bench corridor --maps DIR [--methods iris,liu] [--png fig4.png] [--csv out.csv] [--jobs N] [--shard K/N]
+//                       [--repeat R]
 // Per obstacle count: median and p90 corridor time (RRT* reported separately), polytope count, exact union area
-// (CGAL), success count, and the exact validity of every corridor.
+// (CGAL), success count, and the exact validity of every corridor. With --methods iris,liu also the comparison of
+// the paper's Fig. 4 with the corridor of Liu et al. 2017 on the same seed paths (planner/corridor/liu_corridor.h):
+// Liu's union area as % of ours, runtimes of both, and how far Liu's polytopes reach into the true inflated
+// obstacles; --png draws it as a bar chart like Fig. 4 (PLplot).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -11,9 +15,11 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/fig4_chart.h"
 #include "app/stats.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
+#include "planner/corridor/liu_corridor.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/exact/exact_checks.h"
 #include "planner/scene/scene_io.h"
@@ -31,15 +37,90 @@ struct Row {
   double union_area = 0, min_overlap = 0;
   bool exact_ok = false;
   std::string exact_problem;
+  // Liu et al. 2017 on the same seed path (--methods ...,liu)
+  bool seed_found = false, liu_run = false, liu_ok = false;
+  std::string liu_reason;
+  double liu_ms = 0, liu_cloud_ms = 0, liu_union_area = 0, liu_min_overlap = 0;
+  int liu_polytopes = 0, liu_cloud_points = 0;
+  int liu_leak_pairs = 0;         ///< (polytope, true inflated obstacle) pairs with exact overlap area > 0
+  double liu_leak_depth = 0;      ///< max penetration depth (m) over those pairs
+  double liu_leak_area = 0;       ///< max overlap area (m^2) over those pairs
+  std::vector<double> liu_pair_depths;  ///< penetration depth (m) of every leaking pair
 };
 
-Row runOne(const std::string& path, const CorridorPipelineOptions& opt, int repeat, bool exact) {
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Liu et al. on the seed path and obstacles of `res`: cloud sampled once (timed separately), decomposition timed
+// `repeat` times (median), union area and leaks into the true inflated obstacles exactly (CGAL).
+void runLiu(Row& r, const CorridorPipelineResult& res, const LiuOptions& lopt, int repeat, bool exact) {
+  r.liu_run = true;
+  auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Vec2> cloud = liuPointCloud(res.obstacles, lopt);
+  r.liu_cloud_ms = msSince(t0);
+  r.liu_cloud_points = static_cast<int>(cloud.size());
+  std::vector<double> times;
+  CorridorResult liu;
+  for (int k = 0; k < repeat; ++k) {
+    t0 = std::chrono::steady_clock::now();
+    liu = liuCorridor(cloud, res.obstacles.bounds, res.seed_path.path, lopt);
+    times.push_back(msSince(t0));
+  }
+  r.liu_ms = quantile(times, 0.5);
+  r.liu_ok = liu.ok;
+  r.liu_reason = liu.reason;
+  if (!liu.ok) return;
+  const Corridor& c = liu.corridor;
+  r.liu_polytopes = c.size();
+  r.liu_min_overlap =
+      c.overlap_radius.empty() ? 0 : *std::min_element(c.overlap_radius.begin(), c.overlap_radius.end());
+  if (!exact) return;
+  std::vector<HPolytope> hs;
+  for (const auto& p : c.polytopes) hs.push_back(p.polytope);
+  r.liu_union_area = exactUnionArea(hs);
+  for (const HPolytope& h : hs) {
+    const Box2 hb = boundingBox(vertices(h));
+    for (size_t k = 0; k < res.obstacles.polygons.size(); ++k) {
+      const Box2& ob = res.obstacles.boxes[k];
+      if (ob.min.x() > hb.max.x() + 1e-6 || ob.max.x() < hb.min.x() - 1e-6 || ob.min.y() > hb.max.y() + 1e-6 ||
+          ob.max.y() < hb.min.y() - 1e-6)
+        continue;  // bounding boxes apart: no overlap
+      bool positive = false;
+      const double area = exactOverlapArea(h, res.obstacles.polygons[k], &positive);
+      if (!positive) continue;
+      ++r.liu_leak_pairs;
+      r.liu_leak_area = std::max(r.liu_leak_area, area);
+      const double depth = penetrationDepth(h, res.obstacles.polygons[k]);
+      r.liu_pair_depths.push_back(depth);
+      r.liu_leak_depth = std::max(r.liu_leak_depth, depth);
+    }
+  }
+}
+
+Row runOne(const std::string& path, const CorridorPipelineOptions& opt, int repeat, bool exact, bool run_iris,
+           const LiuOptions* liu) {
   Row r;
   Scene scene = loadScene(path);
   r.name = scene.name;
   r.obstacles = static_cast<int>(scene.static_obstacles.size());
-  auto res = buildCorridorForScene(scene, opt);
+  CorridorPipelineResult res;
+  if (run_iris) {
+    res = buildCorridorForScene(scene, opt);
+  } else {  // the seed path and obstacles exactly as buildCorridorForScene makes them
+    auto t0 = std::chrono::steady_clock::now();
+    res.seed_path = planSeedPath(scene, opt.seed_path);
+    res.timing.seed_path_ms = msSince(t0);
+    res.obstacles = inflateObstacles(scene, 0.0, opt.inflate);
+    if (!res.seed_path.found) res.reason = "no seed path: " + res.seed_path.reason;
+  }
   r.seed_ms = res.timing.seed_path_ms;
+  r.seed_found = res.seed_path.found;
+  if (liu && res.seed_path.found) runLiu(r, res, *liu, repeat, exact);
+  if (!run_iris) {
+    r.reason = res.reason;
+    return r;
+  }
   r.ok = res.ok;
   r.reason = res.reason;
   if (!res.ok) return r;
@@ -70,7 +151,9 @@ Row runOne(const std::string& path, const CorridorPipelineOptions& opt, int repe
 
 Runner addBenchCorridor(CLI::App& cmd) {
   struct Args {
-    std::string maps, csv, shard;
+    std::string maps, csv, shard, methods = "iris", png;
+    double liu_bbox = LiuOptions{}.local_bbox.x();
+    bool liu_boundary_only = false;
     int jobs = 1, repeat = 5;
     unsigned seed = 1;
     bool quiet = false, no_exact = false;
@@ -82,6 +165,12 @@ Runner addBenchCorridor(CLI::App& cmd) {
   cmd.add_option("--shard", args->shard, "K/N: run only the K-th of N shares of the maps (K = 1..N)");
   cmd.add_option("--repeat", args->repeat, "corridor runs per map; the median is reported");
   cmd.add_option("--seed", args->seed, "RRT* seed");
+  cmd.add_option("--methods", args->methods, "comma-separated corridor methods: iris (Algorithm 1), liu (Liu et al. "
+                 "2017); both run on the same seed paths");
+  cmd.add_option("--png", args->png, "with --methods iris,liu: bar chart like the paper's Fig. 4 (PNG)");
+  cmd.add_option("--liu-bbox", args->liu_bbox, "Liu et al.: local box margin (m) beyond the segment's ends and sides");
+  cmd.add_flag("--liu-boundary-only", args->liu_boundary_only,
+               "Liu et al.: sample only the obstacle outlines into the cloud (default: outlines and interior grid)");
   cmd.add_flag("--no-exact", args->no_exact, "skip the CGAL union area and exact validity checks");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
   return [args]() {
@@ -100,6 +189,26 @@ Runner addBenchCorridor(CLI::App& cmd) {
       files.swap(mine);
     }
     if (files.empty()) throw InputError(args->maps, "--maps", "no .json maps found");
+    bool run_iris = false, run_liu = false;
+    {
+      std::string m;
+      for (size_t i = 0; i <= args->methods.size(); ++i) {
+        if (i < args->methods.size() && args->methods[i] != ',') {
+          m += args->methods[i];
+          continue;
+        }
+        if (m == "iris") run_iris = true;
+        else if (m == "liu") run_liu = true;
+        else throw InputError("", "--methods", "unknown method \"" + m + "\" (expected iris, liu)");
+        m.clear();
+      }
+    }
+    if (!args->png.empty() && !(run_iris && run_liu))
+      throw InputError("", "--png", "the Fig. 4 chart needs --methods iris,liu");
+    if (!args->png.empty() && args->no_exact) throw InputError("", "--png", "the chart needs the exact union areas");
+    LiuOptions lopt;
+    lopt.local_bbox = Vec2(args->liu_bbox, args->liu_bbox);
+    lopt.cloud_interior = !args->liu_boundary_only;
     CorridorPipelineOptions opt;
     opt.seed_path.seed = args->seed;
     std::vector<Row> rows(files.size());
@@ -110,7 +219,8 @@ Runner addBenchCorridor(CLI::App& cmd) {
     auto worker = [&]() {
       for (size_t i; (i = next++) < files.size();) {
         try {
-          rows[i] = runOne(files[i], opt, std::max(1, args->repeat), !args->no_exact);
+          rows[i] = runOne(files[i], opt, std::max(1, args->repeat), !args->no_exact, run_iris,
+                           run_liu ? &lopt : nullptr);
         } catch (...) {
           std::lock_guard<std::mutex> lock(err_mutex);
           if (!first_error) first_error = std::current_exception();
@@ -127,21 +237,33 @@ Runner addBenchCorridor(CLI::App& cmd) {
     if (!args->csv.empty()) {
       std::string csv =
           "map,obstacles,ok,seed_path_ms,corridor_ms,polytopes,iris_calls,union_area_m2,min_overlap_radius_m,"
-          "exact_valid,problem\n";
+          "exact_valid,problem";
+      if (run_liu)
+        csv += ",liu_ok,liu_ms,liu_cloud_ms,liu_cloud_points,liu_polytopes,liu_union_area_m2,liu_min_overlap_radius_m,"
+               "liu_leak_pairs,liu_leak_depth_m,liu_leak_area_m2,liu_problem";
+      csv += "\n";
       for (const auto& r : rows) {
         char buf[512];
-        std::snprintf(buf, sizeof buf, "%s,%d,%d,%.4f,%.4f,%d,%d,%.3f,%.4f,%d,\"%s\"\n", r.name.c_str(), r.obstacles,
+        std::snprintf(buf, sizeof buf, "%s,%d,%d,%.4f,%.4f,%d,%d,%.3f,%.4f,%d,\"%s\"", r.name.c_str(), r.obstacles,
                       r.ok, r.seed_ms, r.corridor_ms, r.polytopes, r.iris_calls, r.union_area, r.min_overlap,
                       r.exact_ok, (r.ok ? r.exact_problem : r.reason).c_str());
         csv += buf;
+        if (run_liu) {
+          std::snprintf(buf, sizeof buf, ",%d,%.4f,%.4f,%d,%d,%.3f,%.4f,%d,%.5f,%.6f,\"%s\"", r.liu_ok, r.liu_ms,
+                        r.liu_cloud_ms, r.liu_cloud_points, r.liu_polytopes, r.liu_union_area, r.liu_min_overlap,
+                        r.liu_leak_pairs, r.liu_leak_depth, r.liu_leak_area,
+                        (r.liu_run ? r.liu_reason : r.reason).c_str());
+          csv += buf;
+        }
+        csv += "\n";
       }
       writeFileAtomic(args->csv, csv);
     }
     std::map<int, std::vector<const Row*>> by_count;
     for (const auto& r : rows) by_count[r.obstacles].push_back(&r);
-    std::printf("| obstacles | maps | corridor ok | exactly valid | corridor ms median | p90 | p99 | seed path ms median "
+    if (run_iris) std::printf("| obstacles | maps | corridor ok | exactly valid | corridor ms median | p90 | p99 | seed path ms median "
                 "| polytopes median | union area m^2 median | min overlap radius m (min) |\n");
-    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    if (run_iris) std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     auto line = [&](const std::string& label, const std::vector<const Row*>& rs) {
       std::vector<double> ct, st, pc, ua;
       int ok = 0, valid = 0;
@@ -162,13 +284,70 @@ Runner addBenchCorridor(CLI::App& cmd) {
     };
     std::vector<const Row*> all;
     for (auto& [count, rs] : by_count) {
-      line(std::to_string(count), rs);
+      if (run_iris) line(std::to_string(count), rs);
       all.insert(all.end(), rs.begin(), rs.end());
     }
-    line("all", all);
-    for (const auto& r : rows)
-      if (!r.ok || (!args->no_exact && !r.exact_ok))
-        std::fprintf(stderr, "%s: %s\n", r.name.c_str(), (r.ok ? r.exact_problem : r.reason).c_str());
+    if (run_iris) line("all", all);
+    if (run_iris)
+      for (const auto& r : rows)
+        if (!r.ok || (!args->no_exact && !r.exact_ok))
+          std::fprintf(stderr, "%s: %s\n", r.name.c_str(), (r.ok ? r.exact_problem : r.reason).c_str());
+    if (run_liu) {
+      // Fig. 4: Liu et al. vs Algorithm 1 on the same seed paths. Area ratio per map (both ok), then mean/median.
+      if (run_iris) std::printf("\n");
+      std::printf("| obstacles | maps | seed path | ours ok | Liu ok | Liu area %% of ours mean | median | ours ms mean "
+                  "| median | Liu ms mean | median | Liu cloud ms mean | polytopes median ours / Liu | maps with leak "
+                  "| leak depth m median | max | pair depth median | leak overlap m^2 max |\n");
+      std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      std::vector<Fig4Group> groups;
+      auto cmp = [&](const std::string& label, const std::vector<const Row*>& rs) {
+        std::vector<double> pct, it, lt, cl, ip, lp, depth, pairs;
+        int seeds = 0, ok = 0, lok = 0, leak_maps = 0;
+        double leak_area = 0;
+        for (const Row* r : rs) {
+          seeds += r->seed_found;
+          if (r->ok) ++ok, it.push_back(r->corridor_ms), ip.push_back(r->polytopes);
+          if (!r->liu_ok) continue;
+          ++lok;
+          lt.push_back(r->liu_ms);
+          cl.push_back(r->liu_cloud_ms);
+          lp.push_back(r->liu_polytopes);
+          if (r->ok && !args->no_exact && r->union_area > 0) pct.push_back(100.0 * r->liu_union_area / r->union_area);
+          if (r->liu_leak_pairs > 0) {
+            ++leak_maps;
+            depth.push_back(r->liu_leak_depth);
+            pairs.insert(pairs.end(), r->liu_pair_depths.begin(), r->liu_pair_depths.end());
+            leak_area = std::max(leak_area, r->liu_leak_area);
+          }
+        }
+        auto mean = [](const std::vector<double>& v) {
+          double s = 0;
+          for (double x : v) s += x;
+          return v.empty() ? 0.0 : s / v.size();
+        };
+        auto num = [&](double v, const char* fmt, bool have) {
+          char b[32];
+          if (!have) return std::string("-");
+          std::snprintf(b, sizeof b, fmt, v);
+          return std::string(b);
+        };
+        const bool ex = !args->no_exact;
+        std::printf("| %s | %zu | %d | %s | %d | %s | %s | %s | %s | %.3f | %.3f | %.3f | %s / %.0f | %s | %s | %s | %s | %s |\n",
+                    label.c_str(), rs.size(), seeds, run_iris ? std::to_string(ok).c_str() : "-", lok,
+                    num(mean(pct), "%.1f", ex && run_iris).c_str(), num(quantile(pct, 0.5), "%.1f", ex && run_iris).c_str(),
+                    num(mean(it), "%.3f", run_iris).c_str(), num(quantile(it, 0.5), "%.3f", run_iris).c_str(), mean(lt),
+                    quantile(lt, 0.5), mean(cl), num(quantile(ip, 0.5), "%.0f", run_iris).c_str(), quantile(lp, 0.5),
+                    ex ? (std::to_string(leak_maps) + " / " + std::to_string(lok)).c_str() : "-",
+                    num(quantile(depth, 0.5), "%.3f", ex).c_str(), num(depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end()), "%.3f", ex).c_str(),
+                    num(quantile(pairs, 0.5), "%.3f", ex).c_str(), num(leak_area, "%.4f", ex).c_str());
+        return Fig4Group{label, mean(pct), mean(it), mean(lt)};
+      };
+      for (auto& [count, rs] : by_count) groups.push_back(cmp(std::to_string(count), rs));
+      cmp("all", all);
+      for (const auto& r : rows)
+        if (r.seed_found && !r.liu_ok) std::fprintf(stderr, "%s: Liu et al.: %s\n", r.name.c_str(), r.liu_reason.c_str());
+      if (!args->png.empty()) writeFig4Png(args->png, groups);
+    }
     return static_cast<int>(kOk);
   };
 }

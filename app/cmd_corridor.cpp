@@ -1,4 +1,4 @@
-// stride corridor SCENE.json [-o corridor.json] [--seed N] [--trace trace.json]
+// stride corridor SCENE.json [--method iris|liu] [-o corridor.json] [--seed N] [--trace trace.json]
 //                 [--video build.mp4] [--fps 30] [--size 1280x720] [--png-at T --png frame.png]
 #include <chrono>
 #include <cstdio>
@@ -18,7 +18,7 @@ namespace stride::app {
 
 Runner addCorridor(CLI::App& cmd) {
   struct Args {
-    std::string scene, out, trace, video, png, size = "1280x720";
+    std::string scene, out, trace, video, png, size = "1280x720", method = "iris";
     int fps = 30;
     double png_at = -1;
     unsigned seed = 1;
@@ -28,6 +28,9 @@ Runner addCorridor(CLI::App& cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
+  cmd.add_option("--method", args->method, "corridor method: iris (Algorithm 1, default) or liu (Liu et al. 2017, "
+                 "the comparison of Fig. 4; docs/corridor.md)")
+      ->check(CLI::IsMember({"iris", "liu"}));
   cmd.add_option("-o,--output", args->out, "write the corridor (sc-corridor/1) here");
   cmd.add_option("--seed", args->seed, "RRT* random seed");
   cmd.add_option("--trace", args->trace, "write the construction trace (sc-trace/1) here");
@@ -46,6 +49,7 @@ Runner addCorridor(CLI::App& cmd) {
     opt.seed_path.seed = args->seed;
     opt.seed_path.iterations = args->iterations;
     opt.corridor.min_overlap_radius = args->min_overlap;
+    if (args->method == "liu") opt.method = CorridorMethod::Liu;
     TraceRecorder trace;
     const bool record = !args->trace.empty() || !args->video.empty() || !args->png.empty();
     auto res = buildCorridorForScene(scene, opt, record ? &trace : nullptr);
@@ -85,9 +89,10 @@ Runner addCorridor(CLI::App& cmd) {
     if (!args->quiet) {
       double min_r = 1e9;
       for (double r : c.overlap_radius) min_r = std::min(min_r, r);
-      std::printf("%s: corridor of %d polytopes (%d IRIS calls), seed path %zu points %.2f m, min overlap radius "
+      std::printf("%s: %scorridor of %d polytopes (%d %s), seed path %zu points %.2f m, min overlap radius "
                   "%.3f m; seed path %.2f ms, corridor %.3f ms\n",
-                  scene.name.c_str(), c.size(), res.corridor.iris_calls, res.seed_path.path.size(),
+                  scene.name.c_str(), args->method == "liu" ? "Liu et al. " : "", c.size(), res.corridor.iris_calls,
+                  args->method == "liu" ? "segment decompositions" : "IRIS calls", res.seed_path.path.size(),
                   res.seed_path.length(), c.overlap_radius.empty() ? 0.0 : min_r, res.timing.seed_path_ms,
                   res.timing.corridor_ms);
     }

@@ -18,7 +18,9 @@ CorridorPipelineResult buildCorridorForScene(const Scene& scene, const CorridorP
     return res;
   }
   auto t2 = clock::now();
-  res.corridor = polyFsGen(res.obstacles, res.seed_path.path, options.corridor, observer);
+  res.corridor = options.method == CorridorMethod::Liu
+                     ? liuCorridor(res.obstacles, res.seed_path.path, options.liu, observer)
+                     : polyFsGen(res.obstacles, res.seed_path.path, options.corridor, observer);
   res.timing.corridor_ms = std::chrono::duration<double, std::milli>(clock::now() - t2).count();
   if (!res.corridor.ok) {
     res.reason = "no corridor: " + res.corridor.reason;

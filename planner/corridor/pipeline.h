@@ -4,14 +4,20 @@
 #include <string>
 
 #include "planner/corridor/corridor_io.h"
+#include "planner/corridor/liu_corridor.h"
 #include "planner/corridor/poly_fs_gen.h"
 #include "planner/corridor/seed_path.h"
 
 namespace stride {
 
+/// Which corridor to build on the seed path: Algorithm 1 (IRIS, ours) or Liu et al. 2017 (the comparison, Fig. 4).
+enum class CorridorMethod { Iris, Liu };
+
 struct CorridorPipelineOptions {
   SeedPathOptions seed_path;
-  CorridorOptions corridor;
+  CorridorMethod method = CorridorMethod::Iris;
+  CorridorOptions corridor;  ///< Iris
+  LiuOptions liu;            ///< Liu
   InflateOptions inflate;
 };
 

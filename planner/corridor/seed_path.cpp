@@ -145,7 +145,7 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double clear
   const auto t0 = std::chrono::steady_clock::now();
   bool timed_out = false;
   int count = 0;
-  int budget = opt.iterations;
+  int budget = std::max(1, opt.iterations);
   auto makePtc = [&] {
     return ob::PlannerTerminationCondition([&] {
       if (++count > budget) return true;
@@ -158,7 +158,7 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double clear
   while (true) {
     planner->solve(makePtc());  // a fresh condition each round: OMPL latches a condition once it fired
     if (pdef->hasExactSolution() || timed_out || budget >= opt.max_iterations) break;
-    budget = std::min(opt.max_iterations, budget * 2);
+    budget = budget > opt.max_iterations / 2 ? opt.max_iterations : budget * 2;  // no overflow
     count = std::min(count, budget);
   }
   res.iterations = std::min(count, budget);
