@@ -23,26 +23,7 @@ constexpr int kW = 480, kH = 270;
 
 std::string sourcePath(const std::string& rel) { return std::string(STRIDE_SOURCE_DIR) + "/" + rel; }
 
-// Compares with the golden (or rewrites it when STRIDE_UPDATE_GOLDENS is set). Tolerances: a channel may differ
-// by 24/255 (antialiasing, rasterizer rounding), at most 0.5 % of the pixels may exceed that.
-void expectMatchesGolden(const Image& img, const std::string& name) {
-  const std::string golden = sourcePath("tests/golden/" + name + ".png");
-  if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
-    writePng(img, golden);
-    GTEST_SKIP() << "golden rewritten: " << golden;
-  }
-  ASSERT_TRUE(std::filesystem::exists(golden)) << "missing golden " << golden;
-  const Image ref = readPng(golden);
-  auto d = test::compareImages(img, ref, 24);
-  if (!d.same_size || d.fraction > 0.005) {
-    const std::string out = std::filesystem::current_path().string() + "/" + name;
-    writePng(img, out + ".actual.png");
-    if (d.same_size) writePng(d.diff, out + ".diff.png");
-    ADD_FAILURE() << name << ": " << (d.same_size ? "" : "size differs; ") << 100 * d.fraction
-                  << " % of pixels differ by more than 24 (limit 0.5 %), max channel difference " << d.max_channel_diff
-                  << "; wrote " << out << ".actual.png and .diff.png";
-  }
-}
+using test::expectMatchesGolden;
 
 struct Gl {
   OffscreenContext ctx{kW, kH};
