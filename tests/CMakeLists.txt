@@ -9,7 +9,8 @@ target_compile_definitions(stride_tests PRIVATE STRIDE_SAMPLE_MAPS="${STRIDE_SAM
                            STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(stride_tests stride)
-gtest_discover_tests(stride_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(stride_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
 
 if(STRIDE_FUZZ)
   add_subdirectory(fuzz)
