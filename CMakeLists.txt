@@ -40,6 +40,7 @@ find_package(GTest REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 
 add_subdirectory(planner)
+add_subdirectory(control)
 add_subdirectory(render)
 add_subdirectory(app)
 

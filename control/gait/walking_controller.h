@@ -1,0 +1,147 @@
+#pragma once
+// Digit's walking controller (paper Sec. IV-B): a gait state machine that turns the 3-D LIP plan into the tasks of
+// the weighted OSC-QP and solves it once per control tick (400 Hz by default).
+//
+//   Stand ──startWalking──► Shift (double support: the COM moves onto the LIP orbit of the first step)
+//        ──► Single (single support on one foot; the other swings to the MPC's foot placement u_k)
+//        ──touchdown──► Single on the other foot ... ──requestStop + touchdown──► Settle (double support, COM to
+//        the feet's midpoint) ──► Stand.
+//
+// Tasks (Psi_1..Psi_4 of Sec. IV-B): the COM on the LIP reference (1) about the stance foot, the torso upright
+// with the yaw (phi_st + phi_sw) / 2, the swing foot on a quintic to u_k with slerped orientation, centroidal
+// angular momentum damping, arm posture, torque effort. Constraints: the dynamics (16) with the stance foot,
+// the six loop closures and rigid leaf springs as holonomic rows, friction pyramids at the foot corners, torque
+// limits (osc_qp.h). The controller never reads or writes the simulation's mjData.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "control/digit/digit_index.h"
+#include "control/gait/lip_reference.h"
+#include "control/gait/swing_trajectory.h"
+#include "control/osc/osc_qp.h"
+#include "control/osc/whole_body.h"
+#include "control/qp/active_set_qp.h"
+#include "planner/lip/lip_model.h"
+#include "planner/mpc/mpc_params.h"
+
+namespace stride::control {
+
+struct TaskGains {
+  double kp = 0;  ///< 1/s^2
+  double kd = 0;  ///< 1/s
+};
+
+/// Gains and weights. Our tuning (the paper gives no values); each PD pair is critically damped or close to it
+/// (kd ~ 2 sqrt(kp)), and the weights follow the paper's priorities: LIP following (COM, torso, swing foot) >>
+/// arms > angular momentum > effort.
+struct WalkingParams {
+  LipParams lip;                    ///< H: COM height while walking; T: single-support duration
+  double swing_height = 0.08;       ///< m, apex of the swing foot above the straight line
+  double shift_duration = 0.8;      ///< s, double-support weight shift before the first step
+  double settle_duration = 1.0;     ///< s, double support from the last step to standing
+  double earliest_touchdown = 0.7;  ///< fraction of T after which swing-foot contact ends the step
+  double latest_touchdown = 1.15;   ///< fraction of T after which the step ends without contact
+  double landing_depth = 0.005;     ///< m, the swing target ends this far below the floor (a firm landing)
+  double friction = 0.6;            ///< pyramid coefficient; the model's foot/floor friction is 0.7
+  double min_corner_force = 2;      ///< N per foot corner in contact
+  TaskGains com{100, 20}, torso{200, 28}, swing{900, 60}, swing_rotation{400, 40}, arm{100, 20};
+  double angular_momentum_gain = 5;  ///< K_G of Psi_2, 1/s
+  double contact_damping = 20;       ///< 1/s, stance-foot velocity damping in the holonomic rows
+  double loop_kp = 400, loop_kd = 40;  ///< Baumgarte terms of the loop-closure rows
+  double spring_kd = 20;             ///< 1/s, the rigid-spring rows damp the spring velocity
+  double w_com = 100, w_torso = 30, w_swing = 100, w_swing_rotation = 10, w_angular_momentum = 0.3, w_arm = 3;
+  OscWeights effort;
+};
+
+enum class GaitPhase { Stand, Shift, Single, Settle };
+const char* toString(GaitPhase p);
+
+/// What one control tick produced.
+struct ControlTick {
+  Eigen::VectorXd ctrl;  ///< nu motor commands, tau / gear, within ctrlrange
+  Eigen::VectorXd tau;   ///< nu joint torques
+  qp::QpStatus status = qp::QpStatus::InvalidInput;
+  int iterations = 0;
+  double solve_us = 0;   ///< wall time of the QP solve
+  int saturated = 0;     ///< motors within 0.5 % of their torque limit
+  ComSample com_reference;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
+};
+
+class WalkingController {
+ public:
+  /// `m` and `index` must outlive the controller. Starts in Stand at the pose of the first update.
+  WalkingController(const mjModel* m, const DigitIndex& index, WalkingParams params = {});
+  ~WalkingController();
+
+  /// One tick at time t from the robot's qpos / qvel and whether each foot (digit::Side) touches the floor.
+  ControlTick update(double t, const double* qpos, const double* qvel, const std::array<bool, 2>& contact);
+
+  /// From Stand: weight shift, then the first step on `first_stance` (the other foot swings first).
+  void startWalking(Foot first_stance = Foot::Left);
+  /// At the next touchdown, settle to Stand instead of starting another step.
+  void requestStop() { stop_requested_ = true; }
+  /// The landing pose (world x, y, yaw) of the current swing foot: the MPC's C x_init + (u^x, u^y), theta + u^theta.
+  void setSwingTarget(const Eigen::Vector3d& xy_yaw);
+  /// Re-anchor the LIP reference on the robot's measured COM at the next tick (a new MPC solution arrived).
+  void reanchor() { reanchor_ = true; }
+
+  GaitPhase phase() const { return phase_; }
+  Foot stance() const { return stance_; }
+  Foot swing() const { return other(stance_); }
+  int steps() const { return steps_; }              ///< touchdowns so far
+  double stepStart() const { return step_start_; }  ///< s, start of the current single-support phase
+  /// True once per new single-support phase: the first tick of the step (the MPC should plan its landing).
+  bool takeStepStarted();
+
+  /// The measured LIP state [x, xd, y, yd, theta] (COM and stance heading) at the last update.
+  LipState measuredLipState() const;
+  /// x_init: the LIP state at the end of the current step predicted by (1) from the measured state about the
+  /// stance foot (in Shift: the state the shift ends in).
+  LipState predictStepEnd(double t) const;
+  /// World (x, y, yaw) of a foot's sole centre at the last update.
+  Eigen::Vector3d footPose(Foot f) const;
+  const Eigen::Vector3d& swingTarget() const { return swing_target_; }
+  const WalkingParams& params() const { return p_; }
+  /// The last QP solve: x = [vdot; tau; f; lambda] (layout of osc_qp.h), for diagnostics and tests.
+  const qp::QpSolution& lastSolution() const { return solution_; }
+
+ private:
+  int side(Foot f) const { return f == Foot::Left ? digit::kLeft : digit::kRight; }
+  void beginSingle(double t, Foot stance);
+  void beginSettle(double t);
+  void buildTasks(double t, OscQpInput& in, ComSample& com_ref);
+  void addContact(Foot f, OscQpInput& in) const;
+  void addHolonomicRows(OscQpInput& in) const;
+  Eigen::Vector3d lateralUnit() const;
+
+  const mjModel* m_;
+  const DigitIndex& idx_;
+  WalkingParams p_;
+  WholeBody wb_;
+  qp::ActiveSetQpSolver solver_;
+  qp::QpSolution solution_;
+  std::vector<int> hint_;
+  std::array<std::vector<Eigen::Vector3d>, 2> corners_;  // foot-box sole corners, foot body frame
+  Eigen::VectorXd arm_target_;                            // standing-pose angles of the 8 arm motors
+  double stand_com_height_ = 0.95;
+
+  GaitPhase phase_ = GaitPhase::Stand;
+  Foot stance_ = Foot::Left;
+  bool started_ = false, stop_requested_ = false, reanchor_ = false, step_started_ = false, initialized_ = false;
+  double t_ = 0, phase_start_ = 0, step_start_ = 0;
+  int steps_ = 0;
+  QuinticComPath ds_path_;
+  LipReference lip_ref_;
+  SwingTrajectory swing_;
+  Eigen::Vector3d swing_target_ = Eigen::Vector3d::Zero();
+  // Measured at the last update.
+  Eigen::Vector3d com_ = Eigen::Vector3d::Zero(), com_vel_ = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, 2> foot_pose_{};  // x, y, yaw of the sole centres
+};
+
+}  // namespace stride::control
