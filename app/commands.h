@@ -20,5 +20,6 @@ Runner addRun(CLI::App& app);
 Runner addBenchRender(CLI::App& bench);
 Runner addPlan(CLI::App& app);
 Runner addBenchMpc(CLI::App& bench);
+Runner addBenchQp(CLI::App& bench);
 
 }  // namespace stride::app

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   runners[bench_render] = addBenchRender(*bench_render);
   CLI::App* bench_mpc = bench->add_subcommand("mpc", "sequential MPC over a folder of maps (paper Fig. 5)");
   runners[bench_mpc] = addBenchMpc(*bench_mpc);
+  CLI::App* bench_qp = bench->add_subcommand("qp", "dense OSC-sized QP solver, warm and cold (400 Hz loop)");
+  runners[bench_qp] = addBenchQp(*bench_qp);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,10 +45,10 @@ struct WalkingParams {
   double settle_duration = 1.0;     ///< s, double support from the last step to standing
   double earliest_touchdown = 0.7;  ///< fraction of T after which swing-foot contact ends the step
   double latest_touchdown = 1.15;   ///< fraction of T after which the step ends without contact
-  double landing_depth = 0.005;     ///< m, the swing target ends this far below the floor (a firm landing)
+  double landing_depth = 0;         ///< m, the swing target ends this far below the floor (5 mm fell after 14 s)
   double friction = 0.6;            ///< pyramid coefficient; the model's foot/floor friction is 0.7
   double min_corner_force = 2;      ///< N per foot corner in contact
-  TaskGains com{100, 20}, torso{200, 28}, swing{900, 60}, swing_rotation{400, 40}, arm{100, 20};
+  TaskGains com{100, 20}, torso{200, 28}, swing{200, 28}, swing_rotation{100, 20}, arm{100, 20};
   double angular_momentum_gain = 5;  ///< K_G of Psi_2, 1/s
   double contact_damping = 20;       ///< 1/s, stance-foot velocity damping in the holonomic rows
   double loop_kp = 400, loop_kd = 40;  ///< Baumgarte terms of the loop-closure rows
