@@ -20,6 +20,7 @@ Runner addRun(CLI::App& app);
 Runner addBenchRender(CLI::App& bench);
 Runner addPlan(CLI::App& app);
 Runner addBenchMpc(CLI::App& bench);
+Runner addWalk(CLI::App& app);
 Runner addBenchQp(CLI::App& bench);
 
 }  // namespace stride::app

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   runners[gen] = addGenMaps(*gen);
   CLI::App* plan = app.add_subcommand("plan", "seed path, corridor and sequential MPC (LIP closed loop) for a scene");
   runners[plan] = addPlan(*plan);
+  CLI::App* walk = app.add_subcommand("walk", "Digit walks a velocity command (OSC-QP + LIP MPC, MuJoCo), headless");
+  runners[walk] = addWalk(*walk);
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (results go to docs/RESULTS.md)");
   bench->require_subcommand(1);
   CLI::App* bench_corridor = bench->add_subcommand("corridor", "corridor construction over a folder of maps");

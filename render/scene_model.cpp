@@ -115,9 +115,9 @@ SceneModel::SceneModel(const Scene& scene, const Corridor* corridor, const Scene
   }
   x << "<body name=\"robot\" mocap=\"true\" pos=\"" << scene.start.x() << " " << scene.start.y() << " 0\">"
     << "<geom type=\"sphere\" size=\"0.09\" pos=\"0 0 " << opt.com_height << "\" rgba=\"0.1 0.3 0.9 1\" contype=\"0\" "
-       "conaffinity=\"0\"/>"
+       "conaffinity=\"0\" group=\"" << kRobotMarkerGroup << "\"/>"
     << "<geom type=\"cylinder\" size=\"" << std::max(0.05, scene.robot_radius) << " 0.004\" pos=\"0 0 0.02\" "
-       "rgba=\"0.1 0.3 0.9 0.3\" contype=\"0\" conaffinity=\"0\"/></body>\n"
+       "rgba=\"0.1 0.3 0.9 0.3\" contype=\"0\" conaffinity=\"0\" group=\"" << kRobotMarkerGroup << "\"/></body>\n"
     << "</worldbody>\n</mujoco>\n";
   xml_ = x.str();
 

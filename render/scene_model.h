@@ -13,6 +13,9 @@
 
 namespace stride {
 
+/// Geom group of the robot marker (the LIP's sphere and disc): hidden when a robot model is drawn instead.
+inline constexpr int kRobotMarkerGroup = 3;
+
 /// The colour (rgb in 0..1) of corridor polytope H_index, as the model draws it (overlays use the same hues).
 void polytopeColor(int index, double& r, double& g, double& b);
 

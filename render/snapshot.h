@@ -40,6 +40,8 @@ struct FrameSnapshot {
   double t = 0;                         ///< s, scene time (moving obstacles are drawn at their pose at t)
   Vec2 com{0, 0};                       ///< robot COM (ground projection)
   bool show_robot = true;
+  /// qpos of the robot model given to FrameRenderer::setRobotModel (Digit); empty: the LIP marker is drawn.
+  std::vector<double> robot_qpos;
   bool has_stance = false;
   Vec2 stance_foot{0, 0};               ///< the leg line runs from the COM to here
   std::vector<Footprint> footsteps;     ///< executed and planned footprints

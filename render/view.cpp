@@ -49,6 +49,7 @@ FrameRenderer::FrameRenderer(SceneModel& model, int width, int height)
 }
 
 FrameRenderer::~FrameRenderer() {
+  if (robot_data_) mj_deleteData(robot_data_);
   mjr_freeContext(&con_);
   mjv_freeScene(&scn_);
 }
@@ -107,11 +108,24 @@ void FrameRenderer::addOverlays(const FrameSnapshot& snap) {
     addSegment(scn_, snap.com, 0.95, snap.stance_foot, 0.0, 0.02, leg_rgba);
 }
 
+void FrameRenderer::setRobotModel(const mjModel* robot) {
+  if (robot_data_) mj_deleteData(robot_data_);
+  robot_ = robot;
+  robot_data_ = robot ? mj_makeData(robot) : nullptr;
+}
+
 Image FrameRenderer::render(const FrameSnapshot& snap, const ViewOptions& options) {
   model_.update(snap.t, snap.com);
   model_.highlightPolytope(snap.active_polytope);
   setCamera(snap, options);
+  const bool draw_robot = robot_ && static_cast<int>(snap.robot_qpos.size()) == robot_->nq;
+  opt_.geomgroup[kRobotMarkerGroup] = draw_robot ? 0 : 1;
   mjv_updateScene(model_.model(), model_.data(), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
+  if (draw_robot) {
+    mju_copy(robot_data_->qpos, snap.robot_qpos.data(), robot_->nq);
+    mj_kinematics(robot_, robot_data_);
+    mjv_addGeoms(robot_, robot_data_, &opt_, nullptr, mjCAT_DYNAMIC, &scn_);
+  }
   addOverlays(snap);
   const mjrRect viewport{0, 0, width_, height_};
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);

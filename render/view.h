@@ -31,6 +31,9 @@ class FrameRenderer {
 
   /// Renders one frame into the offscreen buffer and reads it back.
   Image render(const FrameSnapshot& snapshot, const ViewOptions& options);
+  /// Draws this robot model (Digit), posed by FrameSnapshot::robot_qpos, in place of the scene's robot marker.
+  /// `robot` must outlive the renderer; its moving bodies' geoms are added to each frame (mjv_addGeoms).
+  void setRobotModel(const mjModel* robot);
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -43,6 +46,8 @@ class FrameRenderer {
   mjvCamera cam_;
   mjvOption opt_;
   mjrContext con_;
+  const mjModel* robot_ = nullptr;
+  mjData* robot_data_ = nullptr;  // the renderer's own copy, posed from the snapshot
 };
 
 }  // namespace stride

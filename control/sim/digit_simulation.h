@@ -65,6 +65,7 @@ class DigitSimulation {
   void requestStop() { controller_.requestStop(); }
 
   double time() const { return d_->time; }
+  const DigitModel& model() const { return model_; }
   const mjData* data() const { return d_.get(); }
   mjData* mutableData() { return d_.get(); }  ///< for disturbances (xfrc_applied) and moving obstacles (mocap)
   bool fell() const { return fell_; }

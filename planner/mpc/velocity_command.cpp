@@ -59,6 +59,14 @@ Eigen::Vector3d carrotAt(const VelocityCommand& cmd, const Eigen::Vector3d& star
   return p;
 }
 
+FootstepMpcOptions walkFootstepOptions() {
+  FootstepMpcOptions o;
+  o.mpc.W1.tail<2>() *= 50;
+  o.mpc.W2.tail<2>() *= 50;
+  o.mpc.delta_max = 0.14;
+  return o;
+}
+
 VelocityCommandMpc::VelocityCommandMpc(const VelocityCommand& cmd, const Eigen::Vector3d& start,
                                        FootstepMpcOptions options)
     : cmd_(cmd), start_(start), opt_(options), lip_(discretize(options.lip)) {

@@ -31,8 +31,15 @@ struct FootstepMpcOptions {
   double free_half_size = 25;
   /// The waypoint leads the carrot's position at t_init by this many steps of T. A far waypoint makes the N-step
   /// plan accelerate as hard as (5) allows; one step keeps the plan near the commanded speed.
-  double lead_steps = 1;
+  double lead_steps = 2;
 };
+
+/// The options `stride walk` uses with Digit: the paper's MPC parameters except (a) the velocity weights of (13)
+/// and (14) raised 50-fold, which damps the N = 3 plan's alternating fast/slow steps that Digit could not realize
+/// (with the paper-like weights the closed loop fell within 3-6 s; with x20 at 0.2 m/s it walked 10 s, x50 30 s at
+/// 0.3 m/s, measured with the walking controller, docs/control.md), and (b) delta_max = 0.14 m per step (0.4 m/s),
+/// so a 0.3 m/s command does not sit on the travel bound (5) where every disturbance made the program infeasible.
+FootstepMpcOptions walkFootstepOptions();
 
 /// The MPC as a footstep source for a walking robot: given the LIP state predicted at the start of the next step
 /// (x_init) and the foot that step places, the landing (x, y, yaw) of that foot = C x_init + (u^x, u^y),

@@ -1,0 +1,200 @@
+// stride walk [--cmd forward:0.3|turn:0.3|arc:0.3,0.2] [--duration S] [--video walk.mp4] [-o report.json]
+// Digit walks from standing under the weighted OSC-QP, with footsteps from the velocity-command LIP MPC (no map),
+// then stops and settles; MuJoCo at 2 kHz, QP at 400 Hz, MPC at 15 Hz by default (paper Sec. IV-V).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "app/size_option.h"
+#include "app/stats.h"
+#include "control/sim/digit_simulation.h"
+#include "planner/core/atomic_file.h"
+#include "planner/core/progress.h"
+#include "planner/mpc/velocity_command.h"
+#include "render/digit_snapshot.h"
+#include "render/offscreen_context.h"
+#include "render/video_encoder.h"
+#include "render/view.h"
+
+namespace stride::app {
+namespace {
+
+nlohmann::json axes(const Eigen::Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
+
+nlohmann::json percentiles(const std::vector<double>& v) {
+  return {{"p50", quantile(v, 0.5)}, {"p90", quantile(v, 0.9)}, {"p99", quantile(v, 0.99)},
+          {"max", quantile(v, 1.0)}, {"count", v.size()}};
+}
+
+/// A scene with no obstacles around the commanded path, for the renderer's ground and camera.
+Scene walkScene(const VelocityCommand& cmd, double duration) {
+  Scene s;
+  s.name = "walk";
+  Box2 box{{-1, -1}, {1, 1}};
+  for (double t = 0; t <= duration; t += 0.5) {
+    const Eigen::Vector3d p = carrotAt(cmd, Eigen::Vector3d::Zero(), t);
+    box.min = Vec2(std::min(box.min.x(), p.x() - 1.5), std::min(box.min.y(), p.y() - 1.5));
+    box.max = Vec2(std::max(box.max.x(), p.x() + 1.5), std::max(box.max.y(), p.y() + 1.5));
+  }
+  s.workspace = box;
+  s.start = Vec2(0, 0);
+  const Eigen::Vector3d end = carrotAt(cmd, Eigen::Vector3d::Zero(), duration + 5);
+  s.goal = Vec2(end.x(), end.y());
+  return s;
+}
+
+}  // namespace
+
+Runner addWalk(CLI::App& cmd) {
+  struct Args {
+    std::string command = "forward:0.3", video, png, report, model, size = "1280x720", solver = "fast";
+    double duration = 30, qp_rate = 400, mpc_rate = 15, settle = 2.0, png_at = -1;
+    int fps = 30;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd.add_option("--cmd", args->command, "forward:V | turn:W | arc:V,W (m/s, rad/s)");
+  cmd.add_option("--duration", args->duration, "s of walking (after 0.5 s of standing), then stop")
+      ->check(CLI::Range(0.0, 3600.0));
+  cmd.add_option("--video", args->video, "output MP4 (H.264), follow camera");
+  cmd.add_option("--png-at", args->png_at, "also write the frame at this simulated time (s) ...");
+  cmd.add_option("--png", args->png, "... to this PNG");
+  cmd.add_option("--fps", args->fps, "video frames per second")->check(CLI::Range(1, 120));
+  cmd.add_option("--size", args->size, "video frame size WxH (even)");
+  cmd.add_option("-o,--report", args->report, "report JSON (sc-walk-report/1)");
+  cmd.add_option("--model", args->model, "Digit MJCF (default: assets/digit/digit.xml)");
+  cmd.add_option("--qp-rate", args->qp_rate, "OSC-QP rate, Hz")->check(CLI::Range(50.0, 2000.0));
+  cmd.add_option("--mpc-rate", args->mpc_rate, "MPC re-solves per second within a step, Hz")
+      ->check(CLI::Range(1.0, 400.0));
+  cmd.add_option("--solver", args->solver, "MPC solver: fast | ipopt");
+  cmd.add_option("--settle", args->settle, "s simulated after the stop request")->check(CLI::Range(0.0, 60.0));
+  cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
+  return [args]() {
+    const VelocityCommand vc = parseVelocityCommand(args->command);
+    const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
+    control::WalkingParams walking;
+    FootstepMpcOptions fo = walkFootstepOptions();
+    fo.lip = walking.lip;
+    fo.solver = parseSolverOption(args->solver);
+    auto mpc = std::make_shared<VelocityCommandMpc>(vc, Eigen::Vector3d::Zero(), fo);
+    control::FootstepSource footsteps = [mpc](const LipState& x, Foot f, int step, double t_init,
+                                              double* ms) -> std::optional<Eigen::Vector3d> {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = mpc->plan(x, f, step, t_init);
+      *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (!r) return std::nullopt;
+      return r->landing;
+    };
+    control::DigitSimOptions so;
+    so.qp_rate = args->qp_rate;
+    so.mpc_rate = args->mpc_rate;
+    control::DigitSimulation sim(model, walking, so, footsteps);
+
+    // Optional video through the one render path; the Digit model replaces the LIP marker.
+    std::unique_ptr<OffscreenContext> gl;
+    std::unique_ptr<SceneModel> scene_model;
+    std::unique_ptr<FrameRenderer> renderer;
+    std::unique_ptr<VideoEncoder> encoder;
+    ViewOptions view;
+    view.camera = CameraPreset::Follow;
+    view.chart = true;
+    const Scene scene = walkScene(vc, args->duration);
+    if (args->png.empty() != (args->png_at < 0)) throw InputError("", "--png", "--png and --png-at go together");
+    const auto [w, h] = parseSize(args->size);
+    if (!args->video.empty() || !args->png.empty()) {
+      gl = std::make_unique<OffscreenContext>(w, h);
+      SceneModelOptions mopt;
+      mopt.offscreen_width = w, mopt.offscreen_height = h;
+      scene_model = std::make_unique<SceneModel>(scene, nullptr, mopt);
+      renderer = std::make_unique<FrameRenderer>(*scene_model, w, h);
+      renderer->setRobotModel(model.model());
+    }
+    if (!args->video.empty()) {
+      VideoOptions vopt;
+      vopt.fps = args->fps;
+      encoder = std::make_unique<VideoEncoder>(args->video, w, h, vopt);
+    }
+
+    const double t_stop = so.stand_time + args->duration, t_end = t_stop + args->settle;
+    const double dt = model.model()->opt.timestep;
+    Progress progress("walk: sim steps", static_cast<size_t>(std::ceil(t_end / dt)), args->quiet);
+    const auto wall0 = std::chrono::steady_clock::now();
+    double next_frame = 0, render_s = 0, fall_time = -1;
+    bool stop_requested = false;
+    Eigen::Vector3d start_com = Eigen::Vector3d::Zero();
+    double path = 0;
+    Eigen::Vector3d last_com = Eigen::Vector3d::Zero();
+    while (sim.time() < t_end) {
+      sim.step();
+      progress.advance();
+      const Eigen::Vector3d com = sim.lastTick().com;
+      if (sim.time() <= so.stand_time) start_com = last_com = com;
+      path += (com - last_com).head<2>().norm();
+      last_com = com;
+      if (!stop_requested && sim.time() >= t_stop) {
+        sim.requestStop();
+        stop_requested = true;
+      }
+      if (encoder && sim.time() >= next_frame) {
+        const auto r0 = std::chrono::steady_clock::now();
+        encoder->addFrame(renderer->render(digitSnapshot(sim, "walk " + args->command), view));
+        render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+        next_frame += 1.0 / args->fps;
+      }
+      if (!args->png.empty() && args->png_at >= 0 && sim.time() >= args->png_at) {
+        writePng(renderer->render(digitSnapshot(sim, "walk " + args->command), view), args->png);
+        args->png_at = -1;
+      }
+      if (sim.fell()) {
+        fall_time = sim.time();
+        break;
+      }
+    }
+    progress.finish();
+    if (encoder) encoder->finish();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - render_s;
+    const control::DigitRunMetrics& m = sim.metrics();
+    const double distance = (last_com - start_com).head<2>().norm();
+
+    nlohmann::json rep;
+    rep["format"] = "sc-walk-report/1";
+    rep["command"] = args->command;
+    rep["model"] = model.source();
+    rep["fell"] = sim.fell();
+    rep["fall_time"] = fall_time;
+    rep["stood_at_end"] = !sim.fell() && sim.controller().phase() == control::GaitPhase::Stand;
+    rep["simulated_time"] = sim.time();
+    rep["steps"] = sim.controller().steps();
+    rep["distance"] = distance;
+    rep["path_length"] = path;
+    rep["max_tracking_error"] = m.max_error;
+    rep["rms_tracking_error"] = m.rmsError();
+    rep["max_tracking_error_axis"] = axes(m.max_error_axis);
+    rep["rms_tracking_error_axis"] = axes(m.rmsErrorAxis());
+    rep["torque_saturation_ticks"] = m.saturated_ticks;
+    nlohmann::json sat = nlohmann::json::object();
+    for (int a = 0; a < model.model()->nu; ++a)
+      if (m.saturated_per_motor[a] > 0) sat[digit::motorName(a)] = m.saturated_per_motor[a];
+    rep["torque_saturation_per_motor"] = sat;
+    rep["qp_failures"] = m.qp_failures;
+    rep["qp_solve_us"] = percentiles(m.qp_us);
+    rep["mpc_failures"] = m.mpc_failures;
+    rep["mpc_solve_ms"] = percentiles(m.mpc_ms);
+    rep["real_time_factor"] = wall > 0 ? sim.time() / wall : 0;
+    rep["rates_hz"] = {{"sim", 1.0 / dt}, {"qp", so.qp_rate}, {"mpc", so.mpc_rate}};
+    if (!args->report.empty()) writeFileAtomic(args->report, rep.dump(2) + "\n");
+    if (!args->quiet)
+      std::printf("walk %s: %s after %.2f s, %d steps, %.2f m; tracking error max %.1f mm rms %.1f mm; QP p50 %.0f us "
+                  "p99 %.0f us; MPC p50 %.2f ms; %.2fx real time\n",
+                  args->command.c_str(), sim.fell() ? "FELL" : "no fall", sim.time(), sim.controller().steps(),
+                  distance, 1000 * m.max_error, 1000 * m.rmsError(), quantile(m.qp_us, 0.5),
+                  quantile(m.qp_us, 0.99), quantile(m.mpc_ms, 0.5), rep["real_time_factor"].get<double>());
+    return static_cast<int>(sim.fell() ? kNoResult : kOk);
+  };
+}
+
+}  // namespace stride::app
