@@ -19,6 +19,8 @@ PACKAGES=(
   libpng-dev               # PNG output
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # MP4 (H.264) output
   libplplot-dev            # Fig. 4 bar chart (stride bench corridor --png)
+  libglfw3-dev libimgui-dev   # stride gui: window and input (GLFW), panels (Dear ImGui 1.86 + its GLFW/OpenGL3 backends)
+  xvfb xauth               # stride gui under a virtual X display (xvfb-run) for the GUI tests
 )
 
 SUDO=""

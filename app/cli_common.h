@@ -30,9 +30,11 @@ inline SolverKind parseSolverOption(const std::string& s) {
 /// Seed path and corridor for the scene read from `scene_path`; on failure prints the reason and returns nullopt
 /// (the caller exits with code 3).
 inline std::optional<CorridorPipelineResult> corridorOrReport(const Scene& scene, const std::string& scene_path,
-                                                              unsigned seed) {
+                                                              unsigned seed,
+                                                              CorridorMethod method = CorridorMethod::Iris) {
   CorridorPipelineOptions opt;
   opt.seed_path.seed = seed;
+  opt.method = method;
   auto res = buildCorridorForScene(scene, opt);
   if (!res.ok) {
     std::fprintf(stderr, "%s: %s\n", scene_path.c_str(), res.reason.c_str());

@@ -1,10 +1,13 @@
-// stride run SCENE.json [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow] [--png-at T out.png]
-// The closed loop of `stride plan` (the LIP is the robot), rendered headless and encoded to H.264 MP4.
+// stride run SCENE.json [--robot lip|digit] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow]
+//                       [--png-at T --png out.png] [-o report.json] [--plots PREFIX] [--corridor-method iris|liu]
+// The closed loop of `stride plan` with the LIP as the robot, or Digit in MuJoCo walking the same corridor
+// (run_digit.h), rendered headless and encoded to H.264 MP4.
 #include <chrono>
 #include <cstdio>
 
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "app/run_digit.h"
 #include "render/lip_snapshot.h"
 #include "app/size_option.h"
 #include "app/stats.h"
@@ -19,7 +22,8 @@ namespace stride::app {
 
 Runner addRun(CLI::App& cmd) {
   struct Args {
-    std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast";
+    std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot = "lip";
+    std::string report, plots, model, corridor_method = "iris";
     int fps = 30;
     double png_at = -1;
     unsigned seed = 1;
@@ -36,6 +40,11 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--png", args->png, "... to this PNG");
   cmd.add_option("--seed", args->seed, "RRT* random seed");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
+  cmd.add_option("--robot", args->robot, "lip (the LIP plan, default) | digit (Digit in MuJoCo, OSC-QP)");
+  cmd.add_option("-o,--report", args->report, "digit: report JSON (sc-run-report/1)");
+  cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv");
+  cmd.add_option("--model", args->model, "digit: the Digit MJCF (default assets/digit/digit.xml)");
+  cmd.add_option("--corridor-method", args->corridor_method, "iris (Algorithm 1, default) | liu (Liu et al. 2017)");
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
@@ -44,10 +53,23 @@ Runner addRun(CLI::App& cmd) {
     view.chart = true;  // tracking-error strip chart
     SequentialMpcOptions opt;
     opt.solver = parseSolverOption(args->solver);
-    if (args->video.empty() && args->png.empty()) throw InputError("", "--video", "nothing to write: give --video and/or --png");
-    auto cres = corridorOrReport(scene, args->scene, args->seed);
+    if (args->robot != "lip" && args->robot != "digit")
+      throw InputError("", "--robot", "'" + args->robot + "': expected lip or digit");
+    if (args->corridor_method != "iris" && args->corridor_method != "liu")
+      throw InputError("", "--corridor-method", "'" + args->corridor_method + "': expected iris or liu");
+    const bool digit = args->robot == "digit";
+    if (!digit && args->video.empty() && args->png.empty())
+      throw InputError("", "--video", "nothing to write: give --video and/or --png");
+    auto cres = corridorOrReport(scene, args->scene, args->seed,
+                                 args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
+    if (digit) {
+      DigitRunArgs d;
+      d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
+      d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
+      return runDigitScene(scene, corridor, d);
+    }
     const auto wall0 = std::chrono::steady_clock::now();
     PlanResult plan = runSequentialMpc(scene, corridor, opt);
 

@@ -22,5 +22,6 @@ Runner addPlan(CLI::App& app);
 Runner addBenchMpc(CLI::App& bench);
 Runner addWalk(CLI::App& app);
 Runner addBenchQp(CLI::App& bench);
+Runner addGui(CLI::App& app);
 
 }  // namespace stride::app

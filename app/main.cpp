@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   runners[plan] = addPlan(*plan);
   CLI::App* walk = app.add_subcommand("walk", "Digit walks a velocity command (OSC-QP + LIP MPC, MuJoCo), headless");
   runners[walk] = addWalk(*walk);
+  CLI::App* gui = app.add_subcommand("gui", "the interactive GUI: edit scenes, step through the corridor, run (GLFW)");
+  runners[gui] = addGui(*gui);
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (results go to docs/RESULTS.md)");
   bench->require_subcommand(1);
   CLI::App* bench_corridor = bench->add_subcommand("corridor", "corridor construction over a folder of maps");

@@ -54,13 +54,17 @@ FrameRenderer::~FrameRenderer() {
   mjv_freeScene(&scn_);
 }
 
-void FrameRenderer::setCamera(const FrameSnapshot& snap, const ViewOptions& options) {
+void FrameRenderer::setCamera(const FrameSnapshot& snap, const ViewOptions& options, double aspect) {
   const Scene& s = model_.scene();
   cam_.type = mjCAMERA_FREE;
-  if (options.camera == CameraPreset::Top) {
+  if (options.orbit) {
+    for (int i = 0; i < 3; ++i) cam_.lookat[i] = options.orbit->lookat[i];
+    cam_.distance = options.orbit->distance;
+    cam_.azimuth = options.orbit->azimuth;
+    cam_.elevation = options.orbit->elevation;
+  } else if (options.camera == CameraPreset::Top) {
     const Vec2 c = 0.5 * (s.workspace.min + s.workspace.max);
     const double fovy = model_.model()->vis.global.fovy * M_PI / 180.0;
-    const double aspect = static_cast<double>(width_) / height_;
     const double need_h = std::max(s.workspace.size().y(), s.workspace.size().x() / aspect) * 1.06;
     cam_.lookat[0] = c.x(), cam_.lookat[1] = c.y(), cam_.lookat[2] = 0;
     cam_.distance = 0.5 * need_h / std::tan(fovy / 2);
@@ -114,10 +118,51 @@ void FrameRenderer::setRobotModel(const mjModel* robot) {
   robot_data_ = robot ? mj_makeData(robot) : nullptr;
 }
 
+OrbitCamera FrameRenderer::lastCamera() const {
+  OrbitCamera c;
+  for (int i = 0; i < 3; ++i) c.lookat[i] = cam_.lookat[i];
+  c.distance = cam_.distance;
+  c.azimuth = cam_.azimuth;
+  c.elevation = cam_.elevation;
+  return c;
+}
+
 Image FrameRenderer::render(const FrameSnapshot& snap, const ViewOptions& options) {
+  const mjrRect viewport{0, 0, width_, height_};
+  draw(snap, options, viewport, mjFB_OFFSCREEN);
+  Image img;
+  img.width = width_;
+  img.height = height_;
+  img.rgb.resize(static_cast<size_t>(width_) * height_ * 3);
+  std::vector<unsigned char> raw(img.rgb.size());
+  mjr_readPixels(raw.data(), nullptr, viewport, &con_);
+  for (int y = 0; y < height_; ++y)  // OpenGL rows are bottom-up
+    std::copy_n(raw.data() + static_cast<size_t>(height_ - 1 - y) * width_ * 3, width_ * 3, img.pixel(0, y));
+  return img;
+}
+
+void FrameRenderer::renderToWindow(const FrameSnapshot& snap, const ViewOptions& options, const mjrRect& viewport) {
+  draw(snap, options, viewport, mjFB_WINDOW);
+}
+
+Image FrameRenderer::readWindow(const mjrRect& rect) {
+  mjr_setBuffer(mjFB_WINDOW, &con_);
+  Image img;
+  img.width = rect.width;
+  img.height = rect.height;
+  img.rgb.resize(static_cast<size_t>(rect.width) * rect.height * 3);
+  std::vector<unsigned char> raw(img.rgb.size());
+  mjr_readPixels(raw.data(), nullptr, rect, &con_);
+  for (int y = 0; y < rect.height; ++y)  // OpenGL rows are bottom-up
+    std::copy_n(raw.data() + static_cast<size_t>(rect.height - 1 - y) * rect.width * 3, rect.width * 3,
+                img.pixel(0, y));
+  return img;
+}
+
+void FrameRenderer::draw(const FrameSnapshot& snap, const ViewOptions& options, const mjrRect& viewport, int buffer) {
   model_.update(snap.t, snap.com);
   model_.highlightPolytope(snap.active_polytope);
-  setCamera(snap, options);
+  setCamera(snap, options, static_cast<double>(viewport.width) / viewport.height);
   const bool draw_robot = robot_ && static_cast<int>(snap.robot_qpos.size()) == robot_->nq;
   opt_.geomgroup[kRobotMarkerGroup] = draw_robot ? 0 : 1;
   mjv_updateScene(model_.model(), model_.data(), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
@@ -127,8 +172,7 @@ Image FrameRenderer::render(const FrameSnapshot& snap, const ViewOptions& option
     mjv_addGeoms(robot_, robot_data_, &opt_, nullptr, mjCAT_DYNAMIC, &scn_);
   }
   addOverlays(snap);
-  const mjrRect viewport{0, 0, width_, height_};
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  mjr_setBuffer(buffer, &con_);
   mjr_render(viewport, &scn_, &con_);
   if (options.hud && !snap.hud_left.empty()) {
     std::string l, r;
@@ -154,18 +198,10 @@ Image FrameRenderer::render(const FrameSnapshot& snap, const ViewOptions& option
     fig.linepnt[0] = n;
     fig.range[1][0] = 0, fig.range[1][1] = 0.05;
     fig.flg_extend = 1;
-    const mjrRect chart{width_ - width_ / 3 - 10, 10, width_ / 3, height_ / 4};
+    const int w = viewport.width, h = viewport.height;
+    const mjrRect chart{viewport.left + w - w / 3 - 10, viewport.bottom + 10, w / 3, h / 4};
     mjr_figure(chart, &fig, &con_);
   }
-  Image img;
-  img.width = width_;
-  img.height = height_;
-  img.rgb.resize(static_cast<size_t>(width_) * height_ * 3);
-  std::vector<unsigned char> raw(img.rgb.size());
-  mjr_readPixels(raw.data(), nullptr, viewport, &con_);
-  for (int y = 0; y < height_; ++y)  // OpenGL rows are bottom-up
-    std::copy_n(raw.data() + static_cast<size_t>(height_ - 1 - y) * width_ * 3, width_ * 3, img.pixel(0, y));
-  return img;
 }
 
 }  // namespace stride

@@ -1,9 +1,11 @@
 #pragma once
-// Renders frames of a SceneModel with overlays from a FrameSnapshot, through MuJoCo's renderer into its offscreen
-// buffer. Needs a current OpenGL context (OffscreenContext headless; the GUI's window otherwise): one render path
-// for both.
+// Renders frames of a SceneModel with overlays from a FrameSnapshot, through MuJoCo's renderer: into its offscreen
+// buffer with read-back (headless, `render`), or into the current window's framebuffer (the GUI,
+// `renderToWindow`). Needs a current OpenGL context (OffscreenContext headless; the GUI's GLFW window otherwise): one
+// render path for both.
 #include <mujoco/mujoco.h>
 
+#include <optional>
 #include <string>
 
 #include "render/image.h"
@@ -15,8 +17,18 @@ namespace stride {
 enum class CameraPreset { Top, Follow };
 CameraPreset cameraFromString(const std::string& s);  ///< "top" | "follow"; throws std::invalid_argument
 
+/// MuJoCo's free camera: it looks at `lookat` from `distance` m, along the horizontal direction `azimuth` (deg,
+/// from +x) tilted by `elevation` (deg, negative looks down). The GUI's mouse orbit/pan/zoom moves it.
+struct OrbitCamera {
+  double lookat[3] = {0, 0, 0};
+  double distance = 10;
+  double azimuth = 90;
+  double elevation = -90;
+};
+
 struct ViewOptions {
   CameraPreset camera = CameraPreset::Top;
+  std::optional<OrbitCamera> orbit;  ///< when set, replaces the `camera` preset (none by default)
   bool hud = true;           ///< text overlay (mjr_overlay)
   bool chart = false;        ///< tracking-error strip chart (mjr_figure)
   double follow_distance = 5.0;  ///< m
@@ -31,6 +43,13 @@ class FrameRenderer {
 
   /// Renders one frame into the offscreen buffer and reads it back.
   Image render(const FrameSnapshot& snapshot, const ViewOptions& options);
+  /// Renders one frame into the current window's framebuffer (mjFB_WINDOW) inside `viewport` (pixels, origin at
+  /// the bottom left), without read-back: the GUI's view. The viewport may be larger than the offscreen buffer.
+  void renderToWindow(const FrameSnapshot& snapshot, const ViewOptions& options, const mjrRect& viewport);
+  /// Reads `rect` of the window's framebuffer back (top row first), e.g. for a screenshot of the whole GUI.
+  Image readWindow(const mjrRect& rect);
+  /// The camera of the last frame rendered (the start of a mouse orbit, and for turning pixels into ground points).
+  OrbitCamera lastCamera() const;
   /// Draws this robot model (Digit), posed by FrameSnapshot::robot_qpos, in place of the scene's robot marker.
   /// `robot` must outlive the renderer; its moving bodies' geoms are added to each frame (mjv_addGeoms).
   void setRobotModel(const mjModel* robot);
@@ -38,7 +57,8 @@ class FrameRenderer {
   int height() const { return height_; }
 
  private:
-  void setCamera(const FrameSnapshot& snap, const ViewOptions& options);
+  void setCamera(const FrameSnapshot& snap, const ViewOptions& options, double aspect);
+  void draw(const FrameSnapshot& snap, const ViewOptions& options, const mjrRect& viewport, int buffer);
   void addOverlays(const FrameSnapshot& snap);
   SceneModel& model_;
   int width_, height_;

@@ -74,7 +74,8 @@ struct ControlTick {
 
 class WalkingController {
  public:
-  /// `m` and `index` must outlive the controller. Starts in Stand at the pose of the first update.
+  /// `m` and `index` must outlive the controller. Starts in Stand: from the first update on, the COM moves over the
+  /// midpoint of the sole centres (a settle path of settle_duration) at the height it had then.
   WalkingController(const mjModel* m, const DigitIndex& index, WalkingParams params = {});
   ~WalkingController();
 

@@ -65,10 +65,13 @@ qp::DenseQpProblem buildOscQp(const OscQpInput& in) {
   col = L.force();
   for (const OscContact& c : in.contacts) {
     for (size_t k = 0; k < c.point_J.size(); ++k, col += 3) {
-      // |f_x| <= mu f_z and |f_y| <= mu f_z (flat ground, world z up).
-      for (int axis = 0; axis < 2; ++axis)
-        for (double sign : {1.0, -1.0}) {
-          p.A_in(row, col + axis) = sign;
+      // +-f_x +- f_y <= mu f_z (flat ground, world z up): the 4-edge pyramid inscribed in the friction cone, the
+      // shape of MuJoCo's own pyramidal cone (edges along +-x, +-y), so with mu below the model's friction the QP
+      // never asks for a force the simulation cannot deliver.
+      for (double sx : {1.0, -1.0})
+        for (double sy : {1.0, -1.0}) {
+          p.A_in(row, col) = sx;
+          p.A_in(row, col + 1) = sy;
           p.A_in(row, col + 2) = -c.mu;
           ++row;
         }

@@ -1,5 +1,7 @@
 #include "planner/mpc/sequential_mpc.h"
 
+#include "planner/mpc/corridor_mpc.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -45,14 +47,10 @@ int containingPolytope(const Corridor& c, const Vec2& y) {
 }
 
 PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt) {
-  validate(opt.mpc);
-  if (corridor.empty()) throw std::invalid_argument("sequential MPC: the corridor is empty (no polytopes)");
-  if (static_cast<int>(corridor.waypoints.size()) != corridor.size())
-    throw std::invalid_argument("sequential MPC: the corridor needs one waypoint per polytope");
+  CorridorMpc mpc(scene, corridor, opt);
   const LipDiscrete lip = discretize(opt.lip);
   const double T = opt.lip.T;
-  const int M = corridor.size();
-  const Vec2 goal = corridor.waypoints.back();
+  const Vec2 goal = mpc.goal();
 
   double path_length = 0;
   for (size_t j = 1; j < corridor.seed_path.size(); ++j)
@@ -65,16 +63,14 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
   x << scene.start.x(), 0, scene.start.y(), 0, 0;
   x(4) = desiredHeading(x, corridor.waypoints[0]);
   Foot foot = opt.first_foot;
-  int i = 0;
-  Eigen::VectorXd shifted;  // previous plan shifted by one step
   double best = 1e300;
   int best_k = 0, best_i = 0;
   out.status = PlanStatus::Stuck;
   out.reason = "step bound reached";
   for (int k = 0; k < max_steps; ++k) {
     const Vec2 y = outputOf(x);
-    while (i + 1 < M && corridor.polytopes[i + 1].polytope.contains(y, 0.0)) ++i;  // MPC(i) -> MPC(i+1)
-    if (i == M - 1 && (y - goal).norm() <= opt.goal_tolerance) {
+    const int i = mpc.advance(y);  // MPC(i) -> MPC(i+1)
+    if (mpc.atGoal(y)) {
       out.status = PlanStatus::Reached;
       out.reason.clear();
       break;
@@ -88,27 +84,8 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
       break;
     }
     const double t = k * T;
-    MpcInstance inst;
-    inst.x0 = x;
-    inst.first_foot = foot;
-    inst.polytope = corridor.polytopes[i].polytope;
-    inst.waypoint = corridor.waypoints[i];
-    for (const MovingObstacle& o : scene.moving_obstacles) {
-      if ((o.poseAt(t).center - y).norm() > opt.mpc.moving_inclusion_distance) continue;
-      std::vector<BarrierEllipse> traj;
-      for (int q = 0; q <= opt.mpc.N; ++q) traj.push_back(barrierAt(o, scene.robot_radius, t + q * T));
-      inst.moving.push_back(std::move(traj));
-      const int S = opt.mpc.continuous_safety_samples;
-      if (S > 0) {
-        std::vector<BarrierEllipse> mid;
-        for (int q = 0; q < opt.mpc.N; ++q)
-          for (int s = 1; s <= S; ++s)
-            mid.push_back(barrierAt(o, scene.robot_radius, t + q * T + T * s / (S + 1)));
-        inst.moving_between.push_back(std::move(mid));
-      }
-    }
-    if (opt.on_instance) opt.on_instance(inst, shifted);
-    StepSolve s = solveWithRecovery(inst, lip, opt.mpc, opt.solver, opt.solve, shifted);
+    const CorridorMpc::Solve cs = mpc.solve(x, foot, t, true);
+    const StepSolve& s = cs.step;
     PlanStep st;
     st.k = k;
     st.t = t;
@@ -138,7 +115,6 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
       }
     }
     out.steps.push_back(st);
-    shifted = shiftPlan(s.plan, x(4));
     LipState next = lip.A * x + lip.B * st.u;  // (3)
     out.distance += (outputOf(next) - y).norm();
     x = next;

@@ -24,6 +24,10 @@ struct SequentialMpcOptions {
   int stuck_steps = 100;
   /// Step bound; 0 means 3 x (seed path length / delta_max) + 200.
   int max_steps = 0;
+  /// m. 0: the cost's waypoint is w_{i+1}, as in the paper. > 0: the point toward w_{i+1} at most this far from the
+  /// output C x. Digit needs it (docs/control.md): with a waypoint metres away the N-step plan lunges (feet 0.2 m
+  /// behind, then far ahead of the COM) and Digit fell within seconds.
+  double waypoint_lead = 0;
   /// Called with every MPC instance and its warm start before it is solved (solver comparisons, benchmarks).
   std::function<void(const MpcInstance&, const Eigen::VectorXd& warm)> on_instance;
 };

@@ -1,0 +1,295 @@
+#include "app/gui/gui_app.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "app/gui/view_camera.h"
+#include "planner/core/input_error.h"
+#include "render/image.h"
+
+namespace stride::gui {
+namespace {
+
+/// Frames drawn before a screenshot may be taken (ImGui lays its windows out over the first frames).
+constexpr int kWarmupFrames = 3;
+/// The MuJoCo offscreen buffer is unused by the window view; keep it small.
+constexpr int kOffscreenW = 320, kOffscreenH = 180;
+
+const std::array<float, 4> kSelectedRgba{1.0f, 0.85f, 0.1f, 1.0f};
+const std::array<float, 4> kDragRgba{1.0f, 0.85f, 0.1f, 0.5f};
+
+OverlayPolyline outline(const std::vector<Vec2>& pts, const std::array<float, 4>& rgba, const std::string& tag) {
+  OverlayPolyline pl;
+  pl.points = pts;
+  pl.closed = true;
+  pl.rgba = rgba;
+  pl.width = 0.03;
+  pl.z = 0.82;  // just above the 0.8 m obstacle prisms
+  pl.tag = tag;
+  return pl;
+}
+
+}  // namespace
+
+GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
+  if (!options.script.empty()) script_ = loadScript(options.script);  // errors before any window opens
+  if (!options.scene.empty()) doc_.open(options.scene);
+  path_field_ = doc_.path().empty() ? "scene.json" : doc_.path();
+  if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (is there a display? try xvfb-run)");
+  glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 0);
+  window_ = glfwCreateWindow(options.width, options.height, "stride", nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw std::runtime_error("GLFW: cannot open a window with an OpenGL context");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(options.script.empty() ? 1 : 0);  // scripts run as fast as they render
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0;
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init(nullptr);
+}
+
+GuiApp::~GuiApp() {
+  renderer_.reset();
+  model_.reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+int GuiApp::run() {
+  while (!quit_) {
+    if (glfwWindowShouldClose(window_)) {
+      if (doc_.dirty() && script_.empty() && !pending_quit_) {
+        glfwSetWindowShouldClose(window_, GLFW_FALSE);
+        pending_quit_ = true;
+        open_discard_popup_ = true;
+      } else {
+        break;
+      }
+    }
+    frame();
+  }
+  return 0;
+}
+
+mjrRect GuiApp::viewport() const {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  return mjrRect{kPanelWidth, 0, std::max(1, w - kPanelWidth), std::max(1, h)};
+}
+
+void GuiApp::sceneChanged() {
+  stepper_.clear();
+  player_.clear();
+  mode_ = ViewMode::Edit;
+  if (selected_ >= static_cast<int>(doc_.scene().static_obstacles.size())) selected_ = -1;
+}
+
+void GuiApp::edit(const EditResult& result, const std::string& what) {
+  const std::string note = doc_.apply(result);
+  sceneChanged();
+  status_ = note.empty() ? what : what + ": " + note;
+}
+
+void GuiApp::tryEdit(const std::function<EditResult()>& make, const std::string& what) {
+  try {
+    edit(make(), what);
+  } catch (const EditRefused& e) {
+    status_ = what + " refused: " + e.what();
+  }
+}
+
+void GuiApp::buildCorridor() {
+  stepper_.build(doc_.scene(), corridor_options_);
+  player_.clear();
+  mode_ = ViewMode::Corridor;
+  status_ = stepper_.ok() ? "corridor of " + std::to_string(stepper_.corridor().size()) + " polytopes, " +
+                                std::to_string(stepper_.events()) + " trace events"
+                          : "no corridor: " + stepper_.reason() + " (" + std::to_string(stepper_.events()) +
+                                " trace events)";
+}
+
+void GuiApp::startRun() {
+  if (!stepper_.built()) buildCorridor();
+  if (!stepper_.ok()) {
+    status_ = "cannot run: no corridor (" + stepper_.reason() + ")";
+    return;
+  }
+  mpc_options_.solver = solver_index_ == 0 ? SolverKind::Fast : SolverKind::Ipopt;
+  player_.start(doc_.scene(), stepper_.corridor(), mpc_options_);
+  mode_ = ViewMode::Run;
+  status_ = "planning the LIP run ...";
+}
+
+void GuiApp::ensureModel() {
+  const bool want_corridor = show_polytopes_ && stepper_.built() && stepper_.ok() && mode_ != ViewMode::Corridor;
+  if (model_ && model_revision_ == doc_.revision() && model_has_corridor_ == want_corridor) return;
+  renderer_.reset();
+  model_.reset();
+  SceneModelOptions mopt;
+  mopt.offscreen_width = kOffscreenW, mopt.offscreen_height = kOffscreenH;
+  mopt.com_height = mpc_options_.lip.H;
+  model_ = std::make_unique<SceneModel>(doc_.scene(), want_corridor ? &stepper_.corridor() : nullptr, mopt);
+  renderer_ = std::make_unique<FrameRenderer>(*model_, kOffscreenW, kOffscreenH);
+  model_revision_ = doc_.revision();
+  model_has_corridor_ = want_corridor;
+}
+
+FrameSnapshot GuiApp::currentSnapshot() {
+  FrameSnapshot snap;
+  const Scene& s = doc_.scene();
+  if (mode_ == ViewMode::Corridor && stepper_.built()) {
+    snap = stepper_.snapshot();
+  } else if (mode_ == ViewMode::Run && player_.ready()) {
+    snap = player_.snapshot();
+    if (!show_paths_) snap.executed_path.clear();
+    if (!show_footsteps_) snap.footsteps.clear();
+    if (!show_predictions_) {
+      snap.predicted_path.clear();
+      snap.moving_predictions.clear();
+    }
+  } else {
+    snap.com = s.start;
+    if (mode_ == ViewMode::Run) {
+      snap.hud_left = {"run"};
+      snap.hud_right = {player_.error().empty() ? "planning ..." : "failed: " + player_.error()};
+    }
+  }
+  if (mode_ == ViewMode::Edit && selected_ >= 0 && selected_ < static_cast<int>(s.static_obstacles.size())) {
+    const auto& v = s.static_obstacles[selected_].vertices;
+    snap.polylines.push_back(outline(v, kSelectedRgba, "selected"));
+    if (dragging_ && (drag_to_ - drag_from_).norm() > 1e-9) {
+      std::vector<Vec2> moved = v;
+      for (Vec2& p : moved) p += drag_to_ - drag_from_;
+      snap.polylines.push_back(outline(moved, kDragRgba, "drag"));
+    }
+  }
+  return snap;
+}
+
+std::optional<Vec2> GuiApp::mouseGround() const {
+  if (!renderer_) return std::nullopt;
+  int ww = 1, wh = 1, fw = 1, fh = 1;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  double mx = 0, my = 0;
+  glfwGetCursorPos(window_, &mx, &my);
+  const double sx = static_cast<double>(fw) / std::max(1, ww), sy = static_cast<double>(fh) / std::max(1, wh);
+  const mjrRect vp = viewport();
+  return groundPoint(renderer_->lastCamera(), model_->model()->vis.global.fovy, vp.width, vp.height,
+                     mx * sx - vp.left, my * sy - (fh - vp.bottom - vp.height));
+}
+
+void GuiApp::handleMouse() {
+  ImGuiIO& io = ImGui::GetIO();
+  double mx = 0, my = 0;
+  glfwGetCursorPos(window_, &mx, &my);
+  const double dx = mx - last_mouse_x_, dy = my - last_mouse_y_;
+  last_mouse_x_ = mx, last_mouse_y_ = my;
+  if (dragging_) {
+    if (auto p = mouseGround()) drag_to_ = *p;
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      dragging_ = false;
+      const Vec2 delta = drag_to_ - drag_from_;
+      if (delta.norm() > 1e-6) {
+        const int i = selected_;
+        tryEdit([&] { return moveObstacle(doc_.scene(), i, delta); }, "move obstacle " + std::to_string(i));
+      }
+    }
+    return;
+  }
+  if (io.WantCaptureMouse || !renderer_) return;
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    const auto p = mouseGround();
+    if (!p) return;
+    const Scene& s = doc_.scene();
+    switch (tool_) {
+      case Tool::Select:
+        mode_ = mode_ == ViewMode::Run ? mode_ : ViewMode::Edit;
+        selected_ = obstacleAt(s, *p);
+        if (selected_ >= 0 && mode_ == ViewMode::Edit) dragging_ = true, drag_from_ = drag_to_ = *p;
+        break;
+      case Tool::AddRectangle:
+        tryEdit([&] { return addRectangle(s, *p, rect_size_); }, "add rectangle");
+        break;
+      case Tool::AddPolygon:
+        tryEdit([&] { return addRegularPolygon(s, *p, poly_radius_, poly_sides_); }, "add polygon");
+        break;
+      case Tool::SetStart:
+        tryEdit([&] { return setStart(s, *p); }, "set start");
+        break;
+      case Tool::SetGoal:
+        tryEdit([&] { return setGoal(s, *p); }, "set goal");
+        break;
+    }
+  }
+  const bool orbiting = ImGui::IsMouseDown(ImGuiMouseButton_Right) && !io.KeyShift;
+  const bool panning = ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
+                       (ImGui::IsMouseDown(ImGuiMouseButton_Right) && io.KeyShift);
+  if ((orbiting || panning || io.MouseWheel != 0) && !view_.orbit) view_.orbit = renderer_->lastCamera();
+  if (orbiting) orbit(*view_.orbit, dx, dy);
+  if (panning) pan(*view_.orbit, dx, dy, viewport().height, model_->model()->vis.global.fovy);
+  if (io.MouseWheel != 0) zoom(*view_.orbit, io.MouseWheel);
+}
+
+void GuiApp::takeScreenshot(const std::string& path) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  writePng(renderer_->readWindow(mjrRect{0, 0, w, h}), path);
+}
+
+void GuiApp::frame() {
+  const auto now = std::chrono::steady_clock::now();
+  const double dt = frames_ == 0 ? 0.0 : std::chrono::duration<double>(now - last_frame_).count();
+  last_frame_ = now;
+  ++frames_;
+
+  glfwPollEvents();
+  player_.poll();
+  if (player_.ready() && status_.rfind("planning", 0) == 0)
+    status_ = std::string("run: ") + toString(player_.plan().status) + " after " +
+              std::to_string(player_.plan().steps.size()) + " steps";
+  if (!player_.error().empty() && status_.rfind("planning", 0) == 0) status_ = "run failed: " + player_.error();
+  bool script_done = next_action_ >= script_.size();
+  if (!script_done && runAction(script_[next_action_])) ++next_action_;
+  script_done = next_action_ >= script_.size();
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  drawPanels();
+  handleMouse();
+  player_.tick(dt);
+  ensureModel();
+  view_.camera = follow_camera_ ? CameraPreset::Follow : CameraPreset::Top;
+  view_.hud = show_hud_;
+  view_.chart = show_chart_ && mode_ == ViewMode::Run;
+  renderer_->renderToWindow(currentSnapshot(), view_, viewport());
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!pending_screenshot_.empty()) {
+    takeScreenshot(pending_screenshot_);
+    pending_screenshot_.clear();
+  }
+  if (script_done && frames_ > kWarmupFrames && !screenshot_done_) {
+    if (!options_.screenshot.empty()) takeScreenshot(options_.screenshot);
+    screenshot_done_ = true;
+    if (options_.exit_after) quit_ = true;
+  }
+  glfwSwapBuffers(window_);
+}
+
+}  // namespace stride::gui

@@ -1,0 +1,128 @@
+#pragma once
+// `stride gui`: a GLFW window with Dear ImGui panels around the MuJoCo 3-D view. The view is drawn by the same
+// FrameRenderer and SceneModel as the headless pictures (render/view.h), into the window's framebuffer. The panels
+// edit a Document (undoable scene edits), build the corridor and step through its construction (CorridorStepper),
+// and plan and play back the LIP run (LipPlayer, planned on a worker thread). A script (script.h) can drive it
+// frame by frame.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/corridor_stepper.h"
+#include "app/gui/document.h"
+#include "app/gui/lip_player.h"
+#include "app/gui/script.h"
+#include "render/scene_model.h"
+#include "render/view.h"
+
+#include <chrono>
+
+struct GLFWwindow;
+
+namespace stride::gui {
+
+struct GuiOptions {
+  std::string scene;        ///< opened at start (empty: a new scene)
+  std::string script;       ///< actions to run, one per frame (empty: none)
+  std::string screenshot;   ///< PNG of the whole window after the script (or the first frame without one)
+  bool exit_after = false;  ///< quit after the script (and the screenshot)
+  int width = 1280, height = 720;  ///< window size (pixels)
+};
+
+/// Width of the panel column at the window's left (pixels); the 3-D view takes the rest.
+inline constexpr int kPanelWidth = 360;
+
+/// What the view shows.
+enum class ViewMode { Edit, Corridor, Run };
+/// What a left click in the view does.
+enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal };
+
+class GuiApp {
+ public:
+  /// Opens the window (throws std::runtime_error without a display) and the scene (InputError).
+  explicit GuiApp(const GuiOptions& options);
+  ~GuiApp();
+  GuiApp(const GuiApp&) = delete;
+  GuiApp& operator=(const GuiApp&) = delete;
+  /// The event loop; returns the exit code (a script error throws InputError naming the script and the action).
+  int run();
+
+ private:
+  // gui_app.cpp: window, view, mouse
+  void frame();
+  void ensureModel();
+  FrameSnapshot currentSnapshot();
+  mjrRect viewport() const;
+  void handleMouse();
+  std::optional<Vec2> mouseGround() const;
+  void edit(const EditResult& result, const std::string& what);
+  void tryEdit(const std::function<EditResult()>& make, const std::string& what);
+  void sceneChanged();
+  void buildCorridor();
+  void startRun();
+  void takeScreenshot(const std::string& path);
+  // gui_panels.cpp: ImGui panels
+  void drawPanels();
+  void filePanel();
+  void editPanel();
+  void corridorPanel();
+  void runPanel();
+  void viewPanel();
+  void confirmDiscardPopup();
+  void requestOpen(const std::string& path);
+  // gui_script_runner.cpp: one action per frame
+  /// Runs the current action; false while it waits (a run being planned).
+  bool runAction(const Action& a);
+
+  GuiOptions options_;
+  GLFWwindow* window_ = nullptr;
+  Document doc_;
+  CorridorStepper stepper_;
+  LipPlayer player_;
+  ViewMode mode_ = ViewMode::Edit;
+  Tool tool_ = Tool::Select;
+
+  // the view: rebuilt when the scene or what it includes changes
+  std::unique_ptr<SceneModel> model_;
+  std::unique_ptr<FrameRenderer> renderer_;
+  long model_revision_ = -1;
+  bool model_has_corridor_ = false;
+  ViewOptions view_;
+  bool follow_camera_ = false;
+  bool show_polytopes_ = true, show_paths_ = true, show_footsteps_ = true, show_predictions_ = true, show_hud_ = true,
+       show_chart_ = false;
+
+  // editing state
+  int selected_ = -1;
+  bool dragging_ = false;
+  Vec2 drag_from_{0, 0}, drag_to_{0, 0};
+  double last_mouse_x_ = 0, last_mouse_y_ = 0;
+  Vec2 rect_size_{1, 1};
+  double poly_radius_ = 0.6;
+  int poly_sides_ = 6;
+  std::string status_;  ///< the last message for the user (edits refused, files saved, ...)
+
+  // planner parameters
+  CorridorPipelineOptions corridor_options_;
+  SequentialMpcOptions mpc_options_;
+  int solver_index_ = 0;  ///< 0 fast, 1 ipopt
+
+  // files
+  std::string path_field_;
+  std::string pending_open_;  ///< asked to open while dirty: waits for the discard prompt
+  bool pending_quit_ = false;
+  bool open_discard_popup_ = false;
+
+  // script
+  std::vector<Action> script_;
+  size_t next_action_ = 0;
+  bool screenshot_done_ = false;
+  std::string pending_screenshot_;  ///< a screenshot action's file, written at the end of the frame
+  bool quit_ = false;
+  long frames_ = 0;
+  std::chrono::steady_clock::time_point last_frame_;
+};
+
+}  // namespace stride::gui

@@ -1,0 +1,250 @@
+// The ImGui panels of `stride gui`: file, scene editing, corridor step-through, LIP run, view.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/gui/gui_app.h"
+#include "planner/core/input_error.h"
+
+namespace stride::gui {
+namespace {
+
+ImVec4 statusColor(PlanStatus s) {
+  return s == PlanStatus::Reached ? ImVec4(0.3f, 0.9f, 0.3f, 1) : ImVec4(1.0f, 0.35f, 0.3f, 1);
+}
+
+}  // namespace
+
+void GuiApp::requestOpen(const std::string& path) {
+  if (doc_.dirty()) {
+    pending_open_ = path;
+    open_discard_popup_ = true;
+    return;
+  }
+  try {
+    doc_.open(path);
+    sceneChanged();
+    selected_ = -1;
+    view_.orbit.reset();
+    status_ = "opened " + path;
+  } catch (const InputError& e) {
+    status_ = e.what();
+  }
+}
+
+void GuiApp::confirmDiscardPopup() {
+  if (open_discard_popup_) {
+    ImGui::OpenPopup("Unsaved changes");
+    open_discard_popup_ = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The scene has unsaved changes. Discard them?");
+    if (ImGui::Button("Discard")) {
+      if (pending_quit_) quit_ = true;
+      if (!pending_open_.empty()) {
+        try {
+          doc_.open(pending_open_);
+          sceneChanged();
+          status_ = "opened " + pending_open_;
+        } catch (const InputError& e) {
+          status_ = e.what();
+        }
+        pending_open_.clear();
+      }
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      pending_quit_ = false;
+      pending_open_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+void GuiApp::filePanel() {
+  if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::Text("%s%s", doc_.path().empty() ? "(new scene)" : doc_.path().c_str(), doc_.dirty() ? "  *unsaved*" : "");
+  ImGui::InputText("path", &path_field_);
+  if (ImGui::Button("Open")) requestOpen(path_field_);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) {
+    try {
+      if (doc_.path().empty()) doc_.saveAs(path_field_);
+      else doc_.save();
+      status_ = "saved " + doc_.path();
+    } catch (const std::exception& e) {
+      status_ = std::string("save failed: ") + e.what();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Save As")) {
+    try {
+      doc_.saveAs(path_field_);
+      status_ = "saved " + doc_.path();
+    } catch (const std::exception& e) {
+      status_ = std::string("save failed: ") + e.what();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("New")) {
+    if (doc_.dirty()) status_ = "save or undo the changes first (New discards nothing)";
+    else {
+      doc_ = Document();
+      sceneChanged();
+    }
+  }
+}
+
+void GuiApp::editPanel() {
+  if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const Scene& s = doc_.scene();
+  ImGui::BeginDisabled(!doc_.canUndo());
+  if (ImGui::Button("Undo")) doc_.undo(), sceneChanged(), status_ = "undo";
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!doc_.canRedo());
+  if (ImGui::Button("Redo")) doc_.redo(), sceneChanged(), status_ = "redo";
+  ImGui::EndDisabled();
+  ImGui::Text("Left click in the view:");
+  int tool = static_cast<int>(tool_);
+  ImGui::RadioButton("select / drag", &tool, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("start", &tool, 3);
+  ImGui::SameLine();
+  ImGui::RadioButton("goal", &tool, 4);
+  ImGui::RadioButton("add rectangle", &tool, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("add polygon", &tool, 2);
+  tool_ = static_cast<Tool>(tool);
+  if (tool_ == Tool::AddRectangle) ImGui::InputDouble("width", &rect_size_.x()), ImGui::InputDouble("depth", &rect_size_.y());
+  if (tool_ == Tool::AddPolygon) ImGui::InputDouble("radius", &poly_radius_), ImGui::SliderInt("sides", &poly_sides_, 3, 12);
+  ImGui::Text("%zu static obstacles; selected: %s", s.static_obstacles.size(),
+              selected_ >= 0 ? std::to_string(selected_).c_str() : "none");
+  ImGui::BeginDisabled(selected_ < 0);
+  if (ImGui::Button("Delete") || (selected_ >= 0 && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) &&
+                                  !ImGui::GetIO().WantCaptureKeyboard)) {
+    const int i = selected_;
+    selected_ = -1;
+    tryEdit([&] { return deleteObstacle(doc_.scene(), i); }, "delete obstacle " + std::to_string(i));
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Duplicate")) {
+    const int i = selected_;
+    tryEdit([&] { return duplicateObstacle(doc_.scene(), i, Vec2(0.5, 0.5)); }, "duplicate obstacle " + std::to_string(i));
+    if (status_.rfind("duplicate", 0) == 0 && status_.find("refused") == std::string::npos)
+      selected_ = static_cast<int>(doc_.scene().static_obstacles.size()) - 1;
+  }
+  ImGui::EndDisabled();
+  double radius = s.robot_radius;
+  if (ImGui::InputDouble("robot radius", &radius, 0.05, 0.1, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
+    tryEdit([&] { return setRobotRadius(doc_.scene(), radius); }, "robot radius");
+  double ws[4] = {s.workspace.min.x(), s.workspace.min.y(), s.workspace.max.x(), s.workspace.max.y()};
+  if (ImGui::InputScalarN("workspace", ImGuiDataType_Double, ws, 4, nullptr, nullptr, "%.2f",
+                          ImGuiInputTextFlags_EnterReturnsTrue))
+    tryEdit([&] { return setWorkspace(doc_.scene(), Box2{{ws[0], ws[1]}, {ws[2], ws[3]}}); }, "workspace");
+  ImGui::TextDisabled("start (%.2f, %.2f)  goal (%.2f, %.2f)", s.start.x(), s.start.y(), s.goal.x(), s.goal.y());
+}
+
+void GuiApp::corridorPanel() {
+  if (!ImGui::CollapsingHeader("Corridor (Algorithm 1)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  int seed = static_cast<int>(corridor_options_.seed_path.seed);
+  if (ImGui::InputInt("RRT* seed", &seed)) corridor_options_.seed_path.seed = static_cast<unsigned>(std::max(0, seed));
+  ImGui::InputInt("RRT* iterations", &corridor_options_.seed_path.iterations);
+  ImGui::InputDouble("min overlap (m)", &corridor_options_.corridor.min_overlap_radius, 0.01, 0.1, "%.3f");
+  if (ImGui::Button("Build corridor")) buildCorridor();
+  if (!stepper_.built()) return;
+  ImGui::SameLine();
+  if (ImGui::Button("<")) stepper_.previous(), mode_ = ViewMode::Corridor;
+  ImGui::SameLine();
+  if (ImGui::Button(">")) stepper_.next(), mode_ = ViewMode::Corridor;
+  int ev = stepper_.current();
+  if (ImGui::SliderInt("event", &ev, 0, std::max(0, stepper_.events() - 1))) stepper_.show(ev), mode_ = ViewMode::Corridor;
+  ImGui::Text("event %d of %d: %s", stepper_.current() + 1, stepper_.events(), stepper_.eventType().c_str());
+  ImGui::TextWrapped("%s", stepper_.eventStep().c_str());
+  if (stepper_.ok())
+    ImGui::Text("corridor: %d polytopes", stepper_.corridor().size());
+  else
+    ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "no corridor: %s", stepper_.reason().c_str());
+}
+
+void GuiApp::runPanel() {
+  if (!ImGui::CollapsingHeader("Run (LIP, sequential MPC)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::Combo("solver", &solver_index_, "fast\0ipopt\0");
+  if (ImGui::Button("Plan run")) startRun();
+  if (player_.planning()) {
+    ImGui::SameLine();
+    ImGui::Text("planning ...");
+  }
+  if (!player_.error().empty()) ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "failed: %s", player_.error().c_str());
+  if (!player_.ready()) return;
+  if (ImGui::Button(player_.playing() ? "Pause" : "Play")) {
+    mode_ = ViewMode::Run;
+    if (player_.playing()) player_.pause();
+    else {
+      if (player_.time() >= player_.duration()) player_.reset();
+      player_.play();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) player_.step(), mode_ = ViewMode::Run;
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) player_.reset(), mode_ = ViewMode::Run;
+  float speed = static_cast<float>(player_.speed);
+  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.1fx", ImGuiSliderFlags_Logarithmic)) player_.speed = speed;
+  float t = static_cast<float>(player_.time());
+  if (ImGui::SliderFloat("time (s)", &t, 0, static_cast<float>(player_.duration()), "%.2f"))
+    player_.advance(t - player_.time()), mode_ = ViewMode::Run;
+  const PlanResult& plan = player_.plan();
+  ImGui::TextColored(statusColor(plan.status), "STATUS: %s", toString(plan.status));
+  if (!plan.reason.empty()) ImGui::TextWrapped("%s", plan.reason.c_str());
+  ImGui::Text("%zu steps, %.2f m, %.1f s", plan.steps.size(), plan.distance, player_.duration());
+  if (!plan.steps.empty()) {
+    const int k = std::min<int>(static_cast<int>(plan.steps.size()) - 1,
+                                static_cast<int>(player_.time() / mpc_options_.lip.T));
+    ImGui::Text("MPC solve at step %d: %.2f ms", k, plan.steps[k].solve_ms);
+  }
+}
+
+void GuiApp::viewPanel() {
+  if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (ImGui::Button("Top")) follow_camera_ = false, view_.orbit.reset();
+  ImGui::SameLine();
+  if (ImGui::Button("Follow")) follow_camera_ = true, view_.orbit.reset();
+  ImGui::SameLine();
+  ImGui::TextDisabled(view_.orbit ? "(mouse camera)" : "");
+  ImGui::TextDisabled("right drag: orbit, middle/shift+right: pan, wheel: zoom");
+  ImGui::Checkbox("polytopes", &show_polytopes_);
+  ImGui::SameLine();
+  ImGui::Checkbox("paths", &show_paths_);
+  ImGui::SameLine();
+  ImGui::Checkbox("footsteps", &show_footsteps_);
+  ImGui::Checkbox("predictions", &show_predictions_);
+  ImGui::SameLine();
+  ImGui::Checkbox("HUD", &show_hud_);
+  ImGui::SameLine();
+  ImGui::Checkbox("error chart", &show_chart_);
+}
+
+void GuiApp::drawPanels() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.KeyCtrl && !io.WantCaptureKeyboard) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_Z, false) && doc_.canUndo()) doc_.undo(), sceneChanged(), status_ = "undo";
+    if (ImGui::IsKeyPressed(GLFW_KEY_Y, false) && doc_.canRedo()) doc_.redo(), sceneChanged(), status_ = "redo";
+  }
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), io.DisplaySize.y));
+  ImGui::Begin("stride", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  filePanel();
+  editPanel();
+  corridorPanel();
+  runPanel();
+  viewPanel();
+  ImGui::Separator();
+  ImGui::TextWrapped("%s", status_.c_str());
+  confirmDiscardPopup();
+  ImGui::End();
+}
+
+}  // namespace stride::gui

@@ -1,0 +1,125 @@
+// Executing GUI script actions (script.h), one per frame, through the same functions as the panels. Each action
+// prints one line to stdout ("[i] action: result"); a failing action throws InputError naming the script and the
+// action.
+#include <cstdio>
+
+#include "app/gui/gui_app.h"
+#include "planner/core/input_error.h"
+
+namespace stride::gui {
+
+bool GuiApp::runAction(const Action& a) {
+  const std::string field = "actions[" + std::to_string(next_action_) + "]";
+  auto fail = [&](const std::string& problem) { throw InputError(options_.script, field, a.name + ": " + problem); };
+  auto editOrFail = [&](const std::function<EditResult()>& make) {
+    try {
+      edit(make(), a.name);
+    } catch (const EditRefused& e) {
+      fail(e.what());
+    }
+  };
+  const Scene& s = doc_.scene();
+  switch (a.kind) {
+    case ActionKind::Open:
+      try {
+        doc_.open(a.path);
+      } catch (const InputError& e) {
+        fail(e.what());
+      }
+      sceneChanged();
+      selected_ = -1;
+      status_ = "opened " + a.path;
+      break;
+    case ActionKind::Save:
+      if (doc_.path().empty()) fail("the scene has no file yet (use save_as)");
+      doc_.save();
+      status_ = "saved " + doc_.path();
+      break;
+    case ActionKind::SaveAs:
+      try {
+        doc_.saveAs(a.path);
+      } catch (const std::exception& e) {
+        fail(e.what());
+      }
+      status_ = "saved " + a.path;
+      break;
+    case ActionKind::AddObstacle:
+      if (a.shape == "rectangle") editOrFail([&] { return addRectangle(s, a.point, a.point2); });
+      else if (a.shape == "polygon") editOrFail([&] { return addRegularPolygon(s, a.point, a.value, a.count, a.rotation); });
+      else editOrFail([&] { return addPolygon(s, a.vertices); });
+      break;
+    case ActionKind::MoveObstacle:
+      editOrFail([&] { return moveObstacle(s, a.index, a.point); });
+      break;
+    case ActionKind::DeleteObstacle:
+      editOrFail([&] { return deleteObstacle(s, a.index); });
+      break;
+    case ActionKind::DuplicateObstacle:
+      editOrFail([&] { return duplicateObstacle(s, a.index, a.point); });
+      break;
+    case ActionKind::SetStart:
+      editOrFail([&] { return setStart(s, a.point); });
+      break;
+    case ActionKind::SetGoal:
+      editOrFail([&] { return setGoal(s, a.point); });
+      break;
+    case ActionKind::SetRobotRadius:
+      editOrFail([&] { return setRobotRadius(s, a.value); });
+      break;
+    case ActionKind::SetWorkspace:
+      editOrFail([&] { return setWorkspace(s, Box2{a.point, a.point2}); });
+      break;
+    case ActionKind::Undo:
+      if (!doc_.canUndo()) fail("nothing to undo");
+      doc_.undo();
+      sceneChanged();
+      status_ = "undo";
+      break;
+    case ActionKind::Redo:
+      if (!doc_.canRedo()) fail("nothing to redo");
+      doc_.redo();
+      sceneChanged();
+      status_ = "redo";
+      break;
+    case ActionKind::BuildCorridor:
+      corridor_options_.seed_path.seed = a.seed;
+      buildCorridor();
+      break;
+    case ActionKind::Step:
+      if (!stepper_.built()) fail("no corridor built (use build_corridor first)");
+      stepper_.show(stepper_.current() + a.count);
+      mode_ = ViewMode::Corridor;
+      status_ = "event " + std::to_string(stepper_.current() + 1) + " of " + std::to_string(stepper_.events()) +
+                " (" + stepper_.eventType() + "): " + stepper_.eventStep();
+      break;
+    case ActionKind::Run:
+      if (mode_ != ViewMode::Run || (!player_.planning() && !player_.ready() && player_.error().empty())) {
+        startRun();
+        if (!stepper_.ok()) fail(status_);
+      }
+      if (player_.planning()) {
+        player_.poll();
+        if (player_.planning()) return false;  // draw frames while the worker plans
+      }
+      if (!player_.error().empty()) fail("planning failed: " + player_.error());
+      player_.advance(a.value);
+      status_ = "run: t = " + std::to_string(player_.time()) + " s of " + std::to_string(player_.duration()) +
+                " s, status " + toString(player_.plan().status);
+      break;
+    case ActionKind::Camera:
+      follow_camera_ = a.camera == "follow";
+      view_.orbit.reset();
+      status_ = "camera " + a.camera;
+      break;
+    case ActionKind::Screenshot:
+      // The view of this frame is drawn after the action: take it at the end of the frame instead.
+      pending_screenshot_ = a.path;
+      status_ = "screenshot " + a.path;
+      break;
+  }
+  std::printf("[%zu] %s: %s\n", next_action_, a.name.c_str(), status_.c_str());
+  std::fflush(stdout);
+  return true;
+}
+
+}  // namespace stride::gui

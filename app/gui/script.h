@@ -1,0 +1,39 @@
+#pragma once
+// GUI scripts (`stride gui --script actions.json`): a JSON array of actions, executed one per frame, so tests can
+// drive the GUI under Xvfb. Reference: docs/gui.md. Reading checks every action's fields; errors are InputErrors
+// naming the file, the action (`actions[3]`, `actions[3].center`) and the problem.
+#include <string>
+#include <vector>
+
+#include "planner/geometry/vec2.h"
+
+namespace stride::gui {
+
+enum class ActionKind {
+  Open, Save, SaveAs, AddObstacle, MoveObstacle, DeleteObstacle, DuplicateObstacle, SetStart, SetGoal,
+  SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot
+};
+
+/// One action; which fields matter depends on the kind (docs/gui.md).
+struct Action {
+  ActionKind kind = ActionKind::Undo;
+  std::string name;          ///< as written ("add_obstacle")
+  std::string path;          ///< open, save_as, screenshot
+  std::string shape;         ///< add_obstacle: "rectangle" | "polygon" | "vertices"
+  std::string camera;        ///< camera: "top" | "follow"
+  Vec2 point{0, 0};          ///< center (add_obstacle), point (set_start/goal), delta / offset, workspace min
+  Vec2 point2{0, 0};         ///< size (rectangle), workspace max
+  double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run), rotation
+  double rotation = 0;       ///< polygon: rad
+  int index = 0;             ///< obstacle index
+  int count = 1;             ///< sides (polygon), n (step)
+  unsigned seed = 1;         ///< build_corridor: RRT* seed
+  std::vector<Vec2> vertices;  ///< add_obstacle with shape "vertices"
+};
+
+/// Reads and checks a script file; throws InputError (file, `actions[i]...`, problem).
+std::vector<Action> loadScript(const std::string& path);
+/// The same from text (`file` names it in errors).
+std::vector<Action> parseScript(const std::string& text, const std::string& file);
+
+}  // namespace stride::gui

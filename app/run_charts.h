@@ -1,0 +1,26 @@
+#pragma once
+// PNG charts of a Digit run (PLplot memory device, written atomically with writePng), as in the paper's Fig. 7:
+// (b) the COM tracking error per axis over time with the instants MPC solutions arrived, (a)/(c) COM paths over
+// the map with the obstacles and the corridor.
+#include <string>
+#include <vector>
+
+#include "planner/corridor/corridor.h"
+#include "planner/scene/scene.h"
+
+namespace stride::app {
+
+struct ErrorSeries {
+  std::vector<double> t;           ///< s
+  std::vector<double> ex, ey, ez;  ///< m, COM - reference per axis
+  std::vector<double> mpc_times;   ///< s, when MPC solutions arrived (black dots on the time axis)
+};
+
+void writeTrackingErrorPng(const std::string& path, const ErrorSeries& e, int width = 1200, int height = 450);
+
+/// Each path is drawn as a polyline (the first in blue, the others in grey-blue); obstacles in grey, the corridor
+/// (if given) as outlines, start and goal marked.
+void writeComPathsPng(const std::string& path, const Scene& scene, const Corridor* corridor,
+                      const std::vector<std::vector<Vec2>>& paths, int width = 900, int height = 900);
+
+}  // namespace stride::app

@@ -1,0 +1,135 @@
+#include "app/run_digit.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/run_charts.h"
+#include "app/stats.h"
+#include "control/sim/corridor_run.h"
+#include "planner/core/atomic_file.h"
+#include "planner/core/progress.h"
+#include "render/digit_snapshot.h"
+#include "render/offscreen_context.h"
+#include "render/video_encoder.h"
+
+namespace stride::app {
+namespace {
+
+nlohmann::json axes(const Eigen::Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
+
+nlohmann::json percentiles(const std::vector<double>& v) {
+  return {{"p50", quantile(v, 0.5)}, {"p90", quantile(v, 0.9)}, {"p99", quantile(v, 0.99)},
+          {"max", quantile(v, 1.0)}, {"count", v.size()}};
+}
+
+}  // namespace
+
+int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunArgs& args) {
+  const DigitModel model = loadDigitModel(args.model.empty() ? defaultDigitModelPath() : args.model);
+  control::CorridorRunOptions opt;
+  opt.mpc = control::digitCorridorMpcOptions();
+  opt.sim.qp_rate = args.qp_rate;
+  opt.sim.mpc_rate = args.mpc_rate;
+
+  std::unique_ptr<OffscreenContext> gl;
+  std::unique_ptr<SceneModel> scene_model;
+  std::unique_ptr<FrameRenderer> renderer;
+  std::unique_ptr<VideoEncoder> encoder;
+  if (!args.video.empty()) {
+    gl = std::make_unique<OffscreenContext>(args.width, args.height);
+    SceneModelOptions mopt;
+    mopt.offscreen_width = args.width, mopt.offscreen_height = args.height;
+    scene_model = std::make_unique<SceneModel>(scene, &corridor, mopt);
+    renderer = std::make_unique<FrameRenderer>(*scene_model, args.width, args.height);
+    renderer->setRobotModel(model.model());
+    VideoOptions vopt;
+    vopt.fps = args.fps;
+    encoder = std::make_unique<VideoEncoder>(args.video, args.width, args.height, vopt);
+  }
+  // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
+  double path = 0;
+  for (size_t j = 1; j < corridor.seed_path.size(); ++j) path += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
+  const double limit = 30 + 4 * path / 0.3;
+  Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
+  double next_frame = 0, next_tick = 1, render_s = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const control::CorridorRunResult r =
+      control::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const CorridorMpc& mpc) {
+        if (sim.time() >= next_tick) progress.advance(), next_tick += 1;
+        if (!encoder || sim.time() < next_frame) return;
+        const auto r0 = std::chrono::steady_clock::now();
+        FrameSnapshot snap = digitSnapshot(sim, scene.name);
+        snap.active_polytope = mpc.index();
+        OverlayDisc disc;  // the robot's safety disc around the COM
+        disc.center = snap.com, disc.radius = scene.robot_radius, disc.flat = true, disc.z = 0.015;
+        disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};
+        disc.tag = "robot-disc";
+        snap.discs.push_back(disc);
+        encoder->addFrame(renderer->render(snap, args.view));
+        render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+        next_frame += 1.0 / args.fps;
+      });
+  progress.finish();
+  if (encoder) encoder->finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - render_s;
+  const control::DigitRunMetrics& m = r.metrics;
+
+  nlohmann::json rep;
+  rep["format"] = "sc-run-report/1";
+  rep["scene"] = args.scene_path;
+  rep["robot"] = "digit";
+  rep["outcome"] = control::toString(r.outcome);
+  rep["reason"] = r.reason;
+  rep["simulated_time"] = r.time;
+  rep["steps"] = r.steps;
+  rep["max_tracking_error"] = m.max_error;
+  rep["rms_tracking_error"] = m.rmsError();
+  rep["max_tracking_error_axis"] = axes(m.max_error_axis);
+  rep["rms_tracking_error_axis"] = axes(m.rmsErrorAxis());
+  rep["min_static_clearance"] = r.min_static_clearance;
+  rep["min_moving_barrier"] = r.min_moving_barrier;
+  rep["mpc_solve_ms"] = percentiles(m.mpc_ms);
+  rep["mpc_solves"] = r.recovery.size();
+  long failed = 0;
+  for (int v : r.recovery) failed += v == static_cast<int>(Recovery::Failed);
+  rep["mpc_failed_solves"] = failed;
+  rep["capture_steps"] = r.capture_steps;
+  rep["qp_solve_us"] = percentiles(m.qp_us);
+  rep["qp_failures"] = m.qp_failures;
+  rep["torque_saturation_ticks"] = m.saturated_ticks;
+  rep["real_time_factor"] = wall > 0 ? r.time / wall : 0;
+  if (!args.plots.empty()) {
+    ErrorSeries e;
+    std::ostringstream csv;
+    csv << "t,com_x,com_y,com_z,ref_x,ref_y,ref_z,phase\n";
+    std::vector<Vec2> com_path;
+    for (size_t i = 0; i < r.trace.t.size(); ++i) {
+      const Eigen::Vector3d c = r.trace.com[i], f = r.trace.com_reference[i], d = c - f;
+      csv << r.trace.t[i] << ',' << c.x() << ',' << c.y() << ',' << c.z() << ',' << f.x() << ',' << f.y() << ','
+          << f.z() << ',' << r.trace.phase[i] << '\n';
+      if (r.trace.phase[i] == 0) continue;  // standing before the walk: no LIP reference yet
+      e.t.push_back(r.trace.t[i]), e.ex.push_back(d.x()), e.ey.push_back(d.y()), e.ez.push_back(d.z());
+      com_path.push_back(Vec2(c.x(), c.y()));
+    }
+    e.mpc_times = m.mpc_times;
+    writeFileAtomic(args.plots + "_trace.csv", csv.str());
+    writeTrackingErrorPng(args.plots + "_tracking.png", e);
+    writeComPathsPng(args.plots + "_paths.png", scene, &corridor, {com_path});
+    rep["plots"] = {args.plots + "_tracking.png", args.plots + "_paths.png", args.plots + "_trace.csv"};
+  }
+  if (!args.report.empty()) writeFileAtomic(args.report, rep.dump(2) + "\n");
+  if (!args.quiet)
+    std::printf("%s (digit): %s after %.1f s, %d steps%s%s; tracking error max %.1f mm rms %.1f mm; MPC p50 %.2f ms "
+                "p99 %.2f ms (%ld failed, %d capture steps); QP p50 %.0f us p99 %.0f us; %.2fx real time\n",
+                scene.name.c_str(), control::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
+                r.reason.c_str(), 1000 * m.max_error, 1000 * m.rmsError(), quantile(m.mpc_ms, 0.5),
+                quantile(m.mpc_ms, 0.99), failed, r.capture_steps, quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
+                rep["real_time_factor"].get<double>());
+  return r.outcome == control::RunOutcome::Reached ? 0 : 3;
+}
+
+}  // namespace stride::app

@@ -1,0 +1,24 @@
+#pragma once
+// `stride run SCENE --robot digit`: Digit through the scene on the safe corridor (control/sim/corridor_run.h),
+// with the report JSON (sc-run-report/1), the Fig. 7-style PNG charts and CSV beside them, and the video through
+// the one render path.
+#include <string>
+
+#include "planner/corridor/corridor.h"
+#include "planner/scene/scene.h"
+#include "render/view.h"
+
+namespace stride::app {
+
+struct DigitRunArgs {
+  std::string scene_path, video, report, plots, model;
+  int width = 1280, height = 720, fps = 30;
+  ViewOptions view;
+  double qp_rate = 400, mpc_rate = 15;
+  bool quiet = false;
+};
+
+/// Returns the process exit code: 0 reached, 3 any other outcome.
+int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunArgs& args);
+
+}  // namespace stride::app

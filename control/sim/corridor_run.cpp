@@ -1,0 +1,134 @@
+#include "control/sim/corridor_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <cstdio>
+#include <cstdlib>
+
+#include "planner/geometry/polygon.h"
+#include "planner/mpc/moving_barrier.h"
+
+namespace stride::control {
+
+SequentialMpcOptions digitCorridorMpcOptions() {
+  SequentialMpcOptions o;
+  o.mpc.W1.tail<2>() *= 50;
+  o.mpc.W2.tail<2>() *= 50;
+  o.mpc.delta_max = 0.14;
+  o.waypoint_lead = 0.5;
+  return o;
+}
+
+const char* toString(RunOutcome o) {
+  switch (o) {
+    case RunOutcome::Reached: return "reached";
+    case RunOutcome::Collided: return "collided";
+    case RunOutcome::Fell: return "fell";
+    case RunOutcome::Infeasible: return "infeasible";
+    case RunOutcome::Timeout: return "timeout";
+  }
+  return "?";
+}
+
+CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+                              const CorridorRunOptions& options, const RunObserver& observer) {
+  SequentialMpcOptions mpc_opt = options.mpc;
+  mpc_opt.lip = options.walking.lip;
+  CorridorMpc mpc(scene, corridor, mpc_opt);
+  CorridorRunResult out;
+
+  // The footstep source: one MPC(i) solve from Digit's predicted x_init; the warm start shifts when a new step began.
+  int last_step = -1, solved_step = -1, unsolved_run = 0;
+  FootstepSource footsteps = [&](const LipState& x, Foot placed, int step, double t_init,
+                                 double* ms) -> std::optional<Eigen::Vector3d> {
+    if (step != last_step) {
+      unsolved_run = solved_step == last_step || last_step < 0 ? 0 : unsolved_run + 1;
+      last_step = step;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const CorridorMpc::Solve s = mpc.solve(x, placed, t_init, step != solved_step);
+    *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.mpc_index.push_back(s.mpc_index);
+    out.recovery.push_back(static_cast<int>(s.step.recovery));
+    if (getenv("DBGRUN")) std::printf("  t=%.2f step=%d i=%d x=(%.2f %.2f %.2f %.2f %.2f) rec=%s plan=(%.3f %.3f %.3f) h_min=%.3f\n", t_init, step, s.mpc_index, x(0), x(1), x(2), x(3), x(4), toString(s.step.recovery), s.step.plan.size() ? s.step.plan(0) : 0.0, s.step.plan.size() ? s.step.plan(1) : 0.0, s.step.plan.size() ? s.step.plan(2) : 0.0, s.instance.polytope.margin(Vec2(x(0), x(2))));
+    if (s.step.recovery == Recovery::Failed) {
+      if (!options.capture_step_fallback) return std::nullopt;
+      ++out.capture_steps;
+      const double w = mpc_opt.lip.omega(), th = x(4);
+      const Eigen::Vector2d fwd(std::cos(th), std::sin(th)), left(-std::sin(th), std::cos(th));
+      const Eigen::Vector2d d(x(1) / w, x(3) / w);  // capture point minus COM
+      double lat = d.dot(left);
+      const double side = placed == Foot::Left ? 1 : -1;
+      if (side * lat < options.capture_min_lateral) lat = side * options.capture_min_lateral;
+      const Eigen::Vector2d p = Eigen::Vector2d(x(0), x(2)) + d.dot(fwd) * fwd + lat * left;
+      return Eigen::Vector3d(p.x(), p.y(), th);
+    }
+    solved_step = step;
+    return Eigen::Vector3d(x(0) + s.step.plan(0), x(2) + s.step.plan(1), x(4) + s.step.plan(2));
+  };
+
+  LipState x0;
+  x0 << scene.start.x(), 0, scene.start.y(), 0, 0;
+  const double yaw0 = desiredHeading(x0, corridor.waypoints.front());
+  DigitSimulation sim(model, options.walking, options.sim, footsteps, scene.start.x(), scene.start.y(), yaw0);
+
+  double limit = options.time_limit;
+  if (limit <= 0) {
+    double path = 0;
+    for (size_t j = 1; j < corridor.seed_path.size(); ++j) path += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
+    limit = 30 + 4 * path / 0.3;
+  }
+  double stop_at = -1;
+  const double r = scene.robot_radius;
+  while (true) {
+    sim.step();
+    const double t = sim.time();
+    const Vec2 y(sim.lastTick().com.x(), sim.lastTick().com.y());
+    for (const ConvexPolygon& o : scene.static_obstacles) {
+      const double d = contains(o, y) ? -r : (closestPoint(o, y) - y).norm() - r;
+      out.min_static_clearance = std::min(out.min_static_clearance, d);
+    }
+    for (const MovingObstacle& o : scene.moving_obstacles)
+      out.min_moving_barrier = std::min(out.min_moving_barrier, barrierValue(barrierAt(o, r, t), y));
+    if (observer) observer(sim, mpc);
+    if (sim.fell()) {
+      out.outcome = RunOutcome::Fell;
+      out.reason = "fell at t = " + std::to_string(t) + " s";
+      break;
+    }
+    if (out.min_static_clearance < 0 || out.min_moving_barrier < 0) {
+      out.outcome = RunOutcome::Collided;
+      out.reason = std::string(out.min_static_clearance < 0 ? "the robot disc touched a static obstacle"
+                                                            : "the robot disc entered a moving obstacle") +
+                   " at t = " + std::to_string(t) + " s";
+      break;
+    }
+    if (unsolved_run >= options.infeasible_steps) {
+      out.outcome = RunOutcome::Infeasible;
+      out.reason = "no MPC(" + std::to_string(mpc.index()) + ") solution for " +
+                   std::to_string(options.infeasible_steps) + " consecutive steps";
+      break;
+    }
+    if (stop_at < 0 && mpc.atGoal(y)) {
+      sim.requestStop();
+      stop_at = t;
+    }
+    if (stop_at >= 0 && t >= stop_at + options.settle) {
+      out.outcome = RunOutcome::Reached;
+      break;
+    }
+    if (t >= limit) {
+      out.outcome = RunOutcome::Timeout;
+      out.reason = "no goal after " + std::to_string(limit) + " s (MPC(" + std::to_string(mpc.index()) + "))";
+      break;
+    }
+  }
+  out.time = sim.time();
+  out.steps = sim.controller().steps();
+  out.metrics = sim.metrics();
+  out.trace = sim.trace();
+  return out;
+}
+
+}  // namespace stride::control

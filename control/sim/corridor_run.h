@@ -1,0 +1,65 @@
+#pragma once
+// Digit through a scene (paper Sec. V): the sequential MPC on the safe corridor (planner/mpc/corridor_mpc.h) is
+// the footstep source of the Digit simulation; every physics step checks the outcome: the robot's disc (radius of
+// the scene, around the COM) against the true static obstacles and the moving ellipses at the current time, falls,
+// and the goal. Moving obstacles follow their known trajectories in scene time (= simulation time).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "control/sim/digit_simulation.h"
+#include "planner/corridor/corridor.h"
+#include "planner/mpc/corridor_mpc.h"
+#include "planner/scene/scene.h"
+
+namespace stride::control {
+
+struct CorridorRunOptions {
+  WalkingParams walking;
+  DigitSimOptions sim;
+  /// The MPC: the paper's parameters with the Digit changes of digitCorridorMpcOptions().
+  SequentialMpcOptions mpc;
+  /// s after the goal is reached (stop request) during which the robot must settle without falling.
+  double settle = 2.0;
+  /// s of simulated time before the run is a timeout; 0: 30 s + 4 x (seed path length) / (0.3 m/s).
+  double time_limit = 0;
+  /// The run is infeasible when this many consecutive steps got no MPC solution at all.
+  int infeasible_steps = 3;
+  /// When MPC(i) and its Remark 3 recovery fail, place the foot at the LIP's capture point x + xd / omega (the
+  /// divergent component of motion at x_init, which brings the LIP to rest over the foot) instead of keeping the
+  /// previous target. Beyond the paper; counted in CorridorRunResult::capture_steps.
+  bool capture_step_fallback = true;
+  /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
+  double capture_min_lateral = 0.1;
+};
+
+/// The paper's MPC parameters adapted for Digit as measured (docs/control.md): velocity weights of (13)-(14) x 50,
+/// delta_max 0.14 m, and the cost's waypoint at most `waypoint_lead` = 0.5 m ahead toward w_{i+1}.
+SequentialMpcOptions digitCorridorMpcOptions();
+
+enum class RunOutcome { Reached, Collided, Fell, Infeasible, Timeout };
+const char* toString(RunOutcome o);
+
+struct CorridorRunResult {
+  RunOutcome outcome = RunOutcome::Timeout;
+  std::string reason;
+  double time = 0;                  ///< s, simulated
+  int steps = 0;
+  double min_static_clearance = 1e9;  ///< m, smallest (distance COM - obstacle) - radius; < 0 is a collision
+  double min_moving_barrier = 1e9;    ///< smallest h of the inflated moving ellipses at the COM (< 0 inside)
+  std::vector<int> mpc_index;         ///< per MPC solve, i of MPC(i)
+  std::vector<int> recovery;          ///< per MPC solve, its Recovery
+  int capture_steps = 0;              ///< failed solves answered with a capture step
+  DigitRunMetrics metrics;            ///< tracking error, QP / MPC times, saturation (digit_simulation.h)
+  DigitTrace trace;                   ///< per control tick: COM, reference, phase
+};
+
+/// Observer called after every physics step (video frames, GUI snapshots); must not change the simulation.
+using RunObserver = std::function<void(const DigitSimulation&, const CorridorMpc&)>;
+
+/// Runs Digit from the scene's start (heading toward w_1) until an outcome. Throws std::invalid_argument for an
+/// empty corridor.
+CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+                              const CorridorRunOptions& options, const RunObserver& observer = {});
+
+}  // namespace stride::control

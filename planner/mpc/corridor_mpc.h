@@ -1,0 +1,44 @@
+#pragma once
+// The sequential MPC of Sec. III-B-3 as a stepping object: MPC(i) on polytope H_i with waypoint w_{i+1}, switching
+// to MPC(i+1) once the output C x has entered H_{i+1}; moving obstacles within the inclusion distance enter as
+// ellipses at the step instants of the horizon. Any robot drives it: the LIP itself (runSequentialMpc) or Digit,
+// whose x_init is predicted from its measured state and which may re-solve several times within one step.
+#include "planner/corridor/corridor.h"
+#include "planner/mpc/sequential_mpc.h"
+
+namespace stride {
+
+class CorridorMpc {
+ public:
+  /// `scene`, `corridor` and `options` must outlive the object. Throws std::invalid_argument for bad parameters,
+  /// an empty corridor or a waypoint count that does not match the polytopes.
+  CorridorMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& options);
+
+  struct Solve {
+    StepSolve step;         ///< the solve with Remark 3 recovery (step.plan empty when it failed)
+    MpcInstance instance;   ///< the program that was solved
+    int mpc_index = 0;      ///< i of MPC(i)
+  };
+  /// One solve from x (the LIP state at the start of the step, time t) for the foot that step places. `new_step`:
+  /// the warm start is the previous plan shifted by one step (else the previous plan as it is: a re-solve of the
+  /// same step). Advances the MPC index first.
+  Solve solve(const LipState& x, Foot placed, double t, bool new_step);
+
+  /// Advances i while the output is inside H_{i+1}; returns the index.
+  int advance(const Vec2& y);
+  int index() const { return i_; }
+  /// True when MPC(M) is running and y is within the goal tolerance of the last waypoint.
+  bool atGoal(const Vec2& y) const;
+  const Vec2& goal() const { return corridor_.waypoints.back(); }
+
+ private:
+  const Scene& scene_;
+  const Corridor& corridor_;
+  const SequentialMpcOptions& opt_;
+  LipDiscrete lip_;
+  int i_ = 0;
+  Eigen::VectorXd previous_;   // the last plan in force
+  double previous_theta_ = 0;  // the heading it was solved from
+};
+
+}  // namespace stride

@@ -1,0 +1,653 @@
+// The Digit controller code in control/: the swing-foot and COM reference trajectories (gait), the whole-body
+// quantities taken from MuJoCo (osc/whole_body), one OSC-QP tick checked against MuJoCo's own forward dynamics,
+// standing and walking closed loops (sim), and the velocity-command footstep source (planner/mpc).
+// References are independent where possible: finite differences of positions along mj_integratePos paths,
+// planner's lipStateAt, MuJoCo's subtree_com / subtree_angmom / qfrc_bias, a numerically integrated unicycle.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "control/digit/digit_model.h"
+#include "control/gait/lip_reference.h"
+#include "control/gait/swing_trajectory.h"
+#include "control/gait/walking_controller.h"
+#include "control/osc/osc_qp.h"
+#include "control/osc/whole_body.h"
+#include "control/sim/digit_simulation.h"
+#include "planner/core/input_error.h"
+#include "planner/lip/lip_model.h"
+#include "planner/mpc/velocity_command.h"
+
+using namespace stride;
+using namespace stride::control;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------------
+// Helpers
+
+double relErr(const Eigen::VectorXd& a, const Eigen::VectorXd& ref) {
+  return (a - ref).norm() / std::max(1.0, ref.norm());
+}
+
+// Rotation vector of q (shortest way round).
+Eigen::Vector3d rotationVector(const Eigen::Quaterniond& q) {
+  const Eigen::AngleAxisd aa(q.normalized());
+  return aa.axis() * aa.angle();
+}
+
+// Angle between two orientations, rad (sign of the quaternion ignored).
+double orientationDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return Eigen::AngleAxisd(a * b.inverse()).angle();
+}
+
+const DigitModel& digitModel() {
+  static const DigitModel* model = new DigitModel(loadDigitModel(defaultDigitModelPath()));
+  return *model;
+}
+
+// Same criterion as DigitSimulation: a robot geom other than a foot in a contact.
+bool nonFootContact(const DigitIndex& ix, const mjData& d) {
+  for (int i = 0; i < d.ncon; ++i)
+    for (int g : {d.contact[i].geom1, d.contact[i].geom2})
+      if (g >= ix.robot_geom_begin && g < ix.robot_geom_end && g != ix.foot_geom[0] && g != ix.foot_geom[1])
+        return true;
+  return false;
+}
+
+std::array<bool, 2> footContacts(const DigitIndex& ix, const mjData& d) {
+  std::array<bool, 2> c{false, false};
+  for (int i = 0; i < d.ncon; ++i)
+    for (int g : {d.contact[i].geom1, d.contact[i].geom2}) {
+      if (g == ix.foot_geom[0]) c[0] = true;
+      if (g == ix.foot_geom[1]) c[1] = true;
+    }
+  return c;
+}
+
+// Whole-robot COM (subtree of the torso) from a fresh mj_forward of (qpos, qvel).
+Eigen::Vector3d mjCom(const mjModel* m, int root, const double* qpos) {
+  MjDataPtr d(mj_makeData(m));
+  mju_copy(d->qpos, qpos, m->nq);
+  mj_kinematics(m, d.get());
+  mj_comPos(m, d.get());
+  return Eigen::Vector3d(d->subtree_com + 3 * root);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// 1. SwingTrajectory
+
+struct SwingCase {
+  Eigen::Vector3d p0{0.1, -0.12, 0.02}, p1{0.35, -0.05, -0.01};
+  Eigen::Quaterniond q0 = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, -0.4, 1).normalized()));
+  Eigen::Quaterniond q1 = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5, Eigen::Vector3d(-0.3, 0.1, 1).normalized()));
+  double T = 0.35, height = 0.08;
+  SwingTrajectory traj() const { return SwingTrajectory(p0, q0, p1, q1, T, height); }
+};
+
+TEST(ControlSwing, EndpointsHaveZeroVelocityAndAcceleration) {
+  const SwingCase c;
+  const SwingTrajectory s = c.traj();
+  const SwingSample a = s.at(0), b = s.at(c.T);
+  EXPECT_LT((a.position - c.p0).norm(), 1e-12);
+  EXPECT_LT((b.position - c.p1).norm(), 1e-12);
+  EXPECT_LT(orientationDistance(a.orientation, c.q0), 1e-9);
+  EXPECT_LT(orientationDistance(b.orientation, c.q1), 1e-9);
+  for (const SwingSample* x : {&a, &b}) {
+    EXPECT_LT(x->velocity.norm(), 1e-12);
+    EXPECT_LT(x->acceleration.norm(), 1e-12);
+    EXPECT_LT(x->angular_velocity.norm(), 1e-12);
+    EXPECT_LT(x->angular_acceleration.norm(), 1e-12);
+  }
+  // Clamped outside [0, T].
+  EXPECT_LT((s.at(-1).position - c.p0).norm(), 1e-12);
+  EXPECT_LT((s.at(c.T + 1).position - c.p1).norm(), 1e-12);
+}
+
+TEST(ControlSwing, ApexAtHalfDuration) {
+  const SwingCase c;
+  const SwingTrajectory s = c.traj();
+  const Eigen::Vector3d expected = 0.5 * (c.p0 + c.p1) + Eigen::Vector3d(0, 0, c.height);
+  EXPECT_LT((s.at(0.5 * c.T).position - expected).norm(), 1e-12);
+  // The bump is the highest point above the straight line: nowhere does the height above it exceed `height`.
+  for (int k = 0; k <= 100; ++k) {
+    const double t = c.T * k / 100.0;
+    const double line_z = c.p0.z() + (s.at(t).position - c.p0).head<2>().norm() /
+                                         std::max(1e-12, (c.p1 - c.p0).head<2>().norm()) * (c.p1.z() - c.p0.z());
+    EXPECT_LE(s.at(t).position.z() - line_z, c.height + 1e-9) << "t=" << t;
+  }
+}
+
+TEST(ControlSwing, DerivativesMatchFiniteDifferences) {
+  const SwingCase c;
+  const SwingTrajectory s = c.traj();
+  const double h = 1e-5;
+  double worst_v = 0, worst_a = 0, worst_w = 0, worst_wd = 0;
+  for (int k = 1; k < 40; ++k) {
+    const double t = c.T * k / 40.0;
+    const SwingSample m = s.at(t - h), x = s.at(t), p = s.at(t + h);
+    const Eigen::Vector3d v_fd = (p.position - m.position) / (2 * h);
+    const Eigen::Vector3d a_fd = (p.velocity - m.velocity) / (2 * h);
+    // Independent of the velocity field: the second difference of the position.
+    const Eigen::Vector3d a_fd2 = (p.position - 2 * x.position + m.position) / (h * h);
+    const Eigen::Vector3d w_fd = rotationVector(p.orientation * m.orientation.inverse()) / (2 * h);
+    const Eigen::Vector3d wd_fd = (p.angular_velocity - m.angular_velocity) / (2 * h);
+    worst_v = std::max(worst_v, relErr(x.velocity, v_fd));
+    worst_a = std::max(worst_a, relErr(x.acceleration, a_fd));
+    worst_w = std::max(worst_w, relErr(x.angular_velocity, w_fd));
+    worst_wd = std::max(worst_wd, relErr(x.angular_acceleration, wd_fd));
+    EXPECT_LT(relErr(x.acceleration, a_fd2), 1e-3) << "t=" << t;  // h^2 round-off ~ 1e-16 / 1e-10
+  }
+  EXPECT_LT(worst_v, 1e-5);
+  EXPECT_LT(worst_a, 1e-5);
+  EXPECT_LT(worst_w, 1e-5);
+  EXPECT_LT(worst_wd, 1e-5);
+}
+
+TEST(ControlSwing, SetTargetKeepsStartAndMovesEnd) {
+  const SwingCase c;
+  SwingTrajectory s = c.traj();
+  const Eigen::Vector3d p2(0.5, 0.1, 0.0);
+  const Eigen::Quaterniond q2(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  s.setTarget(p2, q2);
+  EXPECT_LT((s.target() - p2).norm(), 1e-15);
+  EXPECT_LT((s.at(0).position - c.p0).norm(), 1e-12);
+  EXPECT_LT(orientationDistance(s.at(0).orientation, c.q0), 1e-9);
+  EXPECT_LT((s.at(c.T).position - p2).norm(), 1e-12);
+  EXPECT_LT(orientationDistance(s.at(c.T).orientation, q2), 1e-9);
+  EXPECT_LT((s.at(0.5 * c.T).position - (0.5 * (c.p0 + p2) + Eigen::Vector3d(0, 0, c.height))).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(s.duration(), c.T);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// 2. LipReference and QuinticComPath
+
+TEST(ControlLipReference, MatchesPlannerLipStateAt) {
+  LipParams p;
+  p.H = 0.9;
+  const double w = p.omega(), t0 = 1.3;
+  const Eigen::Vector2d c0(0.12, -0.04), cd0(0.3, 0.18), pivot(0.05, -0.11);
+  const LipReference ref(w, t0, c0, cd0, pivot, p.H);
+  LipState x0;
+  x0 << c0.x(), cd0.x(), c0.y(), cd0.y(), 0.2;
+  // lipStateAt's input is the COP minus the COM at the start of the step: u = pivot - c0.
+  const LipInput u(pivot.x() - c0.x(), pivot.y() - c0.y(), 0);
+  for (double tau : {0.0, 0.05, 0.12, 0.2, 0.35, 0.5}) {
+    const LipState x = lipStateAt(p, x0, u, tau);
+    const ComSample s = ref.at(t0 + tau);
+    EXPECT_NEAR(s.position.x(), x(0), 1e-12) << tau;
+    EXPECT_NEAR(s.velocity.x(), x(1), 1e-12) << tau;
+    EXPECT_NEAR(s.position.y(), x(2), 1e-12) << tau;
+    EXPECT_NEAR(s.velocity.y(), x(3), 1e-12) << tau;
+    EXPECT_DOUBLE_EQ(s.position.z(), p.H);
+    EXPECT_EQ(s.velocity.z(), 0);
+    EXPECT_EQ(s.acceleration.z(), 0);
+    const Eigen::Vector2d a_expected = w * w * (s.position.head<2>() - pivot);
+    EXPECT_LT((s.acceleration.head<2>() - a_expected).norm(), 1e-12) << tau;
+  }
+  EXPECT_EQ(ref.pivot(), pivot);
+}
+
+TEST(ControlLipReference, QuinticComPathHitsBoundaryConditions) {
+  ComSample from{{0.1, -0.2, 0.95}, {0.3, 0.1, -0.05}, {1.0, -2.0, 0.5}};
+  ComSample to{{0.25, 0.05, 0.9}, {-0.1, 0.4, 0.0}, {-3.0, 1.5, 0.2}};
+  const double t0 = 2.0, T = 0.8;
+  const QuinticComPath path(t0, T, from, to);
+  EXPECT_DOUBLE_EQ(path.endTime(), t0 + T);
+  const ComSample a = path.at(t0), b = path.at(t0 + T);
+  EXPECT_LT((a.position - from.position).norm(), 1e-9);
+  EXPECT_LT((a.velocity - from.velocity).norm(), 1e-9);
+  EXPECT_LT((a.acceleration - from.acceleration).norm(), 1e-9);
+  EXPECT_LT((b.position - to.position).norm(), 1e-9);
+  EXPECT_LT((b.velocity - to.velocity).norm(), 1e-9);
+  EXPECT_LT((b.acceleration - to.acceleration).norm(), 1e-9);
+  // Interior: the velocity and acceleration are the derivatives of the position.
+  const double h = 1e-5;
+  for (double t : {t0 + 0.1, t0 + 0.4, t0 + 0.7}) {
+    const ComSample m = path.at(t - h), x = path.at(t), p = path.at(t + h);
+    EXPECT_LT(relErr(x.velocity, (p.position - m.position) / (2 * h)), 1e-6);
+    EXPECT_LT(relErr(x.acceleration, (p.velocity - m.velocity) / (2 * h)), 1e-6);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// 3. WholeBody against MuJoCo and finite differences
+
+class ControlWholeBody : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const DigitModel& dm = digitModel();
+    m_ = dm.model();
+    ix_ = &dm.index();
+    MjDataPtr d = dm.makeStandingData();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> U(-1, 1);
+    // A slightly perturbed pose: integrate the standing pose along a random direction (keeps quaternions unit).
+    Eigen::VectorXd dq(m_->nv);
+    for (int i = 0; i < m_->nv; ++i) dq(i) = 0.05 * U(rng);
+    qpos_.assign(d->qpos, d->qpos + m_->nq);
+    mj_integratePos(m_, qpos_.data(), dq.data(), 1.0);
+    qvel_.resize(m_->nv);
+    for (int i = 0; i < m_->nv; ++i) qvel_[i] = U(rng);
+    wb_ = std::make_unique<WholeBody>(m_);
+    wb_->update(qpos_.data(), qvel_.data());
+  }
+
+  // qpos integrated along qvel for time t (the path with constant generalized velocity).
+  std::vector<double> along(double t) const {
+    std::vector<double> q = qpos_;
+    mj_integratePos(m_, q.data(), qvel_.data(), t);
+    return q;
+  }
+
+  const mjModel* m_ = nullptr;
+  const DigitIndex* ix_ = nullptr;
+  std::vector<double> qpos_, qvel_;
+  std::unique_ptr<WholeBody> wb_;
+};
+
+// Along q(t) = integratePos(q, v, t) the generalized velocity is constant (MuJoCo's free joint: world-frame linear
+// velocity and body-frame angular velocity, both integrated exactly by mj_integratePos; ball joints likewise in
+// their local frame; hinges linearly), so d^2 p / dt^2 = J vdot + Jdot v = Jdot v. The second difference with
+// Richardson extrapolation (h = 1e-3 and 5e-4, error O(h^4)) is an independent reference for the drift.
+TEST_F(ControlWholeBody, PointDriftEqualsSecondDerivativeAlongPath) {
+  const Eigen::Vector3d local(0.03, -0.02, 0.05);
+  auto positions = [&](double t) {
+    MjDataPtr d(mj_makeData(m_));
+    const std::vector<double> q = along(t);
+    mju_copy(d->qpos, q.data(), m_->nq);
+    mj_kinematics(m_, d.get());
+    std::vector<Eigen::Vector3d> p(m_->nbody);
+    for (int b = 1; b < m_->nbody; ++b) {
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
+      p[b] = Eigen::Vector3d(d->xpos + 3 * b) + R * local;
+    }
+    return p;
+  };
+  const double h = 1e-3;
+  const auto p0 = positions(0), ph = positions(h), pm = positions(-h), ph2 = positions(h / 2), pm2 = positions(-h / 2);
+  const auto p1 = positions(1e-6), pm1 = positions(-1e-6);
+  double worst = 0, worst_rel = 0, largest = 0, worst_rate = 0;
+  int worst_body = -1;
+  for (int b = 1; b < m_->nbody; ++b) {
+    const Eigen::Vector3d D1 = (ph[b] - 2 * p0[b] + pm[b]) / (h * h);
+    const Eigen::Vector3d D2 = (ph2[b] - 2 * p0[b] + pm2[b]) / (h * h / 4);
+    const Eigen::Vector3d ref = (4 * D2 - D1) / 3;
+    const Kinematics3 k = wb_->point(b, local);
+    EXPECT_LT((k.value - p0[b]).norm(), 1e-12) << m_->names + m_->name_bodyadr[b];
+    const Eigen::Vector3d rate_fd = (p1[b] - pm1[b]) / 2e-6;
+    worst_rate = std::max(worst_rate, (k.rate - rate_fd).norm());
+    const double e = (k.drift - ref).norm();
+    largest = std::max(largest, ref.norm());
+    if (e > worst) worst = e, worst_body = b;
+    worst_rel = std::max(worst_rel, e / std::max(1.0, ref.norm()));
+  }
+  std::printf("[ drift ] max |drift - d2p/dt2| = %.3g m/s^2 (body %s), max rel %.3g, largest |drift| %.3g; "
+              "max |Jv - dp/dt| = %.3g m/s\n",
+              worst, m_->names + m_->name_bodyadr[worst_body], worst_rel, largest, worst_rate);
+  // The drift is a forward difference of J with eps = 1e-6 s: error ~ eps |v|^3 (lever arms ~1 m, |v_i| <= 1 and
+  // up to ~10 joints in a chain), i.e. ~1e-4 at most; round-off of the difference ~1e-16 |J||v| / eps ~ 1e-9.
+  EXPECT_LT(worst_rel, 1e-3);
+  EXPECT_LT(worst_rate, 1e-6);
+  EXPECT_GT(largest, 0.5);  // the check is not vacuous: the drifts are O(1) m/s^2
+
+  // The angular drift: along the path the body's world angular velocity is J_r v, so Jdot_r v is its derivative.
+  auto angular = [&](double t) {
+    MjDataPtr d(mj_makeData(m_));
+    const std::vector<double> q = along(t);
+    mju_copy(d->qpos, q.data(), m_->nq);
+    mju_copy(d->qvel, qvel_.data(), m_->nv);
+    mj_kinematics(m_, d.get());
+    mj_comPos(m_, d.get());
+    mj_comVel(m_, d.get());
+    std::vector<Eigen::Vector3d> w(m_->nbody);
+    for (int b = 1; b < m_->nbody; ++b) {
+      double res[6];
+      mj_objectVelocity(m_, d.get(), mjOBJ_BODY, b, res, 0);
+      w[b] = Eigen::Vector3d(res[0], res[1], res[2]);
+    }
+    return w;
+  };
+  const double ha = 1e-5;
+  const auto wp = angular(ha), wm = angular(-ha), w0 = angular(0);
+  double worst_ang = 0, worst_angrate = 0;
+  for (int b = 1; b < m_->nbody; ++b) {
+    const Kinematics3 k = wb_->angular(b);
+    worst_angrate = std::max(worst_angrate, (k.rate - w0[b]).norm());
+    worst_ang = std::max(worst_ang, (k.drift - (wp[b] - wm[b]) / (2 * ha)).norm() / std::max(1.0, k.drift.norm()));
+  }
+  std::printf("[ drift ] angular: max rel |drift - dw/dt| = %.3g, max |J_r v - omega| = %.3g\n", worst_ang,
+              worst_angrate);
+  EXPECT_LT(worst_angrate, 1e-9);
+  EXPECT_LT(worst_ang, 1e-3);
+}
+
+TEST_F(ControlWholeBody, ComMatchesMuJoCoAndFiniteDifferences) {
+  const int root = ix_->torso_body;
+  const Kinematics3 c = wb_->com(root);
+  EXPECT_LT((c.value - mjCom(m_, root, qpos_.data())).norm(), 1e-12);
+  const double h = 1e-5;
+  const Eigen::Vector3d rate_fd =
+      (mjCom(m_, root, along(h).data()) - mjCom(m_, root, along(-h).data())) / (2 * h);
+  EXPECT_LT((c.rate - rate_fd).norm(), 1e-7) << c.rate.transpose() << " vs " << rate_fd.transpose();
+  EXPECT_GT(c.rate.norm(), 0.1);
+  const double H = 1e-3;
+  const Eigen::Vector3d c0 = mjCom(m_, root, qpos_.data());
+  const Eigen::Vector3d D1 = (mjCom(m_, root, along(H).data()) - 2 * c0 + mjCom(m_, root, along(-H).data())) / (H * H);
+  const Eigen::Vector3d D2 =
+      (mjCom(m_, root, along(H / 2).data()) - 2 * c0 + mjCom(m_, root, along(-H / 2).data())) / (H * H / 4);
+  const Eigen::Vector3d ref = (4 * D2 - D1) / 3;
+  std::printf("[ com ] |Jv - dc/dt| = %.3g, |drift - d2c/dt2| = %.3g (|drift| %.3g)\n", (c.rate - rate_fd).norm(),
+              (c.drift - ref).norm(), ref.norm());
+  EXPECT_LT((c.drift - ref).norm(), 1e-3 * std::max(1.0, ref.norm()));
+  EXPECT_NEAR(wb_->totalMass(root), 47.9, 0.1);
+}
+
+TEST_F(ControlWholeBody, CentroidalAngularMomentumMatchesBodySum) {
+  const int root = ix_->torso_body;
+  MjDataPtr d(mj_makeData(m_));
+  mju_copy(d->qpos, qpos_.data(), m_->nq);
+  mju_copy(d->qvel, qvel_.data(), m_->nv);
+  mj_forward(m_, d.get());
+  const Eigen::Vector3d c(d->subtree_com + 3 * root);
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();
+  for (int b = 1; b < m_->nbody; ++b) {
+    if (m_->body_rootid[b] != m_->body_rootid[root]) continue;
+    double res[6];  // [angular; linear] at the body COM (xipos), world orientation
+    mj_objectVelocity(m_, d.get(), mjOBJ_BODY, b, res, 0);
+    const Eigen::Vector3d w(res[0], res[1], res[2]), vb(res[3], res[4], res[5]);
+    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->ximat + 9 * b);
+    const Eigen::Matrix3d Iw = R * Eigen::Vector3d(m_->body_inertia + 3 * b).asDiagonal() * R.transpose();
+    L += Iw * w + m_->body_mass[b] * (Eigen::Vector3d(d->xipos + 3 * b) - c).cross(vb);
+  }
+  const Eigen::Vector3d LA = wb_->centroidalAngular(root) * Eigen::Map<const Eigen::VectorXd>(qvel_.data(), m_->nv);
+  // A second reference: MuJoCo's own subtree angular momentum about the subtree COM.
+  mj_subtreeVel(m_, d.get());
+  const Eigen::Vector3d Lmj(d->subtree_angmom + 3 * root);
+  std::printf("[ angmom ] A v = %s, sum = %s, mj_subtreeVel = %s\n",
+              ([&] { char s[96]; std::snprintf(s, 96, "(%.5g %.5g %.5g)", LA.x(), LA.y(), LA.z()); return std::string(s); })().c_str(),
+              ([&] { char s[96]; std::snprintf(s, 96, "(%.5g %.5g %.5g)", L.x(), L.y(), L.z()); return std::string(s); })().c_str(),
+              ([&] { char s[96]; std::snprintf(s, 96, "(%.5g %.5g %.5g)", Lmj.x(), Lmj.y(), Lmj.z()); return std::string(s); })().c_str());
+  EXPECT_GT(L.norm(), 0.1);
+  EXPECT_LT((LA - L).norm(), 1e-9 * std::max(1.0, L.norm()));
+  EXPECT_LT((LA - Lmj).norm(), 1e-9 * std::max(1.0, L.norm()));
+}
+
+TEST_F(ControlWholeBody, InertiaAndBiasMatchMjForward) {
+  const Eigen::MatrixXd& D = wb_->inertia();
+  ASSERT_EQ(D.rows(), m_->nv);
+  ASSERT_EQ(D.cols(), m_->nv);
+  EXPECT_LT((D - D.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (D + D.transpose()));
+  EXPECT_GT(eig.eigenvalues().minCoeff(), 0) << eig.eigenvalues().minCoeff();
+
+  MjDataPtr d(mj_makeData(m_));
+  mju_copy(d->qpos, qpos_.data(), m_->nq);
+  mju_copy(d->qvel, qvel_.data(), m_->nv);
+  mj_forward(m_, d.get());
+  std::vector<double> full(static_cast<size_t>(m_->nv) * m_->nv);
+  mj_fullM(m_, full.data(), d->qM);
+  const Eigen::MatrixXd Dmj = Eigen::Map<const Eigen::MatrixXd>(full.data(), m_->nv, m_->nv);
+  EXPECT_LT((D - Dmj).cwiseAbs().maxCoeff(), 1e-12);
+  Eigen::VectorXd c_mj(m_->nv);
+  for (int i = 0; i < m_->nv; ++i) c_mj(i) = d->qfrc_bias[i] - d->qfrc_passive[i];
+  EXPECT_GT((Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, m_->nv)).norm(), 1.0);  // the springs are in it
+  EXPECT_LT((wb_->bias() - c_mj).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, c_mj.cwiseAbs().maxCoeff()));
+  // The simulation's dynamics in the QP's form: D qacc_smooth + c = qfrc_actuator (zero here) + applied.
+  Eigen::VectorXd lhs = D * Eigen::Map<const Eigen::VectorXd>(d->qacc_smooth, m_->nv) + wb_->bias();
+  EXPECT_LT(lhs.cwiseAbs().maxCoeff(), 1e-8 * std::max(1.0, c_mj.cwiseAbs().maxCoeff()));
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// 4. One OSC-QP tick against MuJoCo
+
+TEST(ControlOscQp, StandingTickIsConsistentWithMuJoCo) {
+  const DigitModel& dm = digitModel();
+  const mjModel* m = dm.model();
+  const DigitIndex& ix = dm.index();
+  MjDataPtr d = dm.makeStandingData();
+  WalkingController ctl(m, ix);
+  const ControlTick tick = ctl.update(0, d->qpos, d->qvel, {true, true});
+  ASSERT_EQ(tick.status, qp::QpStatus::Optimal) << qp::toString(tick.status);
+  const Eigen::VectorXd& x = ctl.lastSolution().x;
+  const int nv = m->nv, nu = m->nu;
+  const int nf = 2 * 4 * 3;  // two feet, four sole corners each, 3-D forces
+  ASSERT_GE(x.size(), nv + nu + nf);
+  const Eigen::VectorXd tau = x.segment(nv, nu);
+  for (int a = 0; a < nu; ++a) {
+    EXPECT_LE(std::abs(tau(a)), ix.torque_limit[a] * (1 + 1e-9)) << digit::motorName(a);
+    EXPECT_NEAR(tick.ctrl(a) * ix.gear[a], tau(a), 1e-9);
+    EXPECT_LE(std::abs(tick.ctrl(a)), ix.ctrl_limit[a] * (1 + 1e-9));
+  }
+  double fz = 0;
+  for (int k = 0; k < nf / 3; ++k) fz += x(nv + nu + 3 * k + 2);
+  const double weight = 47.9 * 9.80665;
+  std::printf("[ osc ] normal forces %.2f N, weight %.2f N, QP iterations %d\n", fz, weight, tick.iterations);
+  EXPECT_NEAR(fz, weight, 0.05 * weight);
+
+  // MuJoCo's view of the keyframe: the feet rest exactly on z = 0, so with zero contact margin MuJoCo reports no
+  // contact there (ncon = 0) and its qacc at t = 0 is a free fall (base z ~ -g): comparing against the QP's
+  // rigid-contact vdot at t = 0 measures nothing about the QP. The comparison is therefore made on ticks after
+  // 0.5 s of controlled standing, when MuJoCo's contacts carry the weight.
+  mj_forward(m, d.get());
+  std::printf("[ osc ] MuJoCo contacts in the standing keyframe: %d\n", d->ncon);
+  for (int a = 0; a < nu; ++a) d->ctrl[a] = tick.ctrl(a);
+  double worst_joint = 0, worst_base = 0;
+  const int steps = static_cast<int>(std::lround(0.75 / m->opt.timestep));
+  for (int i = 1; i <= steps; ++i) {
+    mj_step(m, d.get());
+    if (i % 5 != 0) continue;
+    const ControlTick k = ctl.update(d->time, d->qpos, d->qvel, footContacts(ix, *d));
+    ASSERT_EQ(k.status, qp::QpStatus::Optimal) << "t=" << d->time;
+    for (int a = 0; a < nu; ++a) d->ctrl[a] = k.ctrl(a);
+    if (d->time < 0.5) continue;
+    mj_forward(m, d.get());  // MuJoCo's forward dynamics at this state with the commanded ctrl
+    ASSERT_GT(d->ncon, 0);
+    const Eigen::VectorXd& xs = ctl.lastSolution().x;
+    for (int a = 0; a < nu; ++a) {
+      const int dof = ix.motor_joint[a].dof;
+      worst_joint = std::max(worst_joint, std::abs(d->qacc[dof] - xs(dof)));
+    }
+    for (int j = 0; j < 6; ++j)
+      worst_base = std::max(worst_base, std::abs(d->qacc[ix.base_dof + j] - xs(ix.base_dof + j)));
+  }
+  std::printf("[ osc ] max |qacc - vdot| over the ticks in [0.5, 0.75] s: actuated joints %.3g rad/s^2, "
+              "floating base %.3g (m/s^2 or rad/s^2)\n", worst_joint, worst_base);
+  // MuJoCo's contacts and loop constraints are soft (solref 5 ms) and its leaf springs are stiff joints, while the
+  // QP imposes rigid feet, rigid loops and rigid springs: the two accelerations differ by O(1) even for a correct
+  // QP (measured 1.6 rad/s^2 at the joints, 1.0 at the base). 3 rad/s^2 is small against the free-fall accelerations of an unsupported robot
+  // (~500 rad/s^2 at the knees, 9.8 m/s^2 at the base at t = 0) and catches sign, frame or layout errors.
+  EXPECT_LT(worst_joint, 3.0);
+  EXPECT_LT(worst_base, 3.0);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// 5. Standing under the controller
+
+TEST(ControlStanding, StandsTwoSecondsWithoutDrift) {
+  const DigitModel& dm = digitModel();
+  const mjModel* m = dm.model();
+  const DigitIndex& ix = dm.index();
+  MjDataPtr d = dm.makeStandingData();
+  WalkingController ctl(m, ix);
+  const Eigen::Vector3d com0 = mjCom(m, ix.torso_body, d->qpos);
+  // The controller's standing target: at its first update it settles the COM to the sole centres' midpoint over
+  // settle_duration (walking_controller.cpp, beginSettle). In the keyframe that is ~4 cm ahead of the COM, so the
+  // COM is checked against the start only up to that offset, and against the target once the settle is over.
+  const Eigen::Vector2d mid = 0.5 * (Eigen::Vector2d(d->site_xpos + 3 * ix.foot_site[0]) +
+                                     Eigen::Vector2d(d->site_xpos + 3 * ix.foot_site[1]));
+  const double offset = (mid - com0.head<2>()).norm();
+  const double settle = WalkingParams{}.settle_duration;
+  double max_target_err = 0, max_late_drift = 0;
+  Eigen::Vector2d com_at_settle = com0.head<2>();
+  double min_z = 1e9, max_xy = 0, max_loop = 0;
+  bool bad_contact = false;
+  long failures = 0;
+  const int steps = static_cast<int>(std::lround(2.0 / m->opt.timestep));
+  for (int i = 0; i < steps; ++i) {
+    if (i % 5 == 0) {
+      const ControlTick tick = ctl.update(d->time, d->qpos, d->qvel, footContacts(ix, *d));
+      if (tick.status == qp::QpStatus::Optimal)
+        for (int a = 0; a < m->nu; ++a) d->ctrl[a] = tick.ctrl(a);
+      else
+        ++failures;
+    }
+    mj_step(m, d.get());
+    bad_contact = bad_contact || nonFootContact(ix, *d);
+    min_z = std::min(min_z, d->qpos[ix.base_qpos + 2]);
+    const Eigen::Vector2d c(d->subtree_com + 3 * ix.torso_body);
+    max_xy = std::max(max_xy, (c - com0.head<2>()).norm());
+    if (d->time <= settle) com_at_settle = c;
+    if (d->time > settle + 0.1) {
+      max_target_err = std::max(max_target_err, (c - mid).norm());
+      max_late_drift = std::max(max_late_drift, (c - com_at_settle).norm());
+    }
+    max_loop = std::max(max_loop, loopResidual(*m, ix, *d));
+  }
+  EXPECT_EQ(ctl.phase(), GaitPhase::Stand);
+  std::printf("[ stand ] min torso z %.4f m, max COM xy move from start %.4g m (start-to-target offset %.4g m), "
+              "after the settle: max |COM - target| %.3g m, max drift %.3g m; max loop residual %.3g m, "
+              "QP failures %ld\n", min_z, max_xy, offset, max_target_err, max_late_drift, max_loop, failures);
+  EXPECT_FALSE(bad_contact);
+  EXPECT_GT(min_z, 0.9);
+  EXPECT_LT(max_xy, offset + 0.005);
+  EXPECT_LT(max_target_err, 0.005);
+  EXPECT_LT(max_late_drift, 0.005);
+  EXPECT_LT(max_loop, 1e-3);
+  EXPECT_EQ(failures, 0);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// 6. Walking smoke test and the negative control of the fall criterion
+
+TEST(ControlWalking, WalksForwardSixSeconds) {
+  const DigitModel& dm = digitModel();
+  const VelocityCommand cmd = parseVelocityCommand("forward:0.2");
+  MjDataPtr d0 = dm.makeStandingData();
+  const Eigen::Vector3d com0 = mjCom(dm.model(), dm.index().torso_body, d0->qpos);
+  auto mpc = std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions());
+  long mpc_calls = 0;
+  FootstepSource source = [mpc, &mpc_calls](const LipState& x, Foot placed, int step, double t_init,
+                                            double* ms) -> std::optional<Eigen::Vector3d> {
+    ++mpc_calls;
+    const auto f = mpc->plan(x, placed, step, t_init);
+    if (ms) *ms = f ? f->solve.solve_ms : 0;
+    if (!f) return std::nullopt;
+    return f->landing;
+  };
+  DigitSimulation sim(dm, WalkingParams{}, DigitSimOptions{}, source);
+  while (sim.time() < 6.0 && !sim.fell()) sim.step();
+  const Eigen::Vector3d com1(sim.data()->subtree_com + 3 * dm.index().torso_body);
+  const DigitRunMetrics& mt = sim.metrics();
+  std::printf("[ walk ] t %.2f s, fell %d, steps %d, COM dx %.3f m dy %.3f m, max error %.4f m (rms %.4f), "
+              "QP failures %ld, MPC calls %ld failures %ld, saturated ticks %ld\n",
+              sim.time(), sim.fell(), sim.controller().steps(), com1.x() - com0.x(), com1.y() - com0.y(),
+              mt.max_error, mt.rmsError(), mt.qp_failures, mpc_calls, mt.mpc_failures, mt.saturated_ticks);
+  EXPECT_FALSE(sim.fell());
+  EXPECT_GE(sim.time(), 6.0);
+  EXPECT_GE(sim.controller().steps(), 12);
+  // Measured 0.37 m: the x50 velocity weights of walkFootstepOptions make the LIP accelerate slowly (about
+  // 0.09 m/s at 5 s for a 0.2 m/s command, docs/control.md: 0.27 m/s steady state for 0.3 m/s after ~10 s).
+  EXPECT_GT(com1.x() - com0.x(), 0.3);
+  EXPECT_LT(mt.max_error, 0.035);
+  EXPECT_EQ(mt.qp_failures, 0);
+  EXPECT_GT(mpc_calls, 0);
+  EXPECT_EQ(mt.mpc_failures, 0);
+}
+
+TEST(ControlWalking, ZeroTorqueFalls) {
+  const DigitModel& dm = digitModel();
+  const mjModel* m = dm.model();
+  const DigitIndex& ix = dm.index();
+  MjDataPtr d = dm.makeStandingData();
+  const DigitSimOptions opt;
+  bool fell = false;
+  double fall_time = -1;
+  const int steps = static_cast<int>(std::lround(2.0 / m->opt.timestep));
+  for (int i = 0; i < steps && !fell; ++i) {
+    for (int a = 0; a < m->nu; ++a) d->ctrl[a] = 0;
+    mj_step(m, d.get());
+    fell = d->qpos[ix.base_qpos + 2] < opt.fall_height || nonFootContact(ix, *d);
+    if (fell) fall_time = d->time;
+  }
+  std::printf("[ fall ] zero torque: fell %d at t = %.3f s, torso z %.3f m\n", fell, fall_time,
+              d->qpos[ix.base_qpos + 2]);
+  EXPECT_TRUE(fell);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// 7. Velocity commands
+
+TEST(ControlVelocityCommand, ParsesValidCommands) {
+  VelocityCommand c = parseVelocityCommand("forward:0.3");
+  EXPECT_DOUBLE_EQ(c.speed, 0.3);
+  EXPECT_DOUBLE_EQ(c.yaw_rate, 0);
+  c = parseVelocityCommand("turn:0.3");
+  EXPECT_DOUBLE_EQ(c.speed, 0.1);
+  EXPECT_DOUBLE_EQ(c.yaw_rate, 0.3);
+  c = parseVelocityCommand("arc:0.3,0.2");
+  EXPECT_DOUBLE_EQ(c.speed, 0.3);
+  EXPECT_DOUBLE_EQ(c.yaw_rate, 0.2);
+  c = parseVelocityCommand("arc:0.2,-0.4");
+  EXPECT_DOUBLE_EQ(c.yaw_rate, -0.4);
+}
+
+TEST(ControlVelocityCommand, RejectsGarbage) {
+  for (const char* s : {"forward", "forward:x", "jump:1", "forward:9", "forward:", "arc:0.3", "arc:0.3,x",
+                        "forward:0.3x", "turn:5", "forward:-0.1", ""}) {
+    EXPECT_THROW(parseVelocityCommand(s), InputError) << "'" << s << "'";
+  }
+  try {
+    parseVelocityCommand("jump:1", "--cmd");
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--cmd");
+  }
+}
+
+// Unicycle x' = V cos psi, y' = V sin psi, psi' = W integrated by RK4: an independent reference for carrotAt.
+Eigen::Vector3d integrateUnicycle(const VelocityCommand& c, Eigen::Vector3d s, double t) {
+  const int n = 20000;
+  const double h = t / n;
+  auto f = [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(c.speed * std::cos(x.z()), c.speed * std::sin(x.z()), c.yaw_rate); };
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d k1 = f(s), k2 = f(s + 0.5 * h * k1), k3 = f(s + 0.5 * h * k2), k4 = f(s + h * k3);
+    s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return s;
+}
+
+TEST(ControlVelocityCommand, CarrotFollowsUnicycle) {
+  const Eigen::Vector3d start(1.0, -2.0, 0.4);
+  const VelocityCommand straight = parseVelocityCommand("forward:0.3");
+  for (double t : {0.0, 1.0, 3.7}) {
+    const Eigen::Vector3d p = carrotAt(straight, start, t);
+    EXPECT_NEAR(p.x(), start.x() + 0.3 * t * std::cos(0.4), 1e-12);
+    EXPECT_NEAR(p.y(), start.y() + 0.3 * t * std::sin(0.4), 1e-12);
+    EXPECT_NEAR(p.z(), 0.4, 1e-12);
+  }
+  for (const char* text : {"arc:0.3,0.2", "arc:0.25,-0.5", "turn:0.3"}) {
+    const VelocityCommand arc = parseVelocityCommand(text);
+    for (double t : {0.5, 2.0, 7.0}) {
+      const Eigen::Vector3d p = carrotAt(arc, start, t), ref = integrateUnicycle(arc, start, t);
+      EXPECT_LT((p.head<2>() - ref.head<2>()).norm(), 1e-9) << text << " t=" << t;
+      EXPECT_NEAR(p.z(), start.z() + arc.yaw_rate * t, 1e-12) << text;
+    }
+    // A full circle returns to the start; half way it is a diameter 2 V / |W| away.
+    const double period = 2 * M_PI / std::abs(arc.yaw_rate);
+    EXPECT_LT((carrotAt(arc, start, period).head<2>() - start.head<2>()).norm(), 1e-9) << text;
+    EXPECT_NEAR((carrotAt(arc, start, period / 2).head<2>() - start.head<2>()).norm(),
+                2 * arc.speed / std::abs(arc.yaw_rate), 1e-9)
+        << text;
+  }
+}
+
+}  // namespace
