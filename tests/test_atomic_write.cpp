@@ -54,7 +54,7 @@ void slowPlainWrite(const std::string& path, const std::string& content) {
 }
 
 struct KillRun {
-  int complete = 0, partial = 0, killed_mid_run = 0, temp_files_left = 0;
+  int complete = 0, partial = 0, killed_mid_run = 0, temp_files_left = 0, not_started = 0;
   std::vector<int> versions_seen;
 };
 
@@ -94,10 +94,15 @@ KillRun killWhileWriting(const std::function<void(const std::string&, const std:
     };
     while (!begun() && std::chrono::steady_clock::now() - start < std::chrono::seconds(5))
       std::this_thread::sleep_for(std::chrono::microseconds(200));
+    const bool started = begun();
     std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
+    if (!started) {  // the child never got to write within 5 s (an overloaded machine): this kill tests nothing
+      ++r.not_started;
+      continue;
+    }
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++r.killed_mid_run;
     int k = -1;
     if (isCompleteVersion(slurpFile(target), &k)) {
@@ -119,7 +124,7 @@ KillRun killWhileWriting(const std::function<void(const std::string&, const std:
 TEST(NoLostData, SigkillDuringWriteFileAtomicNeverLeavesAPartialTarget) {
   KillRun r = killWhileWriting(writeFileAtomic, 12, 7);
   EXPECT_EQ(r.partial, 0);
-  EXPECT_EQ(r.complete, 12);
+  EXPECT_EQ(r.complete + r.not_started, 12);
   EXPECT_GE(r.killed_mid_run, 10) << "the child finished before it was killed: the test did not test anything";
   // For information: which versions survived (old = 0, newer ones when a rename completed before the kill).
   std::string seen;
@@ -130,8 +135,9 @@ TEST(NoLostData, SigkillDuringWriteFileAtomicNeverLeavesAPartialTarget) {
 
 TEST(NoLostData, ControlAPlainWriteIsCaughtAsPartial) {
   // The same harness with a non-atomic writer: SIGKILL in the middle leaves a truncated file, which must be seen.
-  KillRun r = killWhileWriting(slowPlainWrite, 8, 11);
-  EXPECT_GE(r.partial, 1) << "the harness did not detect a partial write by a non-atomic writer";
+  KillRun r = killWhileWriting(slowPlainWrite, 16, 11);
+  EXPECT_GE(r.partial, 1) << "the harness did not detect a partial write by a non-atomic writer (" << r.complete
+                          << " complete, " << r.not_started << " kills before the child wrote)";
 }
 
 }  // namespace
