@@ -3,8 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <cstdio>
-#include <cstdlib>
 
 #include "planner/geometry/polygon.h"
 #include "planner/mpc/moving_barrier.h"
@@ -15,8 +13,9 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   SequentialMpcOptions o;
   o.mpc.W1.tail<2>() *= 50;
   o.mpc.W2.tail<2>() *= 50;
+  o.mpc.W3(1) *= 100;
   o.mpc.delta_max = 0.14;
-  o.waypoint_lead = 0.5;
+  o.waypoint_lead = 1.0;
   return o;
 }
 
@@ -51,7 +50,6 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
     *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     out.mpc_index.push_back(s.mpc_index);
     out.recovery.push_back(static_cast<int>(s.step.recovery));
-    if (getenv("DBGRUN")) std::printf("  t=%.2f step=%d i=%d x=(%.2f %.2f %.2f %.2f %.2f) rec=%s plan=(%.3f %.3f %.3f) h_min=%.3f\n", t_init, step, s.mpc_index, x(0), x(1), x(2), x(3), x(4), toString(s.step.recovery), s.step.plan.size() ? s.step.plan(0) : 0.0, s.step.plan.size() ? s.step.plan(1) : 0.0, s.step.plan.size() ? s.step.plan(2) : 0.0, s.instance.polytope.margin(Vec2(x(0), x(2))));
     if (s.step.recovery == Recovery::Failed) {
       if (!options.capture_step_fallback) return std::nullopt;
       ++out.capture_steps;

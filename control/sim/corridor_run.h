@@ -33,8 +33,9 @@ struct CorridorRunOptions {
   double capture_min_lateral = 0.1;
 };
 
-/// The paper's MPC parameters adapted for Digit as measured (docs/control.md): velocity weights of (13)-(14) x 50,
-/// delta_max 0.14 m, and the cost's waypoint at most `waypoint_lead` = 0.5 m ahead toward w_{i+1}.
+/// The paper's MPC parameters adapted for Digit as measured on scenes/fig7.json (docs/control.md): velocity weights
+/// of (13)-(14) x 50, the weight of u^y in (14) x 100 (narrow steps, less lateral sway in narrow passages),
+/// delta_max 0.14 m, and the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}.
 SequentialMpcOptions digitCorridorMpcOptions();
 
 enum class RunOutcome { Reached, Collided, Fell, Infeasible, Timeout };
