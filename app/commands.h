@@ -21,6 +21,7 @@ Runner addBenchRender(CLI::App& bench);
 Runner addPlan(CLI::App& app);
 Runner addBenchMpc(CLI::App& bench);
 Runner addWalk(CLI::App& app);
+Runner addBenchPush(CLI::App& bench);
 Runner addBenchQp(CLI::App& bench);
 Runner addGui(CLI::App& app);
 

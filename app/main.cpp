@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   runners[bench_render] = addBenchRender(*bench_render);
   CLI::App* bench_mpc = bench->add_subcommand("mpc", "sequential MPC over a folder of maps (paper Fig. 5)");
   runners[bench_mpc] = addBenchMpc(*bench_mpc);
+  CLI::App* bench_push = bench->add_subcommand("push", "Digit push recovery on a scene's corridor (paper Fig. 7(c))");
+  runners[bench_push] = addBenchPush(*bench_push);
   CLI::App* bench_qp = bench->add_subcommand("qp", "dense OSC-sized QP solver, warm and cold (400 Hz loop)");
   runners[bench_qp] = addBenchQp(*bench_qp);
   try {

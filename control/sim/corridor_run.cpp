@@ -79,7 +79,12 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
   }
   double stop_at = -1;
   const double r = scene.robot_radius;
+  const int torso = model.index().torso_body;
   while (true) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (const Push& p : options.pushes)
+      if (sim.time() >= p.t && sim.time() < p.t + p.duration) f += p.force;
+    for (int k = 0; k < 3; ++k) sim.mutableData()->xfrc_applied[6 * torso + k] = f(k);
     sim.step();
     const double t = sim.time();
     const Vec2 y(sim.lastTick().com.x(), sim.lastTick().com.y());

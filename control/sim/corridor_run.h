@@ -14,6 +14,14 @@
 
 namespace stride::control {
 
+/// An external force on the torso (paper Fig. 7(c)): `force` (N, world frame) at the torso's centre of mass for
+/// [t, t + duration).
+struct Push {
+  double t = 0;
+  double duration = 0.1;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+};
+
 struct CorridorRunOptions {
   WalkingParams walking;
   DigitSimOptions sim;
@@ -31,6 +39,8 @@ struct CorridorRunOptions {
   bool capture_step_fallback = true;
   /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
   double capture_min_lateral = 0.1;
+  /// Disturbances applied during the run (MuJoCo xfrc_applied on the torso).
+  std::vector<Push> pushes;
 };
 
 /// The paper's MPC parameters adapted for Digit as measured on scenes/fig7.json (docs/control.md): velocity weights

@@ -1,0 +1,110 @@
+// stride bench push SCENE.json [--trials 30] [--seed N] [--jobs 2] [--png paths.png] [-o results.json]
+// Push recovery as in the paper's Fig. 7(c): Digit walks the scene's corridor (without its moving obstacles, as in
+// the paper) while forces with x, y, z components uniform in [-50, 50] N push the torso for 100 ms at random
+// instants at most 2 s apart; a trial succeeds if Digit reaches the goal without a fall or a collision.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "app/run_charts.h"
+#include "control/sim/corridor_run.h"
+#include "planner/core/atomic_file.h"
+#include "planner/core/progress.h"
+#include "planner/scene/scene_io.h"
+
+namespace stride::app {
+
+Runner addBenchPush(CLI::App& cmd) {
+  struct Args {
+    std::string scene, png, out, model;
+    int trials = 30, jobs = 2;
+    unsigned seed = 1;
+    double max_force = 50, duration = 0.1, max_gap = 2.0;
+    bool keep_moving = false, quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
+  cmd.add_option("--trials", args->trials, "number of trials")->check(CLI::Range(1, 10000));
+  cmd.add_option("--seed", args->seed, "random seed of the pushes");
+  cmd.add_option("--jobs", args->jobs, "trials run in parallel")->check(CLI::Range(1, 64));
+  cmd.add_option("--png", args->png, "all COM paths over the map (PNG)");
+  cmd.add_option("-o,--out", args->out, "results JSON (sc-push-results/1)");
+  cmd.add_option("--model", args->model, "the Digit MJCF (default assets/digit/digit.xml)");
+  cmd.add_option("--max-force", args->max_force, "N, each force component is uniform in [-F, F]");
+  cmd.add_flag("--keep-moving", args->keep_moving, "keep the scene's moving obstacles (the paper removes them)");
+  cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
+  return [args]() {
+    Scene scene = loadScene(args->scene);
+    if (!args->keep_moving) scene.moving_obstacles.clear();
+    auto cres = corridorOrReport(scene, args->scene, 1);
+    if (!cres) return static_cast<int>(kNoResult);
+    const Corridor& corridor = cres->corridor.corridor;
+    const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
+    control::CorridorRunOptions base;
+    base.mpc = control::digitCorridorMpcOptions();
+
+    // The push schedules, drawn up front so that the results do not depend on --jobs.
+    std::mt19937 rng(args->seed);
+    std::uniform_real_distribution<double> force(-args->max_force, args->max_force), gap(0.2, args->max_gap);
+    std::vector<std::vector<control::Push>> schedules(args->trials);
+    for (auto& sched : schedules)
+      for (double t = base.sim.stand_time + 1.0 + gap(rng); t < 600; t += gap(rng))
+        sched.push_back(control::Push{t, args->duration, Eigen::Vector3d(force(rng), force(rng), force(rng))});
+
+    std::vector<control::CorridorRunResult> results(args->trials);
+    Progress progress("bench push: trials", args->trials, args->quiet);
+    std::mutex mu;
+    int next = 0;
+    auto worker = [&] {
+      while (true) {
+        int k;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          if (next >= args->trials) return;
+          k = next++;
+        }
+        control::CorridorRunOptions o = base;
+        o.pushes = schedules[k];
+        results[k] = control::runCorridor(model, scene, corridor, o);
+        progress.advance();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 0; j < std::min(args->jobs, args->trials); ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    progress.finish();
+
+    int reached = 0;
+    nlohmann::json trials = nlohmann::json::array();
+    std::vector<std::vector<Vec2>> paths;
+    for (int k = 0; k < args->trials; ++k) {
+      const auto& r = results[k];
+      reached += r.outcome == control::RunOutcome::Reached;
+      int pushes_applied = 0;
+      for (const auto& p : schedules[k]) pushes_applied += p.t < r.time;
+      trials.push_back({{"trial", k}, {"outcome", control::toString(r.outcome)}, {"reason", r.reason},
+                        {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
+                        {"max_tracking_error", r.metrics.max_error}, {"capture_steps", r.capture_steps}});
+      std::vector<Vec2> p;
+      for (size_t i = 0; i < r.trace.com.size(); i += 20) p.push_back(Vec2(r.trace.com[i].x(), r.trace.com[i].y()));
+      paths.push_back(std::move(p));
+    }
+    nlohmann::json out = {{"format", "sc-push-results/1"}, {"scene", args->scene}, {"seed", args->seed},
+                          {"max_force", args->max_force}, {"push_duration", args->duration},
+                          {"max_gap", args->max_gap}, {"moving_obstacles", args->keep_moving},
+                          {"trials", args->trials}, {"reached", reached}, {"runs", trials}};
+    if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
+    if (!args->png.empty()) writeComPathsPng(args->png, scene, &corridor, paths);
+    if (!args->quiet) std::printf("push recovery on %s: %d of %d trials reached the goal\n", scene.name.c_str(), reached,
+                                  args->trials);
+    return static_cast<int>(kOk);
+  };
+}
+
+}  // namespace stride::app
