@@ -21,7 +21,9 @@
 #include "control/gait/walking_controller.h"
 #include "control/osc/osc_qp.h"
 #include "control/osc/whole_body.h"
+#include "control/sim/corridor_run.h"
 #include "control/sim/digit_simulation.h"
+#include "planner/corridor/pipeline.h"
 #include "planner/core/input_error.h"
 #include "planner/lip/lip_model.h"
 #include "planner/mpc/velocity_command.h"
@@ -544,7 +546,13 @@ TEST(ControlWalking, WalksForwardSixSeconds) {
     return f->landing;
   };
   DigitSimulation sim(dm, WalkingParams{}, DigitSimOptions{}, source);
-  while (sim.time() < 6.0 && !sim.fell()) sim.step();
+  double max_loop = 0;  // the closed loops stay closed while walking (issue 5's model check)
+  while (sim.time() < 6.0 && !sim.fell()) {
+    sim.step();
+    max_loop = std::max(max_loop, loopResidual(*dm.model(), dm.index(), *sim.data()));
+  }
+  std::printf("[ walk ] max loop residual while walking %.2e m\n", max_loop);
+  EXPECT_LT(max_loop, 1e-3);
   const Eigen::Vector3d com1(sim.data()->subtree_com + 3 * dm.index().torso_body);
   const DigitRunMetrics& mt = sim.metrics();
   std::printf("[ walk ] t %.2f s, fell %d, steps %d, COM dx %.3f m dy %.3f m, max error %.4f m (rms %.4f), "
@@ -561,6 +569,47 @@ TEST(ControlWalking, WalksForwardSixSeconds) {
   EXPECT_EQ(mt.qp_failures, 0);
   EXPECT_GT(mpc_calls, 0);
   EXPECT_EQ(mt.mpc_failures, 0);
+}
+
+// A short scene: one box between start and goal, so the corridor has a bend.
+Scene shortScene() {
+  Scene s;
+  s.name = "short";
+  s.workspace = Box2{{0, 0}, {6, 4}};
+  s.start = Vec2(1, 1);
+  s.goal = Vec2(4.5, 2.5);
+  ConvexPolygon box;
+  box.vertices = {Vec2(2.4, 1.6), Vec2(3.2, 1.6), Vec2(3.2, 2.4), Vec2(2.4, 2.4)};
+  s.static_obstacles.push_back(box);
+  return s;
+}
+
+TEST(ControlCorridorRun, DigitReachesTheGoalOfAShortScene) {
+  const Scene scene = shortScene();
+  const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
+  ASSERT_TRUE(cres.ok) << cres.reason;
+  CorridorRunOptions o;
+  o.mpc = digitCorridorMpcOptions();
+  const CorridorRunResult r = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
+  std::printf("[ corridor ] %s after %.1f s, %d steps, max error %.4f m, clearance %.3f m, %d capture steps\n",
+              toString(r.outcome), r.time, r.steps, r.metrics.max_error, r.min_static_clearance, r.capture_steps);
+  EXPECT_EQ(r.outcome, RunOutcome::Reached) << r.reason;
+  EXPECT_GT(r.min_static_clearance, 0);
+  EXPECT_LT(r.metrics.max_error, 0.035);
+}
+
+TEST(ControlCorridorRun, AHardPushIsAFall) {
+  // 600 N sideways for 0.2 s, about ten times the paper's pushes: the run must end as a fall, not hang or pass.
+  const Scene scene = shortScene();
+  const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
+  ASSERT_TRUE(cres.ok) << cres.reason;
+  CorridorRunOptions o;
+  o.mpc = digitCorridorMpcOptions();
+  o.pushes.push_back(Push{3.0, 0.2, Eigen::Vector3d(0, 600, 0)});
+  const CorridorRunResult r = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
+  std::printf("[ corridor ] pushed: %s after %.1f s (%s)\n", toString(r.outcome), r.time, r.reason.c_str());
+  EXPECT_EQ(r.outcome, RunOutcome::Fell);
+  EXPECT_LT(r.time, 6.0);
 }
 
 TEST(ControlWalking, ZeroTorqueFalls) {
