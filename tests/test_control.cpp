@@ -562,8 +562,8 @@ TEST(ControlWalking, WalksForwardSixSeconds) {
   EXPECT_FALSE(sim.fell());
   EXPECT_GE(sim.time(), 6.0);
   EXPECT_GE(sim.controller().steps(), 12);
-  // Measured 0.37 m: the x50 velocity weights of walkFootstepOptions make the LIP accelerate slowly (about
-  // 0.09 m/s at 5 s for a 0.2 m/s command, docs/control.md: 0.27 m/s steady state for 0.3 m/s after ~10 s).
+  // Measured 0.47 m: the x30 velocity weights of walkFootstepOptions make the LIP accelerate slowly from rest
+  // (docs/control.md: 0.285 m/s steady state for 0.3 m/s after ~10 s).
   EXPECT_GT(com1.x() - com0.x(), 0.3);
   EXPECT_LT(mt.max_error, 0.035);
   EXPECT_EQ(mt.qp_failures, 0);

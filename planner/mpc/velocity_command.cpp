@@ -61,8 +61,8 @@ Eigen::Vector3d carrotAt(const VelocityCommand& cmd, const Eigen::Vector3d& star
 
 FootstepMpcOptions walkFootstepOptions() {
   FootstepMpcOptions o;
-  o.mpc.W1.tail<2>() *= 50;
-  o.mpc.W2.tail<2>() *= 50;
+  o.mpc.W1.tail<2>() *= 30;
+  o.mpc.W2.tail<2>() *= 30;
   o.mpc.delta_max = 0.14;
   return o;
 }

@@ -35,9 +35,10 @@ struct FootstepMpcOptions {
 };
 
 /// The options `stride walk` uses with Digit: the paper's MPC parameters except (a) the velocity weights of (13)
-/// and (14) raised 50-fold, which damps the N = 3 plan's alternating fast/slow steps that Digit could not realize
-/// (with the paper-like weights the closed loop fell within 3-6 s; with x20 at 0.2 m/s it walked 10 s, x50 30 s at
-/// 0.3 m/s, measured with the walking controller, docs/control.md), and (b) delta_max = 0.14 m per step (0.4 m/s),
+/// and (14) raised 30-fold, which damps the N = 3 plan's alternating fast/slow steps that Digit could not realize
+/// (with the paper-like weights the closed loop fell within 3-6 s; x20 drifted off course at 0.3 m/s, x50 held 30 s
+/// but only reached 0.27 m/s, x30 held 30 s at 0.285 m/s; measured with the walking controller, docs/control.md),
+/// and (b) delta_max = 0.14 m per step (0.4 m/s),
 /// so a 0.3 m/s command does not sit on the travel bound (5) where every disturbance made the program infeasible.
 FootstepMpcOptions walkFootstepOptions();
 
