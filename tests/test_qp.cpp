@@ -90,7 +90,8 @@ TEST(ActiveSetQp, UnconstrainedAndFullyDetermined) {
   QpSolution s = ActiveSetQpSolver().solve(p);
   ASSERT_EQ(s.status, QpStatus::Optimal);
   EXPECT_LT((s.x - Eigen::Vector2d(1, -2)).norm(), 1e-14);
-  // Equalities fix x; an inequality that x violates is infeasible, one it satisfies is fine.
+  // Equalities fix x; an inequality that x violates is infeasible, one it satisfies is fine. (fuzz_qp found the
+  // solver doing undefined behaviour here, zero-column Eigen blocks; the sanitizer build of this test catches it.)
   p.A_eq = Eigen::Matrix2d::Identity(), p.b_eq = Eigen::Vector2d(3, 4);
   p.A_in.resize(1, 2);
   p.A_in << 1, 0;
@@ -313,6 +314,18 @@ TEST(ActiveSetQp, MaxIterationsAndInvalidInputReported) {
   bad = qp.problem;
   bad.g(0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(ActiveSetQpSolver().solve(bad).status, QpStatus::InvalidInput);
+}
+
+TEST(ActiveSetQp, NonSymmetricHessianIsInvalidInput) {
+  // Found by fuzz_qp: with H != H^T the solver used to return "optimal" answers that were not stationary.
+  DenseQpProblem p;
+  p.H = Eigen::Matrix2d::Identity();
+  p.H(0, 1) = 0.5;  // H(1, 0) stays 0
+  p.g = Eigen::Vector2d(1, 1);
+  p.A_eq.resize(0, 2), p.b_eq.resize(0), p.A_in.resize(0, 2), p.b_in.resize(0);
+  EXPECT_EQ(ActiveSetQpSolver().solve(p).status, QpStatus::InvalidInput);
+  p.H(1, 0) = 0.5;
+  EXPECT_EQ(ActiveSetQpSolver().solve(p).status, QpStatus::Optimal);
 }
 
 TEST(ActiveSetQp, SolverReusedAcrossSizes) {

@@ -145,6 +145,7 @@ bool ActiveSetQpSolver::eliminateEqualities(const DenseQpProblem& p, QpSolution&
   }
   // Null-space basis: the last n - r columns of Q.
   Z_.setZero(n, n - rank_);
+  if (rank_ == n) return true;  // the equalities fix x: no null space (Eigen's reflector update is UB on 0 columns)
   Z_.bottomRows(n - rank_).setIdentity();
   Q.applyThisOnTheLeft(Z_, work_);
   return true;
@@ -184,7 +185,11 @@ void ActiveSetQpSolver::solve(const DenseQpProblem& p, QpSolution& out, const st
   q_ = 0, nr_ = 0, rank_ = 0;
   y_.resize(0);
   const int n = p.variables(), me = p.equalities(), mi = p.inequalities();
-  if (!p.consistentSizes() || !p.H.allFinite() || !p.g.allFinite() || !p.A_eq.allFinite() ||
+  // A non-symmetric H is invalid input (found by fuzz_qp: the reduced Cholesky and the KKT multipliers then
+  // disagree and an "optimal" answer was not stationary).
+  const bool symmetric = !p.consistentSizes() || !p.H.allFinite() || p.H.size() == 0 ||
+                         (p.H - p.H.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, p.H.cwiseAbs().maxCoeff());
+  if (!p.consistentSizes() || !p.H.allFinite() || !symmetric || !p.g.allFinite() || !p.A_eq.allFinite() ||
       !p.b_eq.allFinite() || !p.A_in.allFinite() || !p.b_in.allFinite()) {
     xp_.setZero(std::max(n, 0));
     out.status = QpStatus::InvalidInput;
@@ -205,6 +210,20 @@ void ActiveSetQpSolver::solve(const DenseQpProblem& p, QpSolution& out, const st
   }
   nr_ = n - rank_;
   const int nr = nr_;
+  if (nr == 0) {
+    // The equalities fix x = x_p (found by fuzz_qp: Eigen's zero-column blocks below are undefined behaviour). It is
+    // optimal if every inequality holds there, with lambda_in = 0 and lambda_eq absorbing the gradient.
+    int worst_row = -1;
+    double worst = options_.primal_tolerance;
+    for (int i = 0; i < mi; ++i) {
+      const double an = p.A_in.row(i).norm();
+      const double v = (p.A_in.row(i).dot(xp_) - p.b_in(i)) / (an > 0 ? an : 1.0);
+      if (v > worst) worst = v, worst_row = i;
+    }
+    out.infeasible_constraint = worst_row;
+    finish(p, out, worst_row >= 0 ? QpStatus::Infeasible : QpStatus::Optimal);
+    return;
+  }
 
   // 2. The reduced problem, in Goldfarb-Idnani form n_i^T y >= beta_i.
   HZ_.noalias() = p.H * Z_;

@@ -12,7 +12,7 @@ enum class QpStatus {
   InconsistentEqualities,  ///< A_eq x = b_eq has no solution; see inconsistent_equality
   MaxIterations,           ///< the iteration cap was hit; x is the last iterate (dual feasible, maybe not primal)
   NonConvex,               ///< H is not positive definite on the null space of A_eq (Cholesky failed)
-  InvalidInput,            ///< sizes do not match, or a non-finite entry
+  InvalidInput,            ///< sizes do not match, a non-finite entry, or H not symmetric
 };
 
 inline const char* toString(QpStatus s) {
