@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "planner/scene/scene_io.h"
 #include "render/image.h"
+#include "image_compare.h"
 
 using namespace stride;
 namespace fs = std::filesystem;
@@ -36,10 +38,15 @@ class Gui : public ::testing::Test {
 
   /// Writes the script, runs `stride gui --script ... --exit EXTRA` under xvfb-run; returns the exit code and
   /// fills `out` with stdout and stderr.
-  int runScript(const nlohmann::json& actions, std::string& out, const std::string& extra = "") {
+  /// `env` prefixes the command (default: the recent-files list in the test's folder, never the user's); `cwd`
+  /// is the working folder (default: the current one).
+  int runScript(const nlohmann::json& actions, std::string& out, const std::string& extra = "",
+                const std::string& env = "", const std::string& cwd = "") {
     const std::string script = path("actions.json"), log = path("log.txt");
     std::ofstream(script) << actions.dump(1);
-    const std::string cmd = "xvfb-run -a -s '-screen 0 1600x1000x24' " + std::string(STRIDE_EXE) + " gui --script " +
+    const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") +
+                            (env.empty() ? "XDG_CONFIG_HOME='" + path("cfg") + "'" : env) +
+                            " xvfb-run -a -s '-screen 0 1600x1000x24' " + std::string(STRIDE_EXE) + " gui --script " +
                             script + " --exit " + extra + " > " + log + " 2>&1";
     const int status = std::system(cmd.c_str());
     std::stringstream ss;
@@ -52,6 +59,39 @@ class Gui : public ::testing::Test {
 };
 
 ConvexPolygon rect(double x0, double y0, double x1, double y1) { return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}; }
+
+/// `got` equals `expected` with vertices, path points and times within `tol` (rotations round); every other field
+/// exactly (operator== on the scene with the geometry copied over).
+void expectSceneNear(const Scene& got, const Scene& expected, double tol = 1e-9) {
+  ASSERT_EQ(got.static_obstacles.size(), expected.static_obstacles.size()) << sceneToJson(got).dump(1);
+  ASSERT_EQ(got.moving_obstacles.size(), expected.moving_obstacles.size()) << sceneToJson(got).dump(1);
+  Scene same = expected;
+  for (size_t i = 0; i < got.static_obstacles.size(); ++i) {
+    const auto &g = got.static_obstacles[i].vertices, &e = expected.static_obstacles[i].vertices;
+    ASSERT_EQ(g.size(), e.size()) << "static_obstacles[" << i << "]: " << sceneToJson(got).dump(1);
+    for (size_t k = 0; k < g.size(); ++k)
+      EXPECT_LT((g[k] - e[k]).norm(), tol) << "static_obstacles[" << i << "].vertices[" << k << "] = (" << g[k].x()
+                                           << ", " << g[k].y() << "), expected (" << e[k].x() << ", " << e[k].y() << ")";
+    same.static_obstacles[i] = got.static_obstacles[i];
+  }
+  for (size_t i = 0; i < got.moving_obstacles.size(); ++i) {
+    const auto &g = got.moving_obstacles[i].path, &e = expected.moving_obstacles[i].path;
+    ASSERT_EQ(g.size(), e.size()) << "moving_obstacles[" << i << "]: " << sceneToJson(got).dump(1);
+    for (size_t k = 0; k < g.size(); ++k) {
+      EXPECT_LT((g[k].p - e[k].p).norm(), tol) << "moving_obstacles[" << i << "].path[" << k << "].p";
+      EXPECT_NEAR(g[k].t, e[k].t, tol) << "moving_obstacles[" << i << "].path[" << k << "].t";
+      EXPECT_NEAR(g[k].yaw, e[k].yaw, tol) << "moving_obstacles[" << i << "].path[" << k << "].yaw";
+    }
+    same.moving_obstacles[i].path = got.moving_obstacles[i].path;
+  }
+  EXPECT_TRUE(got == same) << sceneToJson(got).dump(1);
+}
+
+std::string readText(const std::string& file) {
+  std::stringstream ss;
+  ss << std::ifstream(file).rdbuf();
+  return ss.str();
+}
 
 }  // namespace
 
@@ -183,5 +223,231 @@ TEST_F(Gui, ScreenshotHasTheWindowSizeAndShowsPanelAndView) {
     int diff = 0;
     for (int c = 0; c < 3; ++c) diff += std::abs(int(panel[c]) - int(view[c]));
     EXPECT_GT(diff, 30) << file;
+  }
+}
+
+TEST_F(Gui, DragVertexAndRotateSaveTheExpectedScene) {
+  const std::string out_scene = path("edited.json"), undone = path("undone.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [3, 5], "size": [2, 1]},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [7, 3], "size": [1, 1]},
+    {"action": "rotate_obstacle", "obstacle": 0, "degrees": 90},
+    {"action": "drag_vertex", "obstacle": 1, "vertex": 2, "to": [8, 4]},
+    {"action": "drag_vertex", "obstacle": 1, "vertex": 0, "to": [7.2, 3]},
+    {"action": "save_as", "path": ")" + out_scene + R"("},
+    {"action": "undo"}, {"action": "undo"}, {"action": "undo"},
+    {"action": "save_as", "path": ")" + undone + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  Scene expected = loadScene(sourcePath("scenes/empty.json"));
+  expected.static_obstacles = {
+      // the 2 x 1 rectangle turned a quarter counter-clockwise about its centre (3, 5): 1 wide, 2 deep
+      {{{3.5, 4}, {3.5, 6}, {2.5, 6}, {2.5, 4}}},
+      // [7.5, 3.5] dragged to [8, 4], then [6.5, 2.5] dragged inside to [7.2, 3]: a reflex vertex, so the outline
+      // became its convex hull, a triangle
+      {{{6.5, 3.5}, {7.5, 2.5}, {8, 4}}}};
+  expectSceneNear(loadScene(out_scene), expected);
+  EXPECT_NE(log.find("[5] drag_vertex: drag_vertex: obstacle 1 replaced by its convex hull (3 vertices; the outline "
+                     "was non-convex"),
+            std::string::npos)
+      << log;  // never silently
+  Scene two_rects = loadScene(sourcePath("scenes/empty.json"));
+  two_rects.static_obstacles = {rect(2, 4.5, 4, 5.5), rect(6.5, 2.5, 7.5, 3.5)};
+  EXPECT_TRUE(loadScene(undone) == two_rects) << readText(undone);
+}
+
+TEST_F(Gui, DragVertexAndRotateRefusals) {
+  std::string log;
+  // Dragging a triangle's vertex onto the opposite side leaves a degenerate outline: refused, with the reason.
+  const nlohmann::json degenerate = nlohmann::json::parse(R"([
+    {"action": "add_obstacle", "shape": "vertices", "vertices": [[6, 3], [8, 3], [7, 5]]},
+    {"action": "drag_vertex", "obstacle": 0, "vertex": 2, "to": [7, 3]}])");
+  EXPECT_EQ(runScript(degenerate, log), 2) << log;
+  EXPECT_NE(log.find("actions[1]: drag_vertex: obstacle 0 refused: degenerate"), std::string::npos) << log;
+  const nlohmann::json no_vertex = nlohmann::json::parse(R"([
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
+    {"action": "drag_vertex", "obstacle": 0, "vertex": 4, "to": [7, 3]}])");
+  EXPECT_EQ(runScript(no_vertex, log), 2) << log;
+  EXPECT_NE(log.find("actions[1]: drag_vertex: obstacle 0 has no vertex 4 (it has 4)"), std::string::npos) << log;
+  // Rotating a long bar about its centre (8, 8) so that it covers the goal (9, 9) is refused by the validator.
+  const nlohmann::json covering = nlohmann::json::parse(R"([
+    {"action": "add_obstacle", "shape": "rectangle", "center": [8, 8], "size": [3, 0.2]},
+    {"action": "rotate_obstacle", "obstacle": 0, "degrees": 45}])");
+  EXPECT_EQ(runScript(covering, log), 2) << log;
+  EXPECT_NE(log.find("actions[1]: rotate_obstacle: goal: goal [9, 9] is inside static_obstacles[0]"), std::string::npos)
+      << log;
+}
+
+TEST_F(Gui, MovingObstaclesSaveTheExpectedSceneAndUndoRedo) {
+  const std::string edited = path("edited.json"), undone = path("undone.json"), redone = path("redone.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "add_moving", "semi_axes": [0.4, 0.3], "points": [[2, 5], [5, 9], [8, 5]], "speed": 0.5},
+    {"action": "set_moving_loop", "index": 0, "mode": "pingpong"},
+    {"action": "add_moving", "semi_axes": [0.5, 0.5], "points": [[1, 8]]},
+    {"action": "add_moving_point", "index": 1, "point": [4, 8]},
+    {"action": "add_moving_point", "index": 1, "point": [4, 4]},
+    {"action": "set_moving_speed", "index": 1, "speed": 2},
+    {"action": "move_moving_point", "index": 1, "point": 2, "to": [4, 3]},
+    {"action": "add_moving", "semi_axes": [0.2, 0.2], "points": [[7, 2], [8, 2]], "speed": 1},
+    {"action": "set_moving_times", "index": 2, "times": [1, 4]},
+    {"action": "set_moving_loop", "index": 2, "mode": "repeat"},
+    {"action": "delete_moving_point", "index": 1, "point": 0},
+    {"action": "add_moving", "semi_axes": [0.3, 0.3], "points": [[5, 5]]},
+    {"action": "delete_moving", "index": 3},
+    {"action": "preview_time", "t": 12},
+    {"action": "preview_time", "t": 30},
+    {"action": "save_as", "path": ")" + edited + R"("},
+    {"action": "undo"}, {"action": "undo"}, {"action": "undo"}, {"action": "undo"}, {"action": "undo"},
+    {"action": "undo"}, {"action": "undo"}, {"action": "undo"}, {"action": "undo"}, {"action": "undo"},
+    {"action": "undo"}, {"action": "undo"}, {"action": "undo"},
+    {"action": "save_as", "path": ")" + undone + R"("},
+    {"action": "redo"}, {"action": "redo"}, {"action": "redo"}, {"action": "redo"}, {"action": "redo"},
+    {"action": "redo"}, {"action": "redo"}, {"action": "redo"}, {"action": "redo"}, {"action": "redo"},
+    {"action": "redo"}, {"action": "redo"}, {"action": "redo"},
+    {"action": "save_as", "path": ")" + redone + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  Scene expected = loadScene(sourcePath("scenes/empty.json"));
+  MovingObstacle a;  // 5 m segments at 0.5 m/s: 10 s each
+  a.semi_axes = {0.4, 0.3};
+  a.path = {{0, {2, 5}, 0}, {10, {5, 9}, 0}, {20, {8, 5}, 0}};
+  a.loop = LoopMode::PingPong;
+  MovingObstacle b;  // 3 m + 4 m at 2 m/s (0, 1.5, 3.5), point 2 moved (time kept), point 0 deleted
+  b.semi_axes = {0.5, 0.5};
+  b.path = {{1.5, {4, 8}, 0}, {3.5, {4, 3}, 0}};
+  MovingObstacle c;
+  c.semi_axes = {0.2, 0.2};
+  c.path = {{1, {7, 2}, 0}, {4, {8, 2}, 0}};
+  c.loop = LoopMode::Repeat;
+  expected.moving_obstacles = {a, b, c};
+  expectSceneNear(loadScene(edited), expected);
+  // the preview: at 12 s, 2 s into the second segment; at 30 s ping-ponged back to the middle point
+  EXPECT_NE(log.find("preview t = 12.000 s; moving 0 at (5.600, 8.200)"), std::string::npos) << log;
+  EXPECT_NE(log.find("preview t = 30.000 s; moving 0 at (5.000, 9.000)"), std::string::npos) << log;
+  EXPECT_TRUE(loadScene(undone) == loadScene(sourcePath("scenes/empty.json"))) << readText(undone);
+  EXPECT_TRUE(loadScene(redone) == loadScene(edited)) << readText(redone);
+}
+
+TEST_F(Gui, MovingObstacleRefusals) {
+  std::string log;
+  const nlohmann::json same_point = nlohmann::json::parse(R"([
+    {"action": "add_moving", "semi_axes": [0.4, 0.3], "points": [[2, 5], [2, 5]], "speed": 1}])");
+  EXPECT_EQ(runScript(same_point, log), 2) << log;
+  EXPECT_NE(log.find("actions[0]: add_moving: path points 0 and 1 coincide"), std::string::npos) << log;
+  const nlohmann::json times = nlohmann::json::parse(R"([
+    {"action": "add_moving", "semi_axes": [0.4, 0.3], "points": [[2, 5], [3, 5]], "speed": 1},
+    {"action": "set_moving_times", "index": 0, "times": [2, 1]}])");
+  EXPECT_EQ(runScript(times, log), 2) << log;
+  EXPECT_NE(log.find("actions[1]: set_moving_times: moving_obstacles[0].path[1].t: times must increase"),
+            std::string::npos)
+      << log;
+  const nlohmann::json last = nlohmann::json::parse(R"([
+    {"action": "add_moving", "semi_axes": [0.4, 0.3], "points": [[2, 5]]},
+    {"action": "delete_moving_point", "index": 0, "point": 0}])");
+  EXPECT_EQ(runScript(last, log), 2) << log;
+  EXPECT_NE(log.find("actions[1]: delete_moving_point: a moving obstacle needs at least one path point"),
+            std::string::npos)
+      << log;
+  const nlohmann::json mode = nlohmann::json::parse(R"([{"action": "set_moving_loop", "index": 0, "mode": "twice"}])");
+  EXPECT_EQ(runScript(mode, log), 2) << log;
+  EXPECT_NE(log.find("actions[0].mode: expected once, repeat or pingpong"), std::string::npos) << log;
+}
+
+TEST_F(Gui, RecentFilesArePersistedAndACorruptListIsIgnored) {
+  const std::string a = path("a.json"), b = path("b.json"), c = path("c.json");
+  const std::string list = path("cfg") + "/stride/recent.json";
+  const std::string empty = fs::weakly_canonical(sourcePath("scenes/empty.json")).string();
+  std::string log;
+  const nlohmann::json saves = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + empty + R"("},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
+    {"action": "save_as", "path": ")" + a + R"("},
+    {"action": "save_as", "path": ")" + b + R"("},
+    {"action": "open", "path": ")" + a + R"("}
+  ])");
+  ASSERT_EQ(runScript(saves, log), 0) << log;
+  auto files = [&] { return nlohmann::json::parse(readText(list)); };
+  EXPECT_EQ(files(), nlohmann::json::parse(R"({"format": "stride-recent/1", "files": [")" + a + R"(", ")" + b +
+                                           R"(", ")" + empty + R"("]})"))
+      << readText(list);
+  // The next session opens the third entry (the empty scene) from the list.
+  const nlohmann::json reopen = nlohmann::json::parse(R"([
+    {"action": "open_recent", "index": 2},
+    {"action": "save_as", "path": ")" + c + R"("}
+  ])");
+  ASSERT_EQ(runScript(reopen, log), 0) << log;
+  EXPECT_NE(log.find("[0] open_recent: opened " + empty), std::string::npos) << log;
+  EXPECT_TRUE(loadScene(c) == loadScene(empty));
+  EXPECT_EQ(files()["files"][0], c);
+  EXPECT_EQ(files()["files"].size(), 4u);
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "open_recent", "index": 4}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0]: open_recent: no recent file 4 (the list has 4)"), std::string::npos) << log;
+  // A corrupt list: a warning, an empty list, and the next open writes a valid list again.
+  std::ofstream(list) << "{\"format\": \"stride-recent/1\", \"files\": [";
+  ASSERT_EQ(runScript(nlohmann::json::parse(R"([{"action": "open", "path": ")" + a + R"("}])"), log), 0) << log;
+  EXPECT_NE(log.find("warning: recent files: ignored the corrupt " + list), std::string::npos) << log;
+  EXPECT_EQ(files()["files"], nlohmann::json::array({a}));
+  // Without XDG_CONFIG_HOME the list is under $HOME/.config.
+  ASSERT_EQ(runScript(nlohmann::json::parse(R"([{"action": "open", "path": ")" + b + R"("}])"), log, "",
+                      "env -u XDG_CONFIG_HOME HOME='" + path("home") + "'"),
+            0)
+      << log;
+  EXPECT_EQ(nlohmann::json::parse(readText(path("home") + "/.config/stride/recent.json"))["files"],
+            nlohmann::json::array({b}));
+}
+
+// A golden of the whole window for one scripted edit frame: panels (relative paths only, no clock) and the top view
+// with a static obstacle (one vertex dragged) and a moving obstacle previewed at t = 5 s. Regenerate with
+//   STRIDE_UPDATE_GOLDENS=1 ./build/tests/stride_tests --gtest_filter='Gui.EditFrameMatchesGolden'
+// The tolerance is tighter than expectMatchesGolden's 0.5 %: at most 40 pixels (0.01 %) may differ by more than
+// 24/255, so the test fails when an obstacle moves by 0.1 m (checked below with two altered frames).
+TEST_F(Gui, EditFrameMatchesGolden) {
+  auto script = [](double dx, double t) {
+    return nlohmann::json::parse(R"([
+      {"action": "open", "path": "scenes/empty.json"},
+      {"action": "add_obstacle", "shape": "rectangle", "center": [)" + std::to_string(4 + dx) + R"(, 5], "size": [2, 1]},
+      {"action": "drag_vertex", "obstacle": 0, "vertex": 2, "to": [)" + std::to_string(5.5 + dx) + R"(, 6]},
+      {"action": "add_moving", "semi_axes": [0.5, 0.35], "points": [[2, 8], [8, 8], [8, 2]], "speed": 1},
+      {"action": "set_moving_loop", "index": 0, "mode": "repeat"},
+      {"action": "preview_time", "t": )" + std::to_string(t) + R"(}
+    ])");
+  };
+  auto shoot = [&](double dx, double t, const std::string& name) {
+    std::string log;
+    EXPECT_EQ(runScript(script(dx, t), log, "--size 800x500 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0)
+        << log;
+    return readPng(path(name));
+  };
+  const Image frame = shoot(0, 5, "frame.png");
+  const std::string golden = sourcePath("tests/golden/gui_edit_frame.png");
+  if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
+    writePng(frame, golden);
+    GTEST_SKIP() << "golden rewritten: " << golden;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << "missing golden " << golden;
+  const Image ref = readPng(golden);
+  constexpr int kChannel = 24;
+  constexpr double kMaxFraction = 40.0 / (800 * 500);
+  const auto d = test::compareImages(frame, ref, kChannel);
+  ASSERT_TRUE(d.same_size);
+  if (d.fraction > kMaxFraction) {
+    writePng(frame, fs::current_path().string() + "/gui_edit_frame.actual.png");
+    writePng(d.diff, fs::current_path().string() + "/gui_edit_frame.diff.png");
+  }
+  EXPECT_LE(d.fraction, kMaxFraction) << d.fraction * 800 * 500 << " pixels differ by more than " << kChannel
+                                      << ", max channel difference " << d.max_channel_diff
+                                      << "; wrote gui_edit_frame.actual.png and .diff.png";
+  std::printf("golden vs. this frame: %.0f pixels differ by more than %d, max channel difference %d\n",
+              d.fraction * 800 * 500, kChannel, d.max_channel_diff);
+  // The tolerance catches a 0.1 m move of the static obstacle, and of the moving one (0.1 s at 1 m/s).
+  for (const auto& [dx, t] : {std::pair{0.1, 5.0}, std::pair{0.0, 5.1}}) {
+    const auto moved = test::compareImages(shoot(dx, t, "moved.png"), ref, kChannel);
+    EXPECT_GT(moved.fraction, kMaxFraction) << "dx " << dx << ", t " << t;
+    std::printf("golden vs. moved frame (dx %.1f m, t %.1f s): %.0f pixels differ by more than %d (limit %.0f)\n", dx,
+                t, moved.fraction * 800 * 500, kChannel, kMaxFraction * 800 * 500);
   }
 }

@@ -328,6 +328,18 @@ TEST(ActiveSetQp, NonSymmetricHessianIsInvalidInput) {
   EXPECT_EQ(ActiveSetQpSolver().solve(p).status, QpStatus::Optimal);
 }
 
+TEST(ActiveSetQp, NumericallyZeroHessianIsNotOptimal) {
+  // Found by fuzz_qp: a "positive definite" subnormal H passed the Cholesky test and the solution overflowed to
+  // inf / nan while the status said optimal. (With H = 1e-300 I the optimum -g / 1e-300 is finite and is optimal.)
+  DenseQpProblem p;
+  p.H = Eigen::Matrix2d::Identity() * 1e-310;
+  p.g = Eigen::Vector2d(1, -1);
+  p.A_eq.resize(0, 2), p.b_eq.resize(0), p.A_in.resize(0, 2), p.b_in.resize(0);
+  const QpSolution s = ActiveSetQpSolver().solve(p);
+  EXPECT_NE(s.status, QpStatus::Optimal);
+  EXPECT_EQ(s.status, QpStatus::NonConvex);
+}
+
 TEST(ActiveSetQp, SolverReusedAcrossSizes) {
   std::mt19937_64 rng(23);
   ActiveSetQpSolver solver;

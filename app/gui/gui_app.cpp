@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 #include "app/gui/view_camera.h"
@@ -22,6 +23,8 @@ constexpr int kOffscreenW = 320, kOffscreenH = 180;
 
 const std::array<float, 4> kSelectedRgba{1.0f, 0.85f, 0.1f, 1.0f};
 const std::array<float, 4> kDragRgba{1.0f, 0.85f, 0.1f, 0.5f};
+const std::array<float, 4> kPathRgba{0.2f, 0.6f, 1.0f, 0.8f};
+const std::array<float, 4> kHandleRgba{1.0f, 0.55f, 0.1f, 1.0f};
 
 OverlayPolyline outline(const std::vector<Vec2>& pts, const std::array<float, 4>& rgba, const std::string& tag) {
   OverlayPolyline pl;
@@ -38,7 +41,12 @@ OverlayPolyline outline(const std::vector<Vec2>& pts, const std::array<float, 4>
 
 GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
   if (!options.script.empty()) script_ = loadScript(options.script);  // errors before any window opens
-  if (!options.scene.empty()) doc_.open(options.scene);
+  status_ = recent_.load();  // a corrupt list is ignored, with a message
+  if (!status_.empty()) std::fprintf(stderr, "warning: %s\n", status_.c_str());
+  if (!options.scene.empty()) {
+    doc_.open(options.scene);
+    rememberFile(options.scene);
+  }
   path_field_ = doc_.path().empty() ? "scene.json" : doc_.path();
   if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (is there a display? try xvfb-run)");
   glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
@@ -55,6 +63,10 @@ GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0;
+  // Opaque panels: the window's framebuffer is only cleared inside the view, so a translucent panel would blend
+  // with the previous frames (ghost text, screenshots that depend on the history).
+  ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;
+  ImGui::GetStyle().Colors[ImGuiCol_MenuBarBg].w = 1.0f;
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init(nullptr);
 }
@@ -96,6 +108,29 @@ void GuiApp::sceneChanged() {
   player_.clear();
   mode_ = ViewMode::Edit;
   if (selected_ >= static_cast<int>(doc_.scene().static_obstacles.size())) selected_ = -1;
+  if (selected_moving_ >= static_cast<int>(doc_.scene().moving_obstacles.size())) selected_moving_ = -1;
+}
+
+void GuiApp::rememberFile(const std::string& path) {
+  const std::string problem = recent_.add(path);
+  if (!problem.empty()) status_ = problem;
+}
+
+bool GuiApp::openNow(const std::string& path) {
+  try {
+    doc_.open(path);
+  } catch (const InputError& e) {
+    status_ = e.what();
+    return false;
+  }
+  sceneChanged();
+  selected_ = selected_moving_ = -1;
+  preview_t_ = 0;
+  view_.orbit.reset();
+  status_ = "opened " + path;
+  path_field_ = path;
+  rememberFile(path);
+  return true;
 }
 
 void GuiApp::edit(const EditResult& result, const std::string& what) {
@@ -168,14 +203,32 @@ FrameSnapshot GuiApp::currentSnapshot() {
       snap.hud_right = {player_.error().empty() ? "planning ..." : "failed: " + player_.error()};
     }
   }
-  if (mode_ == ViewMode::Edit && selected_ >= 0 && selected_ < static_cast<int>(s.static_obstacles.size())) {
+  if (mode_ != ViewMode::Edit) return snap;
+  snap.t = preview_t_;
+  const bool moved = dragging_ && (drag_to_ - drag_from_).norm() > 1e-9;
+  if (selected_ >= 0 && selected_ < static_cast<int>(s.static_obstacles.size())) {
     const auto& v = s.static_obstacles[selected_].vertices;
     snap.polylines.push_back(outline(v, kSelectedRgba, "selected"));
-    if (dragging_ && (drag_to_ - drag_from_).norm() > 1e-9) {
-      std::vector<Vec2> moved = v;
-      for (Vec2& p : moved) p += drag_to_ - drag_from_;
-      snap.polylines.push_back(outline(moved, kDragRgba, "drag"));
+    for (const Vec2& p : v) snap.discs.push_back({p, 0.08, true, kHandleRgba, 0.83, "vertex"});
+    if (moved) {
+      std::vector<Vec2> m = v;
+      if (drag_kind_ == DragKind::Vertex) m[drag_index_] = drag_to_;
+      else
+        for (Vec2& p : m) p += drag_to_ - drag_from_;
+      snap.polylines.push_back(outline(m, kDragRgba, "drag"));
     }
+  }
+  for (int i = 0; i < static_cast<int>(s.moving_obstacles.size()); ++i) {
+    std::vector<Vec2> pts;
+    for (const PathPoint& pp : s.moving_obstacles[i].path) pts.push_back(pp.p);
+    if (i == selected_moving_ && moved && drag_kind_ == DragKind::PathPoint) pts[drag_index_] = drag_to_;
+    const bool sel = i == selected_moving_;
+    OverlayPolyline pl = outline(pts, sel ? kSelectedRgba : kPathRgba, "moving_path");
+    pl.closed = false;
+    pl.width = sel ? 0.025 : 0.015;
+    pl.z = 0.02;
+    if (pts.size() > 1) snap.polylines.push_back(std::move(pl));
+    for (const Vec2& p : pts) snap.discs.push_back({p, sel ? 0.1 : 0.06, true, sel ? kHandleRgba : kPathRgba, 0.03, "path_point"});
   }
   return snap;
 }
@@ -203,11 +256,19 @@ void GuiApp::handleMouse() {
     if (auto p = mouseGround()) drag_to_ = *p;
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       dragging_ = false;
-      const Vec2 delta = drag_to_ - drag_from_;
+      const Vec2 delta = drag_to_ - drag_from_, to = drag_to_;
       if (delta.norm() > 1e-6) {
-        const int i = selected_;
-        tryEdit([&] { return moveObstacle(doc_.scene(), i, delta); }, "move obstacle " + std::to_string(i));
+        const int i = drag_kind_ == DragKind::PathPoint ? selected_moving_ : selected_, k = drag_index_;
+        const std::string n = std::to_string(i);
+        if (drag_kind_ == DragKind::Obstacle)
+          tryEdit([&] { return moveObstacle(doc_.scene(), i, delta); }, "move obstacle " + n);
+        else if (drag_kind_ == DragKind::Vertex)
+          tryEdit([&] { return dragVertex(doc_.scene(), i, k, to); }, "drag vertex " + std::to_string(k) + " of obstacle " + n);
+        else if (drag_kind_ == DragKind::PathPoint)
+          tryEdit([&] { return moveMovingPoint(doc_.scene(), i, k, to); },
+                  "move path point " + std::to_string(k) + " of moving obstacle " + n);
       }
+      drag_kind_ = DragKind::None;
     }
     return;
   }
@@ -216,12 +277,45 @@ void GuiApp::handleMouse() {
     const auto p = mouseGround();
     if (!p) return;
     const Scene& s = doc_.scene();
+    auto startDrag = [&](DragKind kind, int index) {
+      dragging_ = true, drag_kind_ = kind, drag_index_ = index, drag_from_ = drag_to_ = *p;
+    };
+    auto nearest = [&](const std::vector<Vec2>& pts) {
+      int best = -1;
+      double bd = kHandleRadius;
+      for (int k = 0; k < static_cast<int>(pts.size()); ++k)
+        if ((pts[k] - *p).norm() <= bd) bd = (pts[k] - *p).norm(), best = k;
+      return best;
+    };
     switch (tool_) {
-      case Tool::Select:
-        mode_ = mode_ == ViewMode::Run ? mode_ : ViewMode::Edit;
+      case Tool::Select: {
+        if (mode_ == ViewMode::Run) {
+          selected_ = obstacleAt(s, *p);
+          break;
+        }
+        mode_ = ViewMode::Edit;
+        // a handle of the selection first: a vertex of the static obstacle, a path point of the moving one
+        if (selected_ >= 0) {
+          const int k = nearest(s.static_obstacles[selected_].vertices);
+          if (k >= 0) {
+            startDrag(DragKind::Vertex, k);
+            break;
+          }
+        }
+        if (selected_moving_ >= 0) {
+          std::vector<Vec2> pts;
+          for (const PathPoint& pp : s.moving_obstacles[selected_moving_].path) pts.push_back(pp.p);
+          const int k = nearest(pts);
+          if (k >= 0) {
+            startDrag(DragKind::PathPoint, k);
+            break;
+          }
+        }
         selected_ = obstacleAt(s, *p);
-        if (selected_ >= 0 && mode_ == ViewMode::Edit) dragging_ = true, drag_from_ = drag_to_ = *p;
+        selected_moving_ = selected_ >= 0 ? -1 : movingAt(s, *p, preview_t_);
+        if (selected_ >= 0) startDrag(DragKind::Obstacle, selected_);
         break;
+      }
       case Tool::AddRectangle:
         tryEdit([&] { return addRectangle(s, *p, rect_size_); }, "add rectangle");
         break;
@@ -233,6 +327,25 @@ void GuiApp::handleMouse() {
         break;
       case Tool::SetGoal:
         tryEdit([&] { return setGoal(s, *p); }, "set goal");
+        break;
+      case Tool::AddMoving: {
+        const size_t before = s.moving_obstacles.size();
+        tryEdit([&] { return addMoving(s, moving_axes_, {*p}, moving_speed_); }, "add moving obstacle");
+        if (doc_.scene().moving_obstacles.size() > before) {
+          selected_moving_ = static_cast<int>(before), selected_ = -1;
+          tool_ = Tool::AddPathPoint;  // the next clicks add its path
+        }
+        break;
+      }
+      case Tool::AddPathPoint:
+        if (selected_moving_ < 0) {
+          status_ = "select a moving obstacle first (or add one)";
+          break;
+        }
+        {
+          const int i = selected_moving_;
+          tryEdit([&] { return addMovingPoint(s, i, *p); }, "add path point to moving obstacle " + std::to_string(i));
+        }
         break;
     }
   }

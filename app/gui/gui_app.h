@@ -13,6 +13,7 @@
 #include "app/gui/corridor_stepper.h"
 #include "app/gui/document.h"
 #include "app/gui/lip_player.h"
+#include "app/gui/recent_files.h"
 #include "app/gui/script.h"
 #include "render/scene_model.h"
 #include "render/view.h"
@@ -37,7 +38,11 @@ inline constexpr int kPanelWidth = 360;
 /// What the view shows.
 enum class ViewMode { Edit, Corridor, Run };
 /// What a left click in the view does.
-enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal };
+enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal, AddMoving, AddPathPoint };
+/// What a left drag in the view moves.
+enum class DragKind { None, Obstacle, Vertex, PathPoint };
+/// Grab radius (m) of vertex and path-point handles in the view.
+inline constexpr double kHandleRadius = 0.2;
 
 class GuiApp {
  public:
@@ -72,6 +77,13 @@ class GuiApp {
   void viewPanel();
   void confirmDiscardPopup();
   void requestOpen(const std::string& path);
+  void movingPanel();
+  void menuBar();
+  void saveDocument(bool save_as);
+  /// Puts `path` first in the recent-files list (a write failure goes to the status line).
+  void rememberFile(const std::string& path);
+  /// Opens `path` now (no unsaved-changes prompt); the error goes to the status line; true if opened.
+  bool openNow(const std::string& path);
   // gui_script_runner.cpp: one action per frame
   /// Runs the current action; false while it waits (a run being planned).
   bool runAction(const Action& a);
@@ -95,7 +107,14 @@ class GuiApp {
        show_chart_ = false;
 
   // editing state
-  int selected_ = -1;
+  int selected_ = -1;         ///< static obstacle
+  int selected_moving_ = -1;  ///< moving obstacle (only one of the two is >= 0)
+  DragKind drag_kind_ = DragKind::None;
+  int drag_index_ = -1;       ///< the dragged vertex / path point
+  double rotate_degrees_ = 15;
+  Vec2 moving_axes_{0.4, 0.3};
+  double moving_speed_ = 0.5;
+  double preview_t_ = 0;      ///< s: the edit view shows moving obstacles at this time
   bool dragging_ = false;
   Vec2 drag_from_{0, 0}, drag_to_{0, 0};
   double last_mouse_x_ = 0, last_mouse_y_ = 0;
@@ -110,6 +129,7 @@ class GuiApp {
   int solver_index_ = 0;  ///< 0 fast, 1 ipopt
 
   // files
+  RecentFiles recent_;
   std::string path_field_;
   std::string pending_open_;  ///< asked to open while dirty: waits for the discard prompt
   bool pending_quit_ = false;

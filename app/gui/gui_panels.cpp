@@ -21,15 +21,43 @@ void GuiApp::requestOpen(const std::string& path) {
     open_discard_popup_ = true;
     return;
   }
+  openNow(path);
+}
+
+void GuiApp::saveDocument(bool save_as) {
   try {
-    doc_.open(path);
-    sceneChanged();
-    selected_ = -1;
-    view_.orbit.reset();
-    status_ = "opened " + path;
-  } catch (const InputError& e) {
-    status_ = e.what();
+    if (save_as || doc_.path().empty()) doc_.saveAs(path_field_);
+    else doc_.save();
+    status_ = "saved " + doc_.path();
+    rememberFile(doc_.path());
+  } catch (const std::exception& e) {
+    status_ = std::string("save failed: ") + e.what();
   }
+}
+
+void GuiApp::menuBar() {
+  if (!ImGui::BeginMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open (path below)")) requestOpen(path_field_);
+    if (ImGui::MenuItem("Save")) saveDocument(false);
+    if (ImGui::MenuItem("Save As (path below)")) saveDocument(true);
+    ImGui::Separator();
+    if (ImGui::BeginMenu("Open Recent", !recent_.files().empty())) {
+      for (const std::string& f : recent_.files())
+        if (ImGui::MenuItem(f.c_str())) {
+          path_field_ = f;
+          requestOpen(f);
+        }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Clear list")) {
+        const std::string problem = recent_.clear();
+        status_ = problem.empty() ? "recent files cleared" : problem;
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenu();
+  }
+  ImGui::EndMenuBar();
 }
 
 void GuiApp::confirmDiscardPopup() {
@@ -42,13 +70,7 @@ void GuiApp::confirmDiscardPopup() {
     if (ImGui::Button("Discard")) {
       if (pending_quit_) quit_ = true;
       if (!pending_open_.empty()) {
-        try {
-          doc_.open(pending_open_);
-          sceneChanged();
-          status_ = "opened " + pending_open_;
-        } catch (const InputError& e) {
-          status_ = e.what();
-        }
+        openNow(pending_open_);
         pending_open_.clear();
       }
       ImGui::CloseCurrentPopup();
@@ -69,24 +91,9 @@ void GuiApp::filePanel() {
   ImGui::InputText("path", &path_field_);
   if (ImGui::Button("Open")) requestOpen(path_field_);
   ImGui::SameLine();
-  if (ImGui::Button("Save")) {
-    try {
-      if (doc_.path().empty()) doc_.saveAs(path_field_);
-      else doc_.save();
-      status_ = "saved " + doc_.path();
-    } catch (const std::exception& e) {
-      status_ = std::string("save failed: ") + e.what();
-    }
-  }
+  if (ImGui::Button("Save")) saveDocument(false);
   ImGui::SameLine();
-  if (ImGui::Button("Save As")) {
-    try {
-      doc_.saveAs(path_field_);
-      status_ = "saved " + doc_.path();
-    } catch (const std::exception& e) {
-      status_ = std::string("save failed: ") + e.what();
-    }
-  }
+  if (ImGui::Button("Save As")) saveDocument(true);
   ImGui::SameLine();
   if (ImGui::Button("New")) {
     if (doc_.dirty()) status_ = "save or undo the changes first (New discards nothing)";
@@ -117,7 +124,11 @@ void GuiApp::editPanel() {
   ImGui::RadioButton("add rectangle", &tool, 1);
   ImGui::SameLine();
   ImGui::RadioButton("add polygon", &tool, 2);
+  ImGui::RadioButton("add moving", &tool, 5);
+  ImGui::SameLine();
+  ImGui::RadioButton("add path point", &tool, 6);
   tool_ = static_cast<Tool>(tool);
+  if (tool_ == Tool::Select) ImGui::TextDisabled("drag the orange handles: vertices / path points");
   if (tool_ == Tool::AddRectangle) ImGui::InputDouble("width", &rect_size_.x()), ImGui::InputDouble("depth", &rect_size_.y());
   if (tool_ == Tool::AddPolygon) ImGui::InputDouble("radius", &poly_radius_), ImGui::SliderInt("sides", &poly_sides_, 3, 12);
   ImGui::Text("%zu static obstacles; selected: %s", s.static_obstacles.size(),
@@ -136,6 +147,14 @@ void GuiApp::editPanel() {
     if (status_.rfind("duplicate", 0) == 0 && status_.find("refused") == std::string::npos)
       selected_ = static_cast<int>(doc_.scene().static_obstacles.size()) - 1;
   }
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputDouble("deg", &rotate_degrees_, 0, 0, "%.1f");
+  ImGui::SameLine();
+  if (ImGui::Button("Rotate")) {
+    const int i = selected_;
+    const double d = rotate_degrees_;
+    tryEdit([&] { return rotateObstacle(doc_.scene(), i, d); }, "rotate obstacle " + std::to_string(i));
+  }
   ImGui::EndDisabled();
   double radius = s.robot_radius;
   if (ImGui::InputDouble("robot radius", &radius, 0.05, 0.1, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
@@ -145,6 +164,61 @@ void GuiApp::editPanel() {
                           ImGuiInputTextFlags_EnterReturnsTrue))
     tryEdit([&] { return setWorkspace(doc_.scene(), Box2{{ws[0], ws[1]}, {ws[2], ws[3]}}); }, "workspace");
   ImGui::TextDisabled("start (%.2f, %.2f)  goal (%.2f, %.2f)", s.start.x(), s.start.y(), s.goal.x(), s.goal.y());
+}
+
+void GuiApp::movingPanel() {
+  if (!ImGui::CollapsingHeader("Moving obstacles", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const Scene& s = doc_.scene();
+  double end = 10;
+  for (const MovingObstacle& m : s.moving_obstacles) end = std::max(end, 2 * m.path.back().t);
+  float t = static_cast<float>(preview_t_);
+  if (ImGui::SliderFloat("preview t (s)", &t, 0, static_cast<float>(end), "%.2f"))
+    preview_t_ = t, mode_ = mode_ == ViewMode::Run ? mode_ : ViewMode::Edit;
+  ImGui::InputScalarN("new semi-axes", ImGuiDataType_Double, moving_axes_.data(), 2, nullptr, nullptr, "%.2f");
+  ImGui::InputDouble("speed (m/s)", &moving_speed_, 0.1, 0.5, "%.2f");
+  ImGui::Text("%zu moving obstacles; selected: %s", s.moving_obstacles.size(),
+              selected_moving_ >= 0 ? std::to_string(selected_moving_).c_str() : "none");
+  if (selected_moving_ < 0) return;
+  const int i = selected_moving_;
+  const std::string n = std::to_string(i);
+  const MovingObstacle& m = s.moving_obstacles[i];
+  double axes[2] = {m.semi_axes.x(), m.semi_axes.y()};
+  if (ImGui::InputScalarN("semi-axes", ImGuiDataType_Double, axes, 2, nullptr, nullptr, "%.2f",
+                          ImGuiInputTextFlags_EnterReturnsTrue))
+    tryEdit([&] { return setMovingSemiAxes(doc_.scene(), i, Vec2(axes[0], axes[1])); }, "semi-axes of moving " + n);
+  int loop = static_cast<int>(m.loop);
+  if (ImGui::Combo("loop", &loop, "once\0repeat\0pingpong\0"))
+    tryEdit([&] { return setMovingLoop(doc_.scene(), i, static_cast<LoopMode>(loop)); }, "loop of moving " + n);
+  if (ImGui::Button("Constant speed")) {
+    const double v = moving_speed_;
+    tryEdit([&] { return setMovingSpeed(doc_.scene(), i, v); }, "times of moving " + n + " from the speed");
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Delete moving")) {
+    selected_moving_ = -1;
+    tryEdit([&] { return deleteMoving(doc_.scene(), i); }, "delete moving obstacle " + n);
+    return;
+  }
+  for (int k = 0; k < static_cast<int>(m.path.size()); ++k) {
+    ImGui::PushID(k);
+    double tk = m.path[k].t;
+    ImGui::SetNextItemWidth(70);
+    if (ImGui::InputDouble("##t", &tk, 0, 0, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue)) {
+      std::vector<double> times;
+      for (const PathPoint& pp : m.path) times.push_back(pp.t);
+      times[k] = tk;
+      tryEdit([&] { return setMovingTimes(doc_.scene(), i, times); }, "times of moving " + n);
+    }
+    ImGui::SameLine();
+    ImGui::Text("s  (%.2f, %.2f)", m.path[k].p.x(), m.path[k].p.y());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) {
+      tryEdit([&] { return deleteMovingPoint(doc_.scene(), i, k); }, "delete path point " + std::to_string(k));
+      ImGui::PopID();
+      break;
+    }
+    ImGui::PopID();
+  }
 }
 
 void GuiApp::corridorPanel() {
@@ -235,9 +309,12 @@ void GuiApp::drawPanels() {
   }
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), io.DisplaySize.y));
-  ImGui::Begin("stride", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin("stride", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_MenuBar);
+  menuBar();
   filePanel();
   editPanel();
+  movingPanel();
   corridorPanel();
   runPanel();
   viewPanel();

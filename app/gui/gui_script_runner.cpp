@@ -27,13 +27,17 @@ bool GuiApp::runAction(const Action& a) {
         fail(e.what());
       }
       sceneChanged();
-      selected_ = -1;
+      selected_ = selected_moving_ = -1;
+      preview_t_ = 0;
       status_ = "opened " + a.path;
+      path_field_ = a.path;
+      rememberFile(a.path);
       break;
     case ActionKind::Save:
       if (doc_.path().empty()) fail("the scene has no file yet (use save_as)");
       doc_.save();
       status_ = "saved " + doc_.path();
+      rememberFile(doc_.path());
       break;
     case ActionKind::SaveAs:
       try {
@@ -42,6 +46,7 @@ bool GuiApp::runAction(const Action& a) {
         fail(e.what());
       }
       status_ = "saved " + a.path;
+      rememberFile(a.path);
       break;
     case ActionKind::AddObstacle:
       if (a.shape == "rectangle") editOrFail([&] { return addRectangle(s, a.point, a.point2); });
@@ -69,6 +74,64 @@ bool GuiApp::runAction(const Action& a) {
     case ActionKind::SetWorkspace:
       editOrFail([&] { return setWorkspace(s, Box2{a.point, a.point2}); });
       break;
+    case ActionKind::DragVertex:
+      editOrFail([&] { return dragVertex(s, a.index, a.count, a.point); });
+      selected_ = a.index, selected_moving_ = -1;
+      break;
+    case ActionKind::RotateObstacle:
+      editOrFail([&] { return rotateObstacle(s, a.index, a.value); });
+      selected_ = a.index, selected_moving_ = -1;
+      break;
+    case ActionKind::AddMoving:
+      editOrFail([&] { return addMoving(s, a.point, a.vertices, a.value); });
+      selected_moving_ = static_cast<int>(doc_.scene().moving_obstacles.size()) - 1, selected_ = -1;
+      break;
+    case ActionKind::DeleteMoving:
+      editOrFail([&] { return deleteMoving(s, a.index); });
+      selected_moving_ = -1;
+      break;
+    case ActionKind::SetMovingLoop:
+      editOrFail([&] { return setMovingLoop(s, a.index, *loopModeFromString(a.mode)); });
+      break;
+    case ActionKind::SetMovingSpeed:
+      editOrFail([&] { return setMovingSpeed(s, a.index, a.value); });
+      break;
+    case ActionKind::SetMovingTimes:
+      editOrFail([&] { return setMovingTimes(s, a.index, a.times); });
+      break;
+    case ActionKind::SetMovingSemiAxes:
+      editOrFail([&] { return setMovingSemiAxes(s, a.index, a.point); });
+      break;
+    case ActionKind::AddMovingPoint:
+      editOrFail([&] { return addMovingPoint(s, a.index, a.point); });
+      break;
+    case ActionKind::MoveMovingPoint:
+      editOrFail([&] { return moveMovingPoint(s, a.index, a.count, a.point); });
+      break;
+    case ActionKind::DeleteMovingPoint:
+      editOrFail([&] { return deleteMovingPoint(s, a.index, a.count); });
+      break;
+    case ActionKind::PreviewTime: {
+      preview_t_ = a.value;
+      mode_ = ViewMode::Edit;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "preview t = %.3f s", a.value);
+      status_ = buf;
+      for (size_t i = 0; i < s.moving_obstacles.size(); ++i) {
+        const ObstaclePose pose = s.moving_obstacles[i].poseAt(a.value);
+        std::snprintf(buf, sizeof buf, "; moving %zu at (%.3f, %.3f)", i, pose.center.x(), pose.center.y());
+        status_ += buf;
+      }
+      break;
+    }
+    case ActionKind::OpenRecent: {
+      const auto& files = recent_.files();
+      if (a.index >= static_cast<int>(files.size()))
+        fail("no recent file " + std::to_string(a.index) + " (the list has " + std::to_string(files.size()) + ")");
+      const std::string file = files[a.index];
+      if (!openNow(file)) fail(status_);
+      break;
+    }
     case ActionKind::Undo:
       if (!doc_.canUndo()) fail("nothing to undo");
       doc_.undo();

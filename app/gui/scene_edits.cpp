@@ -68,21 +68,225 @@ EditResult addRegularPolygon(const Scene& s, const Vec2& c, double radius, int s
   return checked(std::move(out));
 }
 
-EditResult addPolygon(const Scene& s, const std::vector<Vec2>& vertices) {
+namespace {
+
+/// The outline as a valid convex counter-clockwise polygon: unchanged if it is one, else its convex hull and a note
+/// saying so; refused if degenerate. `what` names the polygon in messages ("polygon", "obstacle 2").
+std::vector<Vec2> convexOutline(const std::vector<Vec2>& vertices, const std::string& what, std::string& note) {
   for (const Vec2& v : vertices)
-    if (!std::isfinite(v.x()) || !std::isfinite(v.y())) throw EditRefused("polygon vertices must be finite");
-  std::string note;
+    if (!std::isfinite(v.x()) || !std::isfinite(v.y())) throw EditRefused(what + " vertices must be finite");
   std::vector<Vec2> v = vertices;
   if (auto problem = polygonProblem(v)) {
-    if (problem->rfind("degenerate", 0) == 0) throw EditRefused("polygon refused: " + *problem);
+    if (problem->rfind("degenerate", 0) == 0) throw EditRefused(what + " refused: " + *problem);
     v = convexHull(v);
-    if (v.size() < 3) throw EditRefused("polygon refused: fewer than 3 non-collinear points");
-    note = "polygon replaced by its convex hull (" + std::to_string(v.size()) + " vertices; the outline was " +
+    if (v.size() < 3) throw EditRefused(what + " refused: fewer than 3 non-collinear points");
+    note = what + " replaced by its convex hull (" + std::to_string(v.size()) + " vertices; the outline was " +
            problem->substr(0, problem->find(':')) + ")";
   }
+  return v;
+}
+
+}  // namespace
+
+EditResult addPolygon(const Scene& s, const std::vector<Vec2>& vertices) {
+  std::string note;
+  std::vector<Vec2> v = convexOutline(vertices, "polygon", note);
   Scene out = s;
   out.static_obstacles.push_back({v});
   return checked(std::move(out), std::move(note));
+}
+
+Vec2 centroid(const std::vector<Vec2>& v) {
+  Vec2 mean(0, 0);
+  for (const Vec2& p : v) mean += p;
+  if (v.empty()) return mean;
+  mean /= static_cast<double>(v.size());
+  double a2 = 0;
+  Vec2 c(0, 0);
+  for (size_t i = 0; i < v.size(); ++i) {  // relative to the mean, for accuracy far from the origin
+    const Vec2 p = v[i] - mean, q = v[(i + 1) % v.size()] - mean;
+    const double w = cross(p, q);
+    a2 += w;
+    c += w * (p + q);
+  }
+  if (std::abs(a2) < 1e-15) return mean;
+  return mean + c / (3 * a2);
+}
+
+EditResult dragVertex(const Scene& s, int obstacle, int vertex, const Vec2& to) {
+  checkIndex(s, obstacle);
+  const auto& v = s.static_obstacles[obstacle].vertices;
+  if (vertex < 0 || vertex >= static_cast<int>(v.size()))
+    throw EditRefused("obstacle " + std::to_string(obstacle) + " has no vertex " + std::to_string(vertex) + " (it has " +
+                      std::to_string(v.size()) + ")");
+  std::vector<Vec2> moved = v;
+  moved[vertex] = to;
+  std::string note;
+  moved = convexOutline(moved, "obstacle " + std::to_string(obstacle), note);
+  Scene out = s;
+  out.static_obstacles[obstacle].vertices = std::move(moved);
+  return checked(std::move(out), std::move(note));
+}
+
+EditResult rotateObstacle(const Scene& s, int index, double degrees) {
+  checkIndex(s, index);
+  if (!std::isfinite(degrees)) throw EditRefused("rotation must be finite");
+  Scene out = s;
+  auto& v = out.static_obstacles[index].vertices;
+  const Vec2 c = centroid(v);
+  const double a = degrees * M_PI / 180, ca = std::cos(a), sa = std::sin(a);
+  for (Vec2& p : v) {
+    const Vec2 d = p - c;
+    p = c + Vec2(ca * d.x() - sa * d.y(), sa * d.x() + ca * d.y());
+  }
+  return checked(std::move(out));
+}
+
+// ---- moving obstacles
+
+namespace {
+
+void checkMoving(const Scene& s, int index) {
+  if (index < 0 || index >= static_cast<int>(s.moving_obstacles.size()))
+    throw EditRefused("no moving obstacle " + std::to_string(index) + " (the scene has " +
+                      std::to_string(s.moving_obstacles.size()) + ")");
+}
+
+void checkPoint(const MovingObstacle& m, int index, int point) {
+  if (point < 0 || point >= static_cast<int>(m.path.size()))
+    throw EditRefused("moving obstacle " + std::to_string(index) + " has no path point " + std::to_string(point) +
+                      " (it has " + std::to_string(m.path.size()) + ")");
+}
+
+void checkSemiAxes(const Vec2& a) {
+  if (!(a.x() > 0 && a.y() > 0) || !std::isfinite(a.x()) || !std::isfinite(a.y()))
+    throw EditRefused("semi-axes must be finite and > 0");
+}
+
+}  // namespace
+
+std::vector<double> timesForSpeed(const std::vector<Vec2>& points, double speed, double t0) {
+  if (!(speed > 0) || !std::isfinite(speed)) throw EditRefused("speed must be finite and > 0");
+  std::vector<double> t;
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (k == 0) {
+      t.push_back(t0);
+      continue;
+    }
+    const double d = (points[k] - points[k - 1]).norm();
+    if (!(d > 0)) throw EditRefused("path points " + std::to_string(k - 1) + " and " + std::to_string(k) +
+                                    " coincide (times must increase along the path)");
+    t.push_back(t.back() + d / speed);
+  }
+  return t;
+}
+
+EditResult addMoving(const Scene& s, const Vec2& semi_axes, const std::vector<Vec2>& points, double speed) {
+  checkSemiAxes(semi_axes);
+  if (points.empty()) throw EditRefused("a moving obstacle needs at least one path point");
+  MovingObstacle m;
+  m.semi_axes = semi_axes;
+  const std::vector<double> t = points.size() > 1 ? timesForSpeed(points, speed) : std::vector<double>{0.0};
+  for (size_t k = 0; k < points.size(); ++k) m.path.push_back({t[k], points[k], 0.0});
+  Scene out = s;
+  out.moving_obstacles.push_back(std::move(m));
+  return checked(std::move(out));
+}
+
+EditResult deleteMoving(const Scene& s, int index) {
+  checkMoving(s, index);
+  Scene out = s;
+  out.moving_obstacles.erase(out.moving_obstacles.begin() + index);
+  return checked(std::move(out));
+}
+
+EditResult setMovingLoop(const Scene& s, int index, LoopMode mode) {
+  checkMoving(s, index);
+  Scene out = s;
+  out.moving_obstacles[index].loop = mode;
+  return checked(std::move(out));
+}
+
+EditResult setMovingSemiAxes(const Scene& s, int index, const Vec2& semi_axes) {
+  checkMoving(s, index);
+  checkSemiAxes(semi_axes);
+  Scene out = s;
+  out.moving_obstacles[index].semi_axes = semi_axes;
+  return checked(std::move(out));
+}
+
+EditResult setMovingSpeed(const Scene& s, int index, double speed) {
+  checkMoving(s, index);
+  Scene out = s;
+  auto& path = out.moving_obstacles[index].path;
+  std::vector<Vec2> pts;
+  for (const PathPoint& p : path) pts.push_back(p.p);
+  const std::vector<double> t = timesForSpeed(pts, speed, path.front().t);
+  for (size_t k = 0; k < path.size(); ++k) path[k].t = t[k];
+  return checked(std::move(out));
+}
+
+EditResult setMovingTimes(const Scene& s, int index, const std::vector<double>& times) {
+  checkMoving(s, index);
+  Scene out = s;
+  auto& path = out.moving_obstacles[index].path;
+  if (times.size() != path.size())
+    throw EditRefused("moving obstacle " + std::to_string(index) + " has " + std::to_string(path.size()) +
+                      " path points, got " + std::to_string(times.size()) + " times");
+  for (size_t k = 0; k < path.size(); ++k) path[k].t = times[k];
+  return checked(std::move(out));
+}
+
+EditResult addMovingPoint(const Scene& s, int index, const Vec2& p) {
+  checkMoving(s, index);
+  Scene out = s;
+  auto& path = out.moving_obstacles[index].path;
+  double length = 0;
+  for (size_t k = 1; k < path.size(); ++k) length += (path[k].p - path[k - 1].p).norm();
+  const double duration = path.back().t - path.front().t;
+  const double speed = length > 0 && duration > 0 ? length / duration : 1.0;
+  const double d = (p - path.back().p).norm();
+  if (!(d > 0)) throw EditRefused("the new path point is the path's last point");
+  path.push_back({path.back().t + d / speed, p, path.back().yaw});
+  return checked(std::move(out));
+}
+
+EditResult moveMovingPoint(const Scene& s, int index, int point, const Vec2& to) {
+  checkMoving(s, index);
+  checkPoint(s.moving_obstacles[index], index, point);
+  Scene out = s;
+  out.moving_obstacles[index].path[point].p = to;
+  return checked(std::move(out));
+}
+
+EditResult deleteMovingPoint(const Scene& s, int index, int point) {
+  checkMoving(s, index);
+  checkPoint(s.moving_obstacles[index], index, point);
+  if (s.moving_obstacles[index].path.size() == 1)
+    throw EditRefused("a moving obstacle needs at least one path point (delete the obstacle instead)");
+  Scene out = s;
+  auto& path = out.moving_obstacles[index].path;
+  path.erase(path.begin() + point);
+  return checked(std::move(out));
+}
+
+int movingAt(const Scene& s, const Vec2& p, double t) {
+  for (int i = static_cast<int>(s.moving_obstacles.size()) - 1; i >= 0; --i) {
+    const MovingObstacle& m = s.moving_obstacles[i];
+    const ObstaclePose pose = m.poseAt(t);
+    const Vec2 d = p - pose.center;
+    const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+    const double u = (c * d.x() + sn * d.y()) / m.semi_axes.x(), w = (-sn * d.x() + c * d.y()) / m.semi_axes.y();
+    if (u * u + w * w <= 1) return i;
+  }
+  return -1;
+}
+
+std::optional<LoopMode> loopModeFromString(const std::string& name) {
+  if (name == "once") return LoopMode::Once;
+  if (name == "repeat") return LoopMode::Repeat;
+  if (name == "pingpong") return LoopMode::PingPong;
+  return std::nullopt;
 }
 
 EditResult moveObstacle(const Scene& s, int index, const Vec2& delta) {

@@ -2,6 +2,7 @@
 // The scene edits of the GUI as pure functions: each takes a scene and returns the edited scene, or throws
 // EditRefused with a message for the user (the scene is then unchanged). Results are checked with validateScene, so
 // an edit can never produce a scene that would not save (e.g. an obstacle covering the start).
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,38 @@ EditResult moveObstacle(const Scene& s, int index, const Vec2& delta);
 EditResult deleteObstacle(const Scene& s, int index);
 /// Appends a copy of obstacle `index` shifted by `offset`.
 EditResult duplicateObstacle(const Scene& s, int index, const Vec2& offset);
+/// Moves vertex `vertex` of static obstacle `obstacle` to `to`. A result that is not convex (or turned clockwise,
+/// or self-intersecting) is replaced by its convex hull, with a note (as addPolygon); a degenerate result is refused.
+EditResult dragVertex(const Scene& s, int obstacle, int vertex, const Vec2& to);
+/// Rotates static obstacle `index` by `degrees` (counter-clockwise) about its area centroid.
+EditResult rotateObstacle(const Scene& s, int index, double degrees);
+/// Area centroid of a polygon (the vertex mean for a degenerate one).
+Vec2 centroid(const std::vector<Vec2>& vertices);
+
+// Moving obstacles (ellipses with a timed path; docs/scene-format.md).
+/// Path times for a constant `speed` (m/s, > 0) along `points`, starting at `t0`: t_k = t0 + length(0..k) / speed.
+/// Refused if two consecutive points coincide (times must increase).
+std::vector<double> timesForSpeed(const std::vector<Vec2>& points, double speed, double t0 = 0);
+/// A moving obstacle with `semi_axes` along `points` (at least one) at constant `speed` from t = 0, loop once.
+EditResult addMoving(const Scene& s, const Vec2& semi_axes, const std::vector<Vec2>& points, double speed);
+EditResult deleteMoving(const Scene& s, int index);
+EditResult setMovingLoop(const Scene& s, int index, LoopMode mode);
+EditResult setMovingSemiAxes(const Scene& s, int index, const Vec2& semi_axes);
+/// Recomputes the path times of moving obstacle `index` for a constant speed (the first time is kept).
+EditResult setMovingSpeed(const Scene& s, int index, double speed);
+/// Sets the path times (one per path point, strictly increasing).
+EditResult setMovingTimes(const Scene& s, int index, const std::vector<double>& times);
+/// Appends a path point; its time continues at the path's mean speed (1 m/s for a one-point path).
+EditResult addMovingPoint(const Scene& s, int index, const Vec2& p);
+/// Moves path point `point` (its time is kept).
+EditResult moveMovingPoint(const Scene& s, int index, int point, const Vec2& to);
+/// Deletes path point `point`; refused for the last remaining point.
+EditResult deleteMovingPoint(const Scene& s, int index, int point);
+/// The moving obstacle whose ellipse at time t contains p (highest index), or -1.
+int movingAt(const Scene& s, const Vec2& p, double t);
+/// Parses "once" / "repeat" / "pingpong"; nullopt otherwise.
+std::optional<LoopMode> loopModeFromString(const std::string& name);
+
 EditResult setStart(const Scene& s, const Vec2& p);
 EditResult setGoal(const Scene& s, const Vec2& p);
 EditResult setRobotRadius(const Scene& s, double radius);

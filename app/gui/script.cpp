@@ -7,6 +7,7 @@
 
 #include "planner/core/input_error.h"
 #include "planner/scene/json_reader.h"
+#include "app/gui/scene_edits.h"
 
 namespace stride::gui {
 namespace {
@@ -30,7 +31,20 @@ const std::map<std::string, ActionKind>& kinds() {
       {"step", ActionKind::Step},
       {"run", ActionKind::Run},
       {"camera", ActionKind::Camera},
-      {"screenshot", ActionKind::Screenshot}};
+      {"screenshot", ActionKind::Screenshot},
+      {"drag_vertex", ActionKind::DragVertex},
+      {"rotate_obstacle", ActionKind::RotateObstacle},
+      {"add_moving", ActionKind::AddMoving},
+      {"delete_moving", ActionKind::DeleteMoving},
+      {"set_moving_loop", ActionKind::SetMovingLoop},
+      {"set_moving_speed", ActionKind::SetMovingSpeed},
+      {"set_moving_times", ActionKind::SetMovingTimes},
+      {"set_moving_semi_axes", ActionKind::SetMovingSemiAxes},
+      {"add_moving_point", ActionKind::AddMovingPoint},
+      {"move_moving_point", ActionKind::MoveMovingPoint},
+      {"delete_moving_point", ActionKind::DeleteMovingPoint},
+      {"preview_time", ActionKind::PreviewTime},
+      {"open_recent", ActionKind::OpenRecent}};
   return k;
 }
 
@@ -107,6 +121,67 @@ Action parseAction(const JsonField& f) {
     case ActionKind::Camera:
       a.camera = f["preset"].string();
       if (a.camera != "top" && a.camera != "follow") f["preset"].fail("expected top or follow");
+      break;
+    case ActionKind::DragVertex:
+      a.index = integer(f["obstacle"], 0, 1 << 30);
+      a.count = integer(f["vertex"], 0, 1 << 30);
+      a.point = f["to"].point();
+      break;
+    case ActionKind::RotateObstacle:
+      a.index = integer(f["obstacle"], 0, 1 << 30);
+      a.value = f["degrees"].number();
+      break;
+    case ActionKind::AddMoving: {
+      a.point = f["semi_axes"].point();
+      const JsonField v = f["points"];
+      for (size_t i = 0; i < v.arraySize(); ++i) a.vertices.push_back(v[i].point());
+      if (a.vertices.empty()) v.fail("expected at least one path point");
+      a.value = f.has("speed") ? f["speed"].number() : 1.0;
+      if (!(a.value > 0)) f["speed"].fail("must be > 0");
+      break;
+    }
+    case ActionKind::DeleteMoving:
+      a.index = integer(f["index"], 0, 1 << 30);
+      break;
+    case ActionKind::SetMovingLoop:
+      a.index = integer(f["index"], 0, 1 << 30);
+      a.mode = f["mode"].string();
+      if (!loopModeFromString(a.mode)) f["mode"].fail("expected once, repeat or pingpong");
+      break;
+    case ActionKind::SetMovingSpeed:
+      a.index = integer(f["index"], 0, 1 << 30);
+      a.value = f["speed"].number();
+      if (!(a.value > 0)) f["speed"].fail("must be > 0");
+      break;
+    case ActionKind::SetMovingTimes: {
+      a.index = integer(f["index"], 0, 1 << 30);
+      const JsonField v = f["times"];
+      for (size_t i = 0; i < v.arraySize(); ++i) a.times.push_back(v[i].number());
+      break;
+    }
+    case ActionKind::SetMovingSemiAxes:
+      a.index = integer(f["index"], 0, 1 << 30);
+      a.point = f["semi_axes"].point();
+      break;
+    case ActionKind::AddMovingPoint:
+      a.index = integer(f["index"], 0, 1 << 30);
+      a.point = f["point"].point();
+      break;
+    case ActionKind::MoveMovingPoint:
+      a.index = integer(f["index"], 0, 1 << 30);
+      a.count = integer(f["point"], 0, 1 << 30);
+      a.point = f["to"].point();
+      break;
+    case ActionKind::DeleteMovingPoint:
+      a.index = integer(f["index"], 0, 1 << 30);
+      a.count = integer(f["point"], 0, 1 << 30);
+      break;
+    case ActionKind::PreviewTime:
+      a.value = f["t"].number();
+      if (a.value < 0) f["t"].fail("must be >= 0");
+      break;
+    case ActionKind::OpenRecent:
+      a.index = integer(f["index"], 0, 1 << 30);
       break;
     case ActionKind::Save:
     case ActionKind::Undo:

@@ -11,7 +11,9 @@ namespace stride::gui {
 
 enum class ActionKind {
   Open, Save, SaveAs, AddObstacle, MoveObstacle, DeleteObstacle, DuplicateObstacle, SetStart, SetGoal,
-  SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot
+  SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot, DragVertex, RotateObstacle,
+  AddMoving, DeleteMoving, SetMovingLoop, SetMovingSpeed, SetMovingTimes, SetMovingSemiAxes, AddMovingPoint,
+  MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent
 };
 
 /// One action; which fields matter depends on the kind (docs/gui.md).
@@ -25,10 +27,12 @@ struct Action {
   Vec2 point2{0, 0};         ///< size (rectangle), workspace max
   double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run), rotation
   double rotation = 0;       ///< polygon: rad
-  int index = 0;             ///< obstacle index
-  int count = 1;             ///< sides (polygon), n (step)
+  int index = 0;             ///< obstacle index (static or moving), open_recent: list index
+  int count = 1;             ///< sides (polygon), n (step), vertex (drag_vertex), point (moving path point)
+  std::string mode;          ///< set_moving_loop: "once" | "repeat" | "pingpong"
+  std::vector<double> times; ///< set_moving_times
   unsigned seed = 1;         ///< build_corridor: RRT* seed
-  std::vector<Vec2> vertices;  ///< add_obstacle with shape "vertices"
+  std::vector<Vec2> vertices;  ///< add_obstacle with shape "vertices"; add_moving: path points
 };
 
 /// Reads and checks a script file; throws InputError (file, `actions[i]...`, problem).

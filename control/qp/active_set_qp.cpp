@@ -166,7 +166,10 @@ void ActiveSetQpSolver::finish(const DenseQpProblem& p, QpSolution& out, QpStatu
   }
   out.lambda_eq.setZero(me);
   out.equality_rank = rank_;
-  if (me == 0 || rank_ == 0) return;
+  if (me == 0 || rank_ == 0) {
+    if (out.status == QpStatus::Optimal && !out.x.allFinite()) out.status = QpStatus::NonConvex;  // as below
+    return;
+  }
   // A_eq^T lambda_eq = -(H x + g + A_in^T lambda_in), solved on the independent rows: R11 lambda = (Q^T v)_1..r.
   tmp_n_ += p.g;
   if (mi > 0) tmp_n_.noalias() += p.A_in.transpose() * out.lambda_in;
@@ -176,6 +179,10 @@ void ActiveSetQpSolver::finish(const DenseQpProblem& p, QpSolution& out, QpStatu
   const auto& perm = qr_.colsPermutation().indices();
   for (int k = 0; k < rank_; ++k) out.lambda_eq(perm(k)) = tmp_n_(k);
   (void)n;
+  // A Hessian that passed the Cholesky test but is numerically zero (found by fuzz_qp: entries ~1e-120 and
+  // subnormal) overflows the solution: that is a non-convex problem for this solver, never an "optimal" one.
+  if (out.status == QpStatus::Optimal && (!out.x.allFinite() || !out.lambda_eq.allFinite()))
+    out.status = QpStatus::NonConvex;
 }
 
 void ActiveSetQpSolver::solve(const DenseQpProblem& p, QpSolution& out, const std::vector<int>& hint) {

@@ -11,7 +11,7 @@ enum class QpStatus {
   Infeasible,              ///< the inequalities (with the equalities) admit no point; see infeasible_constraint
   InconsistentEqualities,  ///< A_eq x = b_eq has no solution; see inconsistent_equality
   MaxIterations,           ///< the iteration cap was hit; x is the last iterate (dual feasible, maybe not primal)
-  NonConvex,               ///< H is not positive definite on the null space of A_eq (Cholesky failed)
+  NonConvex,               ///< H is not (numerically) positive definite on the null space of A_eq
   InvalidInput,            ///< sizes do not match, a non-finite entry, or H not symmetric
 };
 
