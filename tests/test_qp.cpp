@@ -340,6 +340,20 @@ TEST(ActiveSetQp, NumericallyZeroHessianIsNotOptimal) {
   EXPECT_EQ(s.status, QpStatus::NonConvex);
 }
 
+TEST(ActiveSetQp, BadlyScaledDataIsANumericalFailureNotAnInfeasibleOptimum) {
+  // Found by fuzz_qp: H = 1.8e-277 against g = 6.6e5 and a constraint x >= 0.23; the dual method lost every digit
+  // and returned x = 0 as "optimal". The result is now verified against the constraints.
+  DenseQpProblem p;
+  p.H = Eigen::MatrixXd::Constant(1, 1, 1.84e-277);
+  p.g = Eigen::VectorXd::Constant(1, 659456);
+  p.A_eq.resize(0, 1), p.b_eq.resize(0);
+  p.A_in = Eigen::MatrixXd::Constant(1, 1, -937088);
+  p.b_in = Eigen::VectorXd::Constant(1, -213199);
+  const QpSolution s = ActiveSetQpSolver().solve(p);
+  if (s.status == QpStatus::Optimal) EXPECT_GE(s.x(0), 213199.0 / 937088.0 * (1 - 1e-9));  // then it must hold
+  EXPECT_NE(s.status, QpStatus::Infeasible);  // x = 1 is feasible
+}
+
 TEST(ActiveSetQp, SolverReusedAcrossSizes) {
   std::mt19937_64 rng(23);
   ActiveSetQpSolver solver;

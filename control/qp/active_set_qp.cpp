@@ -168,6 +168,7 @@ void ActiveSetQpSolver::finish(const DenseQpProblem& p, QpSolution& out, QpStatu
   out.equality_rank = rank_;
   if (me == 0 || rank_ == 0) {
     if (out.status == QpStatus::Optimal && !out.x.allFinite()) out.status = QpStatus::NonConvex;  // as below
+    verifyFeasible(p, out);
     return;
   }
   // A_eq^T lambda_eq = -(H x + g + A_in^T lambda_in), solved on the independent rows: R11 lambda = (Q^T v)_1..r.
@@ -183,6 +184,26 @@ void ActiveSetQpSolver::finish(const DenseQpProblem& p, QpSolution& out, QpStatu
   // subnormal) overflows the solution: that is a non-convex problem for this solver, never an "optimal" one.
   if (out.status == QpStatus::Optimal && (!out.x.allFinite() || !out.lambda_eq.allFinite()))
     out.status = QpStatus::NonConvex;
+  verifyFeasible(p, out);
+}
+
+void ActiveSetQpSolver::verifyFeasible(const DenseQpProblem& p, QpSolution& out) const {
+  if (out.status != QpStatus::Optimal) return;
+  const double scale = std::max(1.0, out.x.lpNorm<Eigen::Infinity>());
+  for (int i = 0; i < p.inequalities(); ++i) {
+    const double an = p.A_in.row(i).norm();
+    if ((p.A_in.row(i).dot(out.x) - p.b_in(i)) / (std::max(an, 1e-300) * scale) > 1e-6) {
+      out.status = QpStatus::NumericalFailure;
+      return;
+    }
+  }
+  for (int i = 0; i < p.equalities(); ++i) {
+    const double an = p.A_eq.row(i).norm();
+    if (std::abs(p.A_eq.row(i).dot(out.x) - p.b_eq(i)) / (std::max(an, 1e-300) * scale) > 1e-6) {
+      out.status = QpStatus::NumericalFailure;
+      return;
+    }
+  }
 }
 
 void ActiveSetQpSolver::solve(const DenseQpProblem& p, QpSolution& out, const std::vector<int>& hint) {

@@ -68,6 +68,7 @@ class ActiveSetQpSolver {
   void computeD(int i);     // d_ = J^T n_i
   void subspaceMinimizer();  // y_, u_ from the factorization (warm start)
   void finish(const DenseQpProblem& p, QpSolution& out, QpStatus status);
+  void verifyFeasible(const DenseQpProblem& p, QpSolution& out) const;  // Optimal -> NumericalFailure if violated
 
   ActiveSetQpOptions options_;
   // Equality elimination.
