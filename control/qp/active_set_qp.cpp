@@ -204,6 +204,15 @@ void ActiveSetQpSolver::verifyFeasible(const DenseQpProblem& p, QpSolution& out)
       return;
     }
   }
+  // Complementarity: an active inequality with a positive multiplier must be tight.
+  for (int i : out.active_set) {
+    const double an = p.A_in.row(i).norm();
+    if (out.lambda_in(i) > 0 &&
+        std::abs(p.A_in.row(i).dot(out.x) - p.b_in(i)) / (std::max(an, 1e-300) * scale) > 1e-6) {
+      out.status = QpStatus::NumericalFailure;
+      return;
+    }
+  }
 }
 
 void ActiveSetQpSolver::solve(const DenseQpProblem& p, QpSolution& out, const std::vector<int>& hint) {
