@@ -188,7 +188,7 @@ void ActiveSetQpSolver::finish(const DenseQpProblem& p, QpSolution& out, QpStatu
 }
 
 void ActiveSetQpSolver::verifyFeasible(const DenseQpProblem& p, QpSolution& out) const {
-  if (out.status != QpStatus::Optimal) return;
+  if (out.status != QpStatus::Optimal || p.variables() == 0) return;
   const double scale = std::max(1.0, out.x.lpNorm<Eigen::Infinity>());
   for (int i = 0; i < p.inequalities(); ++i) {
     const double an = p.A_in.row(i).norm();
@@ -203,6 +203,21 @@ void ActiveSetQpSolver::verifyFeasible(const DenseQpProblem& p, QpSolution& out)
       out.status = QpStatus::NumericalFailure;
       return;
     }
+  }
+  // Stationarity: H x + g + A_eq^T lambda_eq + A_in^T lambda_in = 0, relative to the size of its terms.
+  Eigen::VectorXd r = p.H * out.x + p.g;
+  double size = p.H.cwiseAbs().maxCoeff() * scale + p.g.lpNorm<Eigen::Infinity>();
+  if (p.equalities() > 0) {
+    r.noalias() += p.A_eq.transpose() * out.lambda_eq;
+    size += p.A_eq.cwiseAbs().maxCoeff() * out.lambda_eq.lpNorm<Eigen::Infinity>();
+  }
+  if (p.inequalities() > 0) {
+    r.noalias() += p.A_in.transpose() * out.lambda_in;
+    size += p.A_in.cwiseAbs().maxCoeff() * out.lambda_in.lpNorm<Eigen::Infinity>();
+  }
+  if (!(r.lpNorm<Eigen::Infinity>() <= 1e-6 * (1 + size))) {
+    out.status = QpStatus::NumericalFailure;
+    return;
   }
   // Complementarity: an active inequality with a positive multiplier must be tight.
   for (int i : out.active_set) {
