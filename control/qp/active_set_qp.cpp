@@ -219,6 +219,12 @@ void ActiveSetQpSolver::verifyFeasible(const DenseQpProblem& p, QpSolution& out)
     out.status = QpStatus::NumericalFailure;
     return;
   }
+  // Dual feasibility: no negative inequality multiplier (beyond round-off of their own size).
+  if (p.inequalities() > 0 &&
+      out.lambda_in.minCoeff() < -1e-9 * (1 + out.lambda_in.lpNorm<Eigen::Infinity>())) {
+    out.status = QpStatus::NumericalFailure;
+    return;
+  }
   // Complementarity: an active inequality with a positive multiplier must be tight.
   for (int i : out.active_set) {
     const double an = p.A_in.row(i).norm();
