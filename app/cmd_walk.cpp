@@ -10,6 +10,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/size_option.h"
+#include "app/run_report.h"
 #include "app/stats.h"
 #include "control/sim/digit_simulation.h"
 #include "planner/core/atomic_file.h"
@@ -22,13 +23,6 @@
 
 namespace stride::app {
 namespace {
-
-nlohmann::json axes(const Eigen::Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
-
-nlohmann::json percentiles(const std::vector<double>& v) {
-  return {{"p50", quantile(v, 0.5)}, {"p90", quantile(v, 0.9)}, {"p99", quantile(v, 0.99)},
-          {"max", quantile(v, 1.0)}, {"count", v.size()}};
-}
 
 /// A scene with no obstacles around the commanded path, for the renderer's ground and camera.
 Scene walkScene(const VelocityCommand& cmd, double duration) {
@@ -171,19 +165,12 @@ Runner addWalk(CLI::App& cmd) {
     rep["steps"] = sim.controller().steps();
     rep["distance"] = distance;
     rep["path_length"] = path;
-    rep["max_tracking_error"] = m.max_error;
-    rep["rms_tracking_error"] = m.rmsError();
-    rep["max_tracking_error_axis"] = axes(m.max_error_axis);
-    rep["rms_tracking_error_axis"] = axes(m.rmsErrorAxis());
-    rep["torque_saturation_ticks"] = m.saturated_ticks;
+    addRunMetrics(rep, m);
     nlohmann::json sat = nlohmann::json::object();
     for (int a = 0; a < model.model()->nu; ++a)
       if (m.saturated_per_motor[a] > 0) sat[digit::motorName(a)] = m.saturated_per_motor[a];
     rep["torque_saturation_per_motor"] = sat;
-    rep["qp_failures"] = m.qp_failures;
-    rep["qp_solve_us"] = percentiles(m.qp_us);
     rep["mpc_failures"] = m.mpc_failures;
-    rep["mpc_solve_ms"] = percentiles(m.mpc_ms);
     rep["real_time_factor"] = wall > 0 ? sim.time() / wall : 0;
     rep["rates_hz"] = {{"sim", 1.0 / dt}, {"qp", so.qp_rate}, {"mpc", so.mpc_rate}};
     if (!args->report.empty()) writeFileAtomic(args->report, rep.dump(2) + "\n");

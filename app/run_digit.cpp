@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/run_charts.h"
+#include "app/run_report.h"
 #include "app/stats.h"
 #include "control/sim/corridor_run.h"
 #include "planner/core/atomic_file.h"
@@ -17,17 +18,6 @@
 #include "render/video_encoder.h"
 
 namespace stride::app {
-namespace {
-
-nlohmann::json axes(const Eigen::Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
-
-nlohmann::json percentiles(const std::vector<double>& v) {
-  return {{"p50", quantile(v, 0.5)}, {"p90", quantile(v, 0.9)}, {"p99", quantile(v, 0.99)},
-          {"max", quantile(v, 1.0)}, {"count", v.size()}};
-}
-
-}  // namespace
-
 int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunArgs& args) {
   const DigitModel model = loadDigitModel(args.model.empty() ? defaultDigitModelPath() : args.model);
   control::CorridorRunOptions opt;
@@ -51,9 +41,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
     encoder = std::make_unique<VideoEncoder>(args.video, args.width, args.height, vopt);
   }
   // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
-  double path = 0;
-  for (size_t j = 1; j < corridor.seed_path.size(); ++j) path += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
-  const double limit = 30 + 4 * path / 0.3;
+  const double limit = control::runTimeLimit(corridor, opt);
   Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
   double next_frame = 0, next_tick = 1, render_s = 0;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -86,21 +74,14 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   rep["reason"] = r.reason;
   rep["simulated_time"] = r.time;
   rep["steps"] = r.steps;
-  rep["max_tracking_error"] = m.max_error;
-  rep["rms_tracking_error"] = m.rmsError();
-  rep["max_tracking_error_axis"] = axes(m.max_error_axis);
-  rep["rms_tracking_error_axis"] = axes(m.rmsErrorAxis());
+  addRunMetrics(rep, m);
   rep["min_static_clearance"] = r.min_static_clearance;
   rep["min_moving_barrier"] = r.min_moving_barrier;
-  rep["mpc_solve_ms"] = percentiles(m.mpc_ms);
   rep["mpc_solves"] = r.recovery.size();
   long failed = 0;
   for (int v : r.recovery) failed += v == static_cast<int>(Recovery::Failed);
   rep["mpc_failed_solves"] = failed;
   rep["capture_steps"] = r.capture_steps;
-  rep["qp_solve_us"] = percentiles(m.qp_us);
-  rep["qp_failures"] = m.qp_failures;
-  rep["torque_saturation_ticks"] = m.saturated_ticks;
   rep["real_time_factor"] = wall > 0 ? r.time / wall : 0;
   if (!args.plots.empty()) {
     ErrorSeries e;

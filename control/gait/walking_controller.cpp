@@ -9,6 +9,11 @@
 namespace stride::control {
 namespace {
 
+// The 8 arm motors of Psi_3, in the order of arm_target_.
+constexpr int kArmMotors[8] = {digit::kLeftShoulderRoll,  digit::kLeftShoulderPitch,  digit::kLeftShoulderYaw,
+                               digit::kLeftElbow,         digit::kRightShoulderRoll, digit::kRightShoulderPitch,
+                               digit::kRightShoulderYaw, digit::kRightElbow};
+
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -70,11 +75,14 @@ WalkingController::WalkingController(const mjModel* m, const DigitIndex& index, 
     for (int k = 0; k < 4; ++k) corners_[s].push_back(Rb.transpose() * (world[k] - pb));
   }
   arm_target_.resize(8);
-  const int arms[8] = {digit::kLeftShoulderRoll,  digit::kLeftShoulderPitch,  digit::kLeftShoulderYaw,
-                       digit::kLeftElbow,         digit::kRightShoulderRoll, digit::kRightShoulderPitch,
-                       digit::kRightShoulderYaw, digit::kRightElbow};
-  for (int k = 0; k < 8; ++k) arm_target_(k) = idx_.stand_qpos[idx_.motor_joint[arms[k]].qpos];
+  for (int k = 0; k < 8; ++k) arm_target_(k) = idx_.stand_qpos[idx_.motor_joint[kArmMotors[k]].qpos];
   mj_deleteData(d);
+  S_T_ = Eigen::MatrixXd::Zero(m->nv, m->nu);
+  tau_max_.resize(m->nu);
+  for (int a = 0; a < m->nu; ++a) {
+    S_T_(idx_.motor_joint[a].dof, a) = 1;
+    tau_max_(a) = idx_.torque_limit[a];
+  }
 }
 
 WalkingController::~WalkingController() = default;
@@ -252,13 +260,10 @@ void WalkingController::buildTasks(double t, OscQpInput& in, ComSample& ref) {
                               -p_.angular_momentum_gain * (A * wb_.velocity()), p_.w_angular_momentum));
 
   // Psi_3: arm posture.
-  const int arms[8] = {digit::kLeftShoulderRoll,  digit::kLeftShoulderPitch,  digit::kLeftShoulderYaw,
-                       digit::kLeftElbow,         digit::kRightShoulderRoll, digit::kRightShoulderPitch,
-                       digit::kRightShoulderYaw, digit::kRightElbow};
   Eigen::MatrixXd Ja = Eigen::MatrixXd::Zero(8, nv);
   Eigen::VectorXd a_arm(8);
   for (int k = 0; k < 8; ++k) {
-    const JointAddress& j = idx_.motor_joint[arms[k]];
+    const JointAddress& j = idx_.motor_joint[kArmMotors[k]];
     Ja(k, j.dof) = 1;
     a_arm(k) = p_.arm.kp * (arm_target_(k) - d->qpos[j.qpos]) - p_.arm.kd * d->qvel[j.dof];
   }
@@ -328,12 +333,8 @@ ControlTick WalkingController::update(double t, const double* qpos, const double
   in.D = wb_.inertia();
   in.c = wb_.bias();
   const int nu = m_->nu;
-  in.S_T = Eigen::MatrixXd::Zero(wb_.nv(), nu);
-  in.tau_max.resize(nu);
-  for (int a = 0; a < nu; ++a) {
-    in.S_T(idx_.motor_joint[a].dof, a) = 1;
-    in.tau_max(a) = idx_.torque_limit[a];
-  }
+  in.S_T = S_T_;
+  in.tau_max = tau_max_;
   in.weights = p_.effort;
   ControlTick out;
   buildTasks(t, in, out.com_reference);

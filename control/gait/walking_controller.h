@@ -129,6 +129,8 @@ class WalkingController {
   std::vector<int> hint_;
   std::array<std::vector<Eigen::Vector3d>, 2> corners_;  // foot-box sole corners, foot body frame
   Eigen::VectorXd arm_target_;                            // standing-pose angles of the 8 arm motors
+  Eigen::MatrixXd S_T_;                                   // nv x nu actuator selection (constant)
+  Eigen::VectorXd tau_max_;                               // nu joint-side torque limits
   double stand_com_height_ = 0.95;
 
   GaitPhase phase_ = GaitPhase::Stand;

@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <stdexcept>
-#include <vector>
 
 namespace stride::control {
 namespace {
@@ -43,9 +42,7 @@ void WholeBody::update(const double* qpos, const double* qvel) {
   mj_comVel(m_, d0_);
   mj_passive(m_, d0_);
   mj_rne(m_, d0_, 0, d0_->qfrc_bias);
-  std::vector<double> full(static_cast<size_t>(nv_) * nv_);
-  mj_fullM(m_, full.data(), d0_->qM);
-  D_ = Eigen::Map<const Eigen::MatrixXd>(full.data(), nv_, nv_);  // symmetric: storage order does not matter
+  mj_fullM(m_, D_.data(), d0_->qM);  // symmetric: storage order does not matter
   for (int i = 0; i < nv_; ++i) {
     c_(i) = d0_->qfrc_bias[i] - d0_->qfrc_passive[i];
     v_(i) = qvel[i];

@@ -19,6 +19,13 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   return o;
 }
 
+double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options) {
+  if (options.time_limit > 0) return options.time_limit;
+  double path = 0;
+  for (size_t j = 1; j < corridor.seed_path.size(); ++j) path += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
+  return 30 + 4 * path / 0.3;
+}
+
 const char* toString(RunOutcome o) {
   switch (o) {
     case RunOutcome::Reached: return "reached";
@@ -71,12 +78,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
   const double yaw0 = desiredHeading(x0, corridor.waypoints.front());
   DigitSimulation sim(model, options.walking, options.sim, footsteps, scene.start.x(), scene.start.y(), yaw0);
 
-  double limit = options.time_limit;
-  if (limit <= 0) {
-    double path = 0;
-    for (size_t j = 1; j < corridor.seed_path.size(); ++j) path += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
-    limit = 30 + 4 * path / 0.3;
-  }
+  const double limit = runTimeLimit(corridor, options);
   double stop_at = -1;
   const double r = scene.robot_radius;
   const int torso = model.index().torso_body;

@@ -48,6 +48,9 @@ struct CorridorRunOptions {
 /// delta_max 0.14 m, and the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}.
 SequentialMpcOptions digitCorridorMpcOptions();
 
+/// s: options.time_limit, or when 0, 30 s + 4 x (seed path length) / (0.3 m/s).
+double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options);
+
 enum class RunOutcome { Reached, Collided, Fell, Infeasible, Timeout };
 const char* toString(RunOutcome o);
 
