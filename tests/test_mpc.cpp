@@ -9,6 +9,9 @@
 #include <random>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/crossing_obstacles.h"
 #include "planner/mpc/sequential_mpc.h"
@@ -150,6 +153,84 @@ std::vector<std::pair<MpcInstance, Eigen::VectorXd>> agreementInstances(size_t c
   return out;
 }
 
+/// Nonnegative least squares min ||A l - b|| s.t. l >= 0 (Lawson-Hanson active set), for the KKT check below.
+Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+  const int m = static_cast<int>(A.cols());
+  Eigen::VectorXd l = Eigen::VectorXd::Zero(m);
+  std::vector<bool> passive(m, false);
+  for (int outer = 0; outer < 3 * m + 10; ++outer) {
+    Eigen::VectorXd w = A.transpose() * (b - A * l);
+    int j = -1;
+    for (int i = 0; i < m; ++i)
+      if (!passive[i] && w(i) > 1e-14 && (j < 0 || w(i) > w(j))) j = i;
+    if (j < 0) break;
+    passive[j] = true;
+    for (int inner = 0; inner < 3 * m + 10; ++inner) {
+      std::vector<int> P;
+      for (int i = 0; i < m; ++i)
+        if (passive[i]) P.push_back(i);
+      Eigen::MatrixXd AP(A.rows(), P.size());
+      for (size_t q = 0; q < P.size(); ++q) AP.col(q) = A.col(P[q]);
+      Eigen::VectorXd z = AP.completeOrthogonalDecomposition().solve(b);
+      bool all_positive = true;
+      for (size_t q = 0; q < P.size(); ++q) all_positive = all_positive && z(q) > 0;
+      if (all_positive) {
+        l.setZero();
+        for (size_t q = 0; q < P.size(); ++q) l(P[q]) = z(q);
+        break;
+      }
+      double alpha = 1;
+      for (size_t q = 0; q < P.size(); ++q)
+        if (z(q) <= 0) alpha = std::min(alpha, l(P[q]) / (l(P[q]) - z(q)));
+      for (size_t q = 0; q < P.size(); ++q) l(P[q]) += alpha * (z(q) - l(P[q]));
+      for (int i = 0; i < m; ++i)
+        if (passive[i] && l(i) <= 1e-15) passive[i] = false, l(i) = 0;
+    }
+  }
+  return l;
+}
+
+/// An independent check that u is a local minimum of p (neither solver's own convergence test): feasible; first-order
+/// KKT, with nonnegative multipliers (NNLS) on the rows within 1e-3 of active whose complementarity lambda_i |c_i|
+/// (the first-order cost of the gap) is at most 1e-7 of the cost; and the Hessian of the Lagrangian positive
+/// semi-definite on the null space of the strongly active rows (second-order necessary condition).
+bool isLocalMinimum(const MpcProblem& p, const Eigen::VectorXd& u) {
+  Eigen::VectorXd c;
+  Eigen::MatrixXd J;
+  p.constraints(u, &c, &J);
+  if (c.maxCoeff() > 1e-8) return false;
+  std::vector<int> active;
+  for (int i = 0; i < c.size(); ++i)
+    if (c(i) > -1e-3) active.push_back(i);
+  const Eigen::VectorXd g = p.costGradient(u);
+  const double scale = std::max(1.0, g.lpNorm<Eigen::Infinity>());
+  Eigen::MatrixXd JA(active.size(), u.size());
+  for (size_t q = 0; q < active.size(); ++q) JA.row(q) = J.row(active[q]);
+  Eigen::VectorXd lambda_active = active.empty() ? Eigen::VectorXd() : nnls(JA.transpose(), -g);
+  Eigen::VectorXd residual = g;
+  if (!active.empty()) residual += JA.transpose() * lambda_active;
+  if (residual.lpNorm<Eigen::Infinity>() > 1e-5 * scale) return false;
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(c.size());
+  std::vector<int> strong;
+  for (size_t q = 0; q < active.size(); ++q) {
+    lambda(active[q]) = lambda_active(q);
+    if (lambda_active(q) * -c(active[q]) > 1e-7 * std::max(1.0, std::abs(p.cost(u)))) return false;
+    if (lambda_active(q) > 1e-6 * scale) strong.push_back(static_cast<int>(q));
+  }
+  Eigen::MatrixXd L = p.costHessian() + p.constraintHessian(u, lambda);
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Identity(u.size(), u.size());
+  if (!strong.empty()) {
+    Eigen::MatrixXd JS(strong.size(), u.size());
+    for (size_t q = 0; q < strong.size(); ++q) JS.row(q) = JA.row(strong[q]);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(JS);
+    if (lu.rank() == u.size()) return true;  // a vertex: first order suffices
+    Z = lu.kernel();
+  }
+  Eigen::MatrixXd R = Z.transpose() * L * Z;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (R + R.transpose()));
+  return eig.eigenvalues().minCoeff() >= -1e-6 * std::max(1.0, L.norm());
+}
+
 void checkAgreement(size_t count, int continuous_samples = 0) {
   SequentialMpcOptions base;
   base.mpc.continuous_safety_samples = continuous_samples;
@@ -157,12 +238,14 @@ void checkAgreement(size_t count, int continuous_samples = 0) {
   SolveOptions so;
   so.max_time_ms = 2000;  // agreement, not speed: no time limit in effect
   auto instances = agreementInstances(count, base);
+  int sqp_not_minimum = 0;  // "optimal" SQP results that fail the independent local-minimum check
   int both = 0, agree = 0, only_sqp = 0, only_ipopt = 0, neither = 0, local_minima = 0, unexplained = 0;
   std::vector<double> t_sqp, t_ipopt;
   for (const auto& [inst, warm0] : instances) {
     MpcProblem p(inst, lip, base.mpc);
     Eigen::VectorXd warm = warm0.size() == p.numVars() ? warm0 : p.nominalInputs();
     SolveResult a = solveSqp(p, warm, so), b = solveIpopt(p, warm, so);
+    if (a.ok()) sqp_not_minimum += !isLocalMinimum(p, a.u);
     if (a.ok() && b.ok()) {
       ++both;
       t_sqp.push_back(a.time_ms);
@@ -174,14 +257,13 @@ void checkAgreement(size_t count, int continuous_samples = 0) {
         ++agree;
       } else {
         // Explained difference: the program is non-convex ((5) rotation, delta_min, (10)), so both may be local
-        // solutions. Explained if either solver, started at the other's point, stays at that point's cost.
-        auto same = [](double x, double y) { return std::abs(x - y) / std::max(1.0, std::abs(y)) <= 1e-6; };
-        SolveResult a2 = solveSqp(p, b.u, so), b2 = solveIpopt(p, a.u, so);
-        if ((a2.ok() && same(a2.cost, b.cost)) || (b2.ok() && same(b2.cost, a.cost))) {
+        // solutions. Explained if both points pass the independent local-minimum check.
+        if (isLocalMinimum(p, a.u) && isLocalMinimum(p, b.u)) {
           ++local_minima;
         } else {
           ++unexplained;
-          std::printf("unexplained cost difference: sqp %.12g ipopt %.12g\n", a.cost, b.cost);
+          std::printf("unexplained cost difference: sqp %.12g (local minimum: %d) ipopt %.12g (local minimum: %d)\n",
+                      a.cost, isLocalMinimum(p, a.u), b.cost, isLocalMinimum(p, b.u));
         }
       }
     } else if (a.ok()) {
@@ -189,6 +271,8 @@ void checkAgreement(size_t count, int continuous_samples = 0) {
       EXPECT_LE(a.max_violation, 1e-8);
     } else if (b.ok()) {
       ++only_ipopt;
+      std::printf("only Ipopt optimal: sqp %s (violation %.3g) ipopt cost %.9g\n", toString(a.status), a.max_violation,
+                  b.cost);
     } else {
       ++neither;
     }
@@ -196,11 +280,12 @@ void checkAgreement(size_t count, int continuous_samples = 0) {
   std::sort(t_sqp.begin(), t_sqp.end());
   std::sort(t_ipopt.begin(), t_ipopt.end());
   std::printf("agreement over %zu instances: both optimal %d (same cost %d, different stationary points %d, unexplained %d), only sqp %d, "
-              "only ipopt %d, neither %d; median solve sqp %.3f ms ipopt %.3f ms\n",
-              instances.size(), both, agree, local_minima, unexplained, only_sqp, only_ipopt, neither,
+              "only ipopt %d, neither %d; sqp optimal but not a verified local minimum %d; median solve sqp %.3f ms ipopt %.3f ms\n",
+              instances.size(), both, agree, local_minima, unexplained, only_sqp, only_ipopt, neither, sqp_not_minimum,
               t_sqp.empty() ? 0 : t_sqp[t_sqp.size() / 2], t_ipopt.empty() ? 0 : t_ipopt[t_ipopt.size() / 2]);
   EXPECT_GE(both, static_cast<int>(0.95 * instances.size()));
   EXPECT_LE(unexplained, static_cast<int>(0.002 * instances.size()));
+  EXPECT_LE(sqp_not_minimum, static_cast<int>(0.003 * instances.size()));
   EXPECT_LE(only_ipopt, static_cast<int>(0.01 * instances.size()) + 1);
 }
 

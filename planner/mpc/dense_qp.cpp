@@ -17,6 +17,13 @@ double maxStep(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
   return a;
 }
 
+/// The largest s_i lambda_i. Not the mean s^T lambda / m: the mean lets one row keep a multiplier far from its
+/// constraint (a wrong active set) while the other rows' products are tiny; the SQP then stops at a point that is
+/// not a KKT point of the NLP (found by the independent local-minimum check of tests/test_mpc.cpp).
+double maxComplementarity(const Eigen::VectorXd& s, const Eigen::VectorXd& lam) {
+  return s.size() ? s.cwiseProduct(lam).maxCoeff() : 0.0;
+}
+
 }  // namespace
 
 DenseQpResult solveDenseQp(const DenseQp& qp_in, int max_iterations, double tol) {
@@ -36,7 +43,7 @@ DenseQpResult solveDenseQp(const DenseQp& qp_in, int max_iterations, double tol)
     Eigen::VectorXd rp = qp.A * x + s - qp.b;
     double mu = m ? s.dot(lam) / m : 0.0;
     if (rd.lpNorm<Eigen::Infinity>() <= tol * scale_d && rp.lpNorm<Eigen::Infinity>() <= tol * scale_p &&
-        mu <= tol) {
+        maxComplementarity(s, lam) <= tol) {
       res.converged = true;
       break;
     }
@@ -74,9 +81,9 @@ DenseQpResult solveDenseQp(const DenseQp& qp_in, int max_iterations, double tol)
   if (!res.converged) {  // stopped by round-off or the bound: accept a point converged to a looser tolerance
     Eigen::VectorXd rd = qp.H * x + qp.g + qp.A.transpose() * lam;
     Eigen::VectorXd rp = qp.A * x + s - qp.b;
-    double mu = m ? s.dot(lam) / m : 0.0;
     res.converged = rd.lpNorm<Eigen::Infinity>() <= kLooseFactor * tol * scale_d &&
-                    rp.lpNorm<Eigen::Infinity>() <= kLooseFactor * tol * scale_p && mu <= kLooseFactor * tol;
+                    rp.lpNorm<Eigen::Infinity>() <= kLooseFactor * tol * scale_p &&
+                    maxComplementarity(s, lam) <= kLooseFactor * tol;
   }
   res.x = x;
   res.lambda = lam * obj_scale;

@@ -25,6 +25,19 @@ constexpr double kStepTolerance = 1e-8;
 constexpr double kInfeasibleElastic = 1e-8;
 constexpr double kAcceptableStep = 1e-7;
 constexpr double kAcceptableViolation = 1e-8;
+/// KKT test of a point with the QP's multipliers: stationarity |grad f + J^T lambda| relative to max(1, |grad f|)
+/// and complementarity max_i lambda_i |c_i| relative to max(1, |f|), the first-order cost of the gap between a row
+/// the QP treats as active and the point (the agreement target with Ipopt is 1e-6 relative cost).
+constexpr double kStationarityTolerance = 1e-6;
+constexpr double kComplementarityTolerance = 1e-7;
+
+bool isKktPoint(const MpcProblem& p, const Eigen::VectorXd& u, const Eigen::VectorXd& c, const Eigen::MatrixXd& J,
+                const Eigen::VectorXd& grad, const Eigen::VectorXd& lambda) {
+  double stationarity = (grad + J.transpose() * lambda).lpNorm<Eigen::Infinity>();
+  double complementarity = lambda.cwiseProduct(c.cwiseAbs()).maxCoeff();
+  return stationarity <= kStationarityTolerance * std::max(1.0, grad.lpNorm<Eigen::Infinity>()) &&
+         complementarity <= kComplementarityTolerance * std::max(1.0, std::abs(p.cost(u)));
+}
 
 Eigen::MatrixXd positiveDefinite(const Eigen::MatrixXd& H) {
   Eigen::LLT<Eigen::MatrixXd> llt(H);
@@ -92,8 +105,9 @@ SolveResult sqpFrom(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveO
     double phi0 = p.cost(u) + rho * v0;
     double dphi = grad.dot(d) - rho * (v0 - tau);
     double alpha = 1;
-    if (dphi >= 0 && v0 <= opt.feasibility_tolerance && dmax <= 1e-4) {
-      // The QP finds no descent left at round-off level: a KKT point to the QP's accuracy.
+    const bool kkt = v0 <= opt.feasibility_tolerance && isKktPoint(p, u, c, J, grad, lambda_qp);
+    if (dphi >= 0 && dmax <= 1e-4 && kkt) {
+      // The QP finds no descent left at round-off level and its multipliers make u a KKT point.
       res.status = SolveStatus::Optimal;
       break;
     }
@@ -105,13 +119,13 @@ SolveResult sqpFrom(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveO
       }
     }
     u += alpha * d;
-    last_step = alpha * dmax;
+    last_step = kkt ? alpha * dmax : 1e300;
     lambda += alpha * (lambda_qp - lambda);
     if (dmax <= kStepTolerance * (1 + u.lpNorm<Eigen::Infinity>())) {
-      // Stationary for the QP model: a KKT point of the NLP if feasible; a stationary point of the violation if the
-      // elastic variable stays positive; else keep iterating (the violation is still shrinking).
+      // Stationary for the QP model: a KKT point of the NLP if feasible and the multipliers pass the KKT test; a
+      // stationary point of the violation if the elastic variable stays positive; else keep iterating.
       double v = p.maxViolation(u);
-      if (v <= opt.feasibility_tolerance) {
+      if (v <= opt.feasibility_tolerance && kkt) {
         res.status = SolveStatus::Optimal;
         break;
       }
