@@ -1,7 +1,8 @@
 // stride bench mpc --maps DIR [--horizons 2,3,4] [--solver fast|ipopt] [--moving K] [--seed N] [--limit L]
-//                 [--continuous-safety] [--continuous-samples S]
+//                 [--continuous-safety] [--continuous-samples S] [--push DV] [--replan]
 // Per horizon and static-obstacle count: median / p99 time per MPC solve (all solver calls of a step, recovery
-// included) and the success rate (goal reached without collision), the paper's Fig. 5.
+// included) and the success rate (goal reached without collision), the paper's Fig. 5. --push kicks the LIP's
+// velocity by up to DV m/s every 3-6 steps (lip_pushes.h); --replan turns on online re-planning (replanning.h).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "planner/core/progress.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/crossing_obstacles.h"
+#include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/sequential_mpc.h"
 #include "planner/scene/scene_io.h"
 
@@ -24,8 +26,9 @@ Runner addBenchMpc(CLI::App& cmd) {
     std::vector<int> horizons{2, 3, 4};
     int moving = 0, limit = 0;
     unsigned seed = 1;
-    bool quiet = false, continuous = false;
+    bool quiet = false, continuous = false, replan = false;
     int continuous_samples = 3;
+    double push = 0;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("--maps", args->maps, "folder of sc-scene/1 maps")->required();
@@ -36,6 +39,8 @@ Runner addBenchMpc(CLI::App& cmd) {
   cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
   cmd.add_flag("--continuous-safety", args->continuous, "CBF conditions also at interior instants of each step");
   cmd.add_option("--continuous-samples", args->continuous_samples, "interior instants per step (default 3)");
+  cmd.add_option("--push", args->push, "random LIP velocity kicks of up to DV m/s every 3-6 steps (0: none)");
+  cmd.add_flag("--replan", args->replan, "online re-planning when the output leaves the current polytope");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
   return [args]() {
     SolverKind solver;
@@ -52,6 +57,7 @@ Runner addBenchMpc(CLI::App& cmd) {
     if (args->continuous && args->continuous_samples < 1)
       throw InputError("", "--continuous-samples", "must be >= 1");
     if (args->moving < 0) throw InputError("", "--moving", "must be >= 0");
+    if (!(args->push >= 0 && args->push <= 5)) throw InputError("", "--push", "must be in [0, 5] m/s");
     std::vector<std::string> files;
     if (!std::filesystem::is_directory(args->maps)) throw InputError(args->maps, "", "not a folder");
     for (const auto& e : std::filesystem::directory_iterator(args->maps))
@@ -61,7 +67,7 @@ Runner addBenchMpc(CLI::App& cmd) {
     if (files.empty()) throw InputError(args->maps, "", "no .json maps");
     struct Cell {
       std::vector<double> ms;
-      int runs = 0, reached = 0, collided = 0;
+      int runs = 0, reached = 0, collided = 0, stuck = 0, infeasible = 0, pushes = 0, rewired = 0, rebuilt = 0, replan_failed = 0;
       long between = 0, between_out = 0, between_moving = 0;  // LIP output sampled 9 times inside each step
     };
     std::map<std::pair<int, int>, Cell> cells;  // (N, obstacles); obstacles -1 = all
@@ -79,6 +85,15 @@ Runner addBenchMpc(CLI::App& cmd) {
         opt.mpc.N = N;
         opt.solver = solver;
         if (args->continuous) opt.mpc.continuous_safety_samples = args->continuous_samples;
+        opt.replan.enabled = args->replan;
+        opt.replan.pipeline = copt;
+        int pushes = 0;
+        if (args->push > 0) {
+          LipPushOptions po;
+          po.max_speed_change = args->push;
+          po.seed = args->seed + static_cast<unsigned>(N);
+          opt.disturb = randomLipPushes(po, &pushes);
+        }
         for (int key : {obstacles, -1}) {
           Cell& c = cells[{N, key}];
           ++c.runs;
@@ -90,27 +105,38 @@ Runner addBenchMpc(CLI::App& cmd) {
             Cell& c = cells[{N, key}];
             c.reached += plan.status == PlanStatus::Reached;
             c.collided += plan.status == PlanStatus::Collided;
+            c.stuck += plan.status == PlanStatus::Stuck;
+            c.infeasible += plan.status == PlanStatus::Infeasible;
             for (const PlanStep& s : plan.steps) c.ms.push_back(s.solve_ms);
             c.between += v.samples;
             c.between_out += v.outside_corridor;
             c.between_moving += v.inside_moving;
+            c.pushes += pushes;
+            for (const ReplanEvent& e : plan.replans) {
+              c.rewired += e.kind == ReplanKind::Rewired;
+              c.rebuilt += e.kind == ReplanKind::Rebuilt;
+              c.replan_failed += e.kind == ReplanKind::Failed;
+            }
           }
         }
         progress.advance();
       }
     }
     progress.finish();
-    std::printf("solver %s, %d moving obstacle(s), %zu maps, continuous safety %s\n", toString(solver), args->moving,
-                files.size(), args->continuous ? std::to_string(args->continuous_samples).c_str() : "off");
-    std::printf("| N | obstacles | runs | reached | success %% | collided | solves | solve ms median | p90 | p99 "
-                "| between: outside corridor %% | inside moving %% |\n");
-    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::printf("solver %s, %d moving obstacle(s), %zu maps, continuous safety %s, pushes up to %.2f m/s, "
+                "re-planning %s\n", toString(solver), args->moving, files.size(),
+                args->continuous ? std::to_string(args->continuous_samples).c_str() : "off", args->push,
+                args->replan ? "on" : "off");
+    // Between-step samples are checked against the first corridor; after re-plans that is not the one in force.
+    std::printf("| N | obstacles | runs | reached | success %% | collided | stuck | infeasible | solves | solve ms median | p90 | p99 "
+                "| between: outside corridor %% | inside moving %% | pushes | re-plans: rewired / rebuilt / failed |\n");
+    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
     auto row = [](const std::string& obst, int N, const Cell& c) {
       double nb = std::max<long>(c.between, 1);
-      std::printf("| %d | %s | %d | %d | %.1f | %d | %zu | %.3f | %.3f | %.3f | %.3f | %.3f |\n", N, obst.c_str(),
-                  c.runs, c.reached, 100.0 * c.reached / c.runs, c.collided, c.ms.size(), quantile(c.ms, 0.5),
-                  quantile(c.ms, 0.9), quantile(c.ms, 0.99), 100.0 * c.between_out / nb,
-                  100.0 * c.between_moving / nb);
+      std::printf("| %d | %s | %d | %d | %.1f | %d | %d | %d | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %d | %d / %d / %d |\n",
+                  N, obst.c_str(), c.runs, c.reached, 100.0 * c.reached / c.runs, c.collided, c.stuck, c.infeasible, c.ms.size(),
+                  quantile(c.ms, 0.5), quantile(c.ms, 0.9), quantile(c.ms, 0.99), 100.0 * c.between_out / nb,
+                  100.0 * c.between_moving / nb, c.pushes, c.rewired, c.rebuilt, c.replan_failed);
     };
     for (const auto& [key, c] : cells)
       if (key.second >= 0) row(std::to_string(key.second), key.first, c);

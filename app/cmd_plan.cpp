@@ -1,11 +1,12 @@
 // stride plan SCENE.json [-o plan.json] [--horizon N] [--solver fast|ipopt] [--seed N] [--continuous-safety]
-//             [--continuous-samples S] [--quiet]
+//             [--continuous-samples S] [--push DV] [--push-seed N] [--replan] [--quiet]
 #include <cstdio>
 
 #include "app/commands.h"
 #include "app/stats.h"
 #include "planner/core/atomic_file.h"
 #include "planner/corridor/pipeline.h"
+#include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/plan_io.h"
 #include "planner/scene/scene_io.h"
 
@@ -16,8 +17,10 @@ Runner addPlan(CLI::App& cmd) {
     std::string scene, out, solver = "fast";
     int horizon = MpcParams{}.N;
     unsigned seed = 1;
-    bool quiet = false, continuous = false;
+    bool quiet = false, continuous = false, replan = false;
     int continuous_samples = 3;
+    double push = 0;
+    unsigned push_seed = 1;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
@@ -29,9 +32,20 @@ Runner addPlan(CLI::App& cmd) {
                "also impose the CBF conditions at interior instants of every step (docs/mpc.md)");
   cmd.add_option("--continuous-samples", args->continuous_samples,
                  "interior instants per step for --continuous-safety (default 3)");
+  cmd.add_option("--push", args->push, "random LIP velocity kicks of up to DV m/s every 3-6 steps (0: none)");
+  cmd.add_option("--push-seed", args->push_seed, "random seed of the kicks");
+  cmd.add_flag("--replan", args->replan, "online re-planning when the output leaves the current polytope");
   cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
   return [args]() {
     SequentialMpcOptions opt;
+    if (!(args->push >= 0 && args->push <= 5)) throw InputError("", "--push", "must be in [0, 5] m/s");
+    int pushes = 0;
+    if (args->push > 0) {
+      LipPushOptions po;
+      po.max_speed_change = args->push;
+      po.seed = args->push_seed;
+      opt.disturb = randomLipPushes(po, &pushes);
+    }
     opt.mpc.N = args->horizon;
     if (args->continuous) opt.mpc.continuous_safety_samples = args->continuous_samples;
     if (args->continuous && args->continuous_samples < 1)
@@ -51,6 +65,8 @@ Runner addPlan(CLI::App& cmd) {
       return static_cast<int>(kNoResult);
     }
     const Corridor& corridor = cres.corridor.corridor;
+    opt.replan.enabled = args->replan;
+    opt.replan.pipeline = copt;
     PlanResult plan = runSequentialMpc(scene, corridor, opt);
     if (!args->out.empty())
       writeFileAtomic(args->out,
@@ -62,6 +78,12 @@ Runner addPlan(CLI::App& cmd) {
       std::printf("%s: %s, %zu steps, %.2f m, %s solve p50 %.3f ms p90 %.3f ms p99 %.3f ms%s%s\n", scene.name.c_str(),
                   toString(plan.status), plan.steps.size(), plan.distance, toString(opt.solver), quantile(ms, 0.5),
                   quantile(ms, 0.9), quantile(ms, 0.99), plan.reason.empty() ? "" : "; ", plan.reason.c_str());
+    if (!args->quiet && (args->push > 0 || args->replan)) {
+      int rewired = 0, rebuilt = 0, failed = 0;
+      for (const ReplanEvent& e : plan.replans)
+        (e.kind == ReplanKind::Rewired ? rewired : e.kind == ReplanKind::Rebuilt ? rebuilt : failed)++;
+      std::printf("  %d pushes; re-plans: %d rewired, %d rebuilt, %d failed\n", pushes, rewired, rebuilt, failed);
+    }
     if (!args->quiet && !scene.moving_obstacles.empty()) {
       // Closest approach of the robot's centre (COM output) to a moving obstacle's centre, the LIP sampled at 20
       // instants per step by (1); and the between-step safety check.

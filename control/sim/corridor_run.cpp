@@ -90,10 +90,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
     sim.step();
     const double t = sim.time();
     const Vec2 y(sim.lastTick().com.x(), sim.lastTick().com.y());
-    for (const ConvexPolygon& o : scene.static_obstacles) {
-      const double d = contains(o, y) ? -r : (closestPoint(o, y) - y).norm() - r;
-      out.min_static_clearance = std::min(out.min_static_clearance, d);
-    }
+    out.min_static_clearance = std::min(out.min_static_clearance, staticClearance(scene, y));
     for (const MovingObstacle& o : scene.moving_obstacles)
       out.min_moving_barrier = std::min(out.min_moving_barrier, barrierValue(barrierAt(o, r, t), y));
     if (observer) observer(sim, mpc);

@@ -20,6 +20,7 @@ void validate(const MpcParams& p) {
   if (!(p.reach_x_min < p.reach_x_max)) fail("reach_x_min must be < reach_x_max");
   if (!(p.reach_y_inner >= 0 && p.reach_y_inner < p.reach_y_outer)) fail("need 0 <= reach_y_inner < reach_y_outer");
   if (!(p.delta_min >= 0 && p.delta_min < p.delta_max)) fail("need 0 <= delta_min < delta_max");
+  if (!(p.recovery_delta_max >= p.delta_max)) fail("recovery_delta_max must be >= delta_max");
   if (!(p.utheta_max > 0 && p.utheta_max < M_PI)) fail("utheta_max must be in (0, pi)");
   if ((p.W1.array() < 0).any() || (p.W2.array() < 0).any() || !(p.W3.array() > 0).all())
     fail("weights: W1, W2 must be >= 0 and W3 > 0");

@@ -45,6 +45,10 @@ struct MpcParams {
   double moving_inclusion_distance = 5.0;
   /// Remark 3 recovery: the gamma (both kinds) of the first retry.
   double recovery_gamma = 1.0;
+  /// The travel bound of the last retry (recovery.h), m per step: 3 x delta_max (0.9 m/s). Not unbounded: without a
+  /// travel bound the N-step plan lets the unstable LIP run away toward the waypoint (measured: 17 m/s within 5
+  /// steps after a 0.3 m/s kick).
+  double recovery_delta_max = 0.315;
   /// Continuous-time safety (beyond the paper, whose CBFs hold only at the step instants): when > 0, the CBF
   /// conditions (9) and (10) are also imposed between x_k and the LIP output at this many interior instants
   /// tau_s = s T / (S + 1), s = 1..S, of every step of the horizon, through (1):

@@ -9,6 +9,7 @@ const char* toString(Recovery r) {
     case Recovery::None: return "none";
     case Recovery::RaisedGamma: return "raised_gamma";
     case Recovery::RaisedGammaNoDeltaMin: return "raised_gamma_delta_min_0";
+    case Recovery::LooserTravelBound: return "looser_travel_bound";
     case Recovery::PreviousPlan: return "previous_plan";
     case Recovery::Failed: return "failed";
   }
@@ -31,6 +32,7 @@ Eigen::VectorXd shiftPlan(const Eigen::VectorXd& U, double theta0) {
 
 namespace {
 
+
 bool stillSafe(const MpcInstance& inst, const LipDiscrete& lip, MpcParams params, const Eigen::VectorXd& shifted) {
   if (shifted.size() < 3) return false;
   params.N = 1;
@@ -49,10 +51,12 @@ StepSolve solveWithRecovery(const MpcInstance& inst, const LipDiscrete& lip, con
                             SolverKind kind, const SolveOptions& options, const Eigen::VectorXd& previous_shifted) {
   StepSolve out;
   MpcParams attempt = params;
-  const Recovery order[] = {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin};
+  const Recovery order[] = {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin,
+                             Recovery::LooserTravelBound};
   for (Recovery r : order) {
     if (r == Recovery::RaisedGamma) attempt.gamma = attempt.gamma_nu = params.recovery_gamma;
     if (r == Recovery::RaisedGammaNoDeltaMin) attempt.delta_min = 0;
+    if (r == Recovery::LooserTravelBound) attempt.delta_max = params.recovery_delta_max;
     MpcProblem problem(inst, lip, attempt);
     bool warm = previous_shifted.size() == problem.numVars();
     out.solve = solveMpc(problem, warm ? previous_shifted : problem.nominalInputs(), kind, options);

@@ -1,6 +1,6 @@
 #include "planner/mpc/sequential_mpc.h"
 
-#include "planner/mpc/corridor_mpc.h"
+#include "planner/mpc/replanning.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,7 +47,7 @@ int containingPolytope(const Corridor& c, const Vec2& y) {
 }
 
 PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt) {
-  CorridorMpc mpc(scene, corridor, opt);
+  ReplanningMpc mpc(scene, corridor, opt, opt.replan);
   const LipDiscrete lip = discretize(opt.lip);
   const double T = opt.lip.T;
   const Vec2 goal = mpc.goal();
@@ -69,13 +69,14 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
   out.reason = "step bound reached";
   for (int k = 0; k < max_steps; ++k) {
     const Vec2 y = outputOf(x);
+    if (auto e = mpc.check(y, k * T); e && e->kind != ReplanKind::Failed) best = 1e300;  // a new chain
     const int i = mpc.advance(y);  // MPC(i) -> MPC(i+1)
     if (mpc.atGoal(y)) {
       out.status = PlanStatus::Reached;
       out.reason.clear();
       break;
     }
-    double dist = (y - corridor.waypoints[i]).norm();
+    double dist = (y - mpc.corridor().waypoints[i]).norm();
     if (i != best_i || dist < best - 0.05) best = dist, best_k = k, best_i = i;
     if (k - best_k > opt.stuck_steps) {
       out.status = PlanStatus::Stuck;
@@ -119,10 +120,17 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
     out.distance += (outputOf(next) - y).norm();
     x = next;
     foot = other(foot);
-    // Safety at the step instant (k+1) T: inside the corridor's union (obstacle-free by construction) and outside
-    // every inflated moving ellipse.
+    if (opt.disturb) opt.disturb(k + 1, x);
+    // Safety at the step instant (k+1) T: the disc clear of every static obstacle and the output outside every
+    // inflated moving ellipse; without re-planning also inside the corridor's union (obstacle-free by
+    // construction: the paper's guarantee).
     const Vec2 yn = outputOf(x);
-    if (containingPolytope(corridor, yn) < 0) {
+    if (int j = touchedObstacle(scene, yn); j >= 0) {
+      out.status = PlanStatus::Collided;
+      out.reason = "the robot disc touched static obstacle " + std::to_string(j) + " at step " + std::to_string(k + 1);
+      break;
+    }
+    if (!opt.replan.enabled && containingPolytope(mpc.corridor(), yn) < 0) {
       out.status = PlanStatus::Collided;
       out.reason = "left the corridor at step " + std::to_string(k + 1);
       break;
@@ -137,6 +145,8 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
     }
   }
   out.final_state = x;
+  out.replans = mpc.events();
+  out.final_corridor = mpc.corridor();
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include "planner/corridor/corridor.h"
 #include "planner/mpc/recovery.h"
+#include "planner/mpc/replan_options.h"
 #include "planner/scene/scene.h"
 
 namespace stride {
@@ -28,6 +29,16 @@ struct SequentialMpcOptions {
   /// output C x. Digit needs it (docs/control.md): with a waypoint metres away the N-step plan lunges (feet 0.2 m
   /// behind, then far ahead of the COM) and Digit fell within seconds.
   double waypoint_lead = 0;
+  /// m. 0: MPC(i)'s CBF rows (9) are H_i's faces, as in the paper. > 0: each face pulled in by
+  /// min(corridor_margin, half the Chebyshev radius of H_i, half that of H_i ∩ H_{i+1}) (the halves keep the shrunk
+  /// H_i non-empty and overlapping H_{i+1}), a buffer for what the step-instant CBFs do not see: the motion between
+  /// step instants, a robot's tracking error, pushes. Beyond the paper.
+  double corridor_margin = 0;
+  /// Online re-planning when the output leaves H_i (replanning.h); off by default, as in the paper.
+  ReplanOptions replan;
+  /// Called after every step with the step instant k + 1 and the state there; may change the state (pushes in
+  /// tests and benchmarks: a velocity change).
+  std::function<void(int k, LipState& x)> disturb;
   /// Called with every MPC instance and its warm start before it is solved (solver comparisons, benchmarks).
   std::function<void(const MpcInstance&, const Eigen::VectorXd& warm)> on_instance;
 };
@@ -56,9 +67,14 @@ struct PlanResult {
   std::vector<PlanStep> steps;
   LipState final_state;
   double distance = 0;          ///< m, COM path length at the step instants
+  std::vector<ReplanEvent> replans;  ///< re-plans in order (only with SequentialMpcOptions::replan)
+  Corridor final_corridor;           ///< the corridor in force at the end (the input one without re-plans)
 };
 
-/// Throws std::invalid_argument for bad parameters or an empty corridor.
+/// The LIP driven by the sequential MPC from the scene's start. Collided: the robot's disc touches a static
+/// obstacle or the output enters an inflated moving ellipse at a step instant; without re-planning, also leaving the
+/// corridor's union (the paper's guarantee broken). Throws std::invalid_argument for bad parameters or an empty
+/// corridor.
 PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& options);
 
 /// Safety between the step instants (not guaranteed by the paper's CBFs): the LIP output of every step sampled at

@@ -1,6 +1,8 @@
 #include "planner/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace stride {
 
@@ -38,6 +40,21 @@ ObstaclePose MovingObstacle::poseAt(double t) const {
   double u = (s - a.t) / (b.t - a.t);
   double dyaw = std::remainder(b.yaw - a.yaw, 2 * M_PI);
   return {a.p + u * (b.p - a.p), a.yaw + u * dyaw};
+}
+
+double staticClearance(const Scene& scene, const Vec2& y) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const ConvexPolygon& o : scene.static_obstacles)
+    d = std::min(d, contains(o, y) ? -scene.robot_radius : (closestPoint(o, y) - y).norm() - scene.robot_radius);
+  return d;
+}
+
+int touchedObstacle(const Scene& scene, const Vec2& y) {
+  for (size_t j = 0; j < scene.static_obstacles.size(); ++j) {
+    const ConvexPolygon& o = scene.static_obstacles[j];
+    if (contains(o, y) || (closestPoint(o, y) - y).norm() < scene.robot_radius) return static_cast<int>(j);
+  }
+  return -1;
 }
 
 }  // namespace stride

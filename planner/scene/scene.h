@@ -47,4 +47,11 @@ struct Scene {
 
 const char* toString(LoopMode m);
 
+/// Clearance of the robot's disc centred at y: the distance from y to the nearest static obstacle minus the robot
+/// radius (negative: the disc overlaps it; an obstacle containing y counts as -radius). +inf without obstacles.
+double staticClearance(const Scene& scene, const Vec2& y);
+
+/// Index of the first static obstacle the robot's disc at y overlaps, or -1.
+int touchedObstacle(const Scene& scene, const Vec2& y);
+
 }  // namespace stride

@@ -1,0 +1,36 @@
+#pragma once
+// The options and the outcome record of online re-planning (replanning.h), apart so that the sequential MPC's
+// options can hold them.
+#include <string>
+
+#include "planner/corridor/pipeline.h"
+
+namespace stride {
+
+struct ReplanOptions {
+  /// Off by default: the paper's method plans the corridor once.
+  bool enabled = false;
+  /// m. Re-plan when the output is farther than this outside H_i. Small offsets are what the CBF (9) is for
+  /// (h < 0 must grow back at rate gamma); 0.02 m is 1/5 of delta_max, the LIP's largest step-to-step travel.
+  double outside_tolerance = 0.02;
+  /// Algorithm 1's options when it runs again (seed path, IRIS, inflation): those of the first plan.
+  CorridorPipelineOptions pipeline;
+  /// Bound on the re-plans of one run (each rebuild costs an RRT* and an IRIS chain: tens of ms); beyond it the
+  /// corridor in force stays.
+  int max_replans = 100;
+};
+
+enum class ReplanKind { Rewired, Rebuilt, Failed };
+const char* toString(ReplanKind k);
+
+struct ReplanEvent {
+  double t = 0;        ///< s
+  Vec2 from{0, 0};     ///< the output the new corridor starts from
+  ReplanKind kind = ReplanKind::Failed;
+  std::string cause;   ///< "left H_i" | "left the corridor" | "scene changed"
+  std::string reason;  ///< why it failed (Failed only)
+  int polytopes = 0;   ///< of the corridor now in force
+  double ms = 0;       ///< wall clock of the re-plan
+};
+
+}  // namespace stride

@@ -1,0 +1,80 @@
+#include "planner/mpc/replanning.h"
+
+#include <chrono>
+
+#include "planner/corridor/rewire.h"
+
+namespace stride {
+
+const char* toString(ReplanKind k) {
+  switch (k) {
+    case ReplanKind::Rewired: return "rewired";
+    case ReplanKind::Rebuilt: return "rebuilt";
+    case ReplanKind::Failed: return "failed";
+  }
+  return "?";
+}
+
+ReplanningMpc::ReplanningMpc(const Scene& scene, Corridor corridor, const SequentialMpcOptions& options,
+                             ReplanOptions replan)
+    : scene_(scene), opt_(options), replan_(std::move(replan)) {
+  install(std::move(corridor));
+}
+
+void ReplanningMpc::install(Corridor corridor) {
+  auto c = std::make_unique<Corridor>(std::move(corridor));
+  auto m = std::make_unique<CorridorMpc>(scene_, *c, opt_);  // validates before anything is replaced
+  mpc_ = std::move(m);
+  corridor_ = std::move(c);
+}
+
+std::optional<ReplanEvent> ReplanningMpc::check(const Vec2& y, double t) {
+  if (!replan_.enabled || attempts_ >= replan_.max_replans) return std::nullopt;
+  mpc_->advance(y);
+  if (corridor_->polytopes[mpc_->index()].polytope.contains(y, replan_.outside_tolerance)) return std::nullopt;
+  ++attempts_;
+  auto t0 = std::chrono::steady_clock::now();
+  if (std::optional<Corridor> sub = rewire(*corridor_, y, goal())) {  // Remark 1
+    ReplanEvent e;
+    e.t = t;
+    e.from = y;
+    e.kind = ReplanKind::Rewired;
+    e.cause = "left H_" + std::to_string(mpc_->index());
+    install(std::move(*sub));
+    e.polytopes = corridor_->size();
+    e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    events_.push_back(e);
+    return e;
+  }
+  return rebuild(y, t, "left the corridor");
+}
+
+ReplanEvent ReplanningMpc::sceneChanged(const Vec2& y, double t) {
+  ++attempts_;
+  return rebuild(y, t, "scene changed");
+}
+
+ReplanEvent ReplanningMpc::rebuild(const Vec2& y, double t, const std::string& cause) {
+  auto t0 = std::chrono::steady_clock::now();
+  ReplanEvent e;
+  e.t = t;
+  e.from = y;
+  e.cause = cause;
+  Scene from_here = scene_;
+  from_here.start = y;
+  from_here.goal = goal();
+  CorridorPipelineResult r = buildCorridorForScene(from_here, replan_.pipeline);
+  if (r.ok) {
+    install(std::move(r.corridor.corridor));
+    e.kind = ReplanKind::Rebuilt;
+  } else {
+    e.kind = ReplanKind::Failed;
+    e.reason = r.reason;
+  }
+  e.polytopes = corridor_->size();
+  e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  events_.push_back(e);
+  return e;
+}
+
+}  // namespace stride

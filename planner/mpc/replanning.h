@@ -1,0 +1,59 @@
+#pragma once
+// Online re-planning (issue 3, beyond the paper): the sequential MPC on a corridor that is replaced while the robot
+// walks. The paper plans its corridor once; a push or an edit of the scene can leave the robot where MPC(i) no
+// longer fits:
+//  - the output is pushed out of H_i but is still inside the corridor's union: Remark 1 rewiring, the chain from
+//    the polytope that contains it to the goal, without running Algorithm 1 again;
+//  - it is outside the union (or the scene changed under the corridor): Algorithm 1 again, from the current
+//    position, on the current scene.
+// A failed re-plan (e.g. the position is inside an inflated obstacle, so no seed path starts there) keeps the
+// corridor in force; the CBFs (9) then steer the output back, h < 0 being allowed to grow at rate gamma.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/mpc/corridor_mpc.h"
+#include "planner/mpc/replan_options.h"
+
+namespace stride {
+
+/// A CorridorMpc whose corridor can be replaced. Owns its corridor; `scene` and `options` must outlive it (the
+/// scene may change between calls: sceneChanged()).
+class ReplanningMpc {
+ public:
+  /// Throws std::invalid_argument like CorridorMpc.
+  ReplanningMpc(const Scene& scene, Corridor corridor, const SequentialMpcOptions& options, ReplanOptions replan);
+
+  /// Re-plans if the output y (time t) is more than the tolerance outside H_i and re-planning is enabled.
+  std::optional<ReplanEvent> check(const Vec2& y, double t);
+  /// The scene changed (an obstacle moved, was added or deleted): Algorithm 1 again from y, on the scene as it is
+  /// now. Runs whether or not `enabled` is set (the caller asked for it).
+  ReplanEvent sceneChanged(const Vec2& y, double t);
+
+  CorridorMpc::Solve solve(const LipState& x, Foot placed, double t, bool new_step) {
+    return mpc_->solve(x, placed, t, new_step);
+  }
+  int advance(const Vec2& y) { return mpc_->advance(y); }
+  int index() const { return mpc_->index(); }
+  bool atGoal(const Vec2& y) const { return mpc_->atGoal(y); }
+  const Vec2& goal() const { return mpc_->goal(); }
+  /// The corridor in force (replaced by each successful re-plan).
+  const Corridor& corridor() const { return *corridor_; }
+  const std::vector<ReplanEvent>& events() const { return events_; }
+
+ private:
+  ReplanEvent rebuild(const Vec2& y, double t, const std::string& cause);
+  void install(Corridor corridor);
+
+  const Scene& scene_;
+  const SequentialMpcOptions& opt_;
+  ReplanOptions replan_;
+  // unique_ptr: the CorridorMpc holds a reference to the corridor, which must not move when it is replaced.
+  std::unique_ptr<Corridor> corridor_;
+  std::unique_ptr<CorridorMpc> mpc_;
+  std::vector<ReplanEvent> events_;
+  int attempts_ = 0;
+};
+
+}  // namespace stride

@@ -1,0 +1,157 @@
+// Online re-planning (planner/mpc/replanning.h) and the pushed LIP: Remark 1 rewiring when the output is thrown back
+// into the corridor's union, Algorithm 1 again when it is thrown out of it, a scene edit, and random velocity kicks
+// on every sample map.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+
+#include "planner/corridor/pipeline.h"
+#include "planner/mpc/lip_pushes.h"
+#include "planner/mpc/replanning.h"
+#include "planner/mpc/sequential_mpc.h"
+#include "planner/scene/scene_io.h"
+
+using namespace stride;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> sampleMaps() {
+  std::vector<std::string> maps;
+  for (const auto& e : fs::directory_iterator(STRIDE_SAMPLE_MAPS))
+    if (e.path().extension() == ".json") maps.push_back(e.path().string());
+  std::sort(maps.begin(), maps.end());
+  return maps;
+}
+
+struct Planned {
+  Scene scene;
+  Corridor corridor;
+};
+
+Planned planned(const std::string& file) {
+  Planned p{loadScene(file), {}};
+  auto r = buildCorridorForScene(p.scene, {});
+  EXPECT_TRUE(r.ok) << r.reason;
+  p.corridor = r.corridor.corridor;
+  return p;
+}
+
+/// Every step instant of the plan has the disc clear of the static obstacles.
+void expectClear(const Scene& s, const PlanResult& plan) {
+  for (const PlanStep& st : plan.steps) EXPECT_GE(staticClearance(s, outputOf(st.x)), 0) << "step " << st.k;
+}
+
+}  // namespace
+
+TEST(Replanning, RebuildsWhenThrownOutOfTheCorridor) {
+  // At step 30 the LIP is moved to a free point outside the corridor's union (a "kidnapped" robot): Algorithm 1 runs
+  // again from there and the run still reaches the goal.
+  int tried = 0;
+  for (const std::string& f : sampleMaps()) {
+    Planned p = planned(f);
+    SequentialMpcOptions opt;
+    opt.replan.enabled = true;
+    bool moved = false;
+    opt.disturb = [&](int k, LipState& x) {
+      if (k != 30) return;
+      for (double d = 0.3; d < 3 && !moved; d += 0.1)
+        for (int a = 0; a < 16 && !moved; ++a) {
+          Vec2 y = outputOf(x) + d * Vec2(std::cos(a * M_PI / 8), std::sin(a * M_PI / 8));
+          double inside = -1e300;  // the largest margin over the polytopes: < 0 outside the union
+          for (const CorridorPolytope& h : p.corridor.polytopes) inside = std::max(inside, h.polytope.margin(y));
+          if (inside < -0.1 && staticClearance(p.scene, y) > 0.05 &&
+              p.scene.freeBox().contains(y)) {
+            x(0) = y.x(), x(2) = y.y(), x(1) = x(3) = 0;
+            moved = true;
+          }
+        }
+    };
+    PlanResult plan = runSequentialMpc(p.scene, p.corridor, opt);
+    if (!moved) continue;
+    ++tried;
+    ASSERT_FALSE(plan.replans.empty()) << f << ": " << toString(plan.status) << " " << plan.reason;
+    EXPECT_EQ(plan.replans.front().kind, ReplanKind::Rebuilt) << f << ": " << plan.replans.front().reason;
+    EXPECT_EQ(plan.status, PlanStatus::Reached) << f << ": " << plan.reason;
+    EXPECT_GE(plan.final_corridor.size(), 1);
+    expectClear(p.scene, plan);
+    if (tried == 6) break;
+  }
+  EXPECT_EQ(tried, 6);
+}
+
+TEST(Replanning, RewiresWhenThrownBackInsideTheUnion) {
+  // Once the output is in H_2 and out of H_0, the LIP is put back at a point of H_0 that is clearly outside every later polytope:
+  // Remark 1 rewiring, no new Algorithm 1 run.
+  int tried = 0;
+  for (const std::string& f : sampleMaps()) {
+    Planned p = planned(f);
+    if (p.corridor.size() < 4) continue;
+    std::optional<Vec2> back;  // in H_0 by 0.05, outside H_1.. by 0.1
+    const HPolytope& h0 = p.corridor.polytopes[0].polytope;
+    for (double dx = -3; dx <= 3 && !back; dx += 0.1)
+      for (double dy = -3; dy <= 3 && !back; dy += 0.1) {
+        Vec2 y = p.scene.start + Vec2(dx, dy);
+        bool ok = h0.margin(y) > 0.05;
+        for (int j = 1; j < p.corridor.size() && ok; ++j) ok = p.corridor.polytopes[j].polytope.margin(y) < -0.1;
+        if (ok) back = y;
+      }
+    if (!back) continue;
+    SequentialMpcOptions opt;
+    opt.replan.enabled = true;
+    bool moved = false;
+    opt.disturb = [&](int, LipState& x) {
+      const Vec2 y = outputOf(x);
+      if (moved || h0.contains(y, 0.0) || !p.corridor.polytopes[2].polytope.contains(y, 0.0)) return;
+      x(0) = back->x(), x(2) = back->y(), x(1) = x(3) = 0;
+      moved = true;
+    };
+    PlanResult plan = runSequentialMpc(p.scene, p.corridor, opt);
+    if (!moved) continue;
+    ++tried;
+    ASSERT_FALSE(plan.replans.empty()) << f << ": " << toString(plan.status) << " " << plan.reason << " steps " << plan.steps.size() << " back " << back->transpose();
+    EXPECT_EQ(plan.replans.front().kind, ReplanKind::Rewired) << f;
+    EXPECT_EQ(plan.status, PlanStatus::Reached) << f << ": " << plan.reason;
+    expectClear(p.scene, plan);
+    if (tried == 4) break;
+  }
+  EXPECT_EQ(tried, 4);
+}
+
+TEST(Replanning, SceneEditRebuildsOnTheNewScene) {
+  // An obstacle dropped onto the corridor ahead of the robot: sceneChanged() plans around it.
+  Planned p = planned(sampleMaps().front());
+  const Vec2 w = p.corridor.waypoints[p.corridor.size() / 2];
+  SequentialMpcOptions opt;
+  ReplanningMpc mpc(p.scene, p.corridor, opt, {});
+  p.scene.static_obstacles.push_back({{w + Vec2(-0.3, -0.3), w + Vec2(0.3, -0.3), w + Vec2(0.3, 0.3), w + Vec2(-0.3, 0.3)}});
+  ReplanEvent e = mpc.sceneChanged(p.scene.start, 0);
+  ASSERT_EQ(e.kind, ReplanKind::Rebuilt) << e.reason;
+  const Corridor& c = mpc.corridor();
+  for (const CorridorPolytope& h : c.polytopes) EXPECT_FALSE(h.polytope.contains(w, 0.0));
+}
+
+TEST(Replanning, PushedLipNeverTouchesAnObstacle) {
+  // Random velocity kicks of up to 0.2 m/s every 3-6 steps on all sample maps, re-planning on: at every step
+  // instant the disc is clear of the static obstacles; nearly every run still reaches the goal.
+  int reached = 0, runs = 0, pushes = 0;
+  for (const std::string& f : sampleMaps()) {
+    Planned p = planned(f);
+    SequentialMpcOptions opt;
+    opt.replan.enabled = true;
+    LipPushOptions po;
+    po.max_speed_change = 0.2;
+    po.seed = 7 + runs;
+    opt.disturb = randomLipPushes(po, &pushes);
+    PlanResult plan = runSequentialMpc(p.scene, p.corridor, opt);
+    ++runs;
+    reached += plan.status == PlanStatus::Reached;
+    EXPECT_NE(plan.status, PlanStatus::Collided) << f << ": " << plan.reason;
+    expectClear(p.scene, plan);
+  }
+  std::printf("pushed LIP: %d of %d reached, %d pushes\n", reached, runs, pushes);
+  EXPECT_GT(pushes, 50 * runs);
+  EXPECT_GE(reached, runs - 2);
+}
