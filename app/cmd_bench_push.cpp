@@ -25,7 +25,7 @@ Runner addBenchPush(CLI::App& cmd) {
     std::string scene, png, out, model;
     int trials = 30, jobs = 2;
     unsigned seed = 1;
-    double max_force = 50, duration = 0.1, max_gap = 2.0;
+    double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = control::CorridorRunOptions{}.safety_margin;
     bool keep_moving = false, quiet = false;
   };
   auto args = std::make_shared<Args>();
@@ -37,17 +37,21 @@ Runner addBenchPush(CLI::App& cmd) {
   cmd.add_option("-o,--out", args->out, "results JSON (sc-push-results/1)");
   cmd.add_option("--model", args->model, "the Digit MJCF (default assets/digit/digit.xml)");
   cmd.add_option("--max-force", args->max_force, "N, each force component is uniform in [-F, F]");
+  cmd.add_option("--safety-margin", args->safety_margin, "m added to the robot radius for planning (default 0)");
   cmd.add_flag("--keep-moving", args->keep_moving, "keep the scene's moving obstacles (the paper removes them)");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
   return [args]() {
     Scene scene = loadScene(args->scene);
     if (!args->keep_moving) scene.moving_obstacles.clear();
-    auto cres = corridorOrReport(scene, args->scene, 1);
+    if (!(args->safety_margin >= 0 && args->safety_margin < 1))
+      throw InputError("", "--safety-margin", "must be in [0, 1) m");
+    auto cres = corridorOrReport(control::planningScene(scene, args->safety_margin), args->scene, 1);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
     const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
     control::CorridorRunOptions base;
     base.mpc = control::digitCorridorMpcOptions();
+    base.safety_margin = args->safety_margin;
 
     // The push schedules, drawn up front so that the results do not depend on --jobs.
     std::mt19937 rng(args->seed);

@@ -8,6 +8,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/run_digit.h"
+#include "control/sim/corridor_run.h"
 #include "render/lip_snapshot.h"
 #include "app/size_option.h"
 #include "app/stats.h"
@@ -25,7 +26,7 @@ Runner addRun(CLI::App& cmd) {
     std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot = "lip";
     std::string report, plots, model, corridor_method = "iris";
     int fps = 30;
-    double png_at = -1;
+    double png_at = -1, safety_margin = control::CorridorRunOptions{}.safety_margin;
     unsigned seed = 1;
     bool quiet = false;
   };
@@ -44,6 +45,8 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("-o,--report", args->report, "digit: report JSON (sc-run-report/1)");
   cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv");
   cmd.add_option("--model", args->model, "digit: the Digit MJCF (default assets/digit/digit.xml)");
+  cmd.add_option("--safety-margin", args->safety_margin,
+                 "Digit: m added to the robot radius for the corridor and the MPC (default 0)");
   cmd.add_option("--corridor-method", args->corridor_method, "iris (Algorithm 1, default) | liu (Liu et al. 2017)");
   return [args]() {
     Scene scene = loadScene(args->scene);
@@ -60,7 +63,10 @@ Runner addRun(CLI::App& cmd) {
     const bool digit = args->robot == "digit";
     if (!digit && args->video.empty() && args->png.empty())
       throw InputError("", "--video", "nothing to write: give --video and/or --png");
-    auto cres = corridorOrReport(scene, args->scene, args->seed,
+    if (!(args->safety_margin >= 0 && args->safety_margin < 1))
+      throw InputError("", "--safety-margin", "must be in [0, 1) m");
+    auto cres = corridorOrReport(digit ? control::planningScene(scene, args->safety_margin) : scene, args->scene,
+                                 args->seed,
                                  args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
@@ -68,6 +74,7 @@ Runner addRun(CLI::App& cmd) {
       DigitRunArgs d;
       d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
       d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
+      d.safety_margin = args->safety_margin;
       return runDigitScene(scene, corridor, d);
     }
     const auto wall0 = std::chrono::steady_clock::now();

@@ -24,6 +24,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   opt.mpc = control::digitCorridorMpcOptions();
   opt.sim.qp_rate = args.qp_rate;
   opt.sim.mpc_rate = args.mpc_rate;
+  opt.safety_margin = args.safety_margin;
 
   std::unique_ptr<OffscreenContext> gl;
   std::unique_ptr<SceneModel> scene_model;

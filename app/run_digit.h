@@ -15,6 +15,7 @@ struct DigitRunArgs {
   int width = 1280, height = 720, fps = 30;
   ViewOptions view;
   double qp_rate = 400, mpc_rate = 15;
+  double safety_margin = 0;  ///< m, control::CorridorRunOptions::safety_margin
   bool quiet = false;
 };
 

@@ -15,8 +15,15 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   o.mpc.W2.tail<2>() *= 50;
   o.mpc.W3(1) *= 100;
   o.mpc.delta_max = 0.14;
+  o.mpc.recovery_delta_max = 0.14;  // no looser retry: measured, 0.2 and 0.315 m make Digit fall on fig7
   o.waypoint_lead = 1.0;
   return o;
+}
+
+Scene planningScene(const Scene& scene, double safety_margin) {
+  Scene s = scene;
+  s.robot_radius += safety_margin;
+  return s;
 }
 
 double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options) {
@@ -41,7 +48,9 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
                               const CorridorRunOptions& options, const RunObserver& observer) {
   SequentialMpcOptions mpc_opt = options.mpc;
   mpc_opt.lip = options.walking.lip;
-  CorridorMpc mpc(scene, corridor, mpc_opt);
+  if (!(options.safety_margin >= 0)) throw std::invalid_argument("safety_margin must be >= 0");
+  const Scene planning = planningScene(scene, options.safety_margin);
+  CorridorMpc mpc(planning, corridor, mpc_opt);
   CorridorRunResult out;
 
   // The footstep source: one MPC(i) solve from Digit's predicted x_init; the warm start shifts when a new step began.

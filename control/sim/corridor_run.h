@@ -39,6 +39,12 @@ struct CorridorRunOptions {
   bool capture_step_fallback = true;
   /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
   double capture_min_lateral = 0.1;
+  /// m. The corridor (built by the caller on planningScene()) and the MPC's moving-obstacle barriers use the robot
+  /// radius plus this; the outcome checks the true radius. A buffer for what the LIP plan does not contain: Digit's
+  /// COM tracking error (up to ~25 mm measured), its sway between step instants and pushes. Beyond the paper. 0 by
+  /// default: on scenes/fig7.json 0.05 and 0.1 m made the MPC fail more often in the narrow passage and the run
+  /// ended earlier (docs/RESULTS.md).
+  double safety_margin = 0;
   /// Disturbances applied during the run (MuJoCo xfrc_applied on the torso).
   std::vector<Push> pushes;
 };
@@ -47,6 +53,9 @@ struct CorridorRunOptions {
 /// of (13)-(14) x 50, the weight of u^y in (14) x 100 (narrow steps, less lateral sway in narrow passages),
 /// delta_max 0.14 m, and the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}.
 SequentialMpcOptions digitCorridorMpcOptions();
+
+/// The scene the corridor and the MPC plan in: robot_radius + safety_margin.
+Scene planningScene(const Scene& scene, double safety_margin);
 
 /// s: options.time_limit, or when 0, 30 s + 4 x (seed path length) / (0.3 m/s).
 double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options);
@@ -71,8 +80,8 @@ struct CorridorRunResult {
 /// Observer called after every physics step (video frames, GUI snapshots); must not change the simulation.
 using RunObserver = std::function<void(const DigitSimulation&, const CorridorMpc&)>;
 
-/// Runs Digit from the scene's start (heading toward w_1) until an outcome. Throws std::invalid_argument for an
-/// empty corridor.
+/// Runs Digit from the scene's start (heading toward w_1) until an outcome. `corridor` should be planned on
+/// planningScene(scene, options.safety_margin). Throws std::invalid_argument for an empty corridor.
 CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const Corridor& corridor,
                               const CorridorRunOptions& options, const RunObserver& observer = {});
 

@@ -1,9 +1,6 @@
 #include "planner/mpc/corridor_mpc.h"
 
-#include <algorithm>
 #include <stdexcept>
-
-#include "planner/geometry/chebyshev.h"
 
 namespace stride {
 
@@ -13,20 +10,6 @@ CorridorMpc::CorridorMpc(const Scene& scene, const Corridor& corridor, const Seq
   if (corridor.empty()) throw std::invalid_argument("sequential MPC: the corridor is empty (no polytopes)");
   if (static_cast<int>(corridor.waypoints.size()) != corridor.size())
     throw std::invalid_argument("sequential MPC: the corridor needs one waypoint per polytope");
-  if (!(options.corridor_margin >= 0)) throw std::invalid_argument("sequential MPC: corridor_margin must be >= 0");
-  for (int i = 0; i < corridor.size(); ++i) {
-    HPolytope h = corridor.polytopes[i].polytope;
-    double m = options.corridor_margin;
-    if (m > 0) {
-      auto ball = chebyshevBall(h);
-      m = std::min(m, ball ? 0.5 * ball->radius : 0.0);
-      if (i + 1 < corridor.size())
-        m = std::min(m, 0.5 * std::max(0.0, i < static_cast<int>(corridor.overlap_radius.size())
-                                                 ? corridor.overlap_radius[i] : 0.0));
-      h.b.array() -= std::max(0.0, m);  // unit face normals: b - m moves every face in by m
-    }
-    constrained_.push_back(std::move(h));
-  }
 }
 
 int CorridorMpc::advance(const Vec2& y) {
@@ -47,7 +30,7 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   MpcInstance& inst = out.instance;
   inst.x0 = x;
   inst.first_foot = placed;
-  inst.polytope = constrained_[i_];
+  inst.polytope = corridor_.polytopes[i_].polytope;
   inst.waypoint = corridor_.waypoints[i_];
   const Vec2 to_w = inst.waypoint - y;
   if (opt_.waypoint_lead > 0 && to_w.norm() > opt_.waypoint_lead)

@@ -36,7 +36,6 @@ class CorridorMpc {
   const Corridor& corridor_;
   const SequentialMpcOptions& opt_;
   LipDiscrete lip_;
-  std::vector<HPolytope> constrained_;  // H_i as MPC(i) constrains it (shrunk by corridor_margin)
   int i_ = 0;
   Eigen::VectorXd previous_;   // the last plan in force
   double previous_theta_ = 0;  // the heading it was solved from

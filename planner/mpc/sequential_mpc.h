@@ -29,11 +29,6 @@ struct SequentialMpcOptions {
   /// output C x. Digit needs it (docs/control.md): with a waypoint metres away the N-step plan lunges (feet 0.2 m
   /// behind, then far ahead of the COM) and Digit fell within seconds.
   double waypoint_lead = 0;
-  /// m. 0: MPC(i)'s CBF rows (9) are H_i's faces, as in the paper. > 0: each face pulled in by
-  /// min(corridor_margin, half the Chebyshev radius of H_i, half that of H_i ∩ H_{i+1}) (the halves keep the shrunk
-  /// H_i non-empty and overlapping H_{i+1}), a buffer for what the step-instant CBFs do not see: the motion between
-  /// step instants, a robot's tracking error, pushes. Beyond the paper.
-  double corridor_margin = 0;
   /// Online re-planning when the output leaves H_i (replanning.h); off by default, as in the paper.
   ReplanOptions replan;
   /// Called after every step with the step instant k + 1 and the state there; may change the state (pushes in
