@@ -26,15 +26,20 @@ constexpr double kInfeasibleElastic = 1e-8;
 constexpr double kAcceptableStep = 1e-7;
 constexpr double kAcceptableViolation = 1e-8;
 /// KKT test of a point with the QP's multipliers: stationarity |grad f + J^T lambda| relative to max(1, |grad f|)
-/// and complementarity max_i lambda_i |c_i| relative to max(1, |f|), the first-order cost of the gap between a row
-/// the QP treats as active and the point (the agreement target with Ipopt is 1e-6 relative cost).
+/// and complementarity max_i lambda_i (|c_i| - 1e-6)+ relative to max(1, |f|), the first-order cost of the gap between a row
+/// the QP treats as active and the point: 1e-6, the agreement target with Ipopt (relative cost). The QP's own
+/// complementarity tolerance is relative to its objective scale, so a tighter test here can fail forever at a
+/// converged point (measured on Digit's MPC instances).
 constexpr double kStationarityTolerance = 1e-6;
-constexpr double kComplementarityTolerance = 1e-7;
+constexpr double kComplementarityTolerance = 1e-6;
+constexpr double kActiveRow = 1e-6;
 
 bool isKktPoint(const MpcProblem& p, const Eigen::VectorXd& u, const Eigen::VectorXd& c, const Eigen::MatrixXd& J,
                 const Eigen::VectorXd& grad, const Eigen::VectorXd& lambda) {
   double stationarity = (grad + J.transpose() * lambda).lpNorm<Eigen::Infinity>();
-  double complementarity = lambda.cwiseProduct(c.cwiseAbs()).maxCoeff();
+  // Rows within kActiveRow of their bound count as active (c ~ 0 to the feasibility tolerance, where a large
+  // multiplier times a round-off gap would otherwise fail the test).
+  double complementarity = lambda.cwiseProduct((c.cwiseAbs().array() - kActiveRow).cwiseMax(0.0).matrix()).maxCoeff();
   return stationarity <= kStationarityTolerance * std::max(1.0, grad.lpNorm<Eigen::Infinity>()) &&
          complementarity <= kComplementarityTolerance * std::max(1.0, std::abs(p.cost(u)));
 }
