@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 
@@ -154,4 +155,14 @@ TEST(Replanning, PushedLipNeverTouchesAnObstacle) {
   std::printf("pushed LIP: %d of %d reached, %d pushes\n", reached, runs, pushes);
   EXPECT_GT(pushes, 50 * runs);
   EXPECT_GE(reached, runs - 2);
+}
+
+TEST(Replanning, CliRejectsBadPushAndMargin) {
+  const std::string map = sampleMaps().front(), exe = STRIDE_EXE;
+  auto rc = [&](const std::string& args) { return WEXITSTATUS(std::system((exe + " " + args + " 2>/dev/null").c_str())); };
+  EXPECT_EQ(rc("plan " + map + " --push -1 -q"), 2);
+  EXPECT_EQ(rc("plan " + map + " --push nan -q"), 2);
+  EXPECT_EQ(rc("bench mpc --maps " + std::string(STRIDE_SAMPLE_MAPS) + " --push 9 -q"), 2);
+  EXPECT_EQ(rc("run " + map + " --robot digit --safety-margin -0.1 -q"), 2);
+  EXPECT_EQ(rc("bench push " + map + " --safety-margin 2 -q"), 2);
 }
