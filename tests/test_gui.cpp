@@ -203,6 +203,138 @@ TEST_F(Gui, RunReachesTheGoalOnTheEmptyMap) {
   EXPECT_NE(log.find("status reached"), std::string::npos) << log;
 }
 
+namespace {
+
+/// The LIP output C x at the start of a step of an sc-plan/1 file.
+Vec2 stepOutput(const nlohmann::json& step) { return {step["x"][0].get<double>(), step["x"][2].get<double>()}; }
+
+/// Distance from y to the axis-aligned box [lo, hi] (0 inside).
+double boxDistance(const Vec2& y, const Vec2& lo, const Vec2& hi) {
+  return (y - y.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+nlohmann::json readJson(const std::string& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+// Issue 6: an edit of the static obstacles mid-run re-plans from the robot's position at the current step and the
+// run goes on from the same time (before, every edit stopped the run: the next `run` started again at t = 0).
+TEST_F(Gui, StaticObstacleEditsDuringARunReplanFromTheRobotsPosition) {
+  const std::string ref = path("ref_plan.json"), replanned = path("replanned_plan.json");
+  std::string log;
+  const nlohmann::json reference = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "build_corridor", "seed": 1},
+    {"action": "run", "seconds": 1000},
+    {"action": "save_plan", "path": ")" + ref + R"("}
+  ])");
+  ASSERT_EQ(runScript(reference, log), 0) << log;
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "build_corridor", "seed": 1},
+    {"action": "run", "seconds": 3},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
+    {"action": "run", "seconds": 2},
+    {"action": "move_obstacle", "index": 0, "delta": [0.5, 0.5]},
+    {"action": "run", "seconds": 1000},
+    {"action": "save_plan", "path": ")" + replanned + R"("}
+  ])");
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  // T = 0.35 s: the clock at 3 s is in step 8 (t = 2.8 s), at 5 s in step 14 (4.9 s).
+  EXPECT_NE(log.find("[3] add_obstacle: add_obstacle; run re-planned from ("), std::string::npos) << log;
+  EXPECT_NE(log.find(") at t = 2.80 s: corridor of "), std::string::npos) << log;
+  EXPECT_NE(log.find("[4] run: run: t = 5.000000 s"), std::string::npos) << log;  // the clock went on
+  EXPECT_NE(log.find("[5] move_obstacle: move_obstacle; run re-planned from ("), std::string::npos) << log;
+  EXPECT_NE(log.find(") at t = 4.90 s: corridor of "), std::string::npos) << log;
+
+  const nlohmann::json a = readJson(ref), b = readJson(replanned);
+  ASSERT_EQ(a["status"], "reached");
+  ASSERT_EQ(b["status"], "reached") << b.value("reason", "");
+  ASSERT_EQ(b["replans"].size(), 2u);
+  const double T = b["params"]["T"].get<double>();
+  const int k1 = 8, k2 = 14;
+  for (int r = 0; r < 2; ++r) {
+    const nlohmann::json& e = b["replans"][r];
+    const int k = r == 0 ? k1 : k2;
+    EXPECT_EQ(e["kind"], "rebuilt");
+    EXPECT_EQ(e["cause"], "scene changed");
+    EXPECT_NEAR(e["t"].get<double>(), k * T, 1e-9);
+    EXPECT_LT((Vec2(e["from"][0].get<double>(), e["from"][1].get<double>()) - stepOutput(b["steps"][k])).norm(), 1e-9);
+  }
+  // Steps numbered on one clock; before the first edit they are the reference run's; the plan file's corridor is
+  // the run's first one.
+  ASSERT_GT(b["steps"].size(), static_cast<size_t>(k2));
+  double distance = 0;
+  for (size_t j = 0; j < b["steps"].size(); ++j) {
+    const nlohmann::json& st = b["steps"][j];
+    EXPECT_EQ(st["k"].get<int>(), static_cast<int>(j));
+    EXPECT_NEAR(st["t"].get<double>(), j * T, 1e-9);
+    const Vec2 next = j + 1 < b["steps"].size()
+                          ? stepOutput(b["steps"][j + 1])
+                          : Vec2(b["final_state"][0].get<double>(), b["final_state"][2].get<double>());
+    distance += (next - stepOutput(st)).norm();
+  }
+  EXPECT_NEAR(b["distance"].get<double>(), distance, 1e-6);
+  for (int j = 0; j <= k1; ++j) {
+    EXPECT_EQ(b["steps"][j]["x"], a["steps"][j]["x"]) << "step " << j;
+    if (j < k1) {
+      EXPECT_EQ(b["steps"][j]["u"], a["steps"][j]["u"]) << "step " << j;
+    }
+  }
+  EXPECT_EQ(b["corridor"]["polytopes"], a["corridor"]["polytopes"]);
+  // The reference walks the diagonal through the obstacle (its disc would overlap it); the re-planned run keeps
+  // its disc clear of the obstacle where it stood at each step: [4.5, 5.5]^2, then from step 14 [5, 6]^2.
+  const double radius = 0.5;
+  double closest_ref = 1e300;
+  for (const nlohmann::json& st : a["steps"])
+    closest_ref = std::min(closest_ref, boxDistance(stepOutput(st), {4.5, 4.5}, {5.5, 5.5}));
+  EXPECT_LT(closest_ref, radius);
+  for (size_t j = k1; j < b["steps"].size(); ++j) {
+    const double d = j < static_cast<size_t>(k2) ? boxDistance(stepOutput(b["steps"][j]), {4.5, 4.5}, {5.5, 5.5})
+                                                 : boxDistance(stepOutput(b["steps"][j]), {5, 5}, {6, 6});
+    EXPECT_GE(d, radius) << "step " << j;
+  }
+}
+
+TEST_F(Gui, AnEditThatCoversTheRobotMidRunStopsTheRunAndSaysWhy) {
+  const std::string early = path("early_plan.json");
+  std::string log;
+  const nlohmann::json probe = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "run", "seconds": 3},
+    {"action": "save_plan", "path": ")" + early + R"("}
+  ])");
+  ASSERT_EQ(runScript(probe, log), 0) << log;
+  const Vec2 y = stepOutput(readJson(early)["steps"][8]);  // where the robot stands at 3 s (step 8)
+  nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "run", "seconds": 3},
+    {"action": "add_obstacle", "shape": "rectangle", "size": [0.3, 0.3]},
+    {"action": "run", "seconds": 1}
+  ])");
+  actions[2]["center"] = {y.x(), y.y()};
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  EXPECT_NE(log.find("[2] add_obstacle: add_obstacle; cannot re-plan the run from ("), std::string::npos) << log;
+  EXPECT_NE(log.find("start is inside an inflated obstacle; the run stopped"), std::string::npos) << log;
+  EXPECT_NE(log.find("[3] run: run: t = 1.000000 s"), std::string::npos) << log;  // a new run, from the start
+}
+
+TEST_F(Gui, OtherEditsDuringARunStopIt) {
+  std::string log;
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "run", "seconds": 3},
+    {"action": "set_goal", "point": [8.5, 9]},
+    {"action": "run", "seconds": 1}
+  ])");
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  EXPECT_NE(log.find("[2] set_goal: set_goal\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[3] run: run: t = 1.000000 s"), std::string::npos) << log;
+}
+
 TEST_F(Gui, ScreenshotHasTheWindowSizeAndShowsPanelAndView) {
   const std::string shot = path("shot.png"), mid = path("mid.png");
   const nlohmann::json actions = nlohmann::json::parse(R"([

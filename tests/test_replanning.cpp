@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "planner/corridor/pipeline.h"
+#include "planner/corridor/rewire.h"
 #include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/replanning.h"
 #include "planner/mpc/sequential_mpc.h"
@@ -165,4 +166,31 @@ TEST(Replanning, CliRejectsBadPushAndMargin) {
   EXPECT_EQ(rc("bench mpc --maps " + std::string(STRIDE_SAMPLE_MAPS) + " --push 9 -q"), 2);
   EXPECT_EQ(rc("run " + map + " --robot digit --safety-margin -0.1 -q"), 2);
   EXPECT_EQ(rc("bench push " + map + " --safety-margin 2 -q"), 2);
+}
+
+TEST(Replanning, ARunContinuedFromAStepFollowsTheSamePlan) {
+  // runSequentialMpcFrom at step k0 of a plan, with the plan's corridor rewired (Remark 1) to start at the polytope
+  // that holds C x_k0, the same state and foot: the steps are numbered from k0 with t = k T and the motion is the
+  // plan's own (only the warm start of the first solve differs).
+  for (int m = 0; m < 3; ++m) {
+    Planned p = planned(sampleMaps()[m]);
+    SequentialMpcOptions opt;
+    PlanResult full = runSequentialMpc(p.scene, p.corridor, opt);
+    ASSERT_EQ(full.status, PlanStatus::Reached);
+    const int k0 = static_cast<int>(full.steps.size()) / 3;
+    const PlanStep& at = full.steps[k0];
+    std::optional<Corridor> from = rewire(p.corridor, outputOf(at.x), p.corridor.waypoints.back());
+    ASSERT_TRUE(from.has_value());
+    PlanResult rest = runSequentialMpcFrom(p.scene, *from, opt, at.x, k0, at.side);
+    EXPECT_EQ(rest.status, PlanStatus::Reached);
+    ASSERT_GE(rest.steps.size(), 20u);
+    for (int q = 0; q < 20; ++q) {
+      EXPECT_EQ(rest.steps[q].k, k0 + q);
+      EXPECT_DOUBLE_EQ(rest.steps[q].t, (k0 + q) * opt.lip.T);
+      EXPECT_LE((rest.steps[q].x - full.steps[k0 + q].x).cwiseAbs().maxCoeff(), 1e-4) << "step " << k0 + q;
+    }
+    EXPECT_NEAR(static_cast<double>(k0 + rest.steps.size()), static_cast<double>(full.steps.size()), 3);
+  }
+  Planned p = planned(sampleMaps()[0]);
+  EXPECT_THROW(runSequentialMpcFrom(p.scene, p.corridor, {}, LipState::Zero(), -1, Foot::Left), std::invalid_argument);
 }

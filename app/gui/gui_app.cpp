@@ -103,12 +103,58 @@ mjrRect GuiApp::viewport() const {
   return mjrRect{kPanelWidth, 0, std::max(1, w - kPanelWidth), std::max(1, h)};
 }
 
+void GuiApp::clampSelection() {
+  if (selected_ >= static_cast<int>(doc_.scene().static_obstacles.size())) selected_ = -1;
+  if (selected_moving_ >= static_cast<int>(doc_.scene().moving_obstacles.size())) selected_moving_ = -1;
+}
+
 void GuiApp::sceneChanged() {
   stepper_.clear();
   player_.clear();
   mode_ = ViewMode::Edit;
-  if (selected_ >= static_cast<int>(doc_.scene().static_obstacles.size())) selected_ = -1;
-  if (selected_moving_ >= static_cast<int>(doc_.scene().moving_obstacles.size())) selected_moving_ = -1;
+  clampSelection();
+}
+
+void GuiApp::sceneEdited(const Scene& before, const std::string& what) {
+  if (player_.replanning()) {  // the previous edit's re-plan first: this one continues its result
+    player_.wait();
+    pollPlayer();
+  }
+  status_ = what;
+  if (player_.midRun() && sameExceptStaticObstacles(before, doc_.scene())) replanRun();
+  else sceneChanged();
+}
+
+void GuiApp::replanRun() {
+  const int k = player_.replan(doc_.scene(), corridor_options_);
+  const Vec2 y = outputOf(player_.plan().steps[k].x);
+  stepper_.clear();  // its corridor and trace are of the scene before the edit, from the start
+  mode_ = ViewMode::Run;
+  clampSelection();
+  replan_edit_ = status_;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "; re-planning the run from (%.2f, %.2f) at step %d ...", y.x(), y.y(), k);
+  status_ += buf;
+}
+
+void GuiApp::pollPlayer() {
+  player_.poll();
+  if (const std::optional<ReplanEvent> e = player_.takeReplan()) {
+    char at[96];
+    std::snprintf(at, sizeof at, "(%.2f, %.2f) at t = %.2f s", e->from.x(), e->from.y(), e->t);
+    if (e->kind == ReplanKind::Failed) {
+      sceneChanged();
+      status_ = replan_edit_ + "; cannot re-plan the run from " + at + ": " + e->reason + "; the run stopped";
+    } else {
+      const PlanResult& plan = player_.plan();
+      status_ = replan_edit_ + "; run re-planned from " + at + ": corridor of " + std::to_string(e->polytopes) +
+                " polytopes, " + toString(plan.status) + " after " + std::to_string(plan.steps.size()) + " steps";
+    }
+  }
+  if (player_.ready() && status_.rfind("planning", 0) == 0)
+    status_ = std::string("run: ") + toString(player_.plan().status) + " after " +
+              std::to_string(player_.plan().steps.size()) + " steps";
+  if (!player_.error().empty() && status_.rfind("planning", 0) == 0) status_ = "run failed: " + player_.error();
 }
 
 void GuiApp::rememberFile(const std::string& path) {
@@ -134,9 +180,9 @@ bool GuiApp::openNow(const std::string& path) {
 }
 
 void GuiApp::edit(const EditResult& result, const std::string& what) {
+  const Scene before = doc_.scene();
   const std::string note = doc_.apply(result);
-  sceneChanged();
-  status_ = note.empty() ? what : what + ": " + note;
+  sceneEdited(before, note.empty() ? what : what + ": " + note);
 }
 
 void GuiApp::tryEdit(const std::function<EditResult()>& make, const std::string& what) {
@@ -145,6 +191,18 @@ void GuiApp::tryEdit(const std::function<EditResult()>& make, const std::string&
   } catch (const EditRefused& e) {
     status_ = what + " refused: " + e.what();
   }
+}
+
+void GuiApp::undo() {
+  const Scene before = doc_.scene();
+  doc_.undo();
+  sceneEdited(before, "undo");
+}
+
+void GuiApp::redo() {
+  const Scene before = doc_.scene();
+  doc_.redo();
+  sceneEdited(before, "redo");
 }
 
 void GuiApp::buildCorridor() {
@@ -165,22 +223,34 @@ void GuiApp::startRun() {
   }
   mpc_options_.solver = solver_index_ == 0 ? SolverKind::Fast : SolverKind::Ipopt;
   player_.start(doc_.scene(), stepper_.corridor(), mpc_options_);
+  run_corridor_timing_ = stepper_.result().timing;
   mode_ = ViewMode::Run;
   status_ = "planning the LIP run ...";
 }
 
+const Corridor* GuiApp::shownCorridor() const {
+  if (!show_polytopes_ || mode_ == ViewMode::Corridor) return nullptr;
+  if (stepper_.built()) return stepper_.ok() ? &stepper_.corridor() : nullptr;
+  // a re-planned run (the stepper was cleared); none while it re-plans: the corridor in force is of the old scene
+  return player_.ready() && !player_.replanning() ? &player_.corridor() : nullptr;
+}
+
 void GuiApp::ensureModel() {
-  const bool want_corridor = show_polytopes_ && stepper_.built() && stepper_.ok() && mode_ != ViewMode::Corridor;
-  if (model_ && model_revision_ == doc_.revision() && model_has_corridor_ == want_corridor) return;
+  const Corridor* corridor = shownCorridor();
+  const long run_revision = corridor && corridor == &player_.corridor() ? player_.revision() : -1;
+  if (model_ && model_revision_ == doc_.revision() && model_corridor_ == corridor &&
+      model_run_revision_ == run_revision)
+    return;
   renderer_.reset();
   model_.reset();
   SceneModelOptions mopt;
   mopt.offscreen_width = kOffscreenW, mopt.offscreen_height = kOffscreenH;
   mopt.com_height = mpc_options_.lip.H;
-  model_ = std::make_unique<SceneModel>(doc_.scene(), want_corridor ? &stepper_.corridor() : nullptr, mopt);
+  model_ = std::make_unique<SceneModel>(doc_.scene(), corridor, mopt);
   renderer_ = std::make_unique<FrameRenderer>(*model_, kOffscreenW, kOffscreenH);
   model_revision_ = doc_.revision();
-  model_has_corridor_ = want_corridor;
+  model_corridor_ = corridor;
+  model_run_revision_ = run_revision;
 }
 
 FrameSnapshot GuiApp::currentSnapshot() {
@@ -203,8 +273,9 @@ FrameSnapshot GuiApp::currentSnapshot() {
       snap.hud_right = {player_.error().empty() ? "planning ..." : "failed: " + player_.error()};
     }
   }
-  if (mode_ != ViewMode::Edit) return snap;
-  snap.t = preview_t_;
+  if (mode_ == ViewMode::Corridor) return snap;
+  if (mode_ == ViewMode::Edit) snap.t = preview_t_;
+  // the selected static obstacle and its drag, in the run view too (an edit there re-plans the run)
   const bool moved = dragging_ && (drag_to_ - drag_from_).norm() > 1e-9;
   if (selected_ >= 0 && selected_ < static_cast<int>(s.static_obstacles.size())) {
     const auto& v = s.static_obstacles[selected_].vertices;
@@ -218,6 +289,7 @@ FrameSnapshot GuiApp::currentSnapshot() {
       snap.polylines.push_back(outline(m, kDragRgba, "drag"));
     }
   }
+  if (mode_ == ViewMode::Run) return snap;
   for (int i = 0; i < static_cast<int>(s.moving_obstacles.size()); ++i) {
     std::vector<Vec2> pts;
     for (const PathPoint& pp : s.moving_obstacles[i].path) pts.push_back(pp.p);
@@ -289,11 +361,9 @@ void GuiApp::handleMouse() {
     };
     switch (tool_) {
       case Tool::Select: {
-        if (mode_ == ViewMode::Run) {
-          selected_ = obstacleAt(s, *p);
-          break;
-        }
-        mode_ = ViewMode::Edit;
+        // In the run view only static obstacles are picked and dragged (their edits re-plan the run).
+        const bool run_view = mode_ == ViewMode::Run;
+        if (!run_view) mode_ = ViewMode::Edit;
         // a handle of the selection first: a vertex of the static obstacle, a path point of the moving one
         if (selected_ >= 0) {
           const int k = nearest(s.static_obstacles[selected_].vertices);
@@ -302,7 +372,7 @@ void GuiApp::handleMouse() {
             break;
           }
         }
-        if (selected_moving_ >= 0) {
+        if (selected_moving_ >= 0 && !run_view) {
           std::vector<Vec2> pts;
           for (const PathPoint& pp : s.moving_obstacles[selected_moving_].path) pts.push_back(pp.p);
           const int k = nearest(pts);
@@ -312,7 +382,7 @@ void GuiApp::handleMouse() {
           }
         }
         selected_ = obstacleAt(s, *p);
-        selected_moving_ = selected_ >= 0 ? -1 : movingAt(s, *p, preview_t_);
+        selected_moving_ = selected_ >= 0 || run_view ? -1 : movingAt(s, *p, preview_t_);
         if (selected_ >= 0) startDrag(DragKind::Obstacle, selected_);
         break;
       }
@@ -371,11 +441,7 @@ void GuiApp::frame() {
   ++frames_;
 
   glfwPollEvents();
-  player_.poll();
-  if (player_.ready() && status_.rfind("planning", 0) == 0)
-    status_ = std::string("run: ") + toString(player_.plan().status) + " after " +
-              std::to_string(player_.plan().steps.size()) + " steps";
-  if (!player_.error().empty() && status_.rfind("planning", 0) == 0) status_ = "run failed: " + player_.error();
+  pollPlayer();
   bool script_done = next_action_ >= script_.size();
   if (!script_done && runAction(script_[next_action_])) ++next_action_;
   script_done = next_action_ >= script_.size();

@@ -2,8 +2,9 @@
 // `stride gui`: a GLFW window with Dear ImGui panels around the MuJoCo 3-D view. The view is drawn by the same
 // FrameRenderer and SceneModel as the headless pictures (render/view.h), into the window's framebuffer. The panels
 // edit a Document (undoable scene edits), build the corridor and step through its construction (CorridorStepper),
-// and plan and play back the LIP run (LipPlayer, planned on a worker thread). A script (script.h) can drive it
-// frame by frame.
+// and plan and play back the LIP run (LipPlayer, planned on a worker thread). An edit of the static obstacles
+// mid-run re-plans the rest of the run from the robot's position; any other edit stops the run. A script
+// (script.h) can drive it frame by frame.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -64,7 +65,22 @@ class GuiApp {
   std::optional<Vec2> mouseGround() const;
   void edit(const EditResult& result, const std::string& what);
   void tryEdit(const std::function<EditResult()>& make, const std::string& what);
+  void undo();
+  void redo();
+  /// After an edit, undo or redo (`before`: the scene before it; `what`: the status): re-plans the run if only
+  /// static obstacles changed while it is mid-run (replanRun), else stops it (sceneChanged).
+  void sceneEdited(const Scene& before, const std::string& what);
+  /// Drops the corridor and the run, back to the edit view.
   void sceneChanged();
+  /// Starts re-planning the rest of the run on the current scene (LipPlayer::replan); the view shows the run.
+  void replanRun();
+  /// Collects the worker's results (call once per frame): the plan's status, a re-plan's outcome (a failed one
+  /// stops the run) in the status line.
+  void pollPlayer();
+  /// Drops selections of obstacles that no longer exist.
+  void clampSelection();
+  /// The corridor the 3-D view includes (nullptr: none): the built one, or a re-planned run's.
+  const Corridor* shownCorridor() const;
   void buildCorridor();
   void startRun();
   void takeScreenshot(const std::string& path);
@@ -100,7 +116,8 @@ class GuiApp {
   std::unique_ptr<SceneModel> model_;
   std::unique_ptr<FrameRenderer> renderer_;
   long model_revision_ = -1;
-  bool model_has_corridor_ = false;
+  const Corridor* model_corridor_ = nullptr;
+  long model_run_revision_ = -1;  ///< LipPlayer::revision() when the model holds the player's corridor
   ViewOptions view_;
   bool follow_camera_ = false;
   bool show_polytopes_ = true, show_paths_ = true, show_footsteps_ = true, show_predictions_ = true, show_hud_ = true,
@@ -122,10 +139,12 @@ class GuiApp {
   double poly_radius_ = 0.6;
   int poly_sides_ = 6;
   std::string status_;  ///< the last message for the user (edits refused, files saved, ...)
+  std::string replan_edit_;  ///< the status of the edit whose re-plan runs (its outcome is appended)
 
   // planner parameters
   CorridorPipelineOptions corridor_options_;
   SequentialMpcOptions mpc_options_;
+  CorridorTiming run_corridor_timing_;  ///< of the run's first corridor (save_plan)
   int solver_index_ = 0;  ///< 0 fast, 1 ipopt
 
   // files
@@ -139,6 +158,7 @@ class GuiApp {
   std::vector<Action> script_;
   size_t next_action_ = 0;
   bool screenshot_done_ = false;
+  bool awaiting_replan_ = false;  ///< the current action's edit re-plans the run: it ends when that is done
   std::string pending_screenshot_;  ///< a screenshot action's file, written at the end of the frame
   bool quit_ = false;
   long frames_ = 0;

@@ -108,11 +108,11 @@ void GuiApp::editPanel() {
   if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const Scene& s = doc_.scene();
   ImGui::BeginDisabled(!doc_.canUndo());
-  if (ImGui::Button("Undo")) doc_.undo(), sceneChanged(), status_ = "undo";
+  if (ImGui::Button("Undo")) undo();
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!doc_.canRedo());
-  if (ImGui::Button("Redo")) doc_.redo(), sceneChanged(), status_ = "redo";
+  if (ImGui::Button("Redo")) redo();
   ImGui::EndDisabled();
   ImGui::Text("Left click in the view:");
   int tool = static_cast<int>(tool_);
@@ -249,7 +249,7 @@ void GuiApp::runPanel() {
   if (ImGui::Button("Plan run")) startRun();
   if (player_.planning()) {
     ImGui::SameLine();
-    ImGui::Text("planning ...");
+    ImGui::TextUnformatted(player_.replanning() ? "re-planning ..." : "planning ...");
   }
   if (!player_.error().empty()) ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "failed: %s", player_.error().c_str());
   if (!player_.ready()) return;
@@ -274,6 +274,9 @@ void GuiApp::runPanel() {
   ImGui::TextColored(statusColor(plan.status), "STATUS: %s", toString(plan.status));
   if (!plan.reason.empty()) ImGui::TextWrapped("%s", plan.reason.c_str());
   ImGui::Text("%zu steps, %.2f m, %.1f s", plan.steps.size(), plan.distance, player_.duration());
+  if (!plan.replans.empty())
+    ImGui::Text("%zu re-plans, the last at t = %.2f s (%d polytopes)", plan.replans.size(), plan.replans.back().t,
+                plan.replans.back().polytopes);
   if (!plan.steps.empty()) {
     const int k = std::min<int>(static_cast<int>(plan.steps.size()) - 1,
                                 static_cast<int>(player_.time() / mpc_options_.lip.T));
@@ -304,8 +307,8 @@ void GuiApp::viewPanel() {
 void GuiApp::drawPanels() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.KeyCtrl && !io.WantCaptureKeyboard) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_Z, false) && doc_.canUndo()) doc_.undo(), sceneChanged(), status_ = "undo";
-    if (ImGui::IsKeyPressed(GLFW_KEY_Y, false) && doc_.canRedo()) doc_.redo(), sceneChanged(), status_ = "redo";
+    if (ImGui::IsKeyPressed(GLFW_KEY_Z, false) && doc_.canUndo()) undo();
+    if (ImGui::IsKeyPressed(GLFW_KEY_Y, false) && doc_.canRedo()) redo();
   }
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), io.DisplaySize.y));

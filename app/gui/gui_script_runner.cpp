@@ -1,14 +1,26 @@
 // Executing GUI script actions (script.h), one per frame, through the same functions as the panels. Each action
 // prints one line to stdout ("[i] action: result"); a failing action throws InputError naming the script and the
-// action.
+// action. An edit that re-plans the run ends when the re-plan is done (frames are drawn meanwhile), with its outcome.
 #include <cstdio>
 
 #include "app/gui/gui_app.h"
+#include "planner/core/atomic_file.h"
 #include "planner/core/input_error.h"
+#include "planner/mpc/plan_io.h"
 
 namespace stride::gui {
 
 bool GuiApp::runAction(const Action& a) {
+  auto done = [&] {
+    std::printf("[%zu] %s: %s\n", next_action_, a.name.c_str(), status_.c_str());
+    std::fflush(stdout);
+    return true;
+  };
+  if (awaiting_replan_) {  // the action's edit re-plans the run (pollPlayer reports the outcome in status_)
+    if (player_.replanning()) return false;
+    awaiting_replan_ = false;
+    return done();
+  }
   const std::string field = "actions[" + std::to_string(next_action_) + "]";
   auto fail = [&](const std::string& problem) { throw InputError(options_.script, field, a.name + ": " + problem); };
   auto editOrFail = [&](const std::function<EditResult()>& make) {
@@ -134,15 +146,11 @@ bool GuiApp::runAction(const Action& a) {
     }
     case ActionKind::Undo:
       if (!doc_.canUndo()) fail("nothing to undo");
-      doc_.undo();
-      sceneChanged();
-      status_ = "undo";
+      undo();
       break;
     case ActionKind::Redo:
       if (!doc_.canRedo()) fail("nothing to redo");
-      doc_.redo();
-      sceneChanged();
-      status_ = "redo";
+      redo();
       break;
     case ActionKind::BuildCorridor:
       corridor_options_.seed_path.seed = a.seed;
@@ -161,7 +169,7 @@ bool GuiApp::runAction(const Action& a) {
         if (!stepper_.ok()) fail(status_);
       }
       if (player_.planning()) {
-        player_.poll();
+        pollPlayer();
         if (player_.planning()) return false;  // draw frames while the worker plans
       }
       if (!player_.error().empty()) fail("planning failed: " + player_.error());
@@ -179,10 +187,28 @@ bool GuiApp::runAction(const Action& a) {
       pending_screenshot_ = a.path;
       status_ = "screenshot " + a.path;
       break;
+    case ActionKind::SavePlan: {
+      if (player_.planning()) return false;  // frame() collects the worker's result
+      if (!player_.ready()) fail("no run to save (use run first)");
+      const PlanResult& plan = player_.plan();
+      const std::string& name = doc_.scene().name;
+      const auto json = planToJson(plan, player_.options(), name,
+                                   corridorToJson(player_.firstCorridor(), name, run_corridor_timing_));
+      try {
+        writeFileAtomic(a.path, json.dump(1) + "\n");
+      } catch (const std::exception& e) {
+        fail(e.what());
+      }
+      status_ = "saved the plan (" + std::to_string(plan.steps.size()) + " steps, " +
+                std::to_string(plan.replans.size()) + " re-plans) to " + a.path;
+      break;
+    }
   }
-  std::printf("[%zu] %s: %s\n", next_action_, a.name.c_str(), status_.c_str());
-  std::fflush(stdout);
-  return true;
+  if (player_.replanning()) {  // an edit mid-run: end the action when its re-plan is done
+    awaiting_replan_ = true;
+    return false;
+  }
+  return done();
 }
 
 }  // namespace stride::gui

@@ -44,7 +44,8 @@ const std::map<std::string, ActionKind>& kinds() {
       {"move_moving_point", ActionKind::MoveMovingPoint},
       {"delete_moving_point", ActionKind::DeleteMovingPoint},
       {"preview_time", ActionKind::PreviewTime},
-      {"open_recent", ActionKind::OpenRecent}};
+      {"open_recent", ActionKind::OpenRecent},
+      {"save_plan", ActionKind::SavePlan}};
   return k;
 }
 
@@ -66,6 +67,7 @@ Action parseAction(const JsonField& f) {
     case ActionKind::Open:
     case ActionKind::SaveAs:
     case ActionKind::Screenshot:
+    case ActionKind::SavePlan:
       a.path = f["path"].string();
       if (a.path.empty()) f["path"].fail("empty path");
       break;

@@ -13,14 +13,14 @@ enum class ActionKind {
   Open, Save, SaveAs, AddObstacle, MoveObstacle, DeleteObstacle, DuplicateObstacle, SetStart, SetGoal,
   SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot, DragVertex, RotateObstacle,
   AddMoving, DeleteMoving, SetMovingLoop, SetMovingSpeed, SetMovingTimes, SetMovingSemiAxes, AddMovingPoint,
-  MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent
+  MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent, SavePlan
 };
 
 /// One action; which fields matter depends on the kind (docs/gui.md).
 struct Action {
   ActionKind kind = ActionKind::Undo;
   std::string name;          ///< as written ("add_obstacle")
-  std::string path;          ///< open, save_as, screenshot
+  std::string path;          ///< open, save_as, screenshot, save_plan
   std::string shape;         ///< add_obstacle: "rectangle" | "polygon" | "vertices"
   std::string camera;        ///< camera: "top" | "follow"
   Vec2 point{0, 0};          ///< center (add_obstacle), point (set_start/goal), delta / offset, workspace min

@@ -47,6 +47,16 @@ int containingPolytope(const Corridor& c, const Vec2& y) {
 }
 
 PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt) {
+  LipState x0;
+  x0 << scene.start.x(), 0, scene.start.y(), 0, 0;
+  // heading to w_1; a corridor without waypoints is refused by runSequentialMpcFrom
+  if (!corridor.waypoints.empty()) x0(4) = desiredHeading(x0, corridor.waypoints[0]);
+  return runSequentialMpcFrom(scene, corridor, opt, x0, 0, opt.first_foot);
+}
+
+PlanResult runSequentialMpcFrom(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt,
+                                const LipState& x0, int k0, Foot first) {
+  if (k0 < 0) throw std::invalid_argument("sequential MPC: the first step number must be >= 0");
   ReplanningMpc mpc(scene, corridor, opt, opt.replan);
   const LipDiscrete lip = discretize(opt.lip);
   const double T = opt.lip.T;
@@ -55,19 +65,17 @@ PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const 
   double path_length = 0;
   for (size_t j = 1; j < corridor.seed_path.size(); ++j)
     path_length += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
-  path_length = std::max(path_length, (goal - scene.start).norm());
+  path_length = std::max(path_length, (goal - outputOf(x0)).norm());
   const int max_steps = opt.max_steps > 0 ? opt.max_steps : static_cast<int>(3 * path_length / opt.mpc.delta_max) + 200;
 
   PlanResult out;
-  LipState x;
-  x << scene.start.x(), 0, scene.start.y(), 0, 0;
-  x(4) = desiredHeading(x, corridor.waypoints[0]);
-  Foot foot = opt.first_foot;
+  LipState x = x0;
+  Foot foot = first;
   double best = 1e300;
-  int best_k = 0, best_i = 0;
+  int best_k = k0, best_i = 0;
   out.status = PlanStatus::Stuck;
   out.reason = "step bound reached";
-  for (int k = 0; k < max_steps; ++k) {
+  for (int k = k0; k < k0 + max_steps; ++k) {
     const Vec2 y = outputOf(x);
     if (auto e = mpc.check(y, k * T); e && e->kind != ReplanKind::Failed) best = 1e300;  // a new chain
     const int i = mpc.advance(y);  // MPC(i) -> MPC(i+1)

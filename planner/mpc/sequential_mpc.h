@@ -72,6 +72,15 @@ struct PlanResult {
 /// corridor.
 PlanResult runSequentialMpc(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& options);
 
+/// The same run continued from state x0 at step k0 >= 0, the next step placing `foot` (e.g. the rest of a run
+/// after an edit of the scene, on a corridor built from C x0): steps are numbered k0, k0 + 1, ... with t = k T, so
+/// moving obstacles stay on their clock (poseAt(k T)). The step bound (SequentialMpcOptions::max_steps, 0: from
+/// the seed path length, at least |goal - C x0|) and the stuck count start at k0; `distance` counts the new steps
+/// only. runSequentialMpc is this with x0 = [start, 0, start, 0, heading to w_1], k0 = 0 and
+/// options.first_foot. Throws std::invalid_argument like runSequentialMpc, and for k0 < 0.
+PlanResult runSequentialMpcFrom(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& options,
+                                const LipState& x0, int k0, Foot foot);
+
 /// Safety between the step instants (not guaranteed by the paper's CBFs): the LIP output of every step sampled at
 /// the interior instants tau = q T / samples_per_step, q = 1..samples_per_step - 1, by (1).
 struct BetweenStepViolations {
