@@ -6,6 +6,7 @@
 
 #include "planner/core/input_error.h"
 #include "planner/corridor/pipeline.h"
+#include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/mpc_solver.h"
 #include "render/view.h"
 
@@ -17,6 +18,22 @@ inline CameraPreset parseCameraOption(const std::string& s) {
   } catch (const std::invalid_argument& e) {
     throw InputError("", "--camera", e.what());
   }
+}
+
+/// `--push DV` (m/s, in [0, 5]): the LIP kicks of lip_pushes.h with `seed`, nullopt for 0; throws InputError.
+inline std::optional<LipPushOptions> parsePushOption(double dv, unsigned seed) {
+  if (!(dv >= 0 && dv <= 5)) throw InputError("", "--push", "must be in [0, 5] m/s");
+  if (dv == 0) return std::nullopt;
+  LipPushOptions o;
+  o.max_speed_change = dv;
+  o.seed = seed;
+  return o;
+}
+
+/// `--safety-margin M` (m, in [0, 1)); throws InputError otherwise.
+inline double parseSafetyMarginOption(double m) {
+  if (!(m >= 0 && m < 1)) throw InputError("", "--safety-margin", "must be in [0, 1) m");
+  return m;
 }
 
 inline SolverKind parseSolverOption(const std::string& s) {

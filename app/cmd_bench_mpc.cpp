@@ -9,12 +9,12 @@
 #include <map>
 #include <random>
 
+#include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/stats.h"
 #include "planner/core/progress.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/crossing_obstacles.h"
-#include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/sequential_mpc.h"
 #include "planner/scene/scene_io.h"
 
@@ -57,7 +57,7 @@ Runner addBenchMpc(CLI::App& cmd) {
     if (args->continuous && args->continuous_samples < 1)
       throw InputError("", "--continuous-samples", "must be >= 1");
     if (args->moving < 0) throw InputError("", "--moving", "must be >= 0");
-    if (!(args->push >= 0 && args->push <= 5)) throw InputError("", "--push", "must be in [0, 5] m/s");
+    const std::optional<LipPushOptions> push = parsePushOption(args->push, args->seed);
     std::vector<std::string> files;
     if (!std::filesystem::is_directory(args->maps)) throw InputError(args->maps, "", "not a folder");
     for (const auto& e : std::filesystem::directory_iterator(args->maps))
@@ -88,10 +88,9 @@ Runner addBenchMpc(CLI::App& cmd) {
         opt.replan.enabled = args->replan;
         opt.replan.pipeline = copt;
         int pushes = 0;
-        if (args->push > 0) {
-          LipPushOptions po;
-          po.max_speed_change = args->push;
-          po.seed = args->seed + static_cast<unsigned>(N);
+        if (push) {
+          LipPushOptions po = *push;
+          po.seed += static_cast<unsigned>(N);
           opt.disturb = randomLipPushes(po, &pushes);
         }
         for (int key : {obstacles, -1}) {

@@ -43,8 +43,7 @@ Runner addBenchPush(CLI::App& cmd) {
   return [args]() {
     Scene scene = loadScene(args->scene);
     if (!args->keep_moving) scene.moving_obstacles.clear();
-    if (!(args->safety_margin >= 0 && args->safety_margin < 1))
-      throw InputError("", "--safety-margin", "must be in [0, 1) m");
+    parseSafetyMarginOption(args->safety_margin);
     auto cres = corridorOrReport(control::planningScene(scene, args->safety_margin), args->scene, 1);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;

@@ -2,11 +2,11 @@
 //             [--continuous-samples S] [--push DV] [--push-seed N] [--replan] [--quiet]
 #include <cstdio>
 
+#include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/stats.h"
 #include "planner/core/atomic_file.h"
 #include "planner/corridor/pipeline.h"
-#include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/plan_io.h"
 #include "planner/scene/scene_io.h"
 
@@ -38,14 +38,8 @@ Runner addPlan(CLI::App& cmd) {
   cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
   return [args]() {
     SequentialMpcOptions opt;
-    if (!(args->push >= 0 && args->push <= 5)) throw InputError("", "--push", "must be in [0, 5] m/s");
     int pushes = 0;
-    if (args->push > 0) {
-      LipPushOptions po;
-      po.max_speed_change = args->push;
-      po.seed = args->push_seed;
-      opt.disturb = randomLipPushes(po, &pushes);
-    }
+    if (auto po = parsePushOption(args->push, args->push_seed)) opt.disturb = randomLipPushes(*po, &pushes);
     opt.mpc.N = args->horizon;
     if (args->continuous) opt.mpc.continuous_safety_samples = args->continuous_samples;
     if (args->continuous && args->continuous_samples < 1)

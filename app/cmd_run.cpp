@@ -63,8 +63,7 @@ Runner addRun(CLI::App& cmd) {
     const bool digit = args->robot == "digit";
     if (!digit && args->video.empty() && args->png.empty())
       throw InputError("", "--video", "nothing to write: give --video and/or --png");
-    if (!(args->safety_margin >= 0 && args->safety_margin < 1))
-      throw InputError("", "--safety-margin", "must be in [0, 1) m");
+    parseSafetyMarginOption(args->safety_margin);
     auto cres = corridorOrReport(digit ? control::planningScene(scene, args->safety_margin) : scene, args->scene,
                                  args->seed,
                                  args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris);

@@ -16,19 +16,12 @@
 #include "planner/mpc/crossing_obstacles.h"
 #include "planner/mpc/sequential_mpc.h"
 #include "planner/scene/scene_io.h"
+#include "sample_maps.h"
 
 using namespace stride;
-namespace fs = std::filesystem;
+using stride::test::sampleMaps;
 
 namespace {
-
-std::vector<std::string> sampleMaps() {
-  std::vector<std::string> maps;
-  for (const auto& e : fs::directory_iterator(STRIDE_SAMPLE_MAPS))
-    if (e.path().extension() == ".json") maps.push_back(e.path().string());
-  std::sort(maps.begin(), maps.end());
-  return maps;
-}
 
 Corridor corridorOf(const Scene& s) {
   auto r = buildCorridorForScene(s, {});

@@ -14,19 +14,12 @@
 #include "planner/mpc/replanning.h"
 #include "planner/mpc/sequential_mpc.h"
 #include "planner/scene/scene_io.h"
+#include "sample_maps.h"
 
 using namespace stride;
-namespace fs = std::filesystem;
+using stride::test::sampleMaps;
 
 namespace {
-
-std::vector<std::string> sampleMaps() {
-  std::vector<std::string> maps;
-  for (const auto& e : fs::directory_iterator(STRIDE_SAMPLE_MAPS))
-    if (e.path().extension() == ".json") maps.push_back(e.path().string());
-  std::sort(maps.begin(), maps.end());
-  return maps;
-}
 
 struct Planned {
   Scene scene;

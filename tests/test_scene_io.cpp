@@ -18,8 +18,10 @@
 #include "planner/core/atomic_file.h"
 #include "planner/core/input_error.h"
 #include "planner/scene/scene_io.h"
+#include "sample_maps.h"
 
 using namespace stride;
+using stride::test::sampleMaps;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -143,14 +145,6 @@ std::string slurp(const std::string& path) {
 void spit(const std::string& path, const std::string& content) {
   std::ofstream out(path, std::ios::binary);
   out << content;
-}
-
-std::vector<std::string> sampleMaps() {
-  std::vector<std::string> maps;
-  for (const auto& e : fs::directory_iterator(STRIDE_SAMPLE_MAPS))
-    if (e.path().extension() == ".json") maps.push_back(e.path().string());
-  std::sort(maps.begin(), maps.end());
-  return maps;
 }
 
 }  // namespace

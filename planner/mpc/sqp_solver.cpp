@@ -34,14 +34,14 @@ constexpr double kStationarityTolerance = 1e-6;
 constexpr double kComplementarityTolerance = 1e-6;
 constexpr double kActiveRow = 1e-6;
 
-bool isKktPoint(const MpcProblem& p, const Eigen::VectorXd& u, const Eigen::VectorXd& c, const Eigen::MatrixXd& J,
-                const Eigen::VectorXd& grad, const Eigen::VectorXd& lambda) {
+bool isKktPoint(double cost, const Eigen::VectorXd& c, const Eigen::MatrixXd& J, const Eigen::VectorXd& grad,
+                const Eigen::VectorXd& lambda) {
   double stationarity = (grad + J.transpose() * lambda).lpNorm<Eigen::Infinity>();
   // Rows within kActiveRow of their bound count as active (c ~ 0 to the feasibility tolerance, where a large
   // multiplier times a round-off gap would otherwise fail the test).
   double complementarity = lambda.cwiseProduct((c.cwiseAbs().array() - kActiveRow).cwiseMax(0.0).matrix()).maxCoeff();
   return stationarity <= kStationarityTolerance * std::max(1.0, grad.lpNorm<Eigen::Infinity>()) &&
-         complementarity <= kComplementarityTolerance * std::max(1.0, std::abs(p.cost(u)));
+         complementarity <= kComplementarityTolerance * std::max(1.0, std::abs(cost));
 }
 
 Eigen::MatrixXd positiveDefinite(const Eigen::MatrixXd& H) {
@@ -107,10 +107,10 @@ SolveResult sqpFrom(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveO
     Eigen::VectorXd lambda_qp = sub.lambda.head(m);
     double dmax = d.lpNorm<Eigen::Infinity>();
     rho = std::max(rho, 2 * lambda_qp.lpNorm<1>() + 10);
-    double phi0 = p.cost(u) + rho * v0;
+    const double f0 = p.cost(u), phi0 = f0 + rho * v0;
     double dphi = grad.dot(d) - rho * (v0 - tau);
     double alpha = 1;
-    const bool kkt = v0 <= opt.feasibility_tolerance && isKktPoint(p, u, c, J, grad, lambda_qp);
+    const bool kkt = v0 <= opt.feasibility_tolerance && isKktPoint(f0, c, J, grad, lambda_qp);
     if (dphi >= 0 && dmax <= 1e-4 && kkt) {
       // The QP finds no descent left at round-off level and its multipliers make u a KKT point.
       res.status = SolveStatus::Optimal;

@@ -42,18 +42,24 @@ ObstaclePose MovingObstacle::poseAt(double t) const {
   return {a.p + u * (b.p - a.p), a.yaw + u * dyaw};
 }
 
+namespace {
+
+/// Distance from y to the obstacle minus the radius; -radius when the obstacle contains y.
+double discClearance(const ConvexPolygon& o, const Vec2& y, double radius) {
+  return contains(o, y) ? -radius : (closestPoint(o, y) - y).norm() - radius;
+}
+
+}  // namespace
+
 double staticClearance(const Scene& scene, const Vec2& y) {
   double d = std::numeric_limits<double>::infinity();
-  for (const ConvexPolygon& o : scene.static_obstacles)
-    d = std::min(d, contains(o, y) ? -scene.robot_radius : (closestPoint(o, y) - y).norm() - scene.robot_radius);
+  for (const ConvexPolygon& o : scene.static_obstacles) d = std::min(d, discClearance(o, y, scene.robot_radius));
   return d;
 }
 
 int touchedObstacle(const Scene& scene, const Vec2& y) {
-  for (size_t j = 0; j < scene.static_obstacles.size(); ++j) {
-    const ConvexPolygon& o = scene.static_obstacles[j];
-    if (contains(o, y) || (closestPoint(o, y) - y).norm() < scene.robot_radius) return static_cast<int>(j);
-  }
+  for (size_t j = 0; j < scene.static_obstacles.size(); ++j)
+    if (discClearance(scene.static_obstacles[j], y, scene.robot_radius) < 0) return static_cast<int>(j);
   return -1;
 }
 
