@@ -8,6 +8,7 @@
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/mpc_solver.h"
+#include "planner/mpc/plan_io.h"
 #include "render/view.h"
 
 namespace stride::app {
@@ -42,6 +43,14 @@ inline SolverKind parseSolverOption(const std::string& s) {
   } catch (const std::invalid_argument& e) {
     throw InputError("", "--solver", e.what());
   }
+}
+
+/// The plan file `path` (--plan), which must have been made for `scene` (same name).
+inline PlanFile loadPlanFor(const Scene& scene, const std::string& path) {
+  PlanFile plan = loadPlan(path);
+  if (plan.scene != scene.name)
+    throw InputError(path, "scene", "the plan was made for scene '" + plan.scene + "', not '" + scene.name + "'");
+  return plan;
 }
 
 /// Seed path and corridor for the scene read from `scene_path`; on failure prints the reason and returns nullopt

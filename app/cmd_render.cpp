@@ -1,4 +1,5 @@
-// stride render SCENE.json [--corridor] --png out.png [--size WxH] [--camera top|follow] [--seed N]
+// stride render SCENE.json [--corridor | --plan plan.json [--at T]] --png out.png [--size WxH] [--camera top|follow]
+//               [--seed N]
 #include <cstdio>
 
 #include "app/cli_common.h"
@@ -6,6 +7,7 @@
 #include "app/size_option.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
+#include "render/lip_snapshot.h"
 #include "render/offscreen_context.h"
 #include "render/view.h"
 
@@ -13,7 +15,8 @@ namespace stride::app {
 
 Runner addRender(CLI::App& cmd) {
   struct Args {
-    std::string scene, png, size = "1280x720", camera = "top";
+    std::string scene, png, size = "1280x720", camera = "top", plan;
+    double at = -1;
     bool corridor = false;
     unsigned seed = 1;
   };
@@ -24,13 +27,22 @@ Runner addRender(CLI::App& cmd) {
   cmd.add_option("--size", args->size, "image size WxH");
   cmd.add_option("--camera", args->camera, "top | follow");
   cmd.add_option("--seed", args->seed, "RRT* random seed (with --corridor)");
+  cmd.add_option("--plan", args->plan, "draw this plan file (sc-plan/1, from stride plan -o) instead of planning");
+  cmd.add_option("--at", args->at, "with --plan: the time (s) of the frame (default: the end of the plan)");
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
     ViewOptions view;
     view.camera = parseCameraOption(args->camera);
+    if (!args->plan.empty() && args->corridor)
+      throw InputError("", "--plan", "--plan draws the plan's own corridor: leave out --corridor");
+    if (args->at >= 0 && args->plan.empty()) throw InputError("", "--at", "needs --plan");
     Corridor corridor;
-    if (args->corridor) {
+    std::optional<PlanFile> plan;
+    if (!args->plan.empty()) {
+      plan = loadPlanFor(scene, args->plan);
+      corridor = plan->corridor;
+    } else if (args->corridor) {
       auto res = corridorOrReport(scene, args->scene, args->seed);
       if (!res) return static_cast<int>(kNoResult);
       corridor = res->corridor.corridor;
@@ -38,12 +50,18 @@ Runner addRender(CLI::App& cmd) {
     OffscreenContext gl(w, h);
     SceneModelOptions mopt;
     mopt.offscreen_width = w, mopt.offscreen_height = h;
-    SceneModel model(scene, args->corridor ? &corridor : nullptr, mopt);
+    if (plan) mopt.com_height = plan->options.lip.H;
+    SceneModel model(scene, args->corridor || plan ? &corridor : nullptr, mopt);
     FrameRenderer renderer(model, w, h);
     FrameSnapshot snap;
-    snap.com = scene.start;
-    snap.hud_left = {"scene", "polytopes"};
-    snap.hud_right = {scene.name, std::to_string(corridor.size())};
+    if (plan) {
+      const double end = planDuration(plan->plan, plan->options.lip);
+      snap = lipSnapshot(scene, corridor, plan->plan, plan->options, args->at >= 0 ? std::min(args->at, end) : end);
+    } else {
+      snap.com = scene.start;
+      snap.hud_left = {"scene", "polytopes"};
+      snap.hud_right = {scene.name, std::to_string(corridor.size())};
+    }
     writePng(renderer.render(snap, view), args->png);
     return static_cast<int>(kOk);
   };

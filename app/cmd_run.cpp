@@ -1,4 +1,4 @@
-// stride run SCENE.json [--robot lip|digit] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow]
+// stride run SCENE.json [--robot lip|digit | --plan plan.json] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow]
 //                       [--png-at T --png out.png] [-o report.json] [--plots PREFIX] [--corridor-method iris|liu]
 // The closed loop of `stride plan` with the LIP as the robot, or Digit in MuJoCo walking the same corridor
 // (run_digit.h), rendered headless and encoded to H.264 MP4.
@@ -24,7 +24,7 @@ namespace stride::app {
 Runner addRun(CLI::App& cmd) {
   struct Args {
     std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot = "lip";
-    std::string report, plots, model, corridor_method = "iris";
+    std::string report, plots, model, corridor_method = "iris", plan;
     int fps = 30;
     double png_at = -1, safety_margin = control::CorridorRunOptions{}.safety_margin;
     unsigned seed = 1;
@@ -48,6 +48,7 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--safety-margin", args->safety_margin,
                  "Digit: m added to the robot radius for the corridor and the MPC (default 0)");
   cmd.add_option("--corridor-method", args->corridor_method, "iris (Algorithm 1, default) | liu (Liu et al. 2017)");
+  cmd.add_option("--plan", args->plan, "lip: replay this plan file (sc-plan/1, from stride plan -o), no planning");
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
@@ -64,11 +65,18 @@ Runner addRun(CLI::App& cmd) {
     if (!digit && args->video.empty() && args->png.empty())
       throw InputError("", "--video", "nothing to write: give --video and/or --png");
     parseSafetyMarginOption(args->safety_margin);
-    auto cres = corridorOrReport(digit ? control::planningScene(scene, args->safety_margin) : scene, args->scene,
-                                 args->seed,
-                                 args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris);
-    if (!cres) return static_cast<int>(kNoResult);
-    const Corridor& corridor = cres->corridor.corridor;
+    if (!args->plan.empty() && digit) throw InputError("", "--plan", "replays LIP plans: leave out --robot digit");
+    std::optional<PlanFile> replay;
+    std::optional<CorridorPipelineResult> cres;
+    if (!args->plan.empty()) {
+      replay = loadPlanFor(scene, args->plan);
+      opt = replay->options;
+    } else {
+      cres = corridorOrReport(digit ? control::planningScene(scene, args->safety_margin) : scene, args->scene,
+                              args->seed, args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris);
+      if (!cres) return static_cast<int>(kNoResult);
+    }
+    const Corridor& corridor = replay ? replay->corridor : cres->corridor.corridor;
     if (digit) {
       DigitRunArgs d;
       d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
@@ -77,7 +85,7 @@ Runner addRun(CLI::App& cmd) {
       return runDigitScene(scene, corridor, d);
     }
     const auto wall0 = std::chrono::steady_clock::now();
-    PlanResult plan = runSequentialMpc(scene, corridor, opt);
+    const PlanResult plan = replay ? replay->plan : runSequentialMpc(scene, corridor, opt);
 
     OffscreenContext gl(w, h);
     SceneModelOptions mopt;

@@ -31,10 +31,15 @@ ordered_json corridorToJson(const Corridor& c, const std::string& scene_name, co
 
 Corridor parseCorridor(const std::string& text, const std::string& file) {
   nlohmann::json j = JsonField::parse(text, file);
-  JsonField root(j, file, "");
-  if (!j.is_object()) root.fail("expected a JSON object at the top level");
-  if (!root.has("format") || root["format"].string() != kCorridorFormat)
-    throw InputError(file, "format", "missing or wrong format tag (expected \"sc-corridor/1\")");
+  return parseCorridor(JsonField(j, file, ""));
+}
+
+Corridor parseCorridor(const JsonField& root) {
+  if (!root.value().is_object()) root.fail("expected a JSON object");
+  if (!root.has("format") || root["format"].string() != kCorridorFormat) {
+    const std::string at = root.path().empty() ? "format" : root.path() + ".format";
+    throw InputError(root.file(), at, "missing or wrong format tag (expected \"sc-corridor/1\")");
+  }
   Corridor c;
   JsonField polys = root["polytopes"];
   for (size_t i = 0, n = polys.arraySize(); i < n; ++i) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "planner/corridor/corridor.h"
+#include "planner/scene/json_reader.h"
 
 namespace stride {
 
@@ -18,6 +19,8 @@ nlohmann::ordered_json corridorToJson(const Corridor& c, const std::string& scen
 
 /// Parses a corridor file; errors name the file and JSON path (InputError).
 Corridor parseCorridor(const std::string& text, const std::string& file);
+/// The same for a corridor document inside another file (the plan file's "corridor"); paths start at root's.
+Corridor parseCorridor(const JsonField& root);
 Corridor loadCorridor(const std::string& path);
 
 }  // namespace stride

@@ -1,5 +1,11 @@
 #include "planner/mpc/plan_io.h"
 
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/core/atomic_file.h"
+#include "planner/scene/json_reader.h"
+
 namespace stride {
 namespace {
 
@@ -8,6 +14,45 @@ nlohmann::ordered_json arr(const V& v) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (int i = 0; i < v.size(); ++i) a.push_back(v(i));
   return a;
+}
+
+/// A whole number in [lo, hi].
+int integer(const JsonField& f, int lo, int hi) {
+  const double v = f.number();
+  if (v != std::floor(v) || v < lo || v > hi)
+    f.fail("expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+/// A fixed-size vector of finite numbers.
+template <int Rows>
+Eigen::Matrix<double, Rows, 1> vec(const JsonField& f) {
+  if (f.arraySize() != Rows) f.fail("expected " + std::to_string(Rows) + " numbers");
+  Eigen::Matrix<double, Rows, 1> v;
+  for (int i = 0; i < Rows; ++i) v(i) = f[i].number();
+  return v;
+}
+
+/// The enum value whose toString() is the field's string.
+template <typename E>
+E enumValue(const JsonField& f, std::initializer_list<E> values) {
+  const std::string s = f.string();
+  std::string names;
+  for (E e : values) {
+    if (s == toString(e)) return e;
+    names += std::string(names.empty() ? "" : ", ") + toString(e);
+  }
+  f.fail("'" + s + "' is not one of " + names);
+}
+
+/// Runs a validate() that throws std::invalid_argument and reports its message at `f`.
+template <typename F>
+void validated(const JsonField& f, F&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    f.fail(e.what());
+  }
 }
 
 }  // namespace
@@ -74,5 +119,84 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
   }
   return j;
 }
+
+PlanFile parsePlan(const std::string& text, const std::string& file) {
+  nlohmann::json j = JsonField::parse(text, file);
+  JsonField root(j, file, "");
+  if (!j.is_object()) root.fail("expected a JSON object at the top level");
+  if (!root.has("format") || root["format"].string() != kPlanFormat)
+    throw InputError(file, "format", "missing or wrong format tag (expected \"sc-plan/1\")");
+  PlanFile out;
+  out.scene = root["scene"].string();
+  SequentialMpcOptions& o = out.options;
+  MpcParams& m = o.mpc;
+  JsonField p = root["params"];
+  o.lip.T = p["T"].number(), o.lip.H = p["H"].number(), o.lip.g = p["g"].number();
+  validated(p, [&] { validate(o.lip); });
+  m.N = integer(p["N"], 1, 100);
+  o.solver = enumValue(p["solver"], {SolverKind::Fast, SolverKind::Ipopt});
+  o.first_foot = enumValue(p["first_foot"], {Foot::Left, Foot::Right});
+  const Vec2 rx = p["reach_x"].point(), ry = p["reach_y_left"].point();
+  m.reach_x_min = rx.x(), m.reach_x_max = rx.y(), m.reach_y_inner = ry.x(), m.reach_y_outer = ry.y();
+  m.delta_min = p["delta_min"].number(), m.delta_max = p["delta_max"].number();
+  m.utheta_max = p["utheta_max"].number();
+  m.W1 = vec<5>(p["W1"]), m.W2 = vec<5>(p["W2"]), m.W3 = vec<3>(p["W3"]);
+  m.gamma = p["gamma"].number(), m.gamma_nu = p["gamma_nu"].number();
+  m.recovery_gamma = p["recovery_gamma"].number();
+  m.moving_inclusion_distance = p["moving_inclusion_distance"].number();
+  m.continuous_safety_samples = integer(p["continuous_safety_samples"], 0, 100);
+  validated(p, [&] { validate(m); });
+  o.goal_tolerance = p["goal_tolerance"].number();
+  if (!(o.goal_tolerance >= 0)) p["goal_tolerance"].fail("must be >= 0");
+
+  out.corridor = parseCorridor(root["corridor"]);
+  PlanResult& plan = out.plan;
+  plan.status = enumValue(root["status"], {PlanStatus::Reached, PlanStatus::Collided, PlanStatus::Stuck,
+                                           PlanStatus::Infeasible});
+  if (root.has("reason")) plan.reason = root["reason"].string();
+  JsonField steps = root["steps"];
+  const int polytopes = static_cast<int>(out.corridor.size());
+  for (size_t i = 0, n = steps.arraySize(); i < n; ++i) {
+    JsonField sj = steps[i];
+    PlanStep s;
+    s.k = integer(sj["k"], 0, 100000000);
+    if (i > 0 && s.k != plan.steps.back().k + 1)
+      sj["k"].fail("steps must be numbered consecutively (previous k = " + std::to_string(plan.steps.back().k) + ")");
+    s.t = sj["t"].number();
+    s.x = vec<5>(sj["x"]), s.u = vec<3>(sj["u"]), s.foot = vec<3>(sj["foot"]);
+    s.side = enumValue(sj["side"], {Foot::Left, Foot::Right});
+    s.mpc_index = integer(sj["mpc_index"], 0, std::max(0, polytopes - 1));
+    s.solve_ms = sj["solve_ms"].number();
+    s.solver_status = enumValue(sj["solver_status"], {SolveStatus::Optimal, SolveStatus::Infeasible,
+                                                      SolveStatus::IterationLimit, SolveStatus::TimeLimit,
+                                                      SolveStatus::Failed});
+    s.recovery = enumValue(sj["recovery"], {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin,
+                                            Recovery::LooserTravelBound, Recovery::PreviousPlan, Recovery::Failed});
+    s.iterations = integer(sj["iterations"], 0, 1000000000);
+    JsonField pred = sj["predicted"];
+    for (size_t q = 0, nq = pred.arraySize(); q < nq; ++q) s.predicted.push_back(pred[q].point());
+    plan.steps.push_back(std::move(s));
+  }
+  plan.final_state = vec<5>(root["final_state"]);
+  plan.distance = root["distance"].number();
+  if (root.has("replans")) {
+    JsonField ev = root["replans"];
+    for (size_t i = 0, n = ev.arraySize(); i < n; ++i) {
+      ReplanEvent e;
+      e.t = ev[i]["t"].number();
+      e.from = ev[i]["from"].point();
+      e.kind = enumValue(ev[i]["kind"], {ReplanKind::Rewired, ReplanKind::Rebuilt, ReplanKind::Failed});
+      e.cause = ev[i]["cause"].string();
+      if (ev[i].has("reason")) e.reason = ev[i]["reason"].string();
+      e.polytopes = integer(ev[i]["polytopes"], 0, 1000000);
+      e.ms = ev[i]["ms"].number();
+      plan.replans.push_back(std::move(e));
+    }
+  }
+  plan.final_corridor = out.corridor;
+  return out;
+}
+
+PlanFile loadPlan(const std::string& path) { return parsePlan(readFile(path), path); }
 
 }  // namespace stride

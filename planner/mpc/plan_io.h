@@ -14,4 +14,19 @@ inline constexpr const char* kPlanFormat = "sc-plan/1";
 nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOptions& options,
                                   const std::string& scene_name, const nlohmann::ordered_json& corridor);
 
+/// A plan file read back: what replaying and rendering it needs, without planning again (`stride render --plan`,
+/// `stride run --plan`).
+struct PlanFile {
+  std::string scene;             ///< name of the scene the plan was made for
+  SequentialMpcOptions options;  ///< the LIP, the MPC parameters, solver, first foot and goal tolerance written
+  Corridor corridor;             ///< the corridor the plan ran in (the first one when it re-planned)
+  PlanResult plan;               ///< status, reason, steps, final state, distance, re-plan events
+};
+
+/// Parses an sc-plan/1 document. Errors (InputError) name the file, the JSON path and the problem: a wrong format
+/// tag, a missing or mistyped field, parameters validate() rejects, steps that are not numbered consecutively, a
+/// step's MPC index outside the corridor, unknown enum names.
+PlanFile parsePlan(const std::string& text, const std::string& file);
+PlanFile loadPlan(const std::string& path);
+
 }  // namespace stride
