@@ -1,5 +1,6 @@
 // stride corridor SCENE.json [--method iris|liu] [-o corridor.json] [--seed N] [--trace trace.json]
 //                 [--video build.mp4] [--fps 30] [--size 1280x720] [--png-at T --png frame.png]
+// stride corridor SCENE.json --from-trace trace.json [--video ...] [--png ...]: animate a saved trace again.
 #include <chrono>
 #include <cstdio>
 
@@ -9,6 +10,7 @@
 #include "planner/core/atomic_file.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/corridor/trace.h"
+#include "planner/corridor/trace_io.h"
 #include "planner/scene/scene_io.h"
 #include "render/offscreen_context.h"
 #include "render/trace_animation.h"
@@ -18,7 +20,7 @@ namespace stride::app {
 
 Runner addCorridor(CLI::App& cmd) {
   struct Args {
-    std::string scene, out, trace, video, png, size = "1280x720", method = "iris";
+    std::string scene, out, trace, video, png, size = "1280x720", method = "iris", from_trace;
     int fps = 30;
     double png_at = -1;
     unsigned seed = 1;
@@ -41,10 +43,51 @@ Runner addCorridor(CLI::App& cmd) {
   cmd.add_option("--png", args->png, "... to this PNG (--size)");
   cmd.add_option("--rrt-iterations", args->iterations, "RRT* iterations");
   cmd.add_option("--min-overlap", args->min_overlap, "minimum Chebyshev radius (m) of consecutive overlaps");
+  cmd.add_option("--from-trace", args->from_trace,
+                 "animate this saved trace (sc-trace/1) with --video / --png instead of building the corridor");
   cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
   return [args]() {
     Scene scene = loadScene(args->scene);
     const auto [w, h] = parseSize(args->size);
+    // The construction animation (--video, --png) of the trace `events`.
+    auto animate = [&](const std::vector<nlohmann::ordered_json>& events) {
+      const auto t0 = std::chrono::steady_clock::now();
+      OffscreenContext gl(w, h);
+      TraceVideoOptions vopt;
+      vopt.width = w, vopt.height = h;
+      vopt.animation.fps = args->fps;
+      if (!args->png.empty()) {
+        TraceAnimation anim(scene, events, vopt.animation);
+        SceneModelOptions mopt;
+        mopt.offscreen_width = w, mopt.offscreen_height = h;
+        SceneModel model(scene, nullptr, mopt);
+        FrameRenderer renderer(model, w, h);
+        const int f = args->png_at >= 0 ? static_cast<int>(args->png_at * args->fps) : anim.frames() - 1;
+        writePng(renderer.render(anim.snapshotAtFrame(f), ViewOptions{}), args->png);
+      }
+      if (!args->video.empty()) {
+        Progress progress("corridor video: frames", TraceAnimation(scene, events, vopt.animation).frames(),
+                          args->quiet);
+        const int frames = writeTraceVideo(scene, events, args->video, vopt, [&](int, int) { progress.advance(); });
+        progress.finish();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!args->quiet)
+          std::printf("%s: %d frames (%zu trace events, %.1f s at %d fps) in %.1f s\n", args->video.c_str(), frames,
+                      events.size(), frames / double(args->fps), args->fps, wall);
+      }
+    };
+    if (!args->from_trace.empty()) {
+      if (args->video.empty() && args->png.empty())
+        throw InputError("", "--from-trace", "nothing to write: give --video and/or --png");
+      if (!args->out.empty() || !args->trace.empty())
+        throw InputError("", "--from-trace", "a saved trace is only animated: leave out -o and --trace");
+      const TraceFile saved = loadTrace(args->from_trace);
+      if (saved.scene != scene.name)
+        throw InputError(args->from_trace, "scene",
+                         "the trace was recorded on scene '" + saved.scene + "', not '" + scene.name + "'");
+      animate(saved.events);
+      return static_cast<int>(kOk);
+    }
     CorridorPipelineOptions opt;
     opt.seed_path.seed = args->seed;
     opt.seed_path.iterations = args->iterations;
@@ -54,32 +97,7 @@ Runner addCorridor(CLI::App& cmd) {
     const bool record = !args->trace.empty() || !args->video.empty() || !args->png.empty();
     auto res = buildCorridorForScene(scene, opt, record ? &trace : nullptr);
     if (!args->trace.empty()) writeFileAtomic(args->trace, trace.document(scene.name).dump(1) + "\n");
-    if (!args->video.empty() || !args->png.empty()) {  // also when construction failed: shows how far it got
-      const auto t0 = std::chrono::steady_clock::now();
-      OffscreenContext gl(w, h);
-      TraceVideoOptions vopt;
-      vopt.width = w, vopt.height = h;
-      vopt.animation.fps = args->fps;
-      if (!args->png.empty()) {
-        TraceAnimation anim(scene, trace.events(), vopt.animation);
-        SceneModelOptions mopt;
-        mopt.offscreen_width = w, mopt.offscreen_height = h;
-        SceneModel model(scene, nullptr, mopt);
-        FrameRenderer renderer(model, w, h);
-        const int f = args->png_at >= 0 ? static_cast<int>(args->png_at * args->fps) : anim.frames() - 1;
-        writePng(renderer.render(anim.snapshotAtFrame(f), ViewOptions{}), args->png);
-      }
-      if (!args->video.empty()) {
-        Progress progress("corridor video: frames", TraceAnimation(scene, trace.events(), vopt.animation).frames(),
-                          args->quiet);
-        const int frames = writeTraceVideo(scene, trace.events(), args->video, vopt, [&](int, int) { progress.advance(); });
-        progress.finish();
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (!args->quiet)
-          std::printf("%s: %d frames (%zu trace events, %.1f s at %d fps) in %.1f s\n", args->video.c_str(), frames,
-                      trace.events().size(), frames / double(args->fps), args->fps, wall);
-      }
-    }
+    if (!args->video.empty() || !args->png.empty()) animate(trace.events());  // also on failure: how far it got
     if (!res.ok) {
       std::fprintf(stderr, "%s: %s\n", args->scene.c_str(), res.reason.c_str());
       return static_cast<int>(kNoResult);

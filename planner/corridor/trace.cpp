@@ -1,5 +1,7 @@
 #include "planner/corridor/trace.h"
 
+#include "planner/corridor/trace_io.h"
+
 namespace stride {
 
 using nlohmann::ordered_json;
@@ -91,7 +93,7 @@ void TraceRecorder::finished(bool ok, const std::string& message) {
 ordered_json TraceRecorder::document(const std::string& scene_name) const {
   ordered_json ev = ordered_json::array();
   for (const auto& e : events_) ev.push_back(e);
-  return {{"format", "sc-trace/1"}, {"scene", scene_name}, {"events", ev}};
+  return {{"format", kTraceFormat}, {"scene", scene_name}, {"events", ev}};
 }
 
 }  // namespace stride

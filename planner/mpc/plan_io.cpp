@@ -16,14 +16,6 @@ nlohmann::ordered_json arr(const V& v) {
   return a;
 }
 
-/// A whole number in [lo, hi].
-int integer(const JsonField& f, int lo, int hi) {
-  const double v = f.number();
-  if (v != std::floor(v) || v < lo || v > hi)
-    f.fail("expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return static_cast<int>(v);
-}
-
 /// A fixed-size vector of finite numbers.
 template <int Rows>
 Eigen::Matrix<double, Rows, 1> vec(const JsonField& f) {
@@ -133,7 +125,7 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
   JsonField p = root["params"];
   o.lip.T = p["T"].number(), o.lip.H = p["H"].number(), o.lip.g = p["g"].number();
   validated(p, [&] { validate(o.lip); });
-  m.N = integer(p["N"], 1, 100);
+  m.N = p["N"].integer(1, 100);
   o.solver = enumValue(p["solver"], {SolverKind::Fast, SolverKind::Ipopt});
   o.first_foot = enumValue(p["first_foot"], {Foot::Left, Foot::Right});
   const Vec2 rx = p["reach_x"].point(), ry = p["reach_y_left"].point();
@@ -144,7 +136,7 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
   m.gamma = p["gamma"].number(), m.gamma_nu = p["gamma_nu"].number();
   m.recovery_gamma = p["recovery_gamma"].number();
   m.moving_inclusion_distance = p["moving_inclusion_distance"].number();
-  m.continuous_safety_samples = integer(p["continuous_safety_samples"], 0, 100);
+  m.continuous_safety_samples = p["continuous_safety_samples"].integer(0, 100);
   validated(p, [&] { validate(m); });
   o.goal_tolerance = p["goal_tolerance"].number();
   if (!(o.goal_tolerance >= 0)) p["goal_tolerance"].fail("must be >= 0");
@@ -159,20 +151,20 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
   for (size_t i = 0, n = steps.arraySize(); i < n; ++i) {
     JsonField sj = steps[i];
     PlanStep s;
-    s.k = integer(sj["k"], 0, 100000000);
+    s.k = sj["k"].integer(0, 100000000);
     if (i > 0 && s.k != plan.steps.back().k + 1)
       sj["k"].fail("steps must be numbered consecutively (previous k = " + std::to_string(plan.steps.back().k) + ")");
     s.t = sj["t"].number();
     s.x = vec<5>(sj["x"]), s.u = vec<3>(sj["u"]), s.foot = vec<3>(sj["foot"]);
     s.side = enumValue(sj["side"], {Foot::Left, Foot::Right});
-    s.mpc_index = integer(sj["mpc_index"], 0, std::max(0, polytopes - 1));
+    s.mpc_index = sj["mpc_index"].integer(0, std::max(0, polytopes - 1));
     s.solve_ms = sj["solve_ms"].number();
     s.solver_status = enumValue(sj["solver_status"], {SolveStatus::Optimal, SolveStatus::Infeasible,
                                                       SolveStatus::IterationLimit, SolveStatus::TimeLimit,
                                                       SolveStatus::Failed});
     s.recovery = enumValue(sj["recovery"], {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin,
                                             Recovery::LooserTravelBound, Recovery::PreviousPlan, Recovery::Failed});
-    s.iterations = integer(sj["iterations"], 0, 1000000000);
+    s.iterations = sj["iterations"].integer(0, 1000000000);
     JsonField pred = sj["predicted"];
     for (size_t q = 0, nq = pred.arraySize(); q < nq; ++q) s.predicted.push_back(pred[q].point());
     plan.steps.push_back(std::move(s));
@@ -188,7 +180,7 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
       e.kind = enumValue(ev[i]["kind"], {ReplanKind::Rewired, ReplanKind::Rebuilt, ReplanKind::Failed});
       e.cause = ev[i]["cause"].string();
       if (ev[i].has("reason")) e.reason = ev[i]["reason"].string();
-      e.polytopes = integer(ev[i]["polytopes"], 0, 1000000);
+      e.polytopes = ev[i]["polytopes"].integer(0, 1000000);
       e.ms = ev[i]["ms"].number();
       plan.replans.push_back(std::move(e));
     }

@@ -91,6 +91,18 @@ double JsonField::number() const {
   return x;
 }
 
+int JsonField::integer(int lo, int hi) const {
+  const double x = number();
+  if (x != std::floor(x) || x < lo || x > hi)
+    fail("expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(x);
+}
+
+bool JsonField::boolean() const {
+  if (!v_->is_boolean()) fail("expected true or false, got " + typeName(*v_));
+  return v_->get<bool>();
+}
+
 std::string JsonField::string() const {
   if (!v_->is_string()) fail("expected a string, got " + typeName(*v_));
   return v_->get<std::string>();

@@ -28,6 +28,8 @@ class JsonField {
   size_t arraySize() const;                            ///< the value must be an array
 
   double number() const;            ///< finite number
+  int integer(int lo, int hi) const;  ///< whole number in [lo, hi]
+  bool boolean() const;
   std::string string() const;
   Vec2 point() const;               ///< [x, y], finite
   [[noreturn]] void fail(const std::string& problem) const;
