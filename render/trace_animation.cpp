@@ -267,7 +267,8 @@ FrameSnapshot TraceAnimation::snapshotAtEvent(int k) const {
     snap.polylines.push_back(line(seed_path, false, rgba(0.15f, 0.15f, 0.15f, 0.7f), 0.018, 0.03, trace_tag::kSeedPath));
   // Generated polytopes not (yet) in the chain: grey outlines.
   for (const auto& [id, p] : generated) {
-    const bool chained = std::any_of(chain.begin(), chain.end(), [&](const auto& c) { return c.second == id; });
+    const int pid = id;  // a structured binding cannot be captured in C++17
+    const bool chained = std::any_of(chain.begin(), chain.end(), [&](const auto& c) { return c.second == pid; });
     if (!chained)
       snap.polylines.push_back(line(p.vertices, true, rgba(0.45f, 0.45f, 0.45f, 0.9f), 0.02, 0.035, trace_tag::kCandidate));
   }

@@ -6,6 +6,7 @@
 
 #include "planner/geometry/polygon.h"
 #include "planner/mpc/moving_barrier.h"
+#include "planner/mpc/safest_step.h"
 
 namespace stride::control {
 
@@ -14,9 +15,12 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   o.mpc.W1.tail<2>() *= 50;
   o.mpc.W2.tail<2>() *= 50;
   o.mpc.W3(1) *= 100;
+  o.mpc.W1(2) *= 10;  // heading
+  o.mpc.W2(2) *= 10;
   o.mpc.delta_max = 0.14;
   o.mpc.recovery_delta_max = 0.14;  // no looser retry: measured, 0.2 and 0.315 m make Digit fall on fig7
   o.waypoint_lead = 1.0;
+  o.switch_depth = 0.1;
   return o;
 }
 
@@ -51,6 +55,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
   if (!(options.safety_margin >= 0)) throw std::invalid_argument("safety_margin must be >= 0");
   const Scene planning = planningScene(scene, options.safety_margin);
   CorridorMpc mpc(planning, corridor, mpc_opt);
+  const LipDiscrete lip = discretize(mpc_opt.lip);
   CorridorRunResult out;
 
   // The footstep source: one MPC(i) solve from Digit's predicted x_init; the warm start shifts when a new step began.
@@ -67,6 +72,12 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
     out.mpc_index.push_back(s.mpc_index);
     out.recovery.push_back(static_cast<int>(s.step.recovery));
     if (s.step.recovery == Recovery::Failed) {
+      if (options.safest_step_fallback) {
+        if (auto safe = safestStep(x, placed, s.instance.polytope, lip, mpc_opt.mpc)) {
+          ++out.safest_steps;
+          return Eigen::Vector3d(x(0) + safe->u(0), x(2) + safe->u(1), x(4));
+        }
+      }
       if (!options.capture_step_fallback) return std::nullopt;
       ++out.capture_steps;
       const double w = mpc_opt.lip.omega(), th = x(4);

@@ -33,9 +33,13 @@ struct CorridorRunOptions {
   double time_limit = 0;
   /// The run is infeasible when this many consecutive steps got no MPC solution at all.
   int infeasible_steps = 3;
-  /// When MPC(i) and its Remark 3 recovery fail, place the foot at the LIP's capture point x + xd / omega (the
-  /// divergent component of motion at x_init, which brings the LIP to rest over the foot) instead of keeping the
-  /// previous target. Beyond the paper; counted in CorridorRunResult::capture_steps.
+  /// When MPC(i) and its Remark 3 recovery fail, take the safest step (planner/mpc/safest_step.h: the reachable
+  /// foot that puts C x_1 and its capture point deepest inside H_i). Beyond the paper; counted in
+  /// CorridorRunResult::safest_steps.
+  bool safest_step_fallback = true;
+  /// When that fails too (or is off), place the foot at the LIP's capture point x + xd / omega (the divergent
+  /// component of motion at x_init, which brings the LIP to rest over the foot) instead of keeping the previous
+  /// target. Beyond the paper; counted in CorridorRunResult::capture_steps.
   bool capture_step_fallback = true;
   /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
   double capture_min_lateral = 0.1;
@@ -50,8 +54,10 @@ struct CorridorRunOptions {
 };
 
 /// The paper's MPC parameters adapted for Digit as measured on scenes/fig7.json (docs/control.md): velocity weights
-/// of (13)-(14) x 50, the weight of u^y in (14) x 100 (narrow steps, less lateral sway in narrow passages),
-/// delta_max 0.14 m, and the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}.
+/// of (13)-(14) x 50, the weight of u^y in (14) x 100 (narrow steps, less lateral sway in narrow passages), the
+/// heading weights of (13)-(14) x 10 (with x 1 the u^y weight turned the heading away from the path), delta_max
+/// 0.14 m, the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}, and MPC(i+1) taking over only
+/// 0.1 m inside H_{i+1} (`switch_depth`).
 SequentialMpcOptions digitCorridorMpcOptions();
 
 /// The scene the corridor and the MPC plan in: robot_radius + safety_margin.
@@ -72,6 +78,7 @@ struct CorridorRunResult {
   double min_moving_barrier = 1e9;    ///< smallest h of the inflated moving ellipses at the COM (< 0 inside)
   std::vector<int> mpc_index;         ///< per MPC solve, i of MPC(i)
   std::vector<int> recovery;          ///< per MPC solve, its Recovery
+  int safest_steps = 0;               ///< failed solves answered with the safest step
   int capture_steps = 0;              ///< failed solves answered with a capture step
   DigitRunMetrics metrics;            ///< tracking error, QP / MPC times, saturation (digit_simulation.h)
   DigitTrace trace;                   ///< per control tick: COM, reference, phase

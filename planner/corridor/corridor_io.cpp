@@ -1,5 +1,8 @@
 #include "planner/corridor/corridor_io.h"
 
+#include <cmath>
+#include <limits>
+
 #include "planner/core/atomic_file.h"
 #include "planner/corridor/trace.h"
 #include "planner/scene/json_reader.h"
@@ -7,6 +10,21 @@
 namespace stride {
 
 using nlohmann::ordered_json;
+
+namespace {
+
+/// A face as stored: a row that is already a unit normal (within 4 ulps, as addFace leaves them) is kept bit for
+/// bit, so a corridor written and read again is the same corridor; any other row is normalized by addFace.
+void addStoredFace(HPolytope& h, const Vec2& a, double c) {
+  if (std::abs(a.norm() - 1) > 4 * std::numeric_limits<double>::epsilon()) return h.addFace(a, c);
+  const int l = h.faces();
+  h.P.conservativeResize(l + 1, 2);
+  h.b.conservativeResize(l + 1);
+  h.P.row(l) = a.transpose();
+  h.b(l) = c;
+}
+
+}  // namespace
 
 ordered_json corridorToJson(const Corridor& c, const std::string& scene_name, const CorridorTiming& timing) {
   ordered_json polys = ordered_json::array(), wps = ordered_json::array(), seed = ordered_json::array(),
@@ -50,7 +68,7 @@ Corridor parseCorridor(const JsonField& root) {
     for (size_t f = 0; f < P.arraySize(); ++f) {
       Vec2 a = P[f].point();
       if (a.norm() == 0) P[f].fail("face normal is zero");
-      cp.polytope.addFace(a, b[f].number());
+      addStoredFace(cp.polytope, a, b[f].number());
     }
     if (polys[i].has("seed")) cp.seed = polys[i]["seed"].point();
     if (polys[i].has("ellipse")) {

@@ -1,5 +1,6 @@
 #include "planner/mpc/corridor_mpc.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace stride {
@@ -13,8 +14,17 @@ CorridorMpc::CorridorMpc(const Scene& scene, const Corridor& corridor, const Seq
 }
 
 int CorridorMpc::advance(const Vec2& y) {
-  while (i_ + 1 < corridor_.size() && corridor_.polytopes[i_ + 1].polytope.contains(y, 0.0)) ++i_;  // MPC(i+1)
+  while (i_ + 1 < corridor_.size()) {  // MPC(i+1) once C x is inside H_{i+1} (at least switchDepth() deep)
+    if (corridor_.polytopes[i_ + 1].polytope.margin(y) < switchDepth(i_)) break;
+    ++i_;
+  }
   return i_;
+}
+
+double CorridorMpc::switchDepth(int i) const {
+  if (opt_.switch_depth <= 0 || i + 1 >= corridor_.size()) return 0;
+  const double w_depth = corridor_.polytopes[i + 1].polytope.margin(corridor_.waypoints[i]);
+  return std::min(opt_.switch_depth, 0.5 * std::max(0.0, w_depth));
 }
 
 bool CorridorMpc::atGoal(const Vec2& y) const {

@@ -1,6 +1,6 @@
 #pragma once
 // The sequential MPC of Sec. III-B-3 as a stepping object: MPC(i) on polytope H_i with waypoint w_{i+1}, switching
-// to MPC(i+1) once the output C x has entered H_{i+1}; moving obstacles within the inclusion distance enter as
+// to MPC(i+1) once the output C x has entered H_{i+1} (optionally by a depth, SequentialMpcOptions::switch_depth); moving obstacles within the inclusion distance enter as
 // ellipses at the step instants of the horizon. Any robot drives it: the LIP itself (runSequentialMpc) or Digit,
 // whose x_init is predicted from its measured state and which may re-solve several times within one step.
 #include "planner/corridor/corridor.h"
@@ -24,8 +24,11 @@ class CorridorMpc {
   /// same step). Advances the MPC index first.
   Solve solve(const LipState& x, Foot placed, double t, bool new_step);
 
-  /// Advances i while the output is inside H_{i+1}; returns the index.
+  /// Advances i while the output is inside H_{i+1} by at least switchDepth(i); returns the index.
   int advance(const Vec2& y);
+  /// m: SequentialMpcOptions::switch_depth, capped at half the depth of w_{i+1} in H_{i+1} (so that MPC(i), which
+  /// drives the output to w_{i+1}, always gets there); 0 when the option is 0 (the paper's rule).
+  double switchDepth(int i) const;
   int index() const { return i_; }
   /// True when MPC(M) is running and y is within the goal tolerance of the last waypoint.
   bool atGoal(const Vec2& y) const;

@@ -29,6 +29,11 @@ struct SequentialMpcOptions {
   /// output C x. Digit needs it (docs/control.md): with a waypoint metres away the N-step plan lunges (feet 0.2 m
   /// behind, then far ahead of the COM) and Digit fell within seconds.
   double waypoint_lead = 0;
+  /// m. 0: MPC(i+1) takes over as soon as the output is inside H_{i+1}, as in the paper. > 0: only once it is this
+  /// deep inside (capped at half the depth of w_{i+1} in H_{i+1}, which MPC(i) drives to). For Digit
+  /// (digitCorridorMpcOptions): switching on H_{i+1}'s boundary starts MPC(i+1) with h ~ 0 on a face while Digit's
+  /// COM sways across it, and the corrections grew into a lateral oscillation of +-1.4 m/s (docs/control.md).
+  double switch_depth = 0;
   /// Online re-planning when the output leaves H_i (replanning.h); off by default, as in the paper.
   ReplanOptions replan;
   /// Called after every step with the step instant k + 1 and the state there; may change the state (pushes in
