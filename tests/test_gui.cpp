@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "planner/scene/scene_io.h"
@@ -536,11 +537,305 @@ TEST_F(Gui, RecentFilesArePersistedAndACorruptListIsIgnored) {
             nlohmann::json::array({b}));
 }
 
-// A golden of the whole window for one scripted edit frame: panels (relative paths only, no clock) and the top view
-// with a static obstacle (one vertex dragged) and a moving obstacle previewed at t = 5 s. Regenerate with
-//   STRIDE_UPDATE_GOLDENS=1 ./build/tests/stride_tests --gtest_filter='Gui.EditFrameMatchesGolden'
-// The tolerance is tighter than expectMatchesGolden's 0.5 %: at most 40 pixels (0.01 %) may differ by more than
-// 24/255, so the test fails when an obstacle moves by 0.1 m (checked below with two altered frames).
+// The click-to-place polygon tool: a square clicked counter-clockwise and closed on its first vertex, a triangle
+// clicked clockwise (stored counter-clockwise, no message), an outline with a reflex vertex (its convex hull, with the
+// message), a double click (ignored), a cancelled draft; each polygon one undoable edit. The draft is drawn.
+TEST_F(Gui, PolygonToolAddsTheClickedOutlinesAndUndoes) {
+  const std::string edited = path("edited.json"), undone = path("undone.json"), redone = path("redone.json");
+  const std::string drafting = path("drafting.png"), cancelled = path("cancelled.png");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "polygon_click", "at": [2, 2]},
+    {"action": "polygon_click", "at": [3, 2]},
+    {"action": "polygon_click", "at": [3, 2]},
+    {"action": "polygon_click", "at": [3, 3]},
+    {"action": "polygon_click", "at": [2, 3]},
+    {"action": "polygon_click", "at": [2.1, 2.05]},
+    {"action": "polygon_click", "at": [6, 2]},
+    {"action": "polygon_click", "at": [7, 4]},
+    {"action": "polygon_click", "at": [8, 2]},
+    {"action": "polygon_finish"},
+    {"action": "polygon_click", "at": [2, 6]},
+    {"action": "polygon_click", "at": [4, 6]},
+    {"action": "polygon_click", "at": [3, 6.5]},
+    {"action": "polygon_click", "at": [4, 8]},
+    {"action": "polygon_click", "at": [2, 8]},
+    {"action": "polygon_finish"},
+    {"action": "polygon_click", "at": [6, 6]},
+    {"action": "polygon_click", "at": [8, 6]},
+    {"action": "polygon_click", "at": [8, 7.5]},
+    {"action": "screenshot", "path": ")" + drafting + R"("},
+    {"action": "polygon_cancel"},
+    {"action": "screenshot", "path": ")" + cancelled + R"("},
+    {"action": "save_as", "path": ")" + edited + R"("},
+    {"action": "undo"}, {"action": "undo"}, {"action": "undo"},
+    {"action": "save_as", "path": ")" + undone + R"("},
+    {"action": "redo"}, {"action": "redo"}, {"action": "redo"},
+    {"action": "save_as", "path": ")" + redone + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 800x500"), 0) << log;
+  Scene expected = loadScene(sourcePath("scenes/empty.json"));
+  expected.static_obstacles = {rect(2, 2, 3, 3),
+                               // clicked clockwise: taken counter-clockwise
+                               {{{8, 2}, {7, 4}, {6, 2}}},
+                               // the reflex vertex [3, 6.5] dropped: the convex hull
+                               rect(2, 6, 4, 8)};
+  expectSceneNear(loadScene(edited), expected);
+  EXPECT_NE(log.find("[3] polygon_click: polygon: (3.00, 2.00) is a vertex already"), std::string::npos) << log;
+  EXPECT_NE(log.find("[6] polygon_click: add polygon\n"), std::string::npos) << log;  // closed on the first vertex
+  EXPECT_NE(log.find("[10] polygon_finish: add polygon\n"), std::string::npos) << log;  // no hull message
+  EXPECT_NE(log.find("[15] polygon_click: polygon: 5 vertices (not convex: Finish adds its convex hull)"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("[16] polygon_finish: add polygon: polygon replaced by its convex hull (4 vertices; the outline "
+                     "was non-convex"),
+            std::string::npos)
+      << log;  // never silently
+  EXPECT_NE(log.find("[21] polygon_cancel: polygon cancelled (3 vertices dropped)"), std::string::npos) << log;
+  EXPECT_TRUE(loadScene(undone) == loadScene(sourcePath("scenes/empty.json"))) << readText(undone);
+  EXPECT_TRUE(loadScene(redone) == loadScene(edited)) << readText(redone);
+  // The draft (outline, vertex handles, the first vertex's close disc) is drawn in the view: around (7, 6.75) the
+  // two frames differ; the panel differs too (vertex count).
+  const Image a = readPng(drafting), b = readPng(cancelled);
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  long view_diff = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 360; x < a.width; ++x) {
+      int m = 0;
+      for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])));
+      view_diff += m > 24;
+    }
+  EXPECT_GT(view_diff, 300) << "the draft is not drawn in the view";
+  std::printf("the draft changes %ld pixels of the view\n", view_diff);
+}
+
+TEST_F(Gui, PolygonToolRefusals) {
+  std::string log;
+  // Fewer than 3 points: refused by Finish and by a click on the first vertex.
+  const nlohmann::json two = nlohmann::json::parse(R"([
+    {"action": "polygon_click", "at": [2, 2]},
+    {"action": "polygon_click", "at": [4, 2]},
+    {"action": "polygon_finish"}])");
+  EXPECT_EQ(runScript(two, log), 2) << log;
+  EXPECT_NE(log.find("actions[2]: polygon_finish: add polygon refused: a polygon needs at least 3 distinct points "
+                     "(it has 2)"),
+            std::string::npos)
+      << log;
+  const nlohmann::json closed_early = nlohmann::json::parse(R"([
+    {"action": "polygon_click", "at": [2, 2]},
+    {"action": "polygon_click", "at": [4, 2]},
+    {"action": "polygon_click", "at": [2.05, 2.1]}])");
+  EXPECT_EQ(runScript(closed_early, log), 2) << log;
+  EXPECT_NE(log.find("actions[2]: polygon_click: add polygon refused: a polygon needs at least 3 distinct points"),
+            std::string::npos)
+      << log;
+  // Collinear points, a polygon over the goal, no polygon being drawn.
+  const nlohmann::json collinear = nlohmann::json::parse(R"([
+    {"action": "polygon_click", "at": [2, 2]}, {"action": "polygon_click", "at": [3, 3]},
+    {"action": "polygon_click", "at": [4, 4]}, {"action": "polygon_finish"}])");
+  EXPECT_EQ(runScript(collinear, log), 2) << log;
+  EXPECT_NE(log.find("actions[3]: polygon_finish: add polygon refused: the 3 points are on one line"),
+            std::string::npos)
+      << log;
+  const nlohmann::json goal = nlohmann::json::parse(R"([
+    {"action": "polygon_click", "at": [8.5, 8.5]}, {"action": "polygon_click", "at": [9.5, 8.5]},
+    {"action": "polygon_click", "at": [9.5, 9.5]}, {"action": "polygon_click", "at": [8.5, 9.5]},
+    {"action": "polygon_finish"}])");
+  EXPECT_EQ(runScript(goal, log), 2) << log;
+  EXPECT_NE(
+      log.find("actions[4]: polygon_finish: add polygon refused: goal: goal [9, 9] is inside static_obstacles[0]"),
+      std::string::npos)
+      << log;
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "polygon_finish"}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0]: polygon_finish: no polygon being drawn (use polygon_click first)"), std::string::npos)
+      << log;
+}
+
+// A polygon finished mid-run is a static-obstacle edit: it re-plans the run from the robot's position.
+TEST_F(Gui, PolygonFinishedDuringARunReplansIt) {
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "run", "seconds": 3},
+    {"action": "polygon_click", "at": [6, 5]}, {"action": "polygon_click", "at": [7, 5]},
+    {"action": "polygon_click", "at": [6.5, 6]}, {"action": "polygon_finish"},
+    {"action": "run", "seconds": 1}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  EXPECT_NE(log.find("[5] polygon_finish: add polygon; run re-planned from ("), std::string::npos) << log;
+  EXPECT_NE(log.find("[6] run: run: t = 4.000000 s"), std::string::npos) << log;
+}
+
+// Play for the step-through: 2 s at 10 events/s is 20 events (60 frames); playing on from event 19 stops at the last
+// event (n - 20 events at 20 events/s, 1.5 frames each, not the 3000 frames of 100 s); Play at the end starts again
+// from the first event. The events are those of `stride corridor --trace`.
+TEST_F(Gui, CorridorPlaybackPlaysStopsAtTheEndAndRestarts) {
+  const std::string trace = path("trace.json");
+  const std::string scene = sourcePath("scenes/fig7.json");
+  ASSERT_EQ(
+      std::system((std::string(STRIDE_EXE) + " corridor " + scene + " --seed 3 --trace " + trace + " -q").c_str()), 0);
+  const auto doc = readJson(trace);
+  const int n = static_cast<int>(doc["events"].size());
+  ASSERT_GT(n, 30);
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + scene + R"("},
+    {"action": "build_corridor", "seed": 3},
+    {"action": "play_corridor", "seconds": 2, "speed": 10},
+    {"action": "step", "n": -1},
+    {"action": "play_corridor", "seconds": 100, "speed": 20},
+    {"action": "play_corridor", "seconds": 0.5}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 640x400"), 0) << log;
+  auto line = [&](int i, int event, const std::string& tail) {
+    return "[" + std::to_string(i) + "] " + (i == 3 ? "step" : "play_corridor") + ": event " +
+           std::to_string(event + 1) + " of " + std::to_string(n) + " (" +
+           doc["events"][event]["type"].get<std::string>() + "): " + doc["events"][event]["step"].get<std::string>() +
+           tail;
+  };
+  EXPECT_NE(log.find(line(2, 20, " (60 frames at 10 events/s)")), std::string::npos) << log;
+  EXPECT_NE(log.find(line(3, 19, "\n")), std::string::npos) << log;  // playback paused where it stopped
+  const int frames = static_cast<int>(std::ceil((n - 1 - 19) / 20.0 * 30 - 1e-9));
+  EXPECT_NE(log.find(line(4, n - 1, " (" + std::to_string(frames) + " frames at 20 events/s)")), std::string::npos)
+      << log;
+  EXPECT_NE(log.find(line(5, 10, " (15 frames at 20 events/s)")), std::string::npos) << log;
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "play_corridor", "seconds": 1}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0]: play_corridor: no corridor built (use build_corridor first)"), std::string::npos)
+      << log;
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "play_corridor", "seconds": 1, "speed": 0}])"), log), 2);
+  EXPECT_NE(log.find("actions[0].speed: expected a number in 1 .. 100"), std::string::npos) << log;
+}
+
+// `play` plays the run on its clock over frames (1/30 s of wall time each, at the speed): 3 s at 4x in 23 frames, to
+// the same clock as `run` (an edit then re-plans from step 8, t = 2.80 s); playing on stops at the end.
+TEST_F(Gui, PlayPlaysTheRunForSecondsOfRunTime) {
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "play", "seconds": 3, "speed": 4},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
+    {"action": "play", "seconds": 1000, "speed": 10}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 640x400"), 0) << log;
+  EXPECT_NE(log.find("[1] play: play: t = 3.000 s of "), std::string::npos) << log;
+  EXPECT_NE(log.find(", status reached (23 frames at 4.0x)"), std::string::npos) << log;
+  EXPECT_NE(log.find(") at t = 2.80 s: corridor of "), std::string::npos) << log;
+  const size_t at = log.find("[3] play: play: t = ");
+  ASSERT_NE(at, std::string::npos) << log;
+  double t = 0, duration = 0;
+  int frames = 0;
+  ASSERT_EQ(std::sscanf(log.c_str() + at, "[3] play: play: t = %lf s of %lf s, status reached (%d frames", &t,
+                        &duration, &frames),
+            3)
+      << log;
+  EXPECT_EQ(t, duration);  // stopped at the end
+  EXPECT_EQ(frames, static_cast<int>(std::ceil((duration - 3) / (10.0 / 30) - 1e-9)));
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "play", "seconds": 1, "speed": 20}])"), log), 2);
+  EXPECT_NE(log.find("actions[0].speed: expected a number in 0.1 .. 10"), std::string::npos) << log;
+}
+
+// The run's plot window: the tracking-error series up to the clock (one sample per step so far) and the MPC solve
+// time of every step, the step at the clock marked; its numbers are the plan's. The window is drawn over the view.
+TEST_F(Gui, RunPlotsWindowShowsTheTrackingErrorAndTheSolveTimes) {
+  const std::string plan_file = path("plan.json"), with = path("with.png"), without = path("without.png");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "run", "seconds": 3},
+    {"action": "show", "plots": true},
+    {"action": "screenshot", "path": ")" + with + R"("},
+    {"action": "show", "plots": false},
+    {"action": "screenshot", "path": ")" + without + R"("},
+    {"action": "save_plan", "path": ")" + plan_file + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 800x500"), 0) << log;
+  const nlohmann::json plan = readJson(plan_file);
+  double worst = -1;
+  int worst_step = -1;
+  for (size_t j = 0; j < plan["steps"].size(); ++j) {
+    const double ms = static_cast<float>(plan["steps"][j]["solve_ms"].get<double>());  // plotted as floats
+    if (ms > worst) worst = ms, worst_step = static_cast<int>(j);
+  }
+  char expected[256];
+  std::snprintf(expected, sizeof expected,
+                "[2] show: polytopes on, paths on, footsteps on, predictions on, HUD on, chart off, plots on; plots: "
+                "tracking error: 9 samples, t = 0.00 .. 2.80 s, max 0.000 m; MPC solve time: %zu steps, max %.3f ms "
+                "at step %d, step 8 marked",
+                plan["steps"].size(), worst, worst_step);
+  EXPECT_NE(log.find(expected), std::string::npos) << expected << "\n" << log;
+  EXPECT_NE(log.find("[4] show: polytopes on, paths on, footsteps on, predictions on, HUD on, chart off, plots off\n"),
+            std::string::npos)
+      << log;
+  // The window (first placed at the bottom right of the view) covers part of the view.
+  const Image a = readPng(with), b = readPng(without);
+  long diff = 0;
+  for (int y = a.height / 2; y < a.height; ++y)
+    for (int x = 360; x < a.width; ++x) {
+      int m = 0;
+      for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])));
+      diff += m > 24;
+    }
+  EXPECT_GT(diff, 20000) << "no plot window over the view";
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "show", "plot": true}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0].plot: unknown (expected polytopes, paths, footsteps, predictions, hud, chart or "
+                     "plots)"),
+            std::string::npos)
+      << log;
+}
+
+namespace {
+
+/// Window goldens: at most 0.01 % of the pixels (40 of 800 x 500) may differ by more than 24/255, tighter than
+/// expectMatchesGolden's 0.5 %, so a golden fails when an obstacle moves by 0.1 m.
+constexpr int kGoldenChannel = 24;
+constexpr double kGoldenFraction = 1e-4;
+
+/// Pixels of `frame` differing from `golden` by more than kGoldenChannel (printed with `what`).
+double pixelsBeyond(const Image& frame, const Image& golden, const std::string& what) {
+  const auto d = test::compareImages(frame, golden, kGoldenChannel);
+  const double pixels = d.same_size ? d.fraction * golden.width * golden.height : 1e300;
+  std::printf("golden vs. %s: %.0f pixels differ by more than %d (limit %.0f), max channel difference %d\n",
+              what.c_str(), pixels, kGoldenChannel, kGoldenFraction * golden.width * golden.height, d.max_channel_diff);
+  return pixels;
+}
+
+/// Compares `frame` with tests/golden/NAME.png within the tolerance (on failure writes NAME.actual.png and
+/// NAME.diff.png into the working folder) and returns the golden; with STRIDE_UPDATE_GOLDENS set, rewrites the
+/// golden instead and returns nullopt (the caller skips).
+std::optional<Image> expectMatchesWindowGolden(const Image& frame, const std::string& name) {
+  const std::string golden = sourcePath("tests/golden/" + name + ".png");
+  if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
+    writePng(frame, golden);
+    return std::nullopt;
+  }
+  EXPECT_TRUE(fs::exists(golden)) << "missing golden " << golden;
+  if (!fs::exists(golden)) return Image{};
+  const Image ref = readPng(golden);
+  const auto d = test::compareImages(frame, ref, kGoldenChannel);
+  EXPECT_TRUE(d.same_size) << name << ": " << frame.width << " x " << frame.height << ", the golden " << ref.width
+                           << " x " << ref.height;
+  if (d.same_size && d.fraction > kGoldenFraction) {
+    writePng(frame, fs::current_path().string() + "/" + name + ".actual.png");
+    writePng(d.diff, fs::current_path().string() + "/" + name + ".diff.png");
+  }
+  EXPECT_LE(d.fraction, kGoldenFraction) << name << ": " << d.fraction * ref.width * ref.height
+                                         << " pixels differ by more than " << kGoldenChannel
+                                         << ", max channel difference " << d.max_channel_diff << "; wrote " << name
+                                         << ".actual.png and .diff.png";
+  pixelsBeyond(frame, ref, "this frame");
+  return ref;
+}
+
+}  // namespace
+
+// Goldens of the whole window (panels with relative paths only and no clock, the view), regenerated with
+//   STRIDE_UPDATE_GOLDENS=1 ./build/tests/stride_tests --gtest_filter='Gui.*Golden'
+// (each test prints its pixel counts). Each test also checks that a slightly different frame fails the tolerance.
+
+// An edit frame: a static obstacle (one vertex dragged) and a moving obstacle previewed at t = 5 s; the same frame
+// with the static obstacle 0.1 m to the right, or the moving one 0.1 s (0.1 m) later, must fail.
 TEST_F(Gui, EditFrameMatchesGolden) {
   auto script = [](double dx, double t) {
     return nlohmann::json::parse(R"([
@@ -558,32 +853,49 @@ TEST_F(Gui, EditFrameMatchesGolden) {
         << log;
     return readPng(path(name));
   };
-  const Image frame = shoot(0, 5, "frame.png");
-  const std::string golden = sourcePath("tests/golden/gui_edit_frame.png");
-  if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
-    writePng(frame, golden);
-    GTEST_SKIP() << "golden rewritten: " << golden;
-  }
-  ASSERT_TRUE(fs::exists(golden)) << "missing golden " << golden;
-  const Image ref = readPng(golden);
-  constexpr int kChannel = 24;
-  constexpr double kMaxFraction = 40.0 / (800 * 500);
-  const auto d = test::compareImages(frame, ref, kChannel);
-  ASSERT_TRUE(d.same_size);
-  if (d.fraction > kMaxFraction) {
-    writePng(frame, fs::current_path().string() + "/gui_edit_frame.actual.png");
-    writePng(d.diff, fs::current_path().string() + "/gui_edit_frame.diff.png");
-  }
-  EXPECT_LE(d.fraction, kMaxFraction) << d.fraction * 800 * 500 << " pixels differ by more than " << kChannel
-                                      << ", max channel difference " << d.max_channel_diff
-                                      << "; wrote gui_edit_frame.actual.png and .diff.png";
-  std::printf("golden vs. this frame: %.0f pixels differ by more than %d, max channel difference %d\n",
-              d.fraction * 800 * 500, kChannel, d.max_channel_diff);
-  // The tolerance catches a 0.1 m move of the static obstacle, and of the moving one (0.1 s at 1 m/s).
+  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(0, 5, "frame.png"), "gui_edit_frame");
+  if (!ref) GTEST_SKIP() << "golden rewritten: gui_edit_frame";
   for (const auto& [dx, t] : {std::pair{0.1, 5.0}, std::pair{0.0, 5.1}}) {
-    const auto moved = test::compareImages(shoot(dx, t, "moved.png"), ref, kChannel);
-    EXPECT_GT(moved.fraction, kMaxFraction) << "dx " << dx << ", t " << t;
-    std::printf("golden vs. moved frame (dx %.1f m, t %.1f s): %.0f pixels differ by more than %d (limit %.0f)\n", dx,
-                t, moved.fraction * 800 * 500, kChannel, kMaxFraction * 800 * 500);
+    char what[64];
+    std::snprintf(what, sizeof what, "moved frame (dx %.1f m, t %.1f s)", dx, t);
+    EXPECT_GT(pixelsBeyond(shoot(dx, t, "moved.png"), *ref, what), kGoldenFraction * 800 * 500) << what;
   }
+}
+
+// A corridor step-through frame of fig7 (RRT* seed 3), reached by playing it: 3 s at 20 events/s, 90 frames, stop
+// at event 61 of 182, the panel's corridor section in view (800 x 900). One event later must fail.
+TEST_F(Gui, CorridorFrameMatchesGolden) {
+  auto shoot = [&](double seconds, const std::string& name) {
+    const nlohmann::json actions = nlohmann::json::parse(R"([
+      {"action": "open", "path": "scenes/fig7.json"},
+      {"action": "build_corridor", "seed": 3},
+      {"action": "play_corridor", "seconds": )" + std::to_string(seconds) + R"(, "speed": 20}
+    ])");
+    std::string log;
+    EXPECT_EQ(runScript(actions, log, "--size 800x900 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0) << log;
+    return readPng(path(name));
+  };
+  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_corridor_frame");
+  if (!ref) GTEST_SKIP() << "golden rewritten: gui_corridor_frame";
+  EXPECT_GT(pixelsBeyond(shoot(3.05, "next.png"), *ref, "the next event's frame"), kGoldenFraction * 800 * 900);
+}
+
+// A run frame of fig7 (the LIP plan through the corridor of seed 3), reached by playing it: 20 s at 10x, 60 frames.
+// The HUD is off (it shows the measured MPC solve time; so does the run panel, out of sight below). The frame one
+// LIP step (0.35 s) later must fail.
+TEST_F(Gui, RunFrameMatchesGolden) {
+  auto shoot = [&](double seconds, const std::string& name) {
+    const nlohmann::json actions = nlohmann::json::parse(R"([
+      {"action": "open", "path": "scenes/fig7.json"},
+      {"action": "build_corridor", "seed": 3},
+      {"action": "show", "hud": false},
+      {"action": "play", "seconds": )" + std::to_string(seconds) + R"(, "speed": 10}
+    ])");
+    std::string log;
+    EXPECT_EQ(runScript(actions, log, "--size 800x500 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0) << log;
+    return readPng(path(name));
+  };
+  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(20, "frame.png"), "gui_run_frame");
+  if (!ref) GTEST_SKIP() << "golden rewritten: gui_run_frame";
+  EXPECT_GT(pixelsBeyond(shoot(20.35, "later.png"), *ref, "the frame a step later"), kGoldenFraction * 800 * 500);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The corridor of the current scene and the step-through of its construction: builds the seed path and the
 // corridor (buildCorridorForScene) with a TraceRecorder attached, and walks the recorded sc-trace/1 events one by
-// one. The frames come from TraceAnimation (render/trace_animation.h), the same as `stride corridor --video`.
+// one, by hand or played back at a rate of events per second. The frames come from TraceAnimation
+// (render/trace_animation.h), the same as `stride corridor --video`.
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ class CorridorStepper {
 
   int events() const { return static_cast<int>(events_.size()); }
   int current() const { return current_; }
-  /// Shows event i, clamped to 0..events()-1.
+  /// Shows event i, clamped to 0..events()-1 (playback goes on from there).
   void show(int i);
   void next() { show(current_ + 1); }
   void previous() { show(current_ - 1); }
@@ -36,11 +37,21 @@ class CorridorStepper {
   /// The animation frame of the current event (the state after events 0..current()).
   FrameSnapshot snapshot() const;
 
+  /// Playback: from the current event (from the first one when at the last), `rate` events per second.
+  void play();
+  void pause() { playing_ = false; }
+  bool playing() const { return playing_; }
+  /// Advances by dt x rate events when playing (fractions carry over to the next tick); stops at the last event.
+  void tick(double dt);
+  double rate = 10;  ///< events per second of playback
+
  private:
   CorridorPipelineResult result_;
   std::vector<nlohmann::ordered_json> events_;
   std::unique_ptr<TraceAnimation> animation_;
   int current_ = 0;
+  double position_ = 0;  ///< events, current_ plus the fraction played towards the next one
+  bool playing_ = false;
 };
 
 }  // namespace stride::gui

@@ -25,6 +25,8 @@ const std::array<float, 4> kSelectedRgba{1.0f, 0.85f, 0.1f, 1.0f};
 const std::array<float, 4> kDragRgba{1.0f, 0.85f, 0.1f, 0.5f};
 const std::array<float, 4> kPathRgba{0.2f, 0.6f, 1.0f, 0.8f};
 const std::array<float, 4> kHandleRgba{1.0f, 0.55f, 0.1f, 1.0f};
+const std::array<float, 4> kCloseRgba{1.0f, 0.55f, 0.1f, 0.35f};  // the first vertex of a polygon being drawn
+const std::array<float, 4> kHullRgba{0.95f, 0.25f, 0.2f, 0.9f};   // the hull a non-convex polygon will become
 
 OverlayPolyline outline(const std::vector<Vec2>& pts, const std::array<float, 4>& rgba, const std::string& tag) {
   OverlayPolyline pl;
@@ -289,6 +291,7 @@ FrameSnapshot GuiApp::currentSnapshot() {
       snap.polylines.push_back(outline(m, kDragRgba, "drag"));
     }
   }
+  draftOverlay(snap);
   if (mode_ == ViewMode::Run) return snap;
   for (int i = 0; i < static_cast<int>(s.moving_obstacles.size()); ++i) {
     std::vector<Vec2> pts;
@@ -316,6 +319,39 @@ std::optional<Vec2> GuiApp::mouseGround() const {
   const mjrRect vp = viewport();
   return groundPoint(renderer_->lastCamera(), model_->model()->vis.global.fovy, vp.width, vp.height,
                      mx * sx - vp.left, my * sy - (fh - vp.bottom - vp.height));
+}
+
+std::optional<Vec2> GuiApp::hoverGround() const {
+  if (ImGui::GetIO().WantCaptureMouse || !glfwGetWindowAttrib(window_, GLFW_HOVERED)) return std::nullopt;
+  double mx = 0, my = 0;
+  glfwGetCursorPos(window_, &mx, &my);
+  int ww = 1, wh = 1;
+  glfwGetWindowSize(window_, &ww, &wh);
+  if (mx < kPanelWidth || mx >= ww || my < 0 || my >= wh) return std::nullopt;
+  return mouseGround();
+}
+
+void GuiApp::draftOverlay(FrameSnapshot& snap) const {
+  if (tool_ != Tool::DrawPolygon || draft_.empty()) return;
+  const std::vector<Vec2>& v = draft_.vertices();
+  const std::optional<Vec2> hover = hoverGround();
+  const bool closes = hover && (*hover - v.front()).norm() <= kHandleRadius;
+  std::vector<Vec2> next = v;  // the outline with the hovered point as the next vertex (as clicked when it closes)
+  if (hover && !closes) next.push_back(*hover);
+  if (next.size() >= 2) snap.polylines.push_back(outline(next, kDragRgba, "draft_outline"));
+  OverlayPolyline clicked = outline(v, kSelectedRgba, "draft");
+  clicked.closed = false;
+  if (v.size() >= 2) snap.polylines.push_back(std::move(clicked));
+  if (v.size() >= 3 && !draft_.convex()) {
+    OverlayPolyline hull = outline(convexHull(v), kHullRgba, "draft_hull");
+    hull.width = 0.02;
+    snap.polylines.push_back(std::move(hull));
+  }
+  // the first vertex shows where a click closes the outline; brighter when the mouse is there
+  std::array<float, 4> close_rgba = kCloseRgba;
+  if (closes) close_rgba[3] = 0.8f;
+  snap.discs.push_back({v.front(), kHandleRadius, true, close_rgba, 0.825, "draft_close"});
+  for (const Vec2& p : v) snap.discs.push_back({p, 0.08, true, kHandleRgba, 0.83, "draft_vertex"});
 }
 
 void GuiApp::handleMouse() {
@@ -392,6 +428,9 @@ void GuiApp::handleMouse() {
       case Tool::AddPolygon:
         tryEdit([&] { return addRegularPolygon(s, *p, poly_radius_, poly_sides_); }, "add polygon");
         break;
+      case Tool::DrawPolygon:
+        polygonClick(*p);
+        break;
       case Tool::SetStart:
         tryEdit([&] { return setStart(s, *p); }, "set start");
         break;
@@ -451,7 +490,11 @@ void GuiApp::frame() {
   ImGui::NewFrame();
   drawPanels();
   handleMouse();
-  player_.tick(dt);
+  if (script_done) {  // a script plays the clocks itself, by fixed frames (play, play_corridor)
+    player_.tick(dt);
+    stepper_.tick(dt);
+  }
+  if (mode_ != ViewMode::Corridor) stepper_.pause();
   ensureModel();
   view_.camera = follow_camera_ ? CameraPreset::Follow : CameraPreset::Top;
   view_.hud = show_hud_;

@@ -1,10 +1,10 @@
 #pragma once
 // `stride gui`: a GLFW window with Dear ImGui panels around the MuJoCo 3-D view. The view is drawn by the same
 // FrameRenderer and SceneModel as the headless pictures (render/view.h), into the window's framebuffer. The panels
-// edit a Document (undoable scene edits), build the corridor and step through its construction (CorridorStepper),
-// and plan and play back the LIP run (LipPlayer, planned on a worker thread). An edit of the static obstacles
-// mid-run re-plans the rest of the run from the robot's position; any other edit stops the run. A script
-// (script.h) can drive it frame by frame.
+// edit a Document (undoable scene edits; polygons also by clicking their vertices, PolygonDraft), build the corridor
+// and step through or play back its construction (CorridorStepper), and plan and play back the LIP run (LipPlayer,
+// planned on a worker thread), with its plot window (run_plots.h). An edit of the static obstacles mid-run re-plans the rest of the run from the
+// robot's position; any other edit stops the run. A script (script.h) can drive it frame by frame.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -14,7 +14,9 @@
 #include "app/gui/corridor_stepper.h"
 #include "app/gui/document.h"
 #include "app/gui/lip_player.h"
+#include "app/gui/polygon_draft.h"
 #include "app/gui/recent_files.h"
+#include "app/gui/run_plots.h"
 #include "app/gui/script.h"
 #include "render/scene_model.h"
 #include "render/view.h"
@@ -38,8 +40,9 @@ inline constexpr int kPanelWidth = 360;
 
 /// What the view shows.
 enum class ViewMode { Edit, Corridor, Run };
-/// What a left click in the view does.
-enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal, AddMoving, AddPathPoint };
+/// What a left click in the view does (AddPolygon: a regular polygon at the click; DrawPolygon: the next vertex of
+/// a polygon, gui_polygon_tool.cpp).
+enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal, AddMoving, AddPathPoint, DrawPolygon };
 /// What a left drag in the view moves.
 enum class DragKind { None, Obstacle, Vertex, PathPoint };
 /// Grab radius (m) of vertex and path-point handles in the view.
@@ -63,6 +66,10 @@ class GuiApp {
   mjrRect viewport() const;
   void handleMouse();
   std::optional<Vec2> mouseGround() const;
+  /// mouseGround() while the mouse is over the view (not over a panel, nor outside the window).
+  std::optional<Vec2> hoverGround() const;
+  /// The polygon being drawn, its outline if the hovered point were the next vertex, its hull if not convex.
+  void draftOverlay(FrameSnapshot& snap) const;
   void edit(const EditResult& result, const std::string& what);
   void tryEdit(const std::function<EditResult()>& make, const std::string& what);
   void undo();
@@ -84,6 +91,20 @@ class GuiApp {
   void buildCorridor();
   void startRun();
   void takeScreenshot(const std::string& path);
+  // gui_polygon_tool.cpp: the click-to-place polygon tool
+  /// A click of the tool at p (selects the tool): the next vertex, or on the first vertex finishPolygon(). False
+  /// when that finish was refused (the message in the status line).
+  bool polygonClick(const Vec2& p);
+  /// Adds the polygon drawn so far (one undoable edit; its convex hull, with a message, if not convex) and clears
+  /// the draft. False when refused (fewer than 3 points, an invalid scene): the message is in the status line and
+  /// the draft is kept.
+  bool finishPolygon();
+  void cancelPolygon();
+  /// Enter finishes, Escape cancels, Backspace removes the last vertex (when no text field has the keyboard).
+  void polygonKeys();
+  /// The polygon tool's fields: regular (radius, sides) or by clicks (Finish, Cancel, Remove last).
+  void polygonPanel();
+  std::string draftStatus() const;
   // gui_panels.cpp: ImGui panels
   void drawPanels();
   void filePanel();
@@ -94,6 +115,10 @@ class GuiApp {
   void confirmDiscardPopup();
   void requestOpen(const std::string& path);
   void movingPanel();
+  /// The run's plot window, when shown.
+  void plotWindow();
+  /// What the plot window shows: the run's plots at the clock's time; nullopt without a run.
+  std::optional<RunPlots> currentRunPlots() const;
   void menuBar();
   void saveDocument(bool save_as);
   /// Puts `path` first in the recent-files list (a write failure goes to the status line).
@@ -101,8 +126,10 @@ class GuiApp {
   /// Opens `path` now (no unsaved-changes prompt); the error goes to the status line; true if opened.
   bool openNow(const std::string& path);
   // gui_script_runner.cpp: one action per frame
-  /// Runs the current action; false while it waits (a run being planned).
+  /// Runs the current action; false while it waits (a run being planned, a play under way).
   bool runAction(const Action& a);
+  /// The show_... flag that `show` sets.
+  bool& shownFlag(Shown s);
 
   GuiOptions options_;
   GLFWwindow* window_ = nullptr;
@@ -121,7 +148,7 @@ class GuiApp {
   ViewOptions view_;
   bool follow_camera_ = false;
   bool show_polytopes_ = true, show_paths_ = true, show_footsteps_ = true, show_predictions_ = true, show_hud_ = true,
-       show_chart_ = false;
+       show_chart_ = false, show_plots_ = false;
 
   // editing state
   int selected_ = -1;         ///< static obstacle
@@ -138,6 +165,8 @@ class GuiApp {
   Vec2 rect_size_{1, 1};
   double poly_radius_ = 0.6;
   int poly_sides_ = 6;
+  bool polygon_by_clicks_ = false;  ///< the polygon tool's mode: DrawPolygon rather than AddPolygon
+  PolygonDraft draft_;              ///< the vertices of the polygon being drawn
   std::string status_;  ///< the last message for the user (edits refused, files saved, ...)
   std::string replan_edit_;  ///< the status of the edit whose re-plan runs (its outcome is appended)
 
@@ -160,6 +189,8 @@ class GuiApp {
   bool screenshot_done_ = false;
   bool awaiting_replan_ = false;  ///< the current action's edit re-plans the run: it ends when that is done
   std::string pending_screenshot_;  ///< a screenshot action's file, written at the end of the frame
+  std::optional<double> play_left_;  ///< play / play_corridor under way: seconds of playback still to go
+  int play_frames_ = 0;              ///< frames it has drawn
   bool quit_ = false;
   long frames_ = 0;
   std::chrono::steady_clock::time_point last_frame_;

@@ -1,4 +1,4 @@
-// The ImGui panels of `stride gui`: file, scene editing, corridor step-through, LIP run, view.
+// The ImGui panels of `stride gui`: file, scene editing, corridor step-through, LIP run, view; the run's plot window.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -115,7 +115,8 @@ void GuiApp::editPanel() {
   if (ImGui::Button("Redo")) redo();
   ImGui::EndDisabled();
   ImGui::Text("Left click in the view:");
-  int tool = static_cast<int>(tool_);
+  // one button for both polygon tools (regular at the click, or by clicking its vertices: polygonPanel)
+  int tool = static_cast<int>(tool_ == Tool::DrawPolygon ? Tool::AddPolygon : tool_);
   ImGui::RadioButton("select / drag", &tool, 0);
   ImGui::SameLine();
   ImGui::RadioButton("start", &tool, 3);
@@ -130,7 +131,8 @@ void GuiApp::editPanel() {
   tool_ = static_cast<Tool>(tool);
   if (tool_ == Tool::Select) ImGui::TextDisabled("drag the orange handles: vertices / path points");
   if (tool_ == Tool::AddRectangle) ImGui::InputDouble("width", &rect_size_.x()), ImGui::InputDouble("depth", &rect_size_.y());
-  if (tool_ == Tool::AddPolygon) ImGui::InputDouble("radius", &poly_radius_), ImGui::SliderInt("sides", &poly_sides_, 3, 12);
+  if (tool_ == Tool::AddPolygon) polygonPanel();
+  if (tool_ != Tool::DrawPolygon) cancelPolygon();  // another tool drops the polygon being drawn
   ImGui::Text("%zu static obstacles; selected: %s", s.static_obstacles.size(),
               selected_ >= 0 ? std::to_string(selected_).c_str() : "none");
   ImGui::BeginDisabled(selected_ < 0);
@@ -233,6 +235,14 @@ void GuiApp::corridorPanel() {
   if (ImGui::Button("<")) stepper_.previous(), mode_ = ViewMode::Corridor;
   ImGui::SameLine();
   if (ImGui::Button(">")) stepper_.next(), mode_ = ViewMode::Corridor;
+  ImGui::SameLine();
+  if (ImGui::Button(stepper_.playing() ? "Pause##corridor" : "Play##corridor")) {
+    mode_ = ViewMode::Corridor;
+    if (stepper_.playing()) stepper_.pause();
+    else stepper_.play();
+  }
+  float rate = static_cast<float>(stepper_.rate);
+  if (ImGui::SliderFloat("events/s", &rate, 1.0f, 100.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) stepper_.rate = rate;
   int ev = stepper_.current();
   if (ImGui::SliderInt("event", &ev, 0, std::max(0, stepper_.events() - 1))) stepper_.show(ev), mode_ = ViewMode::Corridor;
   ImGui::Text("event %d of %d: %s", stepper_.current() + 1, stepper_.events(), stepper_.eventType().c_str());
@@ -247,6 +257,8 @@ void GuiApp::runPanel() {
   if (!ImGui::CollapsingHeader("Run (LIP, sequential MPC)", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::Combo("solver", &solver_index_, "fast\0ipopt\0");
   if (ImGui::Button("Plan run")) startRun();
+  ImGui::SameLine();
+  ImGui::Checkbox("plots window", &show_plots_);
   if (player_.planning()) {
     ImGui::SameLine();
     ImGui::TextUnformatted(player_.replanning() ? "re-planning ..." : "planning ...");
@@ -304,12 +316,26 @@ void GuiApp::viewPanel() {
   ImGui::Checkbox("error chart", &show_chart_);
 }
 
+std::optional<RunPlots> GuiApp::currentRunPlots() const {
+  if (!player_.ready()) return std::nullopt;
+  return runPlots(player_.plan(), player_.snapshot(), player_.plan().steps.empty() ? 0 : player_.currentStep());
+}
+
+void GuiApp::plotWindow() {
+  if (!show_plots_) return;
+  const mjrRect vp = viewport();
+  const ImGuiIO& io = ImGui::GetIO();
+  drawRunPlots(currentRunPlots(), &show_plots_, static_cast<float>(vp.left) / io.DisplayFramebufferScale.x, 0,
+               static_cast<float>(vp.width) / io.DisplayFramebufferScale.x, io.DisplaySize.y);
+}
+
 void GuiApp::drawPanels() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.KeyCtrl && !io.WantCaptureKeyboard) {
     if (ImGui::IsKeyPressed(GLFW_KEY_Z, false) && doc_.canUndo()) undo();
     if (ImGui::IsKeyPressed(GLFW_KEY_Y, false) && doc_.canRedo()) redo();
   }
+  polygonKeys();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), io.DisplaySize.y));
   ImGui::Begin("stride", nullptr,
@@ -325,6 +351,7 @@ void GuiApp::drawPanels() {
   ImGui::TextWrapped("%s", status_.c_str());
   confirmDiscardPopup();
   ImGui::End();
+  plotWindow();
 }
 
 }  // namespace stride::gui

@@ -1,6 +1,9 @@
 // Executing GUI script actions (script.h), one per frame, through the same functions as the panels. Each action
 // prints one line to stdout ("[i] action: result"); a failing action throws InputError naming the script and the
 // action. An edit that re-plans the run ends when the re-plan is done (frames are drawn meanwhile), with its outcome.
+// play and play_corridor play a clock over several frames, each kScriptFrame of wall time, as the Play buttons do;
+// the wall clock is not used, so what a script shows does not depend on the machine's speed.
+#include <algorithm>
 #include <cstdio>
 
 #include "app/gui/gui_app.h"
@@ -9,6 +12,43 @@
 #include "planner/mpc/plan_io.h"
 
 namespace stride::gui {
+namespace {
+
+/// Wall time (s) of one frame of a script's play or play_corridor: 30 frames per second.
+constexpr double kScriptFrame = 1.0 / 30;
+
+std::string eventLine(const CorridorStepper& st) {
+  return "event " + std::to_string(st.current() + 1) + " of " + std::to_string(st.events()) + " (" + st.eventType() +
+         "): " + st.eventStep();
+}
+
+const char* shownName(Shown s) {
+  switch (s) {
+    case Shown::Polytopes: return "polytopes";
+    case Shown::Paths: return "paths";
+    case Shown::Footsteps: return "footsteps";
+    case Shown::Predictions: return "predictions";
+    case Shown::Hud: return "HUD";
+    case Shown::Chart: return "chart";
+    case Shown::Plots: return "plots";
+  }
+  return "";
+}
+
+}  // namespace
+
+bool& GuiApp::shownFlag(Shown s) {
+  switch (s) {
+    case Shown::Polytopes: return show_polytopes_;
+    case Shown::Paths: return show_paths_;
+    case Shown::Footsteps: return show_footsteps_;
+    case Shown::Predictions: return show_predictions_;
+    case Shown::Hud: return show_hud_;
+    case Shown::Chart: return show_chart_;
+    case Shown::Plots: return show_plots_;
+  }
+  return show_plots_;
+}
 
 bool GuiApp::runAction(const Action& a) {
   auto done = [&] {
@@ -31,6 +71,19 @@ bool GuiApp::runAction(const Action& a) {
     }
   };
   const Scene& s = doc_.scene();
+  // run, play: plan the run first if there is none (building the corridor if needed); false while it plans
+  auto runPlanned = [&] {
+    if (mode_ != ViewMode::Run || (!player_.planning() && !player_.ready() && player_.error().empty())) {
+      startRun();
+      if (!stepper_.ok()) fail(status_);
+    }
+    if (player_.planning()) {
+      pollPlayer();
+      if (player_.planning()) return false;  // draw frames while the worker plans
+    }
+    if (!player_.error().empty()) fail("planning failed: " + player_.error());
+    return true;
+  };
   switch (a.kind) {
     case ActionKind::Open:
       try {
@@ -160,19 +213,70 @@ bool GuiApp::runAction(const Action& a) {
       if (!stepper_.built()) fail("no corridor built (use build_corridor first)");
       stepper_.show(stepper_.current() + a.count);
       mode_ = ViewMode::Corridor;
-      status_ = "event " + std::to_string(stepper_.current() + 1) + " of " + std::to_string(stepper_.events()) +
-                " (" + stepper_.eventType() + "): " + stepper_.eventStep();
+      status_ = eventLine(stepper_);
       break;
+    case ActionKind::PlayCorridor: {
+      if (!stepper_.built()) fail("no corridor built (use build_corridor first)");
+      if (!play_left_) {  // the action's first frame: press Play
+        if (a.rate > 0) stepper_.rate = a.rate;
+        stepper_.play();
+        mode_ = ViewMode::Corridor;
+        play_left_ = a.value, play_frames_ = 0;
+      }
+      const double dt = std::min(*play_left_, kScriptFrame);
+      stepper_.tick(dt);
+      *play_left_ -= dt, ++play_frames_;
+      if (*play_left_ > 1e-12 && stepper_.playing()) return false;
+      stepper_.pause();
+      play_left_.reset();
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " (%d frames at %.0f events/s)", play_frames_, stepper_.rate);
+      status_ = eventLine(stepper_) + buf;
+      break;
+    }
+    case ActionKind::Play: {
+      if (!runPlanned()) return false;
+      if (!play_left_) {  // the action's first frame: press Play
+        if (a.rate > 0) player_.speed = a.rate;
+        if (player_.time() >= player_.duration()) player_.reset();
+        player_.play();
+        play_left_ = a.value, play_frames_ = 0;
+      }
+      const double run_dt = std::min(*play_left_, player_.speed * kScriptFrame);
+      player_.tick(run_dt / player_.speed);
+      *play_left_ -= run_dt, ++play_frames_;
+      if (*play_left_ > 1e-12 && player_.playing()) return false;
+      player_.pause();
+      play_left_.reset();
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "play: t = %.3f s of %.3f s, status %s (%d frames at %.1fx)", player_.time(),
+                    player_.duration(), toString(player_.plan().status), play_frames_, player_.speed);
+      status_ = buf;
+      break;
+    }
+    case ActionKind::PolygonClick:
+      if (!polygonClick(a.point)) fail(status_);
+      break;
+    case ActionKind::PolygonFinish:
+      if (draft_.empty()) fail("no polygon being drawn (use polygon_click first)");
+      if (!finishPolygon()) fail(status_);
+      break;
+    case ActionKind::PolygonCancel:
+      if (draft_.empty()) fail("no polygon being drawn (use polygon_click first)");
+      cancelPolygon();
+      break;
+    case ActionKind::Show: {
+      for (const auto& [what, on] : a.shown) shownFlag(what) = on;
+      status_.clear();
+      for (Shown what : {Shown::Polytopes, Shown::Paths, Shown::Footsteps, Shown::Predictions, Shown::Hud,
+                         Shown::Chart, Shown::Plots})
+        status_ += std::string(status_.empty() ? "" : ", ") + shownName(what) + (shownFlag(what) ? " on" : " off");
+      if (const std::optional<RunPlots> plots = currentRunPlots(); show_plots_ && plots)
+        status_ += "; plots: " + describe(*plots);
+      break;
+    }
     case ActionKind::Run:
-      if (mode_ != ViewMode::Run || (!player_.planning() && !player_.ready() && player_.error().empty())) {
-        startRun();
-        if (!stepper_.ok()) fail(status_);
-      }
-      if (player_.planning()) {
-        pollPlayer();
-        if (player_.planning()) return false;  // draw frames while the worker plans
-      }
-      if (!player_.error().empty()) fail("planning failed: " + player_.error());
+      if (!runPlanned()) return false;
       player_.advance(a.value);
       status_ = "run: t = " + std::to_string(player_.time()) + " s of " + std::to_string(player_.duration()) +
                 " s, status " + toString(player_.plan().status);

@@ -1,6 +1,7 @@
 #include "app/gui/script.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -45,8 +46,33 @@ const std::map<std::string, ActionKind>& kinds() {
       {"delete_moving_point", ActionKind::DeleteMovingPoint},
       {"preview_time", ActionKind::PreviewTime},
       {"open_recent", ActionKind::OpenRecent},
-      {"save_plan", ActionKind::SavePlan}};
+      {"save_plan", ActionKind::SavePlan},
+      {"polygon_click", ActionKind::PolygonClick},
+      {"polygon_finish", ActionKind::PolygonFinish},
+      {"polygon_cancel", ActionKind::PolygonCancel},
+      {"play", ActionKind::Play},
+      {"play_corridor", ActionKind::PlayCorridor},
+      {"show", ActionKind::Show}};
   return k;
+}
+
+const std::map<std::string, Shown>& shownNames() {
+  static const std::map<std::string, Shown> k = {
+      {"polytopes", Shown::Polytopes}, {"paths", Shown::Paths}, {"footsteps", Shown::Footsteps},
+      {"predictions", Shown::Predictions}, {"hud", Shown::Hud}, {"chart", Shown::Chart}, {"plots", Shown::Plots}};
+  return k;
+}
+
+/// The optional field `name`: a number in [lo, hi], or 0 when absent.
+double optionalIn(const JsonField& f, const std::string& name, double lo, double hi) {
+  if (!f.has(name)) return 0;
+  const double v = f[name].number();
+  if (v < lo || v > hi) {
+    char range[64];
+    std::snprintf(range, sizeof range, "%g .. %g", lo, hi);
+    f[name].fail(std::string("expected a number in ") + range);
+  }
+  return v;
 }
 
 int integer(const JsonField& f, int lo, int hi) {
@@ -120,6 +146,27 @@ Action parseAction(const JsonField& f) {
       a.value = f["seconds"].number();
       if (a.value < 0) f["seconds"].fail("must be >= 0");
       break;
+    case ActionKind::Play:
+    case ActionKind::PlayCorridor:
+      a.value = f["seconds"].number();
+      if (a.value < 0) f["seconds"].fail("must be >= 0");
+      // the panels' slider ranges: 0.1x-10x for the run, 1-100 events per second for the step-through
+      a.rate = a.kind == ActionKind::Play ? optionalIn(f, "speed", 0.1, 10) : optionalIn(f, "speed", 1, 100);
+      break;
+    case ActionKind::PolygonClick:
+      a.point = f["at"].point();
+      break;
+    case ActionKind::Show:
+      for (const auto& item : f.value().items()) {
+        if (item.key() == "action") continue;
+        const auto it = shownNames().find(item.key());
+        if (it == shownNames().end())
+          f[item.key()].fail("unknown (expected polytopes, paths, footsteps, predictions, hud, chart or plots)");
+        a.shown.emplace_back(it->second, f[item.key()].boolean());
+      }
+      if (a.shown.empty()) f.fail("show: expected at least one of polytopes, paths, footsteps, predictions, hud, "
+                                  "chart, plots (true or false)");
+      break;
     case ActionKind::Camera:
       a.camera = f["preset"].string();
       if (a.camera != "top" && a.camera != "follow") f["preset"].fail("expected top or follow");
@@ -188,6 +235,8 @@ Action parseAction(const JsonField& f) {
     case ActionKind::Save:
     case ActionKind::Undo:
     case ActionKind::Redo:
+    case ActionKind::PolygonFinish:
+    case ActionKind::PolygonCancel:
       break;
   }
   return a;

@@ -3,6 +3,7 @@
 // drive the GUI under Xvfb. Reference: docs/gui.md. Reading checks every action's fields; errors are InputErrors
 // naming the file, the action (`actions[3]`, `actions[3].center`) and the problem.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/geometry/vec2.h"
@@ -13,8 +14,12 @@ enum class ActionKind {
   Open, Save, SaveAs, AddObstacle, MoveObstacle, DeleteObstacle, DuplicateObstacle, SetStart, SetGoal,
   SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot, DragVertex, RotateObstacle,
   AddMoving, DeleteMoving, SetMovingLoop, SetMovingSpeed, SetMovingTimes, SetMovingSemiAxes, AddMovingPoint,
-  MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent, SavePlan
+  MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent, SavePlan, PolygonClick, PolygonFinish, PolygonCancel,
+  Play, PlayCorridor, Show
 };
+
+/// What `show` switches on or off: the View panel's overlays and the run's plot window.
+enum class Shown { Polytopes, Paths, Footsteps, Predictions, Hud, Chart, Plots };
 
 /// One action; which fields matter depends on the kind (docs/gui.md).
 struct Action {
@@ -23,9 +28,10 @@ struct Action {
   std::string path;          ///< open, save_as, screenshot, save_plan
   std::string shape;         ///< add_obstacle: "rectangle" | "polygon" | "vertices"
   std::string camera;        ///< camera: "top" | "follow"
-  Vec2 point{0, 0};          ///< center (add_obstacle), point (set_start/goal), delta / offset, workspace min
+  Vec2 point{0, 0};          ///< center (add_obstacle), point (set_start/goal), delta / offset, workspace min, at
   Vec2 point2{0, 0};         ///< size (rectangle), workspace max
-  double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run), rotation
+  double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run, play, play_corridor), rotation
+  double rate = 0;           ///< play: speed (run s per s), play_corridor: events per s; 0: the panel's
   double rotation = 0;       ///< polygon: rad
   int index = 0;             ///< obstacle index (static or moving), open_recent: list index
   int count = 1;             ///< sides (polygon), n (step), vertex (drag_vertex), point (moving path point)
@@ -33,6 +39,7 @@ struct Action {
   std::vector<double> times; ///< set_moving_times
   unsigned seed = 1;         ///< build_corridor: RRT* seed
   std::vector<Vec2> vertices;  ///< add_obstacle with shape "vertices"; add_moving: path points
+  std::vector<std::pair<Shown, bool>> shown;  ///< show: what, and whether it is shown
 };
 
 /// Reads and checks a script file; throws InputError (file, `actions[i]...`, problem).
