@@ -93,7 +93,7 @@ Runner addBenchPush(CLI::App& cmd) {
       for (const auto& p : schedules[k]) pushes_applied += p.t < r.time;
       trials.push_back({{"trial", k}, {"outcome", control::toString(r.outcome)}, {"reason", r.reason},
                         {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
-                        {"max_tracking_error", r.metrics.max_error}, {"capture_steps", r.capture_steps}});
+                        {"max_tracking_error", r.metrics.max_error}, {"safest_steps", r.safest_steps}, {"capture_steps", r.capture_steps}});
       std::vector<Vec2> p;
       for (size_t i = 0; i < r.trace.com.size(); i += 20) p.push_back(Vec2(r.trace.com[i].x(), r.trace.com[i].y()));
       paths.push_back(std::move(p));

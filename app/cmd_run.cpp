@@ -1,7 +1,7 @@
-// stride run SCENE.json [--robot lip|digit | --plan plan.json] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow]
+// stride run SCENE.json [--robot digit|lip | --plan plan.json] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow]
 //                       [--png-at T --png out.png] [-o report.json] [--plots PREFIX] [--corridor-method iris|liu]
-// The closed loop of `stride plan` with the LIP as the robot, or Digit in MuJoCo walking the same corridor
-// (run_digit.h), rendered headless and encoded to H.264 MP4.
+// Digit in MuJoCo walking the safe corridor (run_digit.h; the default), or the closed loop of `stride plan` with the
+// LIP as the robot (--robot lip; --plan replays a saved LIP plan), rendered headless and encoded to H.264 MP4.
 #include <chrono>
 #include <cstdio>
 
@@ -23,7 +23,7 @@ namespace stride::app {
 
 Runner addRun(CLI::App& cmd) {
   struct Args {
-    std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot = "lip";
+    std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot;
     std::string report, plots, model, corridor_method = "iris", plan;
     int fps = 30;
     double png_at = -1, safety_margin = control::CorridorRunOptions{}.safety_margin;
@@ -41,7 +41,8 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--png", args->png, "... to this PNG");
   cmd.add_option("--seed", args->seed, "RRT* random seed");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
-  cmd.add_option("--robot", args->robot, "lip (the LIP plan, default) | digit (Digit in MuJoCo, OSC-QP)");
+  cmd.add_option("--robot", args->robot,
+                 "digit (Digit in MuJoCo, OSC-QP; the default) | lip (the LIP plan; the default with --plan)");
   cmd.add_option("-o,--report", args->report, "digit: report JSON (sc-run-report/1)");
   cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv");
   cmd.add_option("--model", args->model, "digit: the Digit MJCF (default assets/digit/digit.xml)");
@@ -57,11 +58,14 @@ Runner addRun(CLI::App& cmd) {
     view.chart = true;  // tracking-error strip chart
     SequentialMpcOptions opt;
     opt.solver = parseSolverOption(args->solver);
-    if (args->robot != "lip" && args->robot != "digit")
+    const std::string robot = !args->robot.empty() ? args->robot : args->plan.empty() ? "digit" : "lip";
+    if (robot != "lip" && robot != "digit")
       throw InputError("", "--robot", "'" + args->robot + "': expected lip or digit");
     if (args->corridor_method != "iris" && args->corridor_method != "liu")
       throw InputError("", "--corridor-method", "'" + args->corridor_method + "': expected iris or liu");
-    const bool digit = args->robot == "digit";
+    const bool digit = robot == "digit";
+    if (digit && !args->png.empty())
+      throw InputError("", "--png", "Digit runs write --video, -o and --plots; --png is for --robot lip");
     if (!digit && args->video.empty() && args->png.empty())
       throw InputError("", "--video", "nothing to write: give --video and/or --png");
     parseSafetyMarginOption(args->safety_margin);
