@@ -24,6 +24,7 @@
 #include "control/sim/corridor_run.h"
 #include "control/sim/digit_simulation.h"
 #include "planner/corridor/pipeline.h"
+#include "planner/scene/scene_io.h"
 #include "planner/core/input_error.h"
 #include "planner/lip/lip_model.h"
 #include "planner/mpc/velocity_command.h"
@@ -595,6 +596,25 @@ TEST(ControlCorridorRun, DigitReachesTheGoalOfAShortScene) {
               toString(r.outcome), r.time, r.steps, r.metrics.max_error, r.min_static_clearance, r.capture_steps);
   EXPECT_EQ(r.outcome, RunOutcome::Reached) << r.reason;
   EXPECT_GT(r.min_static_clearance, 0);
+  EXPECT_LT(r.metrics.max_error, 0.035);
+}
+
+TEST(ControlCorridorRun, DigitReachesTheGoalOfFig7) {
+  // Issue 8's scene, as `stride run scenes/fig7.json` runs it (about 90 s of wall clock at 3x real time): the goal
+  // without a fall or a collision, the tracking error within the paper's 3.5 cm. Measured 2026-12-13: reached after
+  // 250.8 s, 8.0 mm, 98 mm clearance (docs/RESULTS.md).
+  const Scene scene = loadScene(std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json");
+  const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
+  ASSERT_TRUE(cres.ok) << cres.reason;
+  CorridorRunOptions o;
+  o.mpc = digitCorridorMpcOptions();
+  const CorridorRunResult r = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
+  std::printf("[ corridor ] fig7: %s after %.1f s, %d steps, max error %.4f m, clearance %.3f m, %d safest, %d "
+              "capture steps\n", toString(r.outcome), r.time, r.steps, r.metrics.max_error, r.min_static_clearance,
+              r.safest_steps, r.capture_steps);
+  EXPECT_EQ(r.outcome, RunOutcome::Reached) << r.reason;
+  EXPECT_GT(r.min_static_clearance, 0);
+  EXPECT_GT(r.min_moving_barrier, 0);
   EXPECT_LT(r.metrics.max_error, 0.035);
 }
 

@@ -13,6 +13,7 @@
 #include <Eigen/QR>
 
 #include "planner/corridor/pipeline.h"
+#include "planner/mpc/corridor_mpc.h"
 #include "planner/mpc/crossing_obstacles.h"
 #include "planner/mpc/sequential_mpc.h"
 #include "planner/scene/scene_io.h"
@@ -372,4 +373,29 @@ TEST(Mpc, ContinuousSafetyHoldsAtTheInteriorSamples) {
   std::printf("continuous safety (S = %d): %d of %d runs reached; on 9 samples per step %ld of %ld outside the union, "
               "%ld inside an inflated moving ellipse\n",
               S, reached, runs, fine_out, fine, fine_moving);
+}
+
+TEST(Mpc, SwitchDepthDelaysMpcOfTheNextPolytopeAndIsCapped) {
+  // Two overlapping boxes: H_0 = [0, 2] x [0, 1], H_1 = [1.5, 4] x [0, 1]; w_1 (in H_0 and H_1) is (1.75, 0.5),
+  // 0.25 m deep in H_1, so the switch depth is capped at 0.125 m.
+  auto box = [](double x0, double x1) {
+    HPolytope h;
+    h.addFace(Vec2(1, 0), x1), h.addFace(Vec2(-1, 0), -x0), h.addFace(Vec2(0, 1), 1), h.addFace(Vec2(0, -1), 0);
+    return h;
+  };
+  Corridor c;
+  c.polytopes.resize(2);
+  c.polytopes[0].polytope = box(0, 2), c.polytopes[1].polytope = box(1.5, 4);
+  c.waypoints = {Vec2(1.75, 0.5), Vec2(3.5, 0.5)};
+  Scene s;
+  s.workspace = Box2{{0, 0}, {4, 1}};
+  for (double depth : {0.0, 0.1, 0.5}) {
+    SequentialMpcOptions o;
+    o.switch_depth = depth;
+    CorridorMpc mpc(s, c, o);
+    const double expected = std::min(depth, 0.125);
+    EXPECT_DOUBLE_EQ(mpc.switchDepth(0), expected);
+    EXPECT_EQ(mpc.advance(Vec2(1.5 + 0.5 * expected, 0.5)), expected > 0 ? 0 : 1) << "depth " << depth;
+    EXPECT_EQ(mpc.advance(Vec2(1.5 + expected, 0.5)), 1) << "depth " << depth;  // w_1 itself always switches
+  }
 }
