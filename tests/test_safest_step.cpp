@@ -74,3 +74,36 @@ TEST(SafestStep, NoReachableFootIsSaferOnRandomInstances) {
   EXPECT_GT(outside, 10);
   EXPECT_LT(outside, 290);
 }
+
+TEST(SafestStep, TowardSafetyMovesACaptureStepJustEnough) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> pos(-0.3, 0.3), vel(-1.5, 1.5), ang(-M_PI, M_PI), off(-0.6, 0.6);
+  const LipDiscrete lip = discretize(LipParams{});
+  const MpcParams params;
+  int moved = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const HPolytope H = randomPolytope(rng, 4 + trial % 4);
+    LipState x0;
+    x0 << pos(rng), vel(rng), pos(rng), vel(rng), ang(rng);
+    const auto safe = safestStep(x0, trial % 2 ? Foot::Left : Foot::Right, H, lip, params);
+    ASSERT_TRUE(safe);
+    const Eigen::Vector2d preferred(off(rng), off(rng)), best = safe->u.head<2>();
+    const double depth = 0.05, target = std::min(depth, safe->depth);
+    const Eigen::Vector2d u = towardSafety(x0, preferred, *safe, depth, H, lip);
+    EXPECT_GE(depthOf(x0, u, H, lip), target - 1e-9) << "trial " << trial;
+    // On the segment from the preferred foot to the safest one ...
+    const Eigen::Vector2d seg = best - preferred;
+    const double lambda = seg.norm() > 0 ? (u - preferred).dot(seg) / seg.squaredNorm() : 0;
+    EXPECT_NEAR((preferred + lambda * seg - u).norm(), 0, 1e-9);
+    EXPECT_GE(lambda, -1e-12);
+    EXPECT_LE(lambda, 1 + 1e-12);
+    // ... and no closer point of it reaches the target.
+    if (lambda > 1e-9) {
+      ++moved;
+      EXPECT_LT(depthOf(x0, preferred + (lambda - 1e-6) * seg, H, lip), target) << "trial " << trial;
+    } else {
+      EXPECT_GE(depthOf(x0, preferred, H, lip), target);
+    }
+  }
+  EXPECT_GT(moved, 20);
+}

@@ -58,6 +58,16 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
   const LipDiscrete lip = discretize(mpc_opt.lip);
   CorridorRunResult out;
 
+  // The capture step: the foot at the LIP's capture point x + xd / omega, at least capture_min_lateral to its side.
+  auto captureStep = [&](const LipState& x, Foot placed, double th) -> Eigen::Vector2d {
+    const double w = mpc_opt.lip.omega();
+    const Eigen::Vector2d fwd(std::cos(th), std::sin(th)), left(-std::sin(th), std::cos(th));
+    const Eigen::Vector2d d(x(1) / w, x(3) / w);  // capture point minus COM
+    double lat = d.dot(left);
+    const double side = placed == Foot::Left ? 1 : -1;
+    if (side * lat < options.capture_min_lateral) lat = side * options.capture_min_lateral;
+    return d.dot(fwd) * fwd + lat * left;
+  };
   // The footstep source: one MPC(i) solve from Digit's predicted x_init; the warm start shifts when a new step began.
   int last_step = -1, solved_step = -1, unsolved_run = 0;
   FootstepSource footsteps = [&](const LipState& x, Foot placed, int step, double t_init,
@@ -72,22 +82,20 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
     out.mpc_index.push_back(s.mpc_index);
     out.recovery.push_back(static_cast<int>(s.step.recovery));
     if (s.step.recovery == Recovery::Failed) {
-      if (options.safest_step_fallback) {
-        if (auto safe = safestStep(x, placed, s.instance.polytope, lip, mpc_opt.mpc)) {
-          ++out.safest_steps;
-          return Eigen::Vector3d(x(0) + safe->u(0), x(2) + safe->u(1), x(4));
-        }
+      const std::optional<SafestStep> safe =
+          options.safest_step_fallback ? safestStep(x, placed, s.instance.polytope, lip, mpc_opt.mpc) : std::nullopt;
+      if (!safe && !options.capture_step_fallback) return std::nullopt;
+      const double th = x(4);
+      Eigen::Vector2d u = captureStep(x, placed, th);
+      if (safe) {
+        ++out.safest_steps;
+        u = options.capture_step_fallback
+                ? towardSafety(x, u, *safe, options.safest_step_depth, s.instance.polytope, lip)
+                : Eigen::Vector2d(safe->u.head<2>());
+      } else {
+        ++out.capture_steps;
       }
-      if (!options.capture_step_fallback) return std::nullopt;
-      ++out.capture_steps;
-      const double w = mpc_opt.lip.omega(), th = x(4);
-      const Eigen::Vector2d fwd(std::cos(th), std::sin(th)), left(-std::sin(th), std::cos(th));
-      const Eigen::Vector2d d(x(1) / w, x(3) / w);  // capture point minus COM
-      double lat = d.dot(left);
-      const double side = placed == Foot::Left ? 1 : -1;
-      if (side * lat < options.capture_min_lateral) lat = side * options.capture_min_lateral;
-      const Eigen::Vector2d p = Eigen::Vector2d(x(0), x(2)) + d.dot(fwd) * fwd + lat * left;
-      return Eigen::Vector3d(p.x(), p.y(), th);
+      return Eigen::Vector3d(x(0) + u.x(), x(2) + u.y(), th);
     }
     solved_step = step;
     return Eigen::Vector3d(x(0) + s.step.plan(0), x(2) + s.step.plan(1), x(4) + s.step.plan(2));

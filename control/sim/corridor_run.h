@@ -33,14 +33,17 @@ struct CorridorRunOptions {
   double time_limit = 0;
   /// The run is infeasible when this many consecutive steps got no MPC solution at all.
   int infeasible_steps = 3;
-  /// When MPC(i) and its Remark 3 recovery fail, take the safest step (planner/mpc/safest_step.h: the reachable
-  /// foot that puts C x_1 and its capture point deepest inside H_i). Beyond the paper; counted in
-  /// CorridorRunResult::safest_steps.
-  bool safest_step_fallback = true;
-  /// When that fails too (or is off), place the foot at the LIP's capture point x + xd / omega (the divergent
-  /// component of motion at x_init, which brings the LIP to rest over the foot) instead of keeping the previous
-  /// target. Beyond the paper; counted in CorridorRunResult::capture_steps.
+  /// When MPC(i) and its Remark 3 recovery fail (beyond the paper), the foot goes to the LIP's capture point
+  /// x + xd / omega (the divergent component of motion at x_init, which brings the LIP to rest over the foot) if
+  /// `capture_step_fallback`, moved toward the safest step (planner/mpc/safest_step.h: the reachable foot that
+  /// puts C x_1 and its capture point deepest inside H_i) just enough that both are `safest_step_depth` inside H_i
+  /// (or as deep as the safest step gets) if `safest_step_fallback`. Counted in CorridorRunResult::safest_steps
+  /// (the safest step was used) and ::capture_steps (a plain capture step: the LP failed or is off). Off by
+  /// default: on fig7 (docs/control.md) the safest step made runs fall that the plain capture step brings home
+  /// (RRT* seed 7: fell at 130 s with it, reached without; pure safest steps also seed 3).
+  bool safest_step_fallback = false;
   bool capture_step_fallback = true;
+  double safest_step_depth = 0.0;  ///< m
   /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
   double capture_min_lateral = 0.1;
   /// m. The corridor (built by the caller on planningScene()) and the MPC's moving-obstacle barriers use the robot

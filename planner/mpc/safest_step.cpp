@@ -1,5 +1,6 @@
 #include "planner/mpc/safest_step.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/geometry/small_lp.h"
@@ -46,6 +47,25 @@ std::optional<SafestStep> safestStep(const LipState& x0, Foot placed, const HPol
   out.u << lp.z(0), lp.z(1), 0;
   out.depth = lp.z(2);
   return out;
+}
+
+double stepDepth(const LipState& x0, const Eigen::Vector2d& u, const HPolytope& H, const LipDiscrete& lip) {
+  const LipState x1 = lip.A * x0 + lip.B * LipInput(u.x(), u.y(), 0);
+  const Vec2 y(x1(0), x1(2)), xi(x1(0) + x1(1) / lip.omega, x1(2) + x1(3) / lip.omega);
+  return std::min(H.margin(y), H.margin(xi));
+}
+
+Eigen::Vector2d towardSafety(const LipState& x0, const Eigen::Vector2d& preferred, const SafestStep& safe,
+                             double depth, const HPolytope& H, const LipDiscrete& lip) {
+  const double target = std::min(depth, safe.depth);
+  const Eigen::Vector2d best = safe.u.head<2>();
+  if (stepDepth(x0, preferred, H, lip) >= target) return preferred;
+  double lo = 0, hi = 1;  // depth(lo) < target <= depth(hi)
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (stepDepth(x0, preferred + mid * (best - preferred), H, lip) >= target ? hi : lo) = mid;
+  }
+  return preferred + hi * (best - preferred);
 }
 
 }  // namespace stride

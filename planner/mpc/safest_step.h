@@ -23,4 +23,13 @@ struct SafestStep {
 std::optional<SafestStep> safestStep(const LipState& x0, Foot placed, const HPolytope& H, const LipDiscrete& lip,
                                      const MpcParams& params);
 
+/// The LP's objective for one foot offset u (world frame): min over faces of h_j(C x_1) and h_j(xi_1).
+double stepDepth(const LipState& x0, const Eigen::Vector2d& u, const HPolytope& H, const LipDiscrete& lip);
+
+/// The foot offset on the segment from `preferred` (e.g. a capture step) to the safest step's that is closest to
+/// `preferred` with stepDepth >= min(depth, safe.depth). stepDepth is concave along the segment (a minimum of affine
+/// functions), so the set of such points is an interval ending at the safest step; found by bisection.
+Eigen::Vector2d towardSafety(const LipState& x0, const Eigen::Vector2d& preferred, const SafestStep& safe,
+                             double depth, const HPolytope& H, const LipDiscrete& lip);
+
 }  // namespace stride
