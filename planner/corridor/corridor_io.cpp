@@ -17,11 +17,7 @@ namespace {
 /// bit, so a corridor written and read again is the same corridor; any other row is normalized by addFace.
 void addStoredFace(HPolytope& h, const Vec2& a, double c) {
   if (std::abs(a.norm() - 1) > 4 * std::numeric_limits<double>::epsilon()) return h.addFace(a, c);
-  const int l = h.faces();
-  h.P.conservativeResize(l + 1, 2);
-  h.b.conservativeResize(l + 1);
-  h.P.row(l) = a.transpose();
-  h.b(l) = c;
+  h.addUnitFace(a, c);
 }
 
 }  // namespace
@@ -53,11 +49,7 @@ Corridor parseCorridor(const std::string& text, const std::string& file) {
 }
 
 Corridor parseCorridor(const JsonField& root) {
-  if (!root.value().is_object()) root.fail("expected a JSON object");
-  if (!root.has("format") || root["format"].string() != kCorridorFormat) {
-    const std::string at = root.path().empty() ? "format" : root.path() + ".format";
-    throw InputError(root.file(), at, "missing or wrong format tag (expected \"sc-corridor/1\")");
-  }
+  root.requireFormat(kCorridorFormat);
   Corridor c;
   JsonField polys = root["polytopes"];
   for (size_t i = 0, n = polys.arraySize(); i < n; ++i) {

@@ -78,9 +78,7 @@ void checkEvent(const JsonField& e) {
 TraceFile parseTrace(const std::string& text, const std::string& file) {
   const nlohmann::json j = JsonField::parse(text, file);
   JsonField root(j, file, "");
-  if (!j.is_object()) root.fail("expected a JSON object at the top level");
-  if (!root.has("format") || root["format"].string() != kTraceFormat)
-    throw InputError(file, "format", "missing or wrong format tag (expected \"sc-trace/1\")");
+  root.requireFormat(kTraceFormat);
   TraceFile out;
   out.scene = root["scene"].string();
   JsonField events = root["events"];

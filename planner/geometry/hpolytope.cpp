@@ -10,11 +10,15 @@ namespace stride {
 
 void HPolytope::addFace(const Vec2& a, double c) {
   const double n = a.norm();
+  addUnitFace(a / n, c / n);
+}
+
+void HPolytope::addUnitFace(const Vec2& a, double c) {
   const int l = faces();
   P.conservativeResize(l + 1, 2);
   b.conservativeResize(l + 1);
-  P.row(l) = (a / n).transpose();
-  b(l) = c / n;
+  P.row(l) = a.transpose();
+  b(l) = c;
 }
 
 double HPolytope::margin(const Vec2& y) const {

@@ -15,6 +15,8 @@ struct HPolytope {
   int faces() const { return static_cast<int>(b.size()); }
   /// Adds the face a.y <= c (a need not be unit; it is normalized).
   void addFace(const Vec2& a, double c);
+  /// Appends the row {y : a . y <= c} as given; `a` must already be a unit normal (e.g. read back from a file).
+  void addUnitFace(const Vec2& a, double c);
   /// min_j (b_j - P_j y): positive inside, the distance to the nearest face line.
   double margin(const Vec2& y) const;
   bool contains(const Vec2& y, double tol = 0.0) const { return margin(y) >= -tol; }

@@ -115,9 +115,7 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
 PlanFile parsePlan(const std::string& text, const std::string& file) {
   nlohmann::json j = JsonField::parse(text, file);
   JsonField root(j, file, "");
-  if (!j.is_object()) root.fail("expected a JSON object at the top level");
-  if (!root.has("format") || root["format"].string() != kPlanFormat)
-    throw InputError(file, "format", "missing or wrong format tag (expected \"sc-plan/1\")");
+  root.requireFormat(kPlanFormat);
   PlanFile out;
   out.scene = root["scene"].string();
   SequentialMpcOptions& o = out.options;

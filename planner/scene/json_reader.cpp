@@ -67,6 +67,13 @@ bool JsonField::has(const std::string& key) const { return v_->is_object() && v_
 
 void JsonField::fail(const std::string& problem) const { throw InputError(file_, path_, problem); }
 
+void JsonField::requireFormat(const std::string& format) const {
+  if (!v_->is_object()) fail(path_.empty() ? "expected a JSON object at the top level" : "expected a JSON object");
+  if (!has("format") || !(*v_)["format"].is_string() || (*v_)["format"].get<std::string>() != format)
+    throw InputError(file_, path_.empty() ? "format" : path_ + ".format",
+                     "missing or wrong format tag (expected \"" + format + "\")");
+}
+
 JsonField JsonField::operator[](const std::string& key) const {
   if (!v_->is_object()) fail("expected an object, got " + typeName(*v_));
   auto it = v_->find(key);

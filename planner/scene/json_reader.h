@@ -33,6 +33,9 @@ class JsonField {
   std::string string() const;
   Vec2 point() const;               ///< [x, y], finite
   [[noreturn]] void fail(const std::string& problem) const;
+  /// The value must be an object whose "format" member is `format` (the tag of stride's file formats); errors
+  /// name "format" under this field's path.
+  void requireFormat(const std::string& format) const;
 
  private:
   const nlohmann::json* v_;
