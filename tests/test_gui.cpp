@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 
+#include "planner/mpc/moving_barrier.h"
 #include "planner/scene/scene_io.h"
 #include "render/image.h"
 #include "image_compare.h"
@@ -223,6 +224,15 @@ nlohmann::json readJson(const std::string& file) {
   return nlohmann::json::parse(in);
 }
 
+/// Two plan-file vectors (a step's x or u) equal up to the solver's tolerance: every MPC solve has a 50 ms
+/// wall-clock bound, so on a loaded machine two runs of the same plan can stop their SQP iterations ~1e-7 apart.
+bool sameSteps(const nlohmann::json& x, const nlohmann::json& y) {
+  if (x.size() != y.size()) return false;
+  for (size_t i = 0; i < x.size(); ++i)
+    if (std::abs(x[i].get<double>() - y[i].get<double>()) > 1e-5) return false;
+  return true;
+}
+
 }  // namespace
 
 // Issue 6: an edit of the static obstacles mid-run re-plans from the robot's position at the current step and the
@@ -284,9 +294,9 @@ TEST_F(Gui, StaticObstacleEditsDuringARunReplanFromTheRobotsPosition) {
   }
   EXPECT_NEAR(b["distance"].get<double>(), distance, 1e-6);
   for (int j = 0; j <= k1; ++j) {
-    EXPECT_EQ(b["steps"][j]["x"], a["steps"][j]["x"]) << "step " << j;
+    EXPECT_TRUE(sameSteps(b["steps"][j]["x"], a["steps"][j]["x"])) << "step " << j;
     if (j < k1) {
-      EXPECT_EQ(b["steps"][j]["u"], a["steps"][j]["u"]) << "step " << j;
+      EXPECT_TRUE(sameSteps(b["steps"][j]["u"], a["steps"][j]["u"])) << "step " << j;
     }
   }
   EXPECT_EQ(b["corridor"]["polytopes"], a["corridor"]["polytopes"]);
@@ -327,17 +337,122 @@ TEST_F(Gui, AnEditThatCoversTheRobotMidRunStopsTheRunAndSaysWhy) {
   EXPECT_NE(log.find("[3] run: run: t = 1.000000 s"), std::string::npos) << log;  // a new run, from the start
 }
 
-TEST_F(Gui, OtherEditsDuringARunStopIt) {
+// Edits of what the whole plan was made for stop the run, with a message; the next `run` starts a new one.
+TEST_F(Gui, RobotRadiusAndWorkspaceEditsDuringARunStopIt) {
   std::string log;
   const nlohmann::json actions = nlohmann::json::parse(R"([
     {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
     {"action": "run", "seconds": 3},
-    {"action": "set_goal", "point": [8.5, 9]},
-    {"action": "run", "seconds": 1}
+    {"action": "set_robot_radius", "radius": 0.4},
+    {"action": "run", "seconds": 1},
+    {"action": "set_workspace", "min": [0, 0], "max": [10, 11]},
+    {"action": "run", "seconds": 2}
   ])");
   ASSERT_EQ(runScript(actions, log), 0) << log;
-  EXPECT_NE(log.find("[2] set_goal: set_goal\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[2] set_robot_radius: set_robot_radius; the run stopped: the robot radius changed (a run "
+                     "re-plans for edits of the obstacles and the goal)\n"),
+            std::string::npos)
+      << log;
   EXPECT_NE(log.find("[3] run: run: t = 1.000000 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("[4] set_workspace: set_workspace; the run stopped: the workspace changed"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("[5] run: run: t = 2.000000 s"), std::string::npos) << log;
+}
+
+// Issue 6: a goal edit mid-run re-plans the rest of the run from the robot's position to the new goal; the clock
+// goes on (an edit of the goal used to stop the run).
+TEST_F(Gui, GoalEditsDuringARunReplanToTheNewGoal) {
+  const std::string plan_file = path("plan.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "build_corridor", "seed": 1},
+    {"action": "run", "seconds": 3},
+    {"action": "set_goal", "point": [8.5, 4]},
+    {"action": "run", "seconds": 2},
+    {"action": "run", "seconds": 1000},
+    {"action": "save_plan", "path": ")" + plan_file + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  EXPECT_NE(log.find("[3] set_goal: set_goal; run re-planned from ("), std::string::npos) << log;
+  EXPECT_NE(log.find(") at t = 2.80 s: corridor of "), std::string::npos) << log;
+  EXPECT_NE(log.find("[4] run: run: t = 5.000000 s"), std::string::npos) << log;
+  const nlohmann::json plan = readJson(plan_file);
+  ASSERT_EQ(plan["status"], "reached") << plan.value("reason", "");
+  ASSERT_EQ(plan["replans"].size(), 1u);
+  EXPECT_EQ(plan["replans"][0]["kind"], "rebuilt");
+  EXPECT_NEAR(plan["replans"][0]["t"].get<double>(), 8 * plan["params"]["T"].get<double>(), 1e-9);
+  const Vec2 end(plan["final_state"][0].get<double>(), plan["final_state"][2].get<double>());
+  EXPECT_LE((end - Vec2(8.5, 4)).norm(), 0.15 + 1e-9) << end.transpose();  // the goal tolerance of the new goal
+}
+
+// Issue 6: an edit of the moving obstacles mid-run continues the run from the current step with the new moving
+// obstacles on the run's clock. The obstacle added at 3 s crosses the diagonal where the run without it stands at
+// step 23; the continued run keeps every step instant from step 8 on outside its inflated ellipse (11) at k T.
+TEST_F(Gui, MovingObstacleEditsDuringARunReplanWithTheNewObstacles) {
+  const std::string ref = path("ref_plan.json"), plan_file = path("plan.json"), scene_file = path("scene.json");
+  std::string log;
+  const nlohmann::json reference = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "build_corridor", "seed": 1},
+    {"action": "run", "seconds": 1000},
+    {"action": "save_plan", "path": ")" + ref + R"("}
+  ])");
+  ASSERT_EQ(runScript(reference, log), 0) << log;
+  const nlohmann::json a = readJson(ref);
+  const double T = a["params"]["T"].get<double>();
+  const int k_cross = 23;
+  ASSERT_GT(a["steps"].size(), static_cast<size_t>(k_cross));
+  const Vec2 p = stepOutput(a["steps"][k_cross]), d(1.5, -1.5);
+  nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "build_corridor", "seed": 1},
+    {"action": "run", "seconds": 3},
+    {"action": "add_moving", "semi_axes": [0.4, 0.4]},
+    {"action": "run", "seconds": 2},
+    {"action": "run", "seconds": 1000},
+    {"action": "save_plan", "path": ")" + plan_file + R"("},
+    {"action": "save_as", "path": ")" + scene_file + R"("}
+  ])");
+  actions[3]["points"] = {{(p + d).x(), (p + d).y()}, {(p - d).x(), (p - d).y()}};
+  actions[3]["speed"] = d.norm() / (k_cross * T);  // at p at step 23
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  EXPECT_NE(log.find("[3] add_moving: add_moving; run re-planned from ("), std::string::npos) << log;
+  EXPECT_NE(log.find(") at t = 2.80 s: corridor of "), std::string::npos) << log;
+  EXPECT_NE(log.find("[4] run: run: t = 5.000000 s"), std::string::npos) << log;
+  const Scene scene = loadScene(scene_file);
+  ASSERT_EQ(scene.moving_obstacles.size(), 1u);
+  const MovingObstacle& o = scene.moving_obstacles[0];
+  EXPECT_LT(barrierValue(barrierAt(o, scene.robot_radius, k_cross * T), p), 0);  // the run without it: inside
+  const nlohmann::json b = readJson(plan_file);
+  ASSERT_NE(b["status"], "collided") << b.value("reason", "");
+  ASSERT_EQ(b["replans"].size(), 1u);
+  for (size_t j = 0; j <= 8; ++j) EXPECT_TRUE(sameSteps(b["steps"][j]["x"], a["steps"][j]["x"])) << "step " << j;
+  for (size_t j = 8; j < b["steps"].size(); ++j)
+    EXPECT_GE(barrierValue(barrierAt(o, scene.robot_radius, j * T), stepOutput(b["steps"][j])), 0) << "step " << j;
+  EXPECT_EQ(b["status"], "reached") << b.value("reason", "");
+}
+
+// Issue 6: a start edit mid-run restarts the run from the new start (t = 0), with a message saying so.
+TEST_F(Gui, AStartEditDuringARunRestartsIt) {
+  const std::string plan_file = path("plan.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "run", "seconds": 3},
+    {"action": "set_start", "point": [2, 1]},
+    {"action": "run", "seconds": 1},
+    {"action": "save_plan", "path": ")" + plan_file + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  EXPECT_NE(log.find("[2] set_start: set_start; the start moved: the run restarts from the new start at t = 0 "
+                     "(planning the LIP run ...)"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("[3] run: run: t = 1.000000 s"), std::string::npos) << log;
+  const nlohmann::json plan = readJson(plan_file);
+  EXPECT_LT((stepOutput(plan["steps"][0]) - Vec2(2, 1)).norm(), 1e-12);
+  EXPECT_FALSE(plan.contains("replans"));  // a new run, not a continued one
 }
 
 TEST_F(Gui, ScreenshotHasTheWindowSizeAndShowsPanelAndView) {
@@ -785,6 +900,211 @@ TEST_F(Gui, RunPlotsWindowShowsTheTrackingErrorAndTheSolveTimes) {
       << log;
 }
 
+// Issue 6: the Open / Save As dialog lists a folder (".." first, folders, then *.json files, by name; hidden entries
+// and other files left out), enters folders and opens or saves the picked or typed file; it is drawn as a modal over
+// the window. On Open with unsaved changes the prompt comes first: Cancel keeps them, Discard shows the dialog.
+TEST_F(Gui, FileDialogListsAFolderOpensAndSaves) {
+  const fs::path root = dir_ / "files";
+  fs::create_directories(root / "maps" / "deep");
+  fs::create_directories(root / ".hidden_folder");
+  fs::copy_file(sourcePath("scenes/empty.json"), root / "b.json");
+  fs::copy_file(sourcePath("scenes/empty.json"), root / "A.json");
+  fs::copy_file(sourcePath("scenes/empty.json"), root / ".hidden.json");
+  fs::copy_file(sourcePath("scenes/fig7.json"), root / "maps" / "c.json");
+  std::ofstream(root / "notes.txt") << "not a scene\n";
+  const std::string r = root.string(), before = path("before.png"), with = path("with.png");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "screenshot", "path": ")" + before + R"("},
+    {"action": "open_dialog", "mode": "open", "folder": ")" + r + R"("},
+    {"action": "screenshot", "path": ")" + with + R"("},
+    {"action": "dialog_pick", "name": "maps"},
+    {"action": "dialog_pick", "name": ".."},
+    {"action": "dialog_pick", "name": "maps/c.json"},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 2], "size": [0.5, 0.5]},
+    {"action": "open_dialog", "mode": "open"},
+    {"action": "confirm_discard", "discard": false},
+    {"action": "open_dialog", "mode": "open"},
+    {"action": "confirm_discard", "discard": true},
+    {"action": "dialog_pick", "name": ")" + r + R"(/b.json"},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
+    {"action": "open_dialog", "mode": "save_as"},
+    {"action": "dialog_pick", "name": "new.json"}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 800x500"), 0) << log;
+  EXPECT_NE(log.find("[1] open_dialog: open: " + r + ": .., maps/, A.json, b.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[3] dialog_pick: " + r + "/maps: .., deep/, c.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[4] dialog_pick: " + r + ": .., maps/, A.json, b.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[5] dialog_pick: opened " + r + "/maps/c.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[7] open_dialog: the scene has unsaved changes: discard them first\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[8] confirm_discard: kept the changes\n"), std::string::npos) << log;
+  // Discard shows the dialog, in the scene's folder
+  EXPECT_NE(log.find("[10] confirm_discard: open: " + r + "/maps: .., deep/, c.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[11] dialog_pick: opened " + r + "/b.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[13] open_dialog: save as: " + r + ": .., maps/, A.json, b.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[14] dialog_pick: saved " + r + "/new.json\n"), std::string::npos) << log;
+  Scene expected = loadScene(sourcePath("scenes/empty.json"));
+  expected.static_obstacles = {rect(4.5, 4.5, 5.5, 5.5)};
+  EXPECT_TRUE(loadScene((root / "new.json").string()) == expected);
+  EXPECT_TRUE(loadScene((root / "b.json").string()) == loadScene(sourcePath("scenes/empty.json")));  // untouched
+  // the modal covers the middle of the window
+  const Image a = readPng(before), b = readPng(with);
+  long diff = 0;
+  for (int y = 100; y < 400; ++y)
+    for (int x = 200; x < 600; ++x) {
+      int m = 0;
+      for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])));
+      diff += m > 24;
+    }
+  EXPECT_GT(diff, 40000) << "no dialog drawn";
+  // errors
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "dialog_pick", "name": "a.json"}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0]: dialog_pick: no file dialog open (use open_dialog first)"), std::string::npos) << log;
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([
+    {"action": "open_dialog", "mode": "open", "folder": ")" + r + R"(/nothing"},
+    {"action": "dialog_pick", "name": "missing.json"}])"), log), 2) << log;
+  EXPECT_NE(log.find("[0] open_dialog: open: " + r + "/nothing: .. (cannot list " + r + "/nothing: No such file or "
+                     "directory)"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("actions[1]: dialog_pick: " + r + "/nothing/missing.json: cannot open file"), std::string::npos)
+      << log;
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "confirm_discard", "discard": true}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0]: confirm_discard: no unsaved-changes prompt"), std::string::npos) << log;
+}
+
+namespace {
+
+/// The numbers of a Digit run's line (GuiApp::digitLine) in the output line of action `index`.
+struct DigitLine {
+  double t = -1, torso = 0, error_mm = 0, max_error_mm = 0, factor = 0;
+  int steps = -1, mpc = -1;
+  std::string rest;  ///< "; paused", "; running" or "; outcome ..."
+};
+DigitLine digitLine(const std::string& log, int index, const std::string& prefix) {
+  DigitLine d;
+  const std::string head = "[" + std::to_string(index) + "] ";
+  const size_t at = log.find(head);
+  if (at == std::string::npos) return d;
+  const size_t line = log.find(prefix, at);
+  if (line == std::string::npos) return d;
+  const char* p = log.c_str() + line + prefix.size();
+  char phase[32];
+  int n = 0;
+  if (std::sscanf(p, "t = %lf s, %d steps, MPC(%d), %31[a-z], torso at %lf m, tracking error %lf mm (max %lf mm), %lfx "
+                     "real time%n",
+                  &d.t, &d.steps, &d.mpc, phase, &d.torso, &d.error_mm, &d.max_error_mm, &d.factor, &n) == 8)
+    d.rest = std::string(p + n, log.c_str() + log.find('\n', line));
+  return d;
+}
+
+}  // namespace
+
+// Issue 6: Digit in MuJoCo walking the corridor in the GUI, on a worker thread. `run` simulates 3 s as fast as it
+// goes and pauses there (exactly: t = 3.000 s); the robot stands (torso near 1 m) and walks (steps); the plot window
+// has its tracking error (|COM - LIP reference| at 100 Hz from 0.5 s, when walking begins) and its MPC solves; a
+// second of wall time while paused leaves the clock at 3 s; `play` at 0.5x takes at least 2 s of wall time for 1 s
+// of simulated time; Step is one LIP step (T = 0.35 s); Reset restarts from the start.
+TEST_F(Gui, DigitRunWalksPausesAndPlotsItsTrackingError) {
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "robot", "robot": "digit"},
+    {"action": "run", "seconds": 3},
+    {"action": "show", "plots": true},
+    {"action": "wait", "seconds": 1},
+    {"action": "play", "seconds": 1, "speed": 0.5},
+    {"action": "step_run"},
+    {"action": "reset_run"},
+    {"action": "run", "seconds": 1}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 800x500"), 0) << log;
+  EXPECT_NE(log.find("[1] robot: robot digit, safety margin 0.000 m"), std::string::npos) << log;
+  const DigitLine at3 = digitLine(log, 2, "run (digit): ");
+  EXPECT_NEAR(at3.t, 3.0, 1e-3) << log;
+  EXPECT_EQ(at3.rest, "; paused") << log;
+  EXPECT_GE(at3.steps, 3) << log;
+  EXPECT_GT(at3.torso, 0.9) << log;  // standing (a fall is below 0.6 m)
+  EXPECT_GT(at3.max_error_mm, 0.1) << log;  // Digit tracks the LIP, not exactly
+  EXPECT_LT(at3.max_error_mm, 30) << log;
+  EXPECT_GT(at3.factor, 0.1) << log;
+  int samples = 0, solves = 0;
+  double t0 = 0, t1 = 0, max_error = 0;
+  const size_t plots = log.find("[3] show: ");
+  ASSERT_NE(plots, std::string::npos) << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + log.find("plots: tracking error: ", plots),
+                        "plots: tracking error: %d samples, t = %lf .. %lf s, max %lf m; MPC solve time: %d solves",
+                        &samples, &t0, &t1, &max_error, &solves),
+            5)
+      << log;
+  EXPECT_NEAR(samples, 250, 2) << log;  // 2.5 s of walking at 100 Hz
+  EXPECT_NEAR(t0, 0.5, 0.01) << log;
+  EXPECT_NEAR(t1, 3.0, 0.02) << log;
+  EXPECT_NEAR(1000 * max_error, at3.max_error_mm, 0.5) << log;
+  EXPECT_GT(solves, 10) << log;  // at 15 Hz during the steps
+  const DigitLine waited = digitLine(log, 4, "; the Digit run: ");
+  EXPECT_EQ(waited.t, at3.t) << log;  // paused: the worker waits
+  EXPECT_EQ(waited.steps, at3.steps) << log;
+  const DigitLine played = digitLine(log, 5, "; ");
+  EXPECT_NEAR(played.t, 4.0, 1e-3) << log;
+  EXPECT_GT(played.steps, at3.steps) << log;
+  double wall = 0;
+  ASSERT_EQ(std::sscanf(log.c_str() + log.find("[5] play: "), "[5] play: play (digit): %lf s of wall time", &wall), 1)
+      << log;
+  EXPECT_GE(wall, 1.95) << log;  // paced at 0.5x real time
+  EXPECT_NEAR(digitLine(log, 6, "step_run (digit): ").t, 4.35, 1e-3) << log;
+  const DigitLine reset = digitLine(log, 7, "reset_run (digit): ");
+  EXPECT_LT(reset.t, 0.01) << log;
+  EXPECT_EQ(reset.steps, 0) << log;
+  EXPECT_NEAR(digitLine(log, 8, "run (digit): ").t, 1.0, 1e-3) << log;
+}
+
+// A Digit run that cannot go on ends with its outcome and reason in the run's line (a moving obstacle crosses the
+// start at 2 m/s: the MPC finds no step, or the robot's disc is hit); `run` stops there, early. An edit during a
+// Digit run stops it with a message (it is not re-planned) and the next `run` starts a new one. Without the Digit
+// model the run is refused with the loader's message.
+TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditStopsIt) {
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "add_moving", "semi_axes": [0.8, 0.8], "points": [[7, 1.5], [1, 1.5]], "speed": 2},
+    {"action": "robot", "robot": "digit"},
+    {"action": "run", "seconds": 5},
+    {"action": "delete_moving", "index": 0},
+    {"action": "run", "seconds": 1},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
+    {"action": "run", "seconds": 0.5}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 640x400"), 0) << log;
+  const DigitLine ended = digitLine(log, 3, "run (digit): ");
+  EXPECT_GT(ended.t, 1.0) << log;
+  EXPECT_LT(ended.t, 4.0) << log;
+  const bool infeasible = ended.rest.find("; outcome infeasible at t = ") == 0;
+  const bool collided = ended.rest.find("; outcome collided at t = ") == 0;
+  EXPECT_TRUE(infeasible || collided) << log;
+  EXPECT_NE(ended.rest.find(infeasible ? ": no MPC(0) solution for 3 consecutive steps"
+                                       : ": the robot disc entered a moving obstacle"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("[4] delete_moving: delete_moving\n"), std::string::npos) << log;  // it had ended: no message
+  EXPECT_NEAR(digitLine(log, 5, "run (digit): ").t, 1.0, 1e-3) << log;
+  EXPECT_NE(log.find("[6] add_obstacle: add_obstacle; the Digit run stopped (an edit stops a Digit run: Start run "
+                     "again)"),
+            std::string::npos)
+      << log;
+  EXPECT_NEAR(digitLine(log, 7, "run (digit): ").t, 0.5, 1e-3) << log;  // a new run
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "robot", "robot": "digit"}, {"action": "run", "seconds": 1}])"),
+                      log, "", "XDG_CONFIG_HOME='" + path("cfg") + "' STRIDE_ASSETS='" + path("no_assets") + "'"),
+            2)
+      << log;
+  EXPECT_NE(log.find("actions[1]: run: cannot run Digit: " + path("no_assets") + "/digit/digit.xml: MuJoCo could not "
+                     "load the model"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "robot", "robot": "atlas"}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0].robot: expected lip or digit"), std::string::npos) << log;
+}
+
 namespace {
 
 /// Window goldens: at most 0.01 % of the pixels (40 of 800 x 500) may differ by more than 24/255, tighter than
@@ -898,4 +1218,24 @@ TEST_F(Gui, RunFrameMatchesGolden) {
   const std::optional<Image> ref = expectMatchesWindowGolden(shoot(20, "frame.png"), "gui_run_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_run_frame";
   EXPECT_GT(pixelsBeyond(shoot(20.35, "later.png"), *ref, "the frame a step later"), kGoldenFraction * 800 * 500);
+}
+
+// A Digit run frame: the empty map's run paused at t = 3 s by `run` (the simulation is deterministic), the follow
+// camera, HUD off (it shows measured QP times). One LIP step (0.35 s) later must fail.
+TEST_F(Gui, DigitRunFrameMatchesGolden) {
+  auto shoot = [&](double seconds, const std::string& name) {
+    const nlohmann::json actions = nlohmann::json::parse(R"([
+      {"action": "open", "path": "scenes/empty.json"},
+      {"action": "robot", "robot": "digit"},
+      {"action": "show", "hud": false},
+      {"action": "camera", "preset": "follow"},
+      {"action": "run", "seconds": )" + std::to_string(seconds) + R"(}
+    ])");
+    std::string log;
+    EXPECT_EQ(runScript(actions, log, "--size 800x500 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0) << log;
+    return readPng(path(name));
+  };
+  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_digit_frame");
+  if (!ref) GTEST_SKIP() << "golden rewritten: gui_digit_frame";
+  EXPECT_GT(pixelsBeyond(shoot(3.35, "later.png"), *ref, "the frame a step later"), kGoldenFraction * 800 * 500);
 }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 
 #include "planner/corridor/pipeline.h"
@@ -397,5 +398,50 @@ TEST(Mpc, SwitchDepthDelaysMpcOfTheNextPolytopeAndIsCapped) {
     EXPECT_DOUBLE_EQ(mpc.switchDepth(0), expected);
     EXPECT_EQ(mpc.advance(Vec2(1.5 + 0.5 * expected, 0.5)), expected > 0 ? 0 : 1) << "depth " << depth;
     EXPECT_EQ(mpc.advance(Vec2(1.5 + expected, 0.5)), 1) << "depth " << depth;  // w_1 itself always switches
+  }
+}
+
+TEST(Mpc, HeadingFrameInputWeightsMakeThePlanIndependentOfTheWorldsOrientation) {
+  // The same MPC(i) instance, and the instance rotated by alpha about the origin (state, polytope, waypoint): with
+  // W3 in the heading frame the optimal inputs are the rotated ones, u^theta unchanged; with an anisotropic W3 in
+  // the world frame, (14) as written, they are not.
+  auto instance = [](double alpha) {
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(alpha).toRotationMatrix();
+    MpcInstance inst;
+    const Vec2 p = R * Vec2(0.3, 0.1), v = R * Vec2(0.25, -0.2);
+    inst.x0 << p.x(), v.x(), p.y(), v.y(), 0.2 + alpha;
+    inst.first_foot = Foot::Right;
+    inst.polytope.addFace(R * Vec2(1, 0), 3), inst.polytope.addFace(R * Vec2(-1, 0), 1);
+    inst.polytope.addFace(R * Vec2(0, 1), 0.6), inst.polytope.addFace(R * Vec2(0, -1), 0.5);
+    inst.waypoint = R * Vec2(1.5, 0.4);
+    return inst;
+  };
+  const LipDiscrete lip = discretize(LipParams{});
+  auto solve = [&](const MpcParams& params, double alpha) {
+    const MpcProblem p(instance(alpha), lip, params);
+    SolveOptions so;
+    so.max_time_ms = 10000;  // the outcome must not depend on the machine's load
+    const SolveResult r = solveIpopt(p, p.nominalInputs(), so);
+    EXPECT_TRUE(r.ok()) << toString(r.status);
+    return r.u;
+  };
+  for (bool heading_frame : {true, false}) {
+    MpcParams params;
+    params.W3 = Eigen::Vector3d(0.1, 10, 0.1);
+    params.input_weights_in_heading_frame = heading_frame;
+    const Eigen::VectorXd u0 = solve(params, 0);
+    double worst = 0;
+    for (double alpha : {0.7, M_PI / 2, 2.5, -2.0}) {
+      const Eigen::VectorXd ua = solve(params, alpha);
+      const Eigen::Matrix2d R = Eigen::Rotation2Dd(alpha).toRotationMatrix();
+      for (int k = 0; k < params.N; ++k) {
+        worst = std::max(worst, (Vec2(ua.segment<2>(3 * k)) - R * Vec2(u0.segment<2>(3 * k))).norm());
+        worst = std::max(worst, std::abs(ua(3 * k + 2) - u0(3 * k + 2)));
+      }
+    }
+    if (heading_frame)
+      EXPECT_LT(worst, 1e-5);
+    else
+      EXPECT_GT(worst, 1e-3);  // the world-frame weights do depend on the orientation: the check can fail
   }
 }

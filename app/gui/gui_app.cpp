@@ -8,9 +8,10 @@
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
+#include "app/gui/run_edit.h"
 #include "app/gui/view_camera.h"
-#include "planner/core/input_error.h"
 #include "render/image.h"
 
 namespace stride::gui {
@@ -18,6 +19,8 @@ namespace {
 
 /// Frames drawn before a screenshot may be taken (ImGui lays its windows out over the first frames).
 constexpr int kWarmupFrames = 3;
+/// While Digit simulates, frames are drawn at most this often: the software renderer would take the worker's CPU.
+constexpr std::chrono::milliseconds kDigitFramePeriod{33};
 /// The MuJoCo offscreen buffer is unused by the window view; keep it small.
 constexpr int kOffscreenW = 320, kOffscreenH = 180;
 
@@ -49,7 +52,6 @@ GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
     doc_.open(options.scene);
     rememberFile(options.scene);
   }
-  path_field_ = doc_.path().empty() ? "scene.json" : doc_.path();
   if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (is there a display? try xvfb-run)");
   glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, 0);
@@ -94,7 +96,9 @@ int GuiApp::run() {
         break;
       }
     }
+    const auto start = std::chrono::steady_clock::now();
     frame();
+    if (digit_.active() && !digit_.settled()) std::this_thread::sleep_until(start + kDigitFramePeriod);
   }
   return 0;
 }
@@ -113,6 +117,7 @@ void GuiApp::clampSelection() {
 void GuiApp::sceneChanged() {
   stepper_.clear();
   player_.clear();
+  digit_.stop();
   mode_ = ViewMode::Edit;
   clampSelection();
 }
@@ -123,8 +128,27 @@ void GuiApp::sceneEdited(const Scene& before, const std::string& what) {
     pollPlayer();
   }
   status_ = what;
-  if (player_.midRun() && sameExceptStaticObstacles(before, doc_.scene())) replanRun();
-  else sceneChanged();
+  if (digit_.active()) {  // not re-planned: the Digit run stops
+    if (!digit_.outcome()) status_ += "; the Digit run stopped (an edit stops a Digit run: Start run again)";
+    sceneChanged();
+    return;
+  }
+  if (!player_.midRun()) return sceneChanged();
+  const RunEdit effect = runEditOf(before, doc_.scene());
+  switch (effect.effect) {
+    case RunEditEffect::Replan:
+      replanRun();
+      break;
+    case RunEditEffect::Restart:
+      sceneChanged();
+      startRun();
+      status_ = what + "; the start moved: the run restarts from the new start at t = 0 (" + status_ + ")";
+      break;
+    case RunEditEffect::Stop:
+      sceneChanged();
+      status_ = what + "; the run stopped: " + effect.what + " (a run re-plans for edits of the obstacles and the goal)";
+      break;
+  }
 }
 
 void GuiApp::replanRun() {
@@ -140,6 +164,13 @@ void GuiApp::replanRun() {
 }
 
 void GuiApp::pollPlayer() {
+  if (digit_.active()) {
+    digit_frame_ = digit_.frame();
+    if (!digit_outcome_shown_ && digit_.outcome()) {
+      status_ = "Digit run: " + digitLine();
+      digit_outcome_shown_ = true;
+    }
+  }
   player_.poll();
   if (const std::optional<ReplanEvent> e = player_.takeReplan()) {
     char at[96];
@@ -157,28 +188,6 @@ void GuiApp::pollPlayer() {
     status_ = std::string("run: ") + toString(player_.plan().status) + " after " +
               std::to_string(player_.plan().steps.size()) + " steps";
   if (!player_.error().empty() && status_.rfind("planning", 0) == 0) status_ = "run failed: " + player_.error();
-}
-
-void GuiApp::rememberFile(const std::string& path) {
-  const std::string problem = recent_.add(path);
-  if (!problem.empty()) status_ = problem;
-}
-
-bool GuiApp::openNow(const std::string& path) {
-  try {
-    doc_.open(path);
-  } catch (const InputError& e) {
-    status_ = e.what();
-    return false;
-  }
-  sceneChanged();
-  selected_ = selected_moving_ = -1;
-  preview_t_ = 0;
-  view_.orbit.reset();
-  status_ = "opened " + path;
-  path_field_ = path;
-  rememberFile(path);
-  return true;
 }
 
 void GuiApp::edit(const EditResult& result, const std::string& what) {
@@ -207,9 +216,15 @@ void GuiApp::redo() {
   sceneEdited(before, "redo");
 }
 
+Scene GuiApp::corridorScene() const {
+  return robot_ == Robot::Digit ? control::planningScene(doc_.scene(), digit_options_.safety_margin) : doc_.scene();
+}
+
 void GuiApp::buildCorridor() {
-  stepper_.build(doc_.scene(), corridor_options_);
+  stepper_.build(corridorScene(), corridor_options_);
+  built_margin_ = corridorMargin();
   player_.clear();
+  digit_.stop();
   mode_ = ViewMode::Corridor;
   status_ = stepper_.ok() ? "corridor of " + std::to_string(stepper_.corridor().size()) + " polytopes, " +
                                 std::to_string(stepper_.events()) + " trace events"
@@ -218,7 +233,8 @@ void GuiApp::buildCorridor() {
 }
 
 void GuiApp::startRun() {
-  if (!stepper_.built()) buildCorridor();
+  if (robot_ == Robot::Digit) return startDigitRun(false);
+  if (!stepper_.built() || built_margin_ != corridorMargin()) buildCorridor();
   if (!stepper_.ok()) {
     status_ = "cannot run: no corridor (" + stepper_.reason() + ")";
     return;
@@ -240,9 +256,14 @@ const Corridor* GuiApp::shownCorridor() const {
 void GuiApp::ensureModel() {
   const Corridor* corridor = shownCorridor();
   const long run_revision = corridor && corridor == &player_.corridor() ? player_.revision() : -1;
-  if (model_ && model_revision_ == doc_.revision() && model_corridor_ == corridor &&
-      model_run_revision_ == run_revision)
-    return;
+  if (!model_ || model_revision_ != doc_.revision() || model_corridor_ != corridor ||
+      model_run_revision_ != run_revision)
+    rebuildModel(corridor, run_revision);
+  const mjModel* robot = mode_ == ViewMode::Run && digit_.active() ? digit_model_->model() : nullptr;
+  if (robot != renderer_robot_) renderer_->setRobotModel(robot), renderer_robot_ = robot;
+}
+
+void GuiApp::rebuildModel(const Corridor* corridor, long run_revision) {
   renderer_.reset();
   model_.reset();
   SceneModelOptions mopt;
@@ -250,6 +271,7 @@ void GuiApp::ensureModel() {
   mopt.com_height = mpc_options_.lip.H;
   model_ = std::make_unique<SceneModel>(doc_.scene(), corridor, mopt);
   renderer_ = std::make_unique<FrameRenderer>(*model_, kOffscreenW, kOffscreenH);
+  renderer_robot_ = nullptr;
   model_revision_ = doc_.revision();
   model_corridor_ = corridor;
   model_run_revision_ = run_revision;
@@ -260,8 +282,8 @@ FrameSnapshot GuiApp::currentSnapshot() {
   const Scene& s = doc_.scene();
   if (mode_ == ViewMode::Corridor && stepper_.built()) {
     snap = stepper_.snapshot();
-  } else if (mode_ == ViewMode::Run && player_.ready()) {
-    snap = player_.snapshot();
+  } else if (mode_ == ViewMode::Run && (player_.ready() || digit_.active())) {
+    snap = digit_.active() ? digitRunSnapshot() : player_.snapshot();
     if (!show_paths_) snap.executed_path.clear();
     if (!show_footsteps_) snap.footsteps.clear();
     if (!show_predictions_) {

@@ -1,10 +1,14 @@
 #pragma once
 // `stride gui`: a GLFW window with Dear ImGui panels around the MuJoCo 3-D view. The view is drawn by the same
 // FrameRenderer and SceneModel as the headless pictures (render/view.h), into the window's framebuffer. The panels
-// edit a Document (undoable scene edits; polygons also by clicking their vertices, PolygonDraft), build the corridor
-// and step through or play back its construction (CorridorStepper), and plan and play back the LIP run (LipPlayer,
-// planned on a worker thread), with its plot window (run_plots.h). An edit of the static obstacles mid-run re-plans the rest of the run from the
-// robot's position; any other edit stops the run. A script (script.h) can drive it frame by frame.
+// open and save scenes (through the file dialog, file_dialog.h), edit a Document (undoable scene edits; polygons
+// also by clicking their vertices, PolygonDraft), build the corridor and step through or play back its construction
+// (CorridorStepper), and run the robot through it with a plot window (run_plots.h): the LIP run (LipPlayer: planned
+// on a worker thread, then played back) or the Digit run (DigitPlayer: MuJoCo on a worker thread, drawn from its
+// latest frame). An edit of the obstacles or the goal mid-run re-plans the rest of the LIP run from the robot's
+// position, a moved start restarts it, other edits (and any edit during a Digit run) stop the run (run_edit.h). A
+// script (script.h) can drive it frame by frame.
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -12,7 +16,9 @@
 #include <vector>
 
 #include "app/gui/corridor_stepper.h"
+#include "app/gui/digit_player.h"
 #include "app/gui/document.h"
+#include "app/gui/file_dialog.h"
 #include "app/gui/lip_player.h"
 #include "app/gui/polygon_draft.h"
 #include "app/gui/recent_files.h"
@@ -43,6 +49,8 @@ enum class ViewMode { Edit, Corridor, Run };
 /// What a left click in the view does (AddPolygon: a regular polygon at the click; DrawPolygon: the next vertex of
 /// a polygon, gui_polygon_tool.cpp).
 enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal, AddMoving, AddPathPoint, DrawPolygon };
+/// The robot of the run: the LIP plan played back, or Digit simulated in MuJoCo.
+enum class Robot { Lip, Digit };
 /// What a left drag in the view moves.
 enum class DragKind { None, Obstacle, Vertex, PathPoint };
 /// Grab radius (m) of vertex and path-point handles in the view.
@@ -61,7 +69,10 @@ class GuiApp {
  private:
   // gui_app.cpp: window, view, mouse
   void frame();
+  /// The scene model and renderer for the view, rebuilt when the scene or its corridor changes; the renderer draws
+  /// Digit's model in the Digit run.
   void ensureModel();
+  void rebuildModel(const Corridor* corridor, long run_revision);
   FrameSnapshot currentSnapshot();
   mjrRect viewport() const;
   void handleMouse();
@@ -74,8 +85,9 @@ class GuiApp {
   void tryEdit(const std::function<EditResult()>& make, const std::string& what);
   void undo();
   void redo();
-  /// After an edit, undo or redo (`before`: the scene before it; `what`: the status): re-plans the run if only
-  /// static obstacles changed while it is mid-run (replanRun), else stops it (sceneChanged).
+  /// After an edit, undo or redo (`before`: the scene before it; `what`: the status), mid-run (run_edit.h):
+  /// re-plans the LIP run from the robot's position for edits of the obstacles or the goal (replanRun), restarts
+  /// it from a moved start, else stops it (sceneChanged); a Digit run stops.
   void sceneEdited(const Scene& before, const std::string& what);
   /// Drops the corridor and the run, back to the edit view.
   void sceneChanged();
@@ -89,7 +101,24 @@ class GuiApp {
   /// The corridor the 3-D view includes (nullptr: none): the built one, or a re-planned run's.
   const Corridor* shownCorridor() const;
   void buildCorridor();
+  /// The scene the corridor is planned on: the Digit run's control::planningScene (robot radius + safety margin),
+  /// the document's scene for the LIP.
+  Scene corridorScene() const;
+  double corridorMargin() const { return robot_ == Robot::Digit ? digit_options_.safety_margin : 0.0; }
+  /// Starts the run of the chosen robot (building the corridor if needed); the LIP's is planned, Digit's plays.
   void startRun();
+  // gui_digit_run.cpp: the Digit run
+  /// Starts the Digit run on the corridor (built on corridorScene() if needed), playing or paused; a failure (no
+  /// corridor, the model cannot be loaded) is in the status line and no run starts.
+  void startDigitRun(bool paused);
+  /// Chooses the run's robot; another robot drops the current run.
+  void setRobot(Robot robot);
+  /// The Digit run's part of the run panel: Play / Pause, Step, Reset, speed, its outcome and numbers.
+  void digitRunPanel();
+  /// The view's frame of the Digit run: its latest frame with the robot's disc.
+  FrameSnapshot digitRunSnapshot() const;
+  /// The Digit run in one line: time, steps, MPC(i), tracking error, real-time factor, and how it ended.
+  std::string digitLine() const;
   void takeScreenshot(const std::string& path);
   // gui_polygon_tool.cpp: the click-to-place polygon tool
   /// A click of the tool at p (selects the tool): the next vertex, or on the first vertex finishPolygon(). False
@@ -107,24 +136,41 @@ class GuiApp {
   std::string draftStatus() const;
   // gui_panels.cpp: ImGui panels
   void drawPanels();
-  void filePanel();
   void editPanel();
   void corridorPanel();
   void runPanel();
   void viewPanel();
-  void confirmDiscardPopup();
   void requestOpen(const std::string& path);
   void movingPanel();
   /// The run's plot window, when shown.
   void plotWindow();
   /// What the plot window shows: the run's plots at the clock's time; nullopt without a run.
   std::optional<RunPlots> currentRunPlots() const;
+  // gui_files.cpp: the File menu and panel, the file dialog, the unsaved-changes prompt
   void menuBar();
+  void filePanel();
+  /// Save (to the scene's file; without one, as Save As) or Save As (the file dialog).
   void saveDocument(bool save_as);
   /// Puts `path` first in the recent-files list (a write failure goes to the status line).
   void rememberFile(const std::string& path);
   /// Opens `path` now (no unsaved-changes prompt); the error goes to the status line; true if opened.
   bool openNow(const std::string& path);
+  /// Saves atomically to `path` (it becomes the scene's file); the error goes to the status line; true if saved.
+  bool saveAs(const std::string& path);
+  /// The folder the file dialog starts in: the scene's file's, else the working folder.
+  std::filesystem::path dialogFolder() const;
+  /// File > Open ... / Save As ...: the file dialog on `folder` (empty: dialogFolder()). For Open with unsaved
+  /// changes the unsaved-changes prompt comes first (Discard then shows the dialog).
+  void openDialog(FileDialogMode mode, const std::filesystem::path& folder = {});
+  void showDialog(FileDialogMode mode, const std::filesystem::path& folder);
+  /// Opens or saves the file chosen in the dialog, if one was (call after drawing it); false if that failed (the
+  /// message in the status line).
+  bool dialogChosen();
+  /// True while the unsaved-changes prompt waits for an answer (to quit, open a file or show the Open dialog).
+  bool discardPending() const;
+  /// The prompt's Discard (true) or Cancel (false).
+  void answerDiscard(bool discard);
+  void confirmDiscardPopup();
   // gui_script_runner.cpp: one action per frame
   /// Runs the current action; false while it waits (a run being planned, a play under way).
   bool runAction(const Action& a);
@@ -136,6 +182,12 @@ class GuiApp {
   Document doc_;
   CorridorStepper stepper_;
   LipPlayer player_;
+  Robot robot_ = Robot::Lip;
+  std::unique_ptr<DigitModel> digit_model_;  ///< loaded at the first Digit run (before digit_: it outlives the run)
+  DigitPlayer digit_;
+  DigitFrame digit_frame_;                   ///< the worker's latest frame, copied once per frame (pollPlayer)
+  bool digit_outcome_shown_ = false;         ///< the outcome went to the status line
+  control::CorridorRunOptions digit_options_;
   ViewMode mode_ = ViewMode::Edit;
   Tool tool_ = Tool::Select;
 
@@ -145,6 +197,7 @@ class GuiApp {
   long model_revision_ = -1;
   const Corridor* model_corridor_ = nullptr;
   long model_run_revision_ = -1;  ///< LipPlayer::revision() when the model holds the player's corridor
+  const mjModel* renderer_robot_ = nullptr;  ///< the robot model the renderer draws (Digit's, in its run)
   ViewOptions view_;
   bool follow_camera_ = false;
   bool show_polytopes_ = true, show_paths_ = true, show_footsteps_ = true, show_predictions_ = true, show_hud_ = true,
@@ -174,12 +227,14 @@ class GuiApp {
   CorridorPipelineOptions corridor_options_;
   SequentialMpcOptions mpc_options_;
   CorridorTiming run_corridor_timing_;  ///< of the run's first corridor (save_plan)
+  double built_margin_ = 0;             ///< the corridorMargin() the stepper's corridor was built with
   int solver_index_ = 0;  ///< 0 fast, 1 ipopt
 
   // files
   RecentFiles recent_;
-  std::string path_field_;
+  FileDialog file_dialog_;
   std::string pending_open_;  ///< asked to open while dirty: waits for the discard prompt
+  std::optional<std::filesystem::path> pending_open_dialog_;  ///< Open asked while dirty: the dialog's folder
   bool pending_quit_ = false;
   bool open_discard_popup_ = false;
 
@@ -191,6 +246,8 @@ class GuiApp {
   std::string pending_screenshot_;  ///< a screenshot action's file, written at the end of the frame
   std::optional<double> play_left_;  ///< play / play_corridor under way: seconds of playback still to go
   int play_frames_ = 0;              ///< frames it has drawn
+  std::chrono::steady_clock::time_point play_wall0_;  ///< when it began (wall clock: Digit runs, wait)
+  std::pair<double, bool> play_speed_before_{1.0, false};  ///< the Digit run's speed and max before the action
   bool quit_ = false;
   long frames_ = 0;
   std::chrono::steady_clock::time_point last_frame_;

@@ -1,10 +1,9 @@
-// The ImGui panels of `stride gui`: file, scene editing, corridor step-through, LIP run, view; the run's plot window.
+// The ImGui panels of `stride gui`: scene editing, moving obstacles, corridor step-through, run, view; the run's plot
+// window. (The File menu and panel: gui_files.cpp.)
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include "app/gui/gui_app.h"
-#include "planner/core/input_error.h"
 
 namespace stride::gui {
 namespace {
@@ -14,95 +13,6 @@ ImVec4 statusColor(PlanStatus s) {
 }
 
 }  // namespace
-
-void GuiApp::requestOpen(const std::string& path) {
-  if (doc_.dirty()) {
-    pending_open_ = path;
-    open_discard_popup_ = true;
-    return;
-  }
-  openNow(path);
-}
-
-void GuiApp::saveDocument(bool save_as) {
-  try {
-    if (save_as || doc_.path().empty()) doc_.saveAs(path_field_);
-    else doc_.save();
-    status_ = "saved " + doc_.path();
-    rememberFile(doc_.path());
-  } catch (const std::exception& e) {
-    status_ = std::string("save failed: ") + e.what();
-  }
-}
-
-void GuiApp::menuBar() {
-  if (!ImGui::BeginMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open (path below)")) requestOpen(path_field_);
-    if (ImGui::MenuItem("Save")) saveDocument(false);
-    if (ImGui::MenuItem("Save As (path below)")) saveDocument(true);
-    ImGui::Separator();
-    if (ImGui::BeginMenu("Open Recent", !recent_.files().empty())) {
-      for (const std::string& f : recent_.files())
-        if (ImGui::MenuItem(f.c_str())) {
-          path_field_ = f;
-          requestOpen(f);
-        }
-      ImGui::Separator();
-      if (ImGui::MenuItem("Clear list")) {
-        const std::string problem = recent_.clear();
-        status_ = problem.empty() ? "recent files cleared" : problem;
-      }
-      ImGui::EndMenu();
-    }
-    ImGui::EndMenu();
-  }
-  ImGui::EndMenuBar();
-}
-
-void GuiApp::confirmDiscardPopup() {
-  if (open_discard_popup_) {
-    ImGui::OpenPopup("Unsaved changes");
-    open_discard_popup_ = false;
-  }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The scene has unsaved changes. Discard them?");
-    if (ImGui::Button("Discard")) {
-      if (pending_quit_) quit_ = true;
-      if (!pending_open_.empty()) {
-        openNow(pending_open_);
-        pending_open_.clear();
-      }
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
-      pending_quit_ = false;
-      pending_open_.clear();
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-  }
-}
-
-void GuiApp::filePanel() {
-  if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::Text("%s%s", doc_.path().empty() ? "(new scene)" : doc_.path().c_str(), doc_.dirty() ? "  *unsaved*" : "");
-  ImGui::InputText("path", &path_field_);
-  if (ImGui::Button("Open")) requestOpen(path_field_);
-  ImGui::SameLine();
-  if (ImGui::Button("Save")) saveDocument(false);
-  ImGui::SameLine();
-  if (ImGui::Button("Save As")) saveDocument(true);
-  ImGui::SameLine();
-  if (ImGui::Button("New")) {
-    if (doc_.dirty()) status_ = "save or undo the changes first (New discards nothing)";
-    else {
-      doc_ = Document();
-      sceneChanged();
-    }
-  }
-}
 
 void GuiApp::editPanel() {
   if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
@@ -254,11 +164,15 @@ void GuiApp::corridorPanel() {
 }
 
 void GuiApp::runPanel() {
-  if (!ImGui::CollapsingHeader("Run (LIP, sequential MPC)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("Run (sequential MPC)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  int robot = static_cast<int>(robot_);
+  if (ImGui::Combo("robot", &robot, "LIP (planned, played back)\0Digit (MuJoCo, OSC-QP)\0"))
+    setRobot(static_cast<Robot>(robot));
   ImGui::Combo("solver", &solver_index_, "fast\0ipopt\0");
-  if (ImGui::Button("Plan run")) startRun();
+  if (ImGui::Button(robot_ == Robot::Digit ? "Start run" : "Plan run")) startRun();
   ImGui::SameLine();
   ImGui::Checkbox("plots window", &show_plots_);
+  if (robot_ == Robot::Digit) return digitRunPanel();
   if (player_.planning()) {
     ImGui::SameLine();
     ImGui::TextUnformatted(player_.replanning() ? "re-planning ..." : "planning ...");
@@ -317,6 +231,7 @@ void GuiApp::viewPanel() {
 }
 
 std::optional<RunPlots> GuiApp::currentRunPlots() const {
+  if (digit_.active()) return runPlots(digit_frame_);
   if (!player_.ready()) return std::nullopt;
   return runPlots(player_.plan(), player_.snapshot(), player_.plan().steps.empty() ? 0 : player_.currentStep());
 }
@@ -350,6 +265,8 @@ void GuiApp::drawPanels() {
   ImGui::Separator();
   ImGui::TextWrapped("%s", status_.c_str());
   confirmDiscardPopup();
+  file_dialog_.draw();
+  dialogChosen();
   ImGui::End();
   plotWindow();
 }

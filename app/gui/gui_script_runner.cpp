@@ -2,8 +2,11 @@
 // prints one line to stdout ("[i] action: result"); a failing action throws InputError naming the script and the
 // action. An edit that re-plans the run ends when the re-plan is done (frames are drawn meanwhile), with its outcome.
 // play and play_corridor play a clock over several frames, each kScriptFrame of wall time, as the Play buttons do;
-// the wall clock is not used, so what a script shows does not depend on the machine's speed.
+// the wall clock is not used, so what a script shows does not depend on the machine's speed. The Digit run is a
+// simulation on its worker thread: its run / play / step_run / reset_run wait (drawing frames) until it pauses at
+// the target time, exactly; its play is paced by the wall clock, and wait waits wall time.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 
 #include "app/gui/gui_app.h"
@@ -84,6 +87,28 @@ bool GuiApp::runAction(const Action& a) {
     if (!player_.error().empty()) fail("planning failed: " + player_.error());
     return true;
   };
+  // run, play, step_run of the Digit run: `seconds` of simulated time (speed > 0: paced at speed x real time, 0: as
+  // fast as it goes, < 0: the panel's setting), starting the run paused if there is none; false while it simulates
+  auto digitRun = [&](double seconds, double speed) {
+    if (!play_left_) {  // the action's first frame
+      if (!digit_.active()) {
+        startDigitRun(true);
+        if (!digit_.active()) fail(status_);
+      }
+      mode_ = ViewMode::Run;
+      play_speed_before_ = {digit_.speed(), digit_.maxSpeed()};
+      if (speed >= 0) digit_.setSpeed(speed > 0 ? speed : digit_.speed(), speed == 0);
+      digit_.runFor(seconds);
+      play_left_ = seconds, play_frames_ = 0, play_wall0_ = std::chrono::steady_clock::now();
+    }
+    ++play_frames_;
+    if (!digit_.settled()) return false;
+    play_left_.reset();
+    digit_.setSpeed(play_speed_before_.first, play_speed_before_.second);
+    digit_frame_ = digit_.frame();  // the frame of the pause, exact
+    return true;
+  };
+  auto wallSince = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - play_wall0_).count(); };
   switch (a.kind) {
     case ActionKind::Open:
       try {
@@ -95,7 +120,6 @@ bool GuiApp::runAction(const Action& a) {
       selected_ = selected_moving_ = -1;
       preview_t_ = 0;
       status_ = "opened " + a.path;
-      path_field_ = a.path;
       rememberFile(a.path);
       break;
     case ActionKind::Save:
@@ -235,6 +259,15 @@ bool GuiApp::runAction(const Action& a) {
       break;
     }
     case ActionKind::Play: {
+      if (robot_ == Robot::Digit) {
+        const double speed = a.rate > 0 ? a.rate : digit_.speed();
+        if (!digitRun(a.value, speed)) return false;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "play (digit): %.2f s of wall time (%d frames at %.1fx); ", wallSince(),
+                      play_frames_, speed);
+        status_ = buf + digitLine();
+        break;
+      }
       if (!runPlanned()) return false;
       if (!play_left_) {  // the action's first frame: press Play
         if (a.rate > 0) player_.speed = a.rate;
@@ -276,10 +309,79 @@ bool GuiApp::runAction(const Action& a) {
       break;
     }
     case ActionKind::Run:
+      if (robot_ == Robot::Digit) {
+        if (!digitRun(a.value, 0)) return false;
+        status_ = "run (digit): " + digitLine();
+        break;
+      }
       if (!runPlanned()) return false;
       player_.advance(a.value);
       status_ = "run: t = " + std::to_string(player_.time()) + " s of " + std::to_string(player_.duration()) +
                 " s, status " + toString(player_.plan().status);
+      break;
+    case ActionKind::Robot:
+      setRobot(a.mode == "digit" ? Robot::Digit : Robot::Lip);
+      if (a.margin >= 0) digit_options_.safety_margin = a.margin;
+      status_ = "robot " + a.mode;
+      if (robot_ == Robot::Digit) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, ", safety margin %.3f m", digit_options_.safety_margin);
+        status_ += buf;
+      }
+      break;
+    case ActionKind::StepRun:
+      if (robot_ == Robot::Digit) {
+        if (!digitRun(a.count * digit_options_.walking.lip.T, -1)) return false;
+        status_ = "step_run (digit): " + digitLine();
+        break;
+      }
+      if (!runPlanned()) return false;
+      for (int i = 0; i < a.count; ++i) player_.step();
+      status_ = "step_run: t = " + std::to_string(player_.time()) + " s, step " + std::to_string(player_.currentStep());
+      break;
+    case ActionKind::ResetRun:
+      if (robot_ == Robot::Digit) {
+        if (!digit_.active()) fail("no Digit run to reset (use run first)");
+        if (!play_left_) {  // the action's first frame: restart, paused at the start
+          startDigitRun(true);
+          play_left_ = 0.0;
+        }
+        if (!digit_.settled()) return false;
+        play_left_.reset();
+        digit_frame_ = digit_.frame();
+        status_ = "reset_run (digit): " + digitLine();
+        break;
+      }
+      if (!player_.ready()) fail("no run to reset (use run first)");
+      player_.reset();
+      status_ = "reset_run: t = " + std::to_string(player_.time()) + " s";
+      break;
+    case ActionKind::Wait: {
+      if (!play_left_) play_left_ = a.value, play_frames_ = 0, play_wall0_ = std::chrono::steady_clock::now();
+      ++play_frames_;
+      if (wallSince() < a.value) return false;
+      play_left_.reset();
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "waited %.1f s (%d frames)", a.value, play_frames_);
+      status_ = buf;
+      if (digit_.active()) {
+        digit_frame_ = digit_.frame();
+        status_ += "; the Digit run: " + digitLine();
+      } else if (player_.ready()) status_ += "; the run at t = " + std::to_string(player_.time()) + " s";
+      break;
+    }
+    case ActionKind::OpenDialog:
+      openDialog(a.mode == "open" ? FileDialogMode::Open : FileDialogMode::SaveAs, a.path);
+      break;
+    case ActionKind::DialogPick:
+      if (!file_dialog_.isOpen()) fail("no file dialog open (use open_dialog first)");
+      file_dialog_.pick(a.path);
+      if (!dialogChosen()) fail(status_);
+      if (file_dialog_.isOpen()) status_ = file_dialog_.describe();
+      break;
+    case ActionKind::ConfirmDiscard:
+      if (!discardPending()) fail("no unsaved-changes prompt (open_dialog on a changed scene asks)");
+      answerDiscard(a.discard);
       break;
     case ActionKind::Camera:
       follow_camera_ = a.camera == "follow";

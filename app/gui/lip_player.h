@@ -1,9 +1,10 @@
 #pragma once
 // The LIP run of the GUI: plans it (runSequentialMpc) on a worker thread, so the window stays live, and plays it
 // back on a clock the UI controls (play, pause, single step, reset, speed). The UI only reads snapshots of the
-// finished plan (lipSnapshot), as MuJoCo's `simulate` separates physics from drawing. An edit of the static
-// obstacles mid-run re-plans the rest of the run on the worker (replan()): Algorithm 1 from the robot's position at
-// the current step, then runSequentialMpcFrom; the plan becomes the steps before it plus the new ones.
+// finished plan (lipSnapshot), as MuJoCo's `simulate` separates physics from drawing. An edit of the obstacles
+// (static or moving) or of the goal mid-run re-plans the rest of the run on the worker (replan()): Algorithm 1 from
+// the robot's position at the current step to the new scene's goal, then runSequentialMpcFrom on the new scene
+// (its moving obstacles on the run's clock); the plan becomes the steps before it plus the new ones.
 #include <future>
 #include <memory>
 #include <optional>
@@ -39,9 +40,10 @@ class LipPlayer {
   bool midRun() const { return ready() && t_ > 0 && t_ < duration(); }
   /// The plan's step at the clock's time (requires ready() and a plan with steps).
   int currentStep() const;
-  /// Re-plans the rest of the run for `scene` (the scene after an edit of its static obstacles) on the worker
-  /// thread: from step k = currentStep() (its state x_k, its foot, t = k T), Algorithm 1 with `corridor_options`
-  /// and start C x_k, then runSequentialMpcFrom with the run's options. When it is done, poll() makes the plan the
+  /// Re-plans the rest of the run for `scene` (the scene after an edit of its obstacles or goal; the same start,
+  /// robot radius and workspace) on the worker thread: from step k = currentStep() (its state x_k, its foot,
+  /// t = k T), Algorithm 1 with `corridor_options`, start C x_k and the scene's goal, then runSequentialMpcFrom on
+  /// `scene` (its moving obstacles at t >= k T) with the run's options. When it is done, poll() makes the plan the
   /// steps before k plus the new steps (their re-plan recorded in PlanResult::replans), the corridor the new one,
   /// and the scene `scene`; the clock keeps its time. A failed re-plan (no corridor from C x_k, e.g. it is inside
   /// an obstacle) leaves the run as it was, for the caller to stop. Requires midRun() and !planning(); returns k.

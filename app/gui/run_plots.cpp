@@ -35,6 +35,20 @@ RunPlots runPlots(const PlanResult& plan, const FrameSnapshot& frame, int step) 
   }
   for (const PlanStep& s : plan.steps) p.solve_ms.push_back(static_cast<float>(s.solve_ms));
   p.step = step;
+  p.error_note = "zero: the LIP is its own reference";
+  return p;
+}
+
+RunPlots runPlots(const DigitFrame& frame) {
+  RunPlots p;
+  p.tracking_error = frame.error;
+  if (!frame.error_t.empty()) {
+    p.t_first = frame.error_t.front();
+    p.t_last = frame.error_t.back();
+  }
+  p.solve_ms = frame.solve_ms;
+  p.step = static_cast<int>(frame.solve_ms.size()) - 1;
+  p.solve_unit = "solve";
   return p;
 }
 
@@ -42,10 +56,10 @@ std::string describe(const RunPlots& p) {
   char buf[256];
   const int worst = argMax(p.solve_ms);
   std::snprintf(buf, sizeof buf,
-                "tracking error: %zu samples, t = %.2f .. %.2f s, max %.3f m; MPC solve time: %zu steps, max %.3f ms "
-                "at step %d, step %d marked",
+                "tracking error: %zu samples, t = %.2f .. %.2f s, max %.3f m; MPC solve time: %zu %ss, max %.3f ms "
+                "at %s %d, %s %d marked",
                 p.tracking_error.size(), p.t_first, p.t_last, maxOf(p.tracking_error), p.solve_ms.size(),
-                maxOf(p.solve_ms), worst, p.step);
+                p.solve_unit.c_str(), maxOf(p.solve_ms), p.solve_unit.c_str(), worst, p.solve_unit.c_str(), p.step);
   return buf;
 }
 
@@ -74,12 +88,14 @@ void drawRunPlots(const std::optional<RunPlots>& plots, bool* open, float view_x
   std::snprintf(overlay, sizeof overlay, "now %.3f m, max %.3f m", err_now, err_max);
   ImGui::PlotLines("##tracking", p.tracking_error.data(), static_cast<int>(p.tracking_error.size()), 0, overlay, 0.0f,
                    std::max(1.2f * err_max, 0.01f), graph);
-  if (err_max == 0) ImGui::TextDisabled("zero: the LIP is its own reference");
+  if (!p.error_note.empty()) ImGui::TextDisabled("%s", p.error_note.c_str());
   const int worst = argMax(p.solve_ms);
   const float solve_max = maxOf(p.solve_ms);
-  ImGui::Text("MPC solve time per step (ms), %zu steps", p.solve_ms.size());
-  std::snprintf(overlay, sizeof overlay, "step %d: %.2f ms; max %.2f ms (step %d)", p.step,
-                p.step < static_cast<int>(p.solve_ms.size()) ? p.solve_ms[p.step] : 0.0f, solve_max, worst);
+  const char* unit = p.solve_unit.c_str();
+  ImGui::Text("MPC solve time per %s (ms), %zu %ss", unit, p.solve_ms.size(), unit);
+  std::snprintf(overlay, sizeof overlay, "%s %d: %.2f ms; max %.2f ms (%s %d)", unit, p.step,
+                p.step >= 0 && p.step < static_cast<int>(p.solve_ms.size()) ? p.solve_ms[p.step] : 0.0f, solve_max,
+                unit, worst);
   ImGui::PlotLines("##solve", p.solve_ms.data(), static_cast<int>(p.solve_ms.size()), 0, overlay, 0.0f,
                    std::max(1.1f * solve_max, 0.01f), graph);
   markIndex(p.step, static_cast<int>(p.solve_ms.size()));

@@ -342,10 +342,4 @@ int obstacleAt(const Scene& s, const Vec2& p) {
   return -1;
 }
 
-bool sameExceptStaticObstacles(const Scene& a, const Scene& b) {
-  Scene same = b;
-  same.static_obstacles = a.static_obstacles;
-  return same == a;
-}
-
 }  // namespace stride::gui

@@ -75,8 +75,6 @@ EditResult setWorkspace(const Scene& s, const Box2& workspace);
 
 /// The static obstacle containing p (the last one drawn, i.e. the highest index, if several), or -1.
 int obstacleAt(const Scene& s, const Vec2& p);
-/// True when b equals a except perhaps for its static obstacles (the edits a run re-plans for, rather than stops).
-bool sameExceptStaticObstacles(const Scene& a, const Scene& b);
 
 /// Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points.
 std::vector<Vec2> convexHull(std::vector<Vec2> points);

@@ -52,7 +52,14 @@ const std::map<std::string, ActionKind>& kinds() {
       {"polygon_cancel", ActionKind::PolygonCancel},
       {"play", ActionKind::Play},
       {"play_corridor", ActionKind::PlayCorridor},
-      {"show", ActionKind::Show}};
+      {"show", ActionKind::Show},
+      {"robot", ActionKind::Robot},
+      {"step_run", ActionKind::StepRun},
+      {"reset_run", ActionKind::ResetRun},
+      {"wait", ActionKind::Wait},
+      {"open_dialog", ActionKind::OpenDialog},
+      {"dialog_pick", ActionKind::DialogPick},
+      {"confirm_discard", ActionKind::ConfirmDiscard}};
   return k;
 }
 
@@ -232,6 +239,31 @@ Action parseAction(const JsonField& f) {
     case ActionKind::OpenRecent:
       a.index = integer(f["index"], 0, 1 << 30);
       break;
+    case ActionKind::Robot:
+      a.mode = f["robot"].string();
+      if (a.mode != "lip" && a.mode != "digit") f["robot"].fail("expected lip or digit");
+      if (f.has("safety_margin")) a.margin = optionalIn(f, "safety_margin", 0, 1);
+      break;
+    case ActionKind::StepRun:
+      a.count = f.has("n") ? integer(f["n"], 1, 1000) : 1;
+      break;
+    case ActionKind::Wait:
+      a.value = f["seconds"].number();
+      if (a.value < 0 || a.value > 60) f["seconds"].fail("expected a number in 0 .. 60");
+      break;
+    case ActionKind::OpenDialog:
+      a.mode = f["mode"].string();
+      if (a.mode != "open" && a.mode != "save_as") f["mode"].fail("expected open or save_as");
+      if (f.has("folder")) a.path = f["folder"].string();
+      break;
+    case ActionKind::DialogPick:
+      a.path = f["name"].string();
+      if (a.path.empty()) f["name"].fail("empty name");
+      break;
+    case ActionKind::ConfirmDiscard:
+      a.discard = f["discard"].boolean();
+      break;
+    case ActionKind::ResetRun:
     case ActionKind::Save:
     case ActionKind::Undo:
     case ActionKind::Redo:

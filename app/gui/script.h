@@ -15,7 +15,7 @@ enum class ActionKind {
   SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot, DragVertex, RotateObstacle,
   AddMoving, DeleteMoving, SetMovingLoop, SetMovingSpeed, SetMovingTimes, SetMovingSemiAxes, AddMovingPoint,
   MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent, SavePlan, PolygonClick, PolygonFinish, PolygonCancel,
-  Play, PlayCorridor, Show
+  Play, PlayCorridor, Show, Robot, StepRun, ResetRun, Wait, OpenDialog, DialogPick, ConfirmDiscard
 };
 
 /// What `show` switches on or off: the View panel's overlays and the run's plot window.
@@ -25,17 +25,20 @@ enum class Shown { Polytopes, Paths, Footsteps, Predictions, Hud, Chart, Plots }
 struct Action {
   ActionKind kind = ActionKind::Undo;
   std::string name;          ///< as written ("add_obstacle")
-  std::string path;          ///< open, save_as, screenshot, save_plan
+  std::string path;          ///< open, save_as, screenshot, save_plan; open_dialog: folder; dialog_pick: name
   std::string shape;         ///< add_obstacle: "rectangle" | "polygon" | "vertices"
   std::string camera;        ///< camera: "top" | "follow"
   Vec2 point{0, 0};          ///< center (add_obstacle), point (set_start/goal), delta / offset, workspace min, at
   Vec2 point2{0, 0};         ///< size (rectangle), workspace max
-  double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run, play, play_corridor), rotation
+  double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run, play, play_corridor, wait)
   double rate = 0;           ///< play: speed (run s per s), play_corridor: events per s; 0: the panel's
   double rotation = 0;       ///< polygon: rad
   int index = 0;             ///< obstacle index (static or moving), open_recent: list index
-  int count = 1;             ///< sides (polygon), n (step), vertex (drag_vertex), point (moving path point)
-  std::string mode;          ///< set_moving_loop: "once" | "repeat" | "pingpong"
+  int count = 1;             ///< sides (polygon), n (step, step_run), vertex (drag_vertex), point (moving path point)
+  std::string mode;          ///< set_moving_loop: "once" | "repeat" | "pingpong"; robot: "lip" | "digit";
+                             ///< open_dialog: "open" | "save_as"
+  bool discard = false;      ///< confirm_discard
+  double margin = -1;        ///< robot: the Digit run's safety margin (m); < 0: unchanged
   std::vector<double> times; ///< set_moving_times
   unsigned seed = 1;         ///< build_corridor: RRT* seed
   std::vector<Vec2> vertices;  ///< add_obstacle with shape "vertices"; add_moving: path points

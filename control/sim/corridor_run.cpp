@@ -15,6 +15,7 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   o.mpc.W1.tail<2>() *= 50;
   o.mpc.W2.tail<2>() *= 50;
   o.mpc.W3(1) *= 100;
+  o.mpc.input_weights_in_heading_frame = true;  // the x 100 on the lateral foot offset, whatever the heading
   o.mpc.W1(2) *= 10;  // heading
   o.mpc.W2(2) *= 10;
   o.mpc.delta_max = 0.14;

@@ -57,7 +57,9 @@ struct CorridorRunOptions {
 };
 
 /// The paper's MPC parameters adapted for Digit as measured on scenes/fig7.json (docs/control.md): velocity weights
-/// of (13)-(14) x 50, the weight of u^y in (14) x 100 (narrow steps, less lateral sway in narrow passages), the
+/// of (13)-(14) x 50, the weight of u^y in (14) x 100 (narrow steps, less lateral sway in narrow passages) in the
+/// heading frame (MpcParams::input_weights_in_heading_frame; in the world frame it weighed forward steps when
+/// Digit walked along y, and pushed runs fell more often: docs/control.md), the
 /// heading weights of (13)-(14) x 10 (with x 1 the u^y weight turned the heading away from the path), delta_max
 /// 0.14 m, the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}, and MPC(i+1) taking over only
 /// 0.1 m inside H_{i+1} (`switch_depth`).

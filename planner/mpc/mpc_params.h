@@ -37,6 +37,12 @@ struct MpcParams {
   Eigen::Matrix<double, 5, 1> W1 = (Eigen::Matrix<double, 5, 1>() << 10, 10, 1, 1, 1).finished();
   Eigen::Matrix<double, 5, 1> W2 = (Eigen::Matrix<double, 5, 1>() << 1, 1, 0.5, 0.5, 0.5).finished();
   Eigen::Vector3d W3 = Eigen::Vector3d(0.1, 0.1, 0.1);
+  /// The frame of W3's (u^x, u^y) weights. false: the world frame, as (14) is written (for the paper's isotropic
+  /// W3 the frame does not matter). true (beyond the paper): the heading frame of step k, rotated by
+  /// theta_0 + the turn toward theta_des (12) that the u^theta bounds (5) allow by step k + 1, so that an
+  /// anisotropic W3 (Digit's lateral x 100) weighs the forward and the lateral foot offset whatever the heading.
+  /// The frame does not depend on u, so (14) stays quadratic.
+  bool input_weights_in_heading_frame = false;
   /// CBF rates, 0 < gamma <= 1: (9) static faces and (10) moving obstacles. Small gamma is conservative (Remark 3);
   /// 0.3 lets the LIP approach a face to 70% of its distance per step. Our choice.
   double gamma = 0.3;

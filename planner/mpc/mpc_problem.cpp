@@ -1,7 +1,10 @@
 #include "planner/mpc/mpc_problem.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 namespace stride {
 
@@ -40,6 +43,11 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
   // (12)-(14): x_des in state order [wx, 0, wy, 0, theta_des]; S^T W S is diagonal in state order.
   LipState xdes;
   xdes << inst.waypoint.x(), 0, inst.waypoint.y(), 0, desiredHeading(inst.x0, inst.waypoint);
+  // The heading frame of step k: theta_0 + the turn toward theta_des that the u^theta bounds (5) allow by step k + 1.
+  auto headingFrame = [&](int k) {
+    const double turn = std::clamp(xdes(4) - theta0_, -(k + 1) * params.utheta_max, (k + 1) * params.utheta_max);
+    return Eigen::Rotation2Dd(theta0_ + turn).toRotationMatrix();
+  };
   auto stateWeights = [](const Eigen::Matrix<double, 5, 1>& w) {  // w is in S order [x, y, theta, xd, yd]
     Eigen::Matrix<double, 5, 1> s;
     s << w(0), w(3), w(1), w(4), w(2);
@@ -55,7 +63,15 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
     q_ += 2 * G_[k].transpose() * w.asDiagonal() * e;
     f0_ += e.dot(w.asDiagonal() * e);
   }
-  for (int k = 0; k < N_; ++k) Q_.block<3, 3>(3 * k, 3 * k) += 2 * Eigen::Matrix3d(params.W3.asDiagonal());  // (14)
+  // (14) u^T W3 u, the (u^x, u^y) block in the world frame or in the heading frame of step k.
+  for (int k = 0; k < N_; ++k) {
+    Eigen::Matrix3d W = params.W3.asDiagonal();
+    if (params.input_weights_in_heading_frame) {
+      const Eigen::Matrix2d R = headingFrame(k);
+      W.topLeftCorner<2, 2>() = R * params.W3.head<2>().asDiagonal() * R.transpose();
+    }
+    Q_.block<3, 3>(3 * k, 3 * k) += 2 * W;
+  }
 
   const HPolytope& H = inst.polytope;
   const int l = H.faces();

@@ -77,6 +77,7 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
                  {"recovery_gamma", m.recovery_gamma},
                  {"moving_inclusion_distance", m.moving_inclusion_distance},
                  {"continuous_safety_samples", m.continuous_safety_samples},
+                 {"input_weights_in_heading_frame", m.input_weights_in_heading_frame},
                  {"goal_tolerance", o.goal_tolerance}};
   j["corridor"] = corridor;
   nlohmann::ordered_json steps = nlohmann::ordered_json::array();
@@ -135,6 +136,9 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
   m.recovery_gamma = p["recovery_gamma"].number();
   m.moving_inclusion_distance = p["moving_inclusion_distance"].number();
   m.continuous_safety_samples = p["continuous_safety_samples"].integer(0, 100);
+  // Optional: plan files written before the field existed used the world frame.
+  m.input_weights_in_heading_frame =
+      p.has("input_weights_in_heading_frame") && p["input_weights_in_heading_frame"].boolean();
   validated(p, [&] { validate(m); });
   o.goal_tolerance = p["goal_tolerance"].number();
   if (!(o.goal_tolerance >= 0)) p["goal_tolerance"].fail("must be >= 0");

@@ -1,0 +1,109 @@
+#pragma once
+// The Digit run of the GUI: Digit in MuJoCo walking the safe corridor, driven by the sequential MPC
+// (control::runCorridor, the run of `stride run --robot digit`), on a worker thread, as MuJoCo's `simulate` keeps
+// physics apart from drawing. The run's observer, called after every physics step, copies a DigitFrame (what the
+// view and the plot window show) under a mutex at the display rate, and paces the simulation: while paused it
+// waits on a condition variable; unless the speed is "max" it keeps simulated time at speed x wall time. The UI
+// only reads the latest frame. runCorridor has no cancel hook: stop() makes the observer throw a private exception,
+// which the worker catches.
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "control/sim/corridor_run.h"
+#include "render/snapshot.h"
+
+namespace stride::gui {
+
+/// One frame of a Digit run, copied from the simulation by the worker.
+struct DigitFrame {
+  /// digitSnapshot (render/digit_snapshot.h): the robot's qpos, the COM path, the feet and the swing target, the
+  /// chart's last 10 s, the HUD; active_polytope is i of the running MPC(i).
+  FrameSnapshot frame;
+  double t = 0;               ///< s, simulated (the frame's time)
+  int steps = 0;              ///< touchdowns so far
+  int mpc_index = 0;          ///< i of MPC(i)
+  std::string phase;          ///< the gait phase (stand, shift, single, settle)
+  double tracking_error = 0;  ///< m, |COM - LIP reference| now
+  /// |COM - LIP reference| of every 4th control tick (100 Hz) since walking began (s, m): the plot window's series.
+  std::vector<float> error_t, error;
+  std::vector<float> solve_ms;  ///< ms, every MPC solve so far (15 Hz during each step, one at each step start)
+  /// Simulated s per wall s while not paused (the pacing's waits count: at speed 1 it is about 1).
+  double real_time_factor = 0;
+};
+
+/// How a Digit run ended (control::CorridorRunResult's outcome), or why it could not run.
+struct DigitOutcome {
+  bool failed = false;  ///< runCorridor threw (reason: its message); `outcome` is meaningless then
+  control::RunOutcome outcome = control::RunOutcome::Timeout;
+  std::string reason;
+  double time = 0;  ///< s, simulated
+  int steps = 0;
+};
+
+class DigitPlayer {
+ public:
+  ~DigitPlayer();
+  /// Starts the run of `scene` through `corridor` (planned on control::planningScene(scene,
+  /// options.safety_margin); both copied) on a worker thread, playing, or paused after its first physics step.
+  /// `model` must outlive the run. Stops any earlier run.
+  void start(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+             const control::CorridorRunOptions& options, bool paused);
+  /// Aborts the worker (wakes it if paused), joins it and forgets the run.
+  void stop();
+
+  /// A run was started and not stopped (it may have ended: outcome()).
+  bool active() const { return worker_.joinable(); }
+  /// The latest frame (a copy; empty frame before the first physics step).
+  DigitFrame frame() const;
+  /// How the run ended, once it has.
+  std::optional<DigitOutcome> outcome() const;
+  /// True when the worker waits for the UI: paused (at a runFor() target or by pause()) or ended.
+  bool settled() const;
+
+  bool playing() const;
+  void play();
+  /// Pauses at the next physics step (its frame is then copied, exact).
+  void pause();
+  /// Plays `dt` s of simulated time, then pauses (Step: dt = T; scripts): from the target of the pause it is in (a
+  /// run started paused is at 0), else from where the simulation is.
+  void runFor(double dt);
+  /// Simulated s per wall s when playing (0.1-10); `max`: as fast as the simulation goes.
+  void setSpeed(double speed, bool max);
+  double speed() const;
+  bool maxSpeed() const;
+
+ private:
+  struct Aborted {};  ///< thrown by the observer on stop(), caught by the worker
+  void work(const DigitModel& model, Scene scene, Corridor corridor, control::CorridorRunOptions options);
+  /// The run's observer: publishes frames, pauses, paces; throws Aborted on stop().
+  void observe(const control::DigitSimulation& sim, const CorridorMpc& mpc);
+  /// Appends the samples of `trace` and the solve times not in the plot series yet.
+  void extendSeries(const control::DigitTrace& trace, const std::vector<double>& mpc_ms);
+  /// The frame of `sim` now, with the plot series extended.
+  DigitFrame take(const control::DigitSimulation& sim, const CorridorMpc& mpc);
+
+  std::thread worker_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  // shared with the worker, under mutex_
+  DigitFrame latest_;
+  std::optional<DigitOutcome> outcome_;
+  bool abort_ = false, paused_ = false, waiting_ = false, reanchor_ = false;
+  std::optional<double> run_for_;   ///< s: set by runFor(), turned into pause_at_ by the worker
+  std::optional<double> pause_at_;  ///< s, simulated: pause at the first physics step at or after it
+  double speed_ = 1.0;
+  bool max_ = false;
+  // the worker's own
+  std::chrono::steady_clock::time_point anchor_wall_, last_publish_, active_since_;
+  double anchor_sim_ = 0, published_t_ = -1, previous_t_ = 0, active_wall_ = 0, active_sim_ = 0, active_sim_since_ = 0;
+  size_t next_sample_ = 0, next_solve_ = 0;
+  std::vector<float> error_t_, error_, solve_ms_;
+  std::string title_;
+};
+
+}  // namespace stride::gui

@@ -1,0 +1,169 @@
+// Files in `stride gui`: the File menu and panel, the Open / Save As dialog (file_dialog.h), the unsaved-changes
+// prompt (it comes before the Open dialog, before opening a recent file and before quitting), the recent-files list.
+#include <imgui.h>
+
+#include "app/gui/gui_app.h"
+#include "planner/core/input_error.h"
+
+namespace stride::gui {
+
+namespace fs = std::filesystem;
+
+void GuiApp::rememberFile(const std::string& path) {
+  const std::string problem = recent_.add(path);
+  if (!problem.empty()) status_ = problem;
+}
+
+bool GuiApp::openNow(const std::string& path) {
+  try {
+    doc_.open(path);
+  } catch (const InputError& e) {
+    status_ = e.what();
+    return false;
+  }
+  sceneChanged();
+  selected_ = selected_moving_ = -1;
+  preview_t_ = 0;
+  view_.orbit.reset();
+  status_ = "opened " + path;
+  rememberFile(path);
+  return true;
+}
+
+bool GuiApp::saveAs(const std::string& path) {
+  try {
+    doc_.saveAs(path);
+  } catch (const std::exception& e) {
+    status_ = std::string("save failed: ") + e.what();
+    return false;
+  }
+  status_ = "saved " + path;
+  rememberFile(path);
+  return true;
+}
+
+void GuiApp::requestOpen(const std::string& path) {
+  if (doc_.dirty()) {
+    pending_open_ = path;
+    open_discard_popup_ = true;
+    return;
+  }
+  openNow(path);
+}
+
+fs::path GuiApp::dialogFolder() const {
+  std::error_code ec;
+  return doc_.path().empty() ? fs::current_path(ec) : fs::absolute(doc_.path(), ec).parent_path();
+}
+
+void GuiApp::openDialog(FileDialogMode mode, const fs::path& folder) {
+  if (mode == FileDialogMode::Open && doc_.dirty()) {  // the prompt first; Discard then opens the dialog
+    pending_open_dialog_ = folder.empty() ? dialogFolder() : folder;
+    open_discard_popup_ = true;
+    status_ = "the scene has unsaved changes: discard them first";
+    return;
+  }
+  showDialog(mode, folder);
+}
+
+void GuiApp::showDialog(FileDialogMode mode, const fs::path& folder) {
+  const std::string name = doc_.path().empty() ? "scene.json" : fs::path(doc_.path()).filename().string();
+  file_dialog_.open(mode, folder.empty() ? dialogFolder() : folder, mode == FileDialogMode::SaveAs ? name : "");
+  status_ = std::string(mode == FileDialogMode::Open ? "open" : "save as") + ": " + file_dialog_.describe();
+}
+
+bool GuiApp::dialogChosen() {
+  const std::optional<std::string> file = file_dialog_.takeChosen();
+  if (!file) return true;
+  return file_dialog_.mode() == FileDialogMode::Open ? openNow(*file) : saveAs(*file);
+}
+
+void GuiApp::saveDocument(bool save_as) {
+  if (save_as || doc_.path().empty()) return openDialog(FileDialogMode::SaveAs);
+  try {
+    doc_.save();
+    status_ = "saved " + doc_.path();
+    rememberFile(doc_.path());
+  } catch (const std::exception& e) {
+    status_ = std::string("save failed: ") + e.what();
+  }
+}
+
+bool GuiApp::discardPending() const { return pending_quit_ || !pending_open_.empty() || pending_open_dialog_; }
+
+void GuiApp::answerDiscard(bool discard) {
+  if (!discard) {
+    pending_quit_ = false;
+    pending_open_.clear();
+    pending_open_dialog_.reset();
+    status_ = "kept the changes";
+    return;
+  }
+  if (pending_quit_) quit_ = true;
+  if (!pending_open_.empty()) {
+    openNow(pending_open_);
+    pending_open_.clear();
+  }
+  if (pending_open_dialog_) {
+    const fs::path folder = *pending_open_dialog_;
+    pending_open_dialog_.reset();
+    showDialog(FileDialogMode::Open, folder);  // the file chosen there replaces the scene without asking again
+  }
+}
+
+void GuiApp::menuBar() {
+  if (!ImGui::BeginMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open ...")) openDialog(FileDialogMode::Open);
+    if (ImGui::MenuItem("Save")) saveDocument(false);
+    if (ImGui::MenuItem("Save As ...")) saveDocument(true);
+    ImGui::Separator();
+    if (ImGui::BeginMenu("Open Recent", !recent_.files().empty())) {
+      for (const std::string& f : recent_.files())
+        if (ImGui::MenuItem(f.c_str())) requestOpen(f);
+      ImGui::Separator();
+      if (ImGui::MenuItem("Clear list")) {
+        const std::string problem = recent_.clear();
+        status_ = problem.empty() ? "recent files cleared" : problem;
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenu();
+  }
+  ImGui::EndMenuBar();
+}
+
+void GuiApp::confirmDiscardPopup() {
+  if (open_discard_popup_) {
+    ImGui::OpenPopup("Unsaved changes");
+    open_discard_popup_ = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The scene has unsaved changes. Discard them?");
+    if (ImGui::Button("Discard")) answerDiscard(true);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) answerDiscard(false);
+    if (!discardPending()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+void GuiApp::filePanel() {
+  if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::Text("%s%s", doc_.path().empty() ? "(new scene)" : doc_.path().c_str(), doc_.dirty() ? "  *unsaved*" : "");
+  if (ImGui::Button("Open ...")) openDialog(FileDialogMode::Open);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) saveDocument(false);
+  ImGui::SameLine();
+  if (ImGui::Button("Save As ...")) saveDocument(true);
+  ImGui::SameLine();
+  if (ImGui::Button("New")) {
+    if (doc_.dirty()) status_ = "save or undo the changes first (New discards nothing)";
+    else {
+      doc_ = Document();
+      sceneChanged();
+    }
+  }
+}
+
+}  // namespace stride::gui
