@@ -294,6 +294,9 @@ TEST(Mpc, DISABLED_FastSolverAgreesWithIpopt1000) { checkAgreement(1000); }
 
 TEST(Mpc, GoalReachedOnSampleMapsInsideTheCorridor) {
   SequentialMpcOptions opt;
+  // The outcome must not depend on the machine's load: under ASan on a loaded machine the 50 ms wall-clock bound of
+  // a solve was hit and two maps ended `infeasible` (time_limit).
+  opt.solve.max_time_ms = 10000;
   long between = 0, between_out = 0;
   for (const auto& f : sampleMaps()) {
     Scene s = loadScene(f);
