@@ -38,6 +38,14 @@ class Gui : public ::testing::Test {
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
+  /// Runs `actions` from the source tree in a window of `size` (WxH) and returns its screenshot `name`.
+  Image shootWindow(const nlohmann::json& actions, const std::string& size, const std::string& name) {
+    std::string log;
+    EXPECT_EQ(runScript(actions, log, "--size " + size + " --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0)
+        << log;
+    return readPng(path(name));
+  }
+
   /// Writes the script, runs `stride gui --script ... --exit EXTRA` under xvfb-run; returns the exit code and
   /// fills `out` with stdout and stderr.
   /// `env` prefixes the command (default: the recent-files list in the test's folder, never the user's); `cwd`
@@ -1168,10 +1176,7 @@ TEST_F(Gui, EditFrameMatchesGolden) {
     ])");
   };
   auto shoot = [&](double dx, double t, const std::string& name) {
-    std::string log;
-    EXPECT_EQ(runScript(script(dx, t), log, "--size 800x500 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0)
-        << log;
-    return readPng(path(name));
+    return shootWindow(script(dx, t), "800x500", name);
   };
   const std::optional<Image> ref = expectMatchesWindowGolden(shoot(0, 5, "frame.png"), "gui_edit_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_edit_frame";
@@ -1191,9 +1196,7 @@ TEST_F(Gui, CorridorFrameMatchesGolden) {
       {"action": "build_corridor", "seed": 3},
       {"action": "play_corridor", "seconds": )" + std::to_string(seconds) + R"(, "speed": 20}
     ])");
-    std::string log;
-    EXPECT_EQ(runScript(actions, log, "--size 800x900 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0) << log;
-    return readPng(path(name));
+    return shootWindow(actions, "800x900", name);
   };
   const std::optional<Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_corridor_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_corridor_frame";
@@ -1211,9 +1214,7 @@ TEST_F(Gui, RunFrameMatchesGolden) {
       {"action": "show", "hud": false},
       {"action": "play", "seconds": )" + std::to_string(seconds) + R"(, "speed": 10}
     ])");
-    std::string log;
-    EXPECT_EQ(runScript(actions, log, "--size 800x500 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0) << log;
-    return readPng(path(name));
+    return shootWindow(actions, "800x500", name);
   };
   const std::optional<Image> ref = expectMatchesWindowGolden(shoot(20, "frame.png"), "gui_run_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_run_frame";
@@ -1231,9 +1232,7 @@ TEST_F(Gui, DigitRunFrameMatchesGolden) {
       {"action": "camera", "preset": "follow"},
       {"action": "run", "seconds": )" + std::to_string(seconds) + R"(}
     ])");
-    std::string log;
-    EXPECT_EQ(runScript(actions, log, "--size 800x500 --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0) << log;
-    return readPng(path(name));
+    return shootWindow(actions, "800x500", name);
   };
   const std::optional<Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_digit_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_digit_frame";
