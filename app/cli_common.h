@@ -53,15 +53,20 @@ inline PlanFile loadPlanFor(const Scene& scene, const std::string& path) {
   return plan;
 }
 
-/// Seed path and corridor for the scene read from `scene_path`; on failure prints the reason and returns nullopt
-/// (the caller exits with code 3).
-inline std::optional<CorridorPipelineResult> corridorOrReport(const Scene& scene, const std::string& scene_path,
-                                                              unsigned seed,
-                                                              CorridorMethod method = CorridorMethod::Iris) {
+/// The options of Algorithm 1 that the commands plan with: RRT* seed `seed`, corridor method `method`.
+inline CorridorPipelineOptions corridorPipelineOptions(unsigned seed, CorridorMethod method = CorridorMethod::Iris) {
   CorridorPipelineOptions opt;
   opt.seed_path.seed = seed;
   opt.method = method;
-  auto res = buildCorridorForScene(scene, opt);
+  return opt;
+}
+
+/// Seed path and corridor for the scene read from `scene_path` (corridorPipelineOptions(seed, method)); on failure
+/// prints the reason and returns nullopt (the caller exits with code 3).
+inline std::optional<CorridorPipelineResult> corridorOrReport(const Scene& scene, const std::string& scene_path,
+                                                              unsigned seed,
+                                                              CorridorMethod method = CorridorMethod::Iris) {
+  auto res = buildCorridorForScene(scene, corridorPipelineOptions(seed, method));
   if (!res.ok) {
     std::fprintf(stderr, "%s: %s\n", scene_path.c_str(), res.reason.c_str());
     return std::nullopt;

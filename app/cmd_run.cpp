@@ -28,7 +28,7 @@ Runner addRun(CLI::App& cmd) {
     int fps = 30;
     double png_at = -1, safety_margin = control::CorridorRunOptions{}.safety_margin;
     unsigned seed = 1;
-    bool quiet = false;
+    bool quiet = false, replan = false;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
@@ -48,6 +48,8 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--model", args->model, "digit: the Digit MJCF (default assets/digit/digit.xml)");
   cmd.add_option("--safety-margin", args->safety_margin,
                  "Digit: m added to the robot radius for the corridor and the MPC (default 0)");
+  cmd.add_flag("--replan", args->replan,
+               "Digit: re-plan the corridor online when the COM leaves the current polytope (beyond the paper)");
   cmd.add_option("--corridor-method", args->corridor_method, "iris (Algorithm 1, default) | liu (Liu et al. 2017)");
   cmd.add_option("--plan", args->plan, "lip: replay this plan file (sc-plan/1, from stride plan -o), no planning");
   return [args]() {
@@ -70,6 +72,8 @@ Runner addRun(CLI::App& cmd) {
       throw InputError("", "--video", "nothing to write: give --video and/or --png");
     parseSafetyMarginOption(args->safety_margin);
     if (!args->plan.empty() && digit) throw InputError("", "--plan", "replays LIP plans: leave out --robot digit");
+    const CorridorMethod method = args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris;
+    if (args->replan && !digit) throw InputError("", "--replan", "re-plans Digit runs; LIP plans: stride plan --replan");
     std::optional<PlanFile> replay;
     std::optional<CorridorPipelineResult> cres;
     if (!args->plan.empty()) {
@@ -77,7 +81,7 @@ Runner addRun(CLI::App& cmd) {
       opt = replay->options;
     } else {
       cres = corridorOrReport(digit ? control::planningScene(scene, args->safety_margin) : scene, args->scene,
-                              args->seed, args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris);
+                              args->seed, method);
       if (!cres) return static_cast<int>(kNoResult);
     }
     const Corridor& corridor = replay ? replay->corridor : cres->corridor.corridor;
@@ -86,6 +90,7 @@ Runner addRun(CLI::App& cmd) {
       d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
       d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
       d.safety_margin = args->safety_margin;
+      d.replan = args->replan, d.pipeline = corridorPipelineOptions(args->seed, method);
       return runDigitScene(scene, corridor, d);
     }
     const auto wall0 = std::chrono::steady_clock::now();

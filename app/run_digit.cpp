@@ -13,6 +13,7 @@
 #include "control/sim/corridor_run.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
+#include "planner/mpc/plan_io.h"
 #include "render/digit_snapshot.h"
 #include "render/offscreen_context.h"
 #include "render/video_encoder.h"
@@ -25,18 +26,26 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   opt.sim.qp_rate = args.qp_rate;
   opt.sim.mpc_rate = args.mpc_rate;
   opt.safety_margin = args.safety_margin;
+  opt.mpc.replan.enabled = args.replan;
+  opt.mpc.replan.pipeline = args.pipeline;
 
   std::unique_ptr<OffscreenContext> gl;
   std::unique_ptr<SceneModel> scene_model;
   std::unique_ptr<FrameRenderer> renderer;
   std::unique_ptr<VideoEncoder> encoder;
-  if (!args.video.empty()) {
-    gl = std::make_unique<OffscreenContext>(args.width, args.height);
+  // The scene model holds the corridor's polytopes: it is rebuilt when a re-plan replaces the corridor.
+  size_t shown_replans = 0;
+  auto showCorridor = [&](const Corridor& c) {
+    renderer.reset();
     SceneModelOptions mopt;
     mopt.offscreen_width = args.width, mopt.offscreen_height = args.height;
-    scene_model = std::make_unique<SceneModel>(scene, &corridor, mopt);
+    scene_model = std::make_unique<SceneModel>(scene, &c, mopt);
     renderer = std::make_unique<FrameRenderer>(*scene_model, args.width, args.height);
     renderer->setRobotModel(model.model());
+  };
+  if (!args.video.empty()) {
+    gl = std::make_unique<OffscreenContext>(args.width, args.height);
+    showCorridor(corridor);
     VideoOptions vopt;
     vopt.fps = args.fps;
     encoder = std::make_unique<VideoEncoder>(args.video, args.width, args.height, vopt);
@@ -47,10 +56,11 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   double next_frame = 0, next_tick = 1, render_s = 0;
   const auto wall0 = std::chrono::steady_clock::now();
   const control::CorridorRunResult r =
-      control::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const CorridorMpc& mpc) {
+      control::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
         if (sim.time() >= next_tick) progress.advance(), next_tick += 1;
         if (!encoder || sim.time() < next_frame) return;
         const auto r0 = std::chrono::steady_clock::now();
+        if (mpc.events().size() != shown_replans) showCorridor(mpc.corridor()), shown_replans = mpc.events().size();
         FrameSnapshot snap = digitSnapshot(sim, scene.name);
         snap.active_polytope = mpc.index();
         OverlayDisc disc;  // the robot's safety disc around the COM
@@ -84,6 +94,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   rep["mpc_failed_solves"] = failed;
   rep["safest_steps"] = r.safest_steps;
   rep["capture_steps"] = r.capture_steps;
+  rep["replans"] = nlohmann::json(replansToJson(r.replans));
   rep["real_time_factor"] = wall > 0 ? r.time / wall : 0;
   if (!args.plots.empty()) {
     ErrorSeries e;
@@ -112,6 +123,12 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
                 r.reason.c_str(), 1000 * m.max_error, 1000 * m.rmsError(), quantile(m.mpc_ms, 0.5),
                 quantile(m.mpc_ms, 0.99), failed, r.safest_steps, r.capture_steps, quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
                 rep["real_time_factor"].get<double>());
+  if (!args.quiet && !r.replans.empty()) {
+    int failed_replans = 0;
+    for (const ReplanEvent& e : r.replans) failed_replans += e.kind == ReplanKind::Failed;
+    std::printf("%zu re-plans (%d failed); the last at t = %.1f s: %s, %s\n", r.replans.size(), failed_replans,
+                r.replans.back().t, r.replans.back().cause.c_str(), toString(r.replans.back().kind));
+  }
   return r.outcome == control::RunOutcome::Reached ? 0 : 3;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "planner/corridor/corridor.h"
+#include "planner/corridor/pipeline.h"
 #include "planner/scene/scene.h"
 #include "render/view.h"
 
@@ -16,6 +17,10 @@ struct DigitRunArgs {
   ViewOptions view;
   double qp_rate = 400, mpc_rate = 15;
   double safety_margin = 0;  ///< m, control::CorridorRunOptions::safety_margin
+  /// Online re-planning when the COM leaves H_i (--replan; ReplanOptions::enabled), with Algorithm 1's options of
+  /// the first corridor.
+  bool replan = false;
+  CorridorPipelineOptions pipeline;
   bool quiet = false;
 };
 

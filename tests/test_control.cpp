@@ -618,6 +618,51 @@ TEST(ControlCorridorRun, DigitReachesTheGoalOfFig7) {
   EXPECT_LT(r.metrics.max_error, 0.035);
 }
 
+TEST(ControlCorridorRun, AnObstacleDroppedOnTheCorridorMidRunIsWalkedAround) {
+  // Issue 6 / 8: the scene edited while Digit walks (the GUI's SceneEdits). A straight corridor from (1, 2) to
+  // (5, 2); at t = 4 s a box lands across it 1.5 m ahead. The run must re-plan from Digit's COM (one "scene changed"
+  // event, rebuilt) and reach the goal without its disc touching the box, which the outcome now checks.
+  Scene scene;
+  scene.name = "drop";
+  scene.workspace = Box2{{0, 0}, {6, 4}};
+  scene.start = Vec2(1, 2);
+  scene.goal = Vec2(5, 2);
+  const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
+  ASSERT_TRUE(cres.ok) << cres.reason;
+  Scene edited = scene;
+  ConvexPolygon box;
+  box.vertices = {Vec2(2.8, 1.7), Vec2(3.2, 1.7), Vec2(3.2, 2.3), Vec2(2.8, 2.3)};
+  edited.static_obstacles.push_back(box);
+  ASSERT_GE(containingPolytope(cres.corridor.corridor, Vec2(3.0, 2.0)), 0);  // the first corridor crosses the box
+  CorridorRunOptions o;
+  o.mpc = digitCorridorMpcOptions();
+  double now = 0;
+  bool sent = false;
+  const CorridorRunResult r = runCorridor(
+      digitModel(), scene, cres.corridor.corridor, o,
+      [&](const DigitSimulation& sim, const ReplanningMpc&) { now = sim.time(); },
+      [&]() -> std::optional<Scene> {
+        if (sent || now < 4.0) return std::nullopt;
+        sent = true;
+        return edited;
+      });
+  std::printf("[ corridor ] edited: %s after %.1f s, %d steps, clearance %.3f m, %zu re-plans\n", toString(r.outcome),
+              r.time, r.steps, r.min_static_clearance, r.replans.size());
+  ASSERT_EQ(r.replans.size(), 1u);
+  const ReplanEvent& e = r.replans[0];
+  EXPECT_EQ(e.kind, ReplanKind::Rebuilt) << e.reason;
+  EXPECT_EQ(e.cause, "scene changed");
+  EXPECT_NEAR(e.t, 4.0, 1e-3);
+  EXPECT_LT((e.from - scene.start).norm(), 1.0);  // from where Digit was, not from the start
+  EXPECT_EQ(r.outcome, RunOutcome::Reached) << r.reason;
+  EXPECT_GT(r.min_static_clearance, 0);  // includes the box
+  // The control: the box there from the start, but the first corridor kept: Digit walks into it.
+  const CorridorRunResult blind = runCorridor(digitModel(), edited, cres.corridor.corridor, o);
+  std::printf("[ corridor ] not re-planned: %s after %.1f s (%s)\n", toString(blind.outcome), blind.time,
+              blind.reason.c_str());
+  EXPECT_EQ(blind.outcome, RunOutcome::Collided);
+}
+
 TEST(ControlCorridorRun, AHardPushIsAFall) {
   // 600 N sideways for 0.2 s, about ten times the paper's pushes: the run must end as a fall, not hang or pass.
   const Scene scene = shortScene();

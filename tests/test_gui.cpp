@@ -1071,7 +1071,7 @@ TEST_F(Gui, DigitRunWalksPausesAndPlotsItsTrackingError) {
 // start at 2 m/s: the MPC finds no step, or the robot's disc is hit); `run` stops there, early. An edit during a
 // Digit run stops it with a message (it is not re-planned) and the next `run` starts a new one. Without the Digit
 // model the run is refused with the loader's message.
-TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditStopsIt) {
+TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditReplansIt) {
   const nlohmann::json actions = nlohmann::json::parse(R"([
     {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
     {"action": "add_moving", "semi_axes": [0.8, 0.8], "points": [[7, 1.5], [1, 1.5]], "speed": 2},
@@ -1079,7 +1079,7 @@ TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditStopsIt) {
     {"action": "run", "seconds": 5},
     {"action": "delete_moving", "index": 0},
     {"action": "run", "seconds": 1},
-    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [3, 3], "size": [1, 1]},
     {"action": "run", "seconds": 0.5}
   ])");
   std::string log;
@@ -1096,11 +1096,20 @@ TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditStopsIt) {
       << log;
   EXPECT_NE(log.find("[4] delete_moving: delete_moving\n"), std::string::npos) << log;  // it had ended: no message
   EXPECT_NEAR(digitLine(log, 5, "run (digit): ").t, 1.0, 1e-3) << log;
-  EXPECT_NE(log.find("[6] add_obstacle: add_obstacle; the Digit run stopped (an edit stops a Digit run: Start run "
-                     "again)"),
-            std::string::npos)
-      << log;
-  EXPECT_NEAR(digitLine(log, 7, "run (digit): ").t, 0.5, 1e-3) << log;  // a new run
+  // The box on the diagonal from (1, 1) to (9, 9), dropped on the one-polytope corridor of the empty map while the
+  // run is paused at t = 1 s: the run re-plans from Digit's COM at once (the action waits for it) and goes on.
+  const size_t replanned = log.find("[6] add_obstacle: add_obstacle; Digit run re-planned from (");
+  ASSERT_NE(replanned, std::string::npos) << log;
+  const std::string line = log.substr(replanned, log.find('\n', replanned) - replanned);
+  EXPECT_NE(line.find(") at t = 1.00 s (scene changed, "), std::string::npos) << line;
+  int polytopes = 0;
+  const size_t rebuilt = line.find("): rebuilt, corridor of ");
+  ASSERT_NE(rebuilt, std::string::npos) << line;
+  ASSERT_EQ(std::sscanf(line.c_str() + rebuilt, "): rebuilt, corridor of %d polytopes; the run continues", &polytopes), 1);
+  EXPECT_GE(polytopes, 2) << line;  // around the box
+  const DigitLine continued = digitLine(log, 7, "run (digit): ");
+  EXPECT_NEAR(continued.t, 1.5, 1e-3) << log;  // the same run, 0.5 s on
+  EXPECT_NE(continued.rest.find(", 1 re-plans; paused"), std::string::npos) << continued.rest;
   EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "robot", "robot": "digit"}, {"action": "run", "seconds": 1}])"),
                       log, "", "XDG_CONFIG_HOME='" + path("cfg") + "' STRIDE_ASSETS='" + path("no_assets") + "'"),
             2)
@@ -1223,6 +1232,21 @@ TEST_F(Gui, RunFrameMatchesGolden) {
 
 // A Digit run frame: the empty map's run paused at t = 3 s by `run` (the simulation is deterministic), the follow
 // camera, HUD off (it shows measured QP times). One LIP step (0.35 s) later must fail.
+// Issue 6: an obstacle dropped on the corridor during a (paused) Digit run; the view shows the re-planned corridor
+// around it at once, with Digit where it stood (t = 1 s).
+TEST_F(Gui, DigitRunReplanFrameMatchesGolden) {
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": "scenes/empty.json"},
+    {"action": "robot", "robot": "digit"},
+    {"action": "show", "hud": false},
+    {"action": "camera", "preset": "top"},
+    {"action": "run", "seconds": 1},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [3, 3], "size": [1, 1]}
+  ])");
+  if (!expectMatchesWindowGolden(shootWindow(actions, "800x500", "frame.png"), "gui_digit_replan"))
+    GTEST_SKIP() << "golden rewritten: gui_digit_replan";
+}
+
 TEST_F(Gui, DigitRunFrameMatchesGolden) {
   auto shoot = [&](double seconds, const std::string& name) {
     const nlohmann::json actions = nlohmann::json::parse(R"([

@@ -1,5 +1,7 @@
 #include "app/gui/digit_player.h"
 
+#include <utility>
+
 #include "render/digit_snapshot.h"
 
 namespace stride::gui {
@@ -34,7 +36,9 @@ void DigitPlayer::start(const DigitModel& model, const Scene& scene, const Corri
   last_publish_ = {};
   active_since_ = Clock::now();
   published_t_ = -1, previous_t_ = 0, active_wall_ = active_sim_ = active_sim_since_ = 0;
-  next_sample_ = next_solve_ = 0;
+  next_sample_ = next_solve_ = published_replans_ = 0;
+  edit_.reset();
+  corridor_ = std::make_shared<const Corridor>(corridor);
   error_t_.clear(), error_.clear(), solve_ms_.clear();
   title_ = scene.name.empty() ? "Digit" : scene.name + " (Digit)";
   worker_ = std::thread(&DigitPlayer::work, this, std::cref(model), scene, corridor, options);
@@ -57,8 +61,10 @@ void DigitPlayer::work(const DigitModel& model, Scene scene, Corridor corridor, 
   DigitOutcome o;
   try {
     const control::CorridorRunResult r =
-        control::runCorridor(model, scene, corridor, options,
-                             [this](const control::DigitSimulation& sim, const CorridorMpc& mpc) { observe(sim, mpc); });
+        control::runCorridor(
+            model, scene, corridor, options,
+            [this](const control::DigitSimulation& sim, const ReplanningMpc& mpc) { observe(sim, mpc); },
+            [this] { return takeEdit(); });
     o.outcome = r.outcome, o.reason = r.reason, o.time = r.time, o.steps = r.steps;
     extendSeries(r.trace, r.metrics.mpc_ms);  // the last frame may be a display period old: the series to the end
   } catch (const Aborted&) {
@@ -81,9 +87,26 @@ void DigitPlayer::extendSeries(const control::DigitTrace& trace, const std::vect
   for (; next_solve_ < mpc_ms.size(); ++next_solve_) solve_ms_.push_back(static_cast<float>(mpc_ms[next_solve_]));
 }
 
-DigitFrame DigitPlayer::take(const control::DigitSimulation& sim, const CorridorMpc& mpc) {
+std::optional<Scene> DigitPlayer::takeEdit() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::exchange(edit_, std::nullopt);
+}
+
+void DigitPlayer::edit(const Scene& scene) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    edit_ = scene;
+  }
+  wake_.notify_all();
+}
+
+DigitFrame DigitPlayer::take(const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
   extendSeries(sim.trace(), sim.metrics().mpc_ms);
+  if (mpc.events().size() != published_replans_) corridor_ = std::make_shared<const Corridor>(mpc.corridor());
+  published_replans_ = mpc.events().size();
   DigitFrame f;
+  f.corridor = corridor_;
+  f.replans = mpc.events();
   f.frame = digitSnapshot(sim, title_);
   f.frame.active_polytope = mpc.index();
   f.t = sim.time();
@@ -98,7 +121,7 @@ DigitFrame DigitPlayer::take(const control::DigitSimulation& sim, const Corridor
   return f;
 }
 
-void DigitPlayer::observe(const control::DigitSimulation& sim, const CorridorMpc& mpc) {
+void DigitPlayer::observe(const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
   const double t = sim.time();
   // Where a pause holds the simulation on its schedule: the target it paused at (runFor() then counts from there,
   // so scripts see t = 3.000 s, not 3.0005 s), else the time it paused at.
@@ -109,7 +132,8 @@ void DigitPlayer::observe(const control::DigitSimulation& sim, const CorridorMpc
     if (run_for_) pause_at_ = (waiting_ ? pause_base : previous_t_) + *run_for_, run_for_.reset();
     if (pause_at_ && t >= *pause_at_ - 1e-9) paused_ = true, pause_base = *pause_at_, pause_at_.reset();
     const Clock::time_point now = Clock::now();
-    if (t != published_t_ && (paused_ || now - last_publish_ >= kPublishPeriod)) {
+    const bool replanned = mpc.events().size() != published_replans_;
+    if ((t != published_t_ || replanned) && (paused_ || replanned || now - last_publish_ >= kPublishPeriod)) {
       lock.unlock();  // the UI reads the previous frame meanwhile
       DigitFrame f = take(sim, mpc);
       lock.lock();
@@ -118,6 +142,7 @@ void DigitPlayer::observe(const control::DigitSimulation& sim, const CorridorMpc
       continue;  // the UI may have changed something meanwhile
     }
     if (!paused_) break;
+    if (edit_ && waiting_) return;  // paused: runCorridor re-plans for the edit now and calls back (still paused)
     if (!waiting_) {  // entering the pause: the clock of the real-time factor stops
       active_wall_ += seconds(now - active_since_);
       active_sim_ += t - active_sim_since_;

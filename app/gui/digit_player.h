@@ -5,9 +5,11 @@
 // view and the plot window show) under a mutex at the display rate, and paces the simulation: while paused it
 // waits on a condition variable; unless the speed is "max" it keeps simulated time at speed x wall time. The UI
 // only reads the latest frame. runCorridor has no cancel hook: stop() makes the observer throw a private exception,
-// which the worker catches.
+// which the worker catches. Scene edits reach the run through a mailbox (edit()) that runCorridor polls; it
+// re-plans the corridor from Digit's COM and the frame carries the corridor in force.
 #include <chrono>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -34,6 +36,10 @@ struct DigitFrame {
   std::vector<float> solve_ms;  ///< ms, every MPC solve so far (15 Hz during each step, one at each step start)
   /// Simulated s per wall s while not paused (the pacing's waits count: at speed 1 it is about 1).
   double real_time_factor = 0;
+  /// The corridor in force: the run's first, then each re-plan's (the same object until the next re-plan).
+  std::shared_ptr<const Corridor> corridor;
+  /// The run's re-plans so far (edits and, with ReplanOptions::enabled, the COM leaving H_i).
+  std::vector<ReplanEvent> replans;
 };
 
 /// How a Digit run ended (control::CorridorRunResult's outcome), or why it could not run.
@@ -55,6 +61,10 @@ class DigitPlayer {
              const control::CorridorRunOptions& options, bool paused);
   /// Aborts the worker (wakes it if paused), joins it and forgets the run.
   void stop();
+  /// The scene was edited: the run re-plans from Digit's COM on `scene` (its start is ignored) before its next
+  /// physics step, or at once while paused; the frame then shows the new corridor and the ReplanEvent. An edit
+  /// not yet taken is replaced by a newer one.
+  void edit(const Scene& scene);
 
   /// A run was started and not stopped (it may have ended: outcome()).
   bool active() const { return worker_.joinable(); }
@@ -81,11 +91,13 @@ class DigitPlayer {
   struct Aborted {};  ///< thrown by the observer on stop(), caught by the worker
   void work(const DigitModel& model, Scene scene, Corridor corridor, control::CorridorRunOptions options);
   /// The run's observer: publishes frames, pauses, paces; throws Aborted on stop().
-  void observe(const control::DigitSimulation& sim, const CorridorMpc& mpc);
+  void observe(const control::DigitSimulation& sim, const ReplanningMpc& mpc);
+  /// runCorridor's SceneEdits: the pending edit, taken.
+  std::optional<Scene> takeEdit();
   /// Appends the samples of `trace` and the solve times not in the plot series yet.
   void extendSeries(const control::DigitTrace& trace, const std::vector<double>& mpc_ms);
   /// The frame of `sim` now, with the plot series extended.
-  DigitFrame take(const control::DigitSimulation& sim, const CorridorMpc& mpc);
+  DigitFrame take(const control::DigitSimulation& sim, const ReplanningMpc& mpc);
 
   std::thread worker_;
   mutable std::mutex mutex_;
@@ -93,6 +105,7 @@ class DigitPlayer {
   // shared with the worker, under mutex_
   DigitFrame latest_;
   std::optional<DigitOutcome> outcome_;
+  std::optional<Scene> edit_;  ///< posted by edit(), taken by the worker
   bool abort_ = false, paused_ = false, waiting_ = false, reanchor_ = false;
   std::optional<double> run_for_;   ///< s: set by runFor(), turned into pause_at_ by the worker
   std::optional<double> pause_at_;  ///< s, simulated: pause at the first physics step at or after it
@@ -101,7 +114,8 @@ class DigitPlayer {
   // the worker's own
   std::chrono::steady_clock::time_point anchor_wall_, last_publish_, active_since_;
   double anchor_sim_ = 0, published_t_ = -1, previous_t_ = 0, active_wall_ = 0, active_sim_ = 0, active_sim_since_ = 0;
-  size_t next_sample_ = 0, next_solve_ = 0;
+  size_t next_sample_ = 0, next_solve_ = 0, published_replans_ = 0;
+  std::shared_ptr<const Corridor> corridor_;  ///< the corridor in force, as the frames carry it
   std::vector<float> error_t_, error_, solve_ms_;
   std::string title_;
 };

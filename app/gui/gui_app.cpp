@@ -128,11 +128,7 @@ void GuiApp::sceneEdited(const Scene& before, const std::string& what) {
     pollPlayer();
   }
   status_ = what;
-  if (digit_.active()) {  // not re-planned: the Digit run stops
-    if (!digit_.outcome()) status_ += "; the Digit run stopped (an edit stops a Digit run: Start run again)";
-    sceneChanged();
-    return;
-  }
+  if (digit_.active() && !digit_.outcome()) return digitSceneEdited(before, what);
   if (!player_.midRun()) return sceneChanged();
   const RunEdit effect = runEditOf(before, doc_.scene());
   switch (effect.effect) {
@@ -165,7 +161,9 @@ void GuiApp::replanRun() {
 
 void GuiApp::pollPlayer() {
   if (digit_.active()) {
+    const size_t replans = digit_frame_.replans.size();
     digit_frame_ = digit_.frame();
+    if (digit_frame_.replans.size() > replans) digitReplanned();
     if (!digit_outcome_shown_ && digit_.outcome()) {
       status_ = "Digit run: " + digitLine();
       digit_outcome_shown_ = true;
@@ -248,6 +246,7 @@ void GuiApp::startRun() {
 
 const Corridor* GuiApp::shownCorridor() const {
   if (!show_polytopes_ || mode_ == ViewMode::Corridor) return nullptr;
+  if (mode_ == ViewMode::Run && digit_.active() && digit_frame_.corridor) return digit_frame_.corridor.get();
   if (stepper_.built()) return stepper_.ok() ? &stepper_.corridor() : nullptr;
   // a re-planned run (the stepper was cleared); none while it re-plans: the corridor in force is of the old scene
   return player_.ready() && !player_.replanning() ? &player_.corridor() : nullptr;

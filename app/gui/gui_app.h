@@ -87,7 +87,7 @@ class GuiApp {
   void redo();
   /// After an edit, undo or redo (`before`: the scene before it; `what`: the status), mid-run (run_edit.h):
   /// re-plans the LIP run from the robot's position for edits of the obstacles or the goal (replanRun), restarts
-  /// it from a moved start, else stops it (sceneChanged); a Digit run stops.
+  /// it from a moved start, else stops it (sceneChanged); a Digit run the same way (digitSceneEdited).
   void sceneEdited(const Scene& before, const std::string& what);
   /// Drops the corridor and the run, back to the edit view.
   void sceneChanged();
@@ -119,6 +119,14 @@ class GuiApp {
   FrameSnapshot digitRunSnapshot() const;
   /// The Digit run in one line: time, steps, MPC(i), tracking error, real-time factor, and how it ended.
   std::string digitLine() const;
+  /// An edit during a Digit run (run_edit.h): obstacles and the goal re-plan the run from Digit's COM
+  /// (DigitPlayer::edit; the view shows the new corridor with the worker's next frame), a moved start restarts
+  /// it, the robot radius or the workspace stop it.
+  void digitSceneEdited(const Scene& before, const std::string& what);
+  /// The latest frame brought re-plans: their outcome in the status line.
+  void digitReplanned();
+  /// An edit was sent to the Digit run and its re-plan is not in the frames yet (the run goes on).
+  bool digitReplanPending() const;
   void takeScreenshot(const std::string& path);
   // gui_polygon_tool.cpp: the click-to-place polygon tool
   /// A click of the tool at p (selects the tool): the next vertex, or on the first vertex finishPolygon(). False
@@ -187,6 +195,7 @@ class GuiApp {
   DigitPlayer digit_;
   DigitFrame digit_frame_;                   ///< the worker's latest frame, copied once per frame (pollPlayer)
   bool digit_outcome_shown_ = false;         ///< the outcome went to the status line
+  size_t digit_replans_awaited_ = 0;         ///< the frames' re-plan count that an edit's re-plan will reach
   control::CorridorRunOptions digit_options_;
   ViewMode mode_ = ViewMode::Edit;
   Tool tool_ = Tool::Select;

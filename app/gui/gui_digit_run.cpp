@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "app/gui/gui_app.h"
+#include "app/gui/run_edit.h"
 
 namespace stride::gui {
 namespace {
@@ -48,11 +49,59 @@ void GuiApp::startDigitRun(bool paused) {
   control::CorridorRunOptions options = digit_options_;
   options.mpc = control::digitCorridorMpcOptions();
   options.mpc.solver = solver_index_ == 0 ? SolverKind::Fast : SolverKind::Ipopt;
+  options.mpc.replan.pipeline = corridor_options_;  // edits re-plan with the options of the first corridor
   digit_.start(*digit_model_, doc_.scene(), stepper_.corridor(), options, paused);
   digit_frame_ = {};
+  digit_replans_awaited_ = 0;
   mode_ = ViewMode::Run;
   status_ = "Digit run: walking the corridor of " + std::to_string(stepper_.corridor().size()) +
             " polytopes (MuJoCo on a worker thread)";
+}
+
+void GuiApp::digitSceneEdited(const Scene& before, const std::string& what) {
+  const RunEdit effect = runEditOf(before, doc_.scene());
+  switch (effect.effect) {
+    case RunEditEffect::Replan: {
+      digit_.edit(doc_.scene());
+      digit_replans_awaited_ = digit_frame_.replans.size() + 1;
+      stepper_.clear();  // its corridor is of the scene before the edit; the run's frames carry the new one
+      mode_ = ViewMode::Run;
+      clampSelection();
+      replan_edit_ = what;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "; re-planning the Digit run from its COM (%.2f, %.2f) at t = %.2f s ...",
+                    digit_frame_.frame.com.x(), digit_frame_.frame.com.y(), digit_frame_.t);
+      status_ = what + buf;
+      break;
+    }
+    case RunEditEffect::Restart:
+      sceneChanged();
+      startDigitRun(false);
+      status_ = what + "; the start moved: the Digit run restarts from the new start at t = 0";
+      break;
+    case RunEditEffect::Stop:
+      sceneChanged();
+      status_ = what + "; the Digit run stopped: " + effect.what +
+                " (a run re-plans for edits of the obstacles and the goal)";
+      break;
+  }
+}
+
+bool GuiApp::digitReplanPending() const {
+  return digit_.active() && !digit_.outcome() && digit_frame_.replans.size() < digit_replans_awaited_;
+}
+
+void GuiApp::digitReplanned() {
+  const ReplanEvent& e = digit_frame_.replans.back();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " from (%.2f, %.2f) at t = %.2f s (%s, %.0f ms): ", e.from.x(), e.from.y(), e.t,
+                e.cause.c_str(), e.ms);
+  const std::string head = e.cause == "scene changed" ? replan_edit_ + "; Digit run re-planned" : "Digit run re-planned";
+  if (e.kind == ReplanKind::Failed)
+    status_ = head + buf + "failed (" + e.reason + "); the corridor in force stays";
+  else
+    status_ = head + buf + std::string(toString(e.kind)) + ", corridor of " + std::to_string(e.polytopes) +
+              " polytopes; the run continues";
 }
 
 std::string GuiApp::digitLine() const {
@@ -67,6 +116,7 @@ std::string GuiApp::digitLine() const {
                 f.t, f.steps, f.mpc_index, f.phase.c_str(), torso_z, 1000 * f.tracking_error, 1000 * max_error,
                 f.real_time_factor);
   std::string line = buf;
+  if (!f.replans.empty()) line += ", " + std::to_string(f.replans.size()) + " re-plans";
   if (const std::optional<DigitOutcome> o = digit_.outcome()) {
     std::snprintf(buf, sizeof buf, "; outcome %s at t = %.3f s after %d steps", outcomeName(*o), o->time, o->steps);
     line += buf;

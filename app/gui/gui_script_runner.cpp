@@ -60,7 +60,7 @@ bool GuiApp::runAction(const Action& a) {
     return true;
   };
   if (awaiting_replan_) {  // the action's edit re-plans the run (pollPlayer reports the outcome in status_)
-    if (player_.replanning()) return false;
+    if (player_.replanning() || digitReplanPending()) return false;
     awaiting_replan_ = false;
     return done();
   }
@@ -410,7 +410,7 @@ bool GuiApp::runAction(const Action& a) {
       break;
     }
   }
-  if (player_.replanning()) {  // an edit mid-run: end the action when its re-plan is done
+  if (player_.replanning() || digitReplanPending()) {  // an edit mid-run: end the action when its re-plan is done
     awaiting_replan_ = true;
     return false;
   }

@@ -1,5 +1,6 @@
 #include "control/sim/corridor_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -49,13 +50,14 @@ const char* toString(RunOutcome o) {
   return "?";
 }
 
-CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const Corridor& corridor,
-                              const CorridorRunOptions& options, const RunObserver& observer) {
+CorridorRunResult runCorridor(const DigitModel& model, const Scene& start_scene, const Corridor& corridor,
+                              const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits) {
   SequentialMpcOptions mpc_opt = options.mpc;
   mpc_opt.lip = options.walking.lip;
   if (!(options.safety_margin >= 0)) throw std::invalid_argument("safety_margin must be >= 0");
-  const Scene planning = planningScene(scene, options.safety_margin);
-  CorridorMpc mpc(planning, corridor, mpc_opt);
+  Scene scene = start_scene;  // what the outcome is checked against; edits replace it
+  Scene planning = planningScene(scene, options.safety_margin);
+  ReplanningMpc mpc(planning, corridor, mpc_opt, mpc_opt.replan);
   const LipDiscrete lip = discretize(mpc_opt.lip);
   CorridorRunResult out;
 
@@ -76,6 +78,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
     if (step != last_step) {
       unsolved_run = solved_step == last_step || last_step < 0 ? 0 : unsolved_run + 1;
       last_step = step;
+      mpc.check(Vec2(x(0), x(2)), t_init);  // re-plans (a new CorridorMpc, cold-started) if enabled and needed
     }
     const auto t0 = std::chrono::steady_clock::now();
     const CorridorMpc::Solve s = mpc.solve(x, placed, t_init, step != solved_step);
@@ -107,11 +110,19 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
   const double yaw0 = desiredHeading(x0, corridor.waypoints.front());
   DigitSimulation sim(model, options.walking, options.sim, footsteps, scene.start.x(), scene.start.y(), yaw0);
 
-  const double limit = runTimeLimit(corridor, options);
+  double limit = runTimeLimit(corridor, options);
   double stop_at = -1;
-  const double r = scene.robot_radius;
   const int torso = model.index().torso_body;
   while (true) {
+    if (std::optional<Scene> edited = edits ? edits() : std::nullopt) {
+      edited->start = scene.start;
+      scene = std::move(*edited);
+      planning = planningScene(scene, options.safety_margin);
+      const Vec2 com = sim.time() > 0 ? Vec2(sim.lastTick().com.x(), sim.lastTick().com.y()) : scene.start;
+      if (mpc.sceneChanged(com, sim.time()).kind != ReplanKind::Failed && options.time_limit <= 0)
+        limit = std::max(limit, sim.time() + runTimeLimit(mpc.corridor(), options));  // e.g. a goal farther away
+      if (observer) observer(sim, mpc);  // the new corridor at once, also while a viewer holds the run paused
+    }
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     for (const Push& p : options.pushes)
       if (sim.time() >= p.t && sim.time() < p.t + p.duration) f += p.force;
@@ -119,6 +130,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
     sim.step();
     const double t = sim.time();
     const Vec2 y(sim.lastTick().com.x(), sim.lastTick().com.y());
+    const double r = scene.robot_radius;
     out.min_static_clearance = std::min(out.min_static_clearance, staticClearance(scene, y));
     for (const MovingObstacle& o : scene.moving_obstacles)
       out.min_moving_barrier = std::min(out.min_moving_barrier, barrierValue(barrierAt(o, r, t), y));
@@ -159,6 +171,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
   out.steps = sim.controller().steps();
   out.metrics = sim.metrics();
   out.trace = sim.trace();
+  out.replans = mpc.events();
   return out;
 }
 

@@ -2,14 +2,18 @@
 // Digit through a scene (paper Sec. V): the sequential MPC on the safe corridor (planner/mpc/corridor_mpc.h) is
 // the footstep source of the Digit simulation; every physics step checks the outcome: the robot's disc (radius of
 // the scene, around the COM) against the true static obstacles and the moving ellipses at the current time, falls,
-// and the goal. Moving obstacles follow their known trajectories in scene time (= simulation time).
+// and the goal. Moving obstacles follow their known trajectories in scene time (= simulation time). Beyond the
+// paper, the corridor can be re-planned during the run (planner/mpc/replanning.h): when the COM leaves H_i
+// (SequentialMpcOptions::replan) and when the scene is edited (SceneEdits, the GUI).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "control/sim/digit_simulation.h"
 #include "planner/corridor/corridor.h"
 #include "planner/mpc/corridor_mpc.h"
+#include "planner/mpc/replanning.h"
 #include "planner/scene/scene.h"
 
 namespace stride::control {
@@ -25,7 +29,10 @@ struct Push {
 struct CorridorRunOptions {
   WalkingParams walking;
   DigitSimOptions sim;
-  /// The MPC: the paper's parameters with the Digit changes of digitCorridorMpcOptions().
+  /// The MPC: the paper's parameters with the Digit changes of digitCorridorMpcOptions(). Its `replan` options
+  /// also drive the Digit run: with replan.enabled, a COM more than replan.outside_tolerance outside H_i at a step
+  /// start re-plans (Remark 1 rewiring, else Algorithm 1 from there); replan.pipeline is what Algorithm 1 runs
+  /// with then and after scene edits (give the first plan's options).
   SequentialMpcOptions mpc;
   /// s after the goal is reached (stop request) during which the robot must settle without falling.
   double settle = 2.0;
@@ -83,18 +90,27 @@ struct CorridorRunResult {
   double min_moving_barrier = 1e9;    ///< smallest h of the inflated moving ellipses at the COM (< 0 inside)
   std::vector<int> mpc_index;         ///< per MPC solve, i of MPC(i)
   std::vector<int> recovery;          ///< per MPC solve, its Recovery
+  std::vector<ReplanEvent> replans;   ///< every re-plan of the run, in order
   int safest_steps = 0;               ///< failed solves answered with the safest step
   int capture_steps = 0;              ///< failed solves answered with a capture step
   DigitRunMetrics metrics;            ///< tracking error, QP / MPC times, saturation (digit_simulation.h)
   DigitTrace trace;                   ///< per control tick: COM, reference, phase
 };
 
-/// Observer called after every physics step (video frames, GUI snapshots); must not change the simulation.
-using RunObserver = std::function<void(const DigitSimulation&, const CorridorMpc&)>;
+/// Observer called after every physics step and after the re-plan of an edit (video frames, GUI snapshots); must
+/// not change the simulation. The MPC gives the corridor in force (replaced by re-plans) and i of MPC(i).
+using RunObserver = std::function<void(const DigitSimulation&, const ReplanningMpc&)>;
+
+/// Edits of the scene during the run (the GUI), polled before every physics step: the scene as it is now when it
+/// changed since the last call, else nullopt. An edit replaces the obstacles and the goal the outcome is checked
+/// against, and re-plans the corridor from the COM to the new goal (ReplanningMpc::sceneChanged; a failed re-plan
+/// keeps the corridor in force, as its ReplanEvent says). The start is ignored (the robot has left it).
+using SceneEdits = std::function<std::optional<Scene>()>;
 
 /// Runs Digit from the scene's start (heading toward w_1) until an outcome. `corridor` should be planned on
 /// planningScene(scene, options.safety_margin). Throws std::invalid_argument for an empty corridor.
 CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const Corridor& corridor,
-                              const CorridorRunOptions& options, const RunObserver& observer = {});
+                              const CorridorRunOptions& options, const RunObserver& observer = {},
+                              const SceneEdits& edits = {});
 
 }  // namespace stride::control

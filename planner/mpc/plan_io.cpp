@@ -100,17 +100,20 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
   j["steps"] = steps;
   j["final_state"] = arr(plan.final_state);
   j["distance"] = plan.distance;
-  if (!plan.replans.empty()) {  // online re-planning (replanning.h); "corridor" above is the first one
-    nlohmann::ordered_json events = nlohmann::ordered_json::array();
-    for (const ReplanEvent& e : plan.replans) {
-      nlohmann::ordered_json ej = {{"t", e.t}, {"from", {e.from.x(), e.from.y()}}, {"kind", toString(e.kind)}, {"cause", e.cause},
-                 {"polytopes", e.polytopes}, {"ms", e.ms}};
-      if (!e.reason.empty()) ej["reason"] = e.reason;
-      events.push_back(ej);
-    }
-    j["replans"] = events;
-  }
+  // online re-planning (replanning.h); "corridor" above is the first one
+  if (!plan.replans.empty()) j["replans"] = replansToJson(plan.replans);
   return j;
+}
+
+nlohmann::ordered_json replansToJson(const std::vector<ReplanEvent>& replans) {
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const ReplanEvent& e : replans) {
+    nlohmann::ordered_json ej = {{"t", e.t}, {"from", {e.from.x(), e.from.y()}}, {"kind", toString(e.kind)},
+                                 {"cause", e.cause}, {"polytopes", e.polytopes}, {"ms", e.ms}};
+    if (!e.reason.empty()) ej["reason"] = e.reason;
+    events.push_back(ej);
+  }
+  return events;
 }
 
 PlanFile parsePlan(const std::string& text, const std::string& file) {

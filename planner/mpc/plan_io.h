@@ -14,6 +14,10 @@ inline constexpr const char* kPlanFormat = "sc-plan/1";
 nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOptions& options,
                                   const std::string& scene_name, const nlohmann::ordered_json& corridor);
 
+/// The re-plan events as the plan file's "replans" array: t, from, kind, cause, polytopes, ms, and reason when it
+/// failed. The Digit run report (sc-run-report/1) uses the same array.
+nlohmann::ordered_json replansToJson(const std::vector<ReplanEvent>& replans);
+
 /// A plan file read back: what replaying and rendering it needs, without planning again (`stride render --plan`,
 /// `stride run --plan`).
 struct PlanFile {

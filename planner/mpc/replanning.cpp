@@ -46,15 +46,15 @@ std::optional<ReplanEvent> ReplanningMpc::check(const Vec2& y, double t) {
     events_.push_back(e);
     return e;
   }
-  return rebuild(y, t, "left the corridor");
+  return rebuild(y, goal(), t, "left the corridor");
 }
 
 ReplanEvent ReplanningMpc::sceneChanged(const Vec2& y, double t) {
   ++attempts_;
-  return rebuild(y, t, "scene changed");
+  return rebuild(y, scene_.goal, t, "scene changed");
 }
 
-ReplanEvent ReplanningMpc::rebuild(const Vec2& y, double t, const std::string& cause) {
+ReplanEvent ReplanningMpc::rebuild(const Vec2& y, const Vec2& goal, double t, const std::string& cause) {
   auto t0 = std::chrono::steady_clock::now();
   ReplanEvent e;
   e.t = t;
@@ -62,7 +62,7 @@ ReplanEvent ReplanningMpc::rebuild(const Vec2& y, double t, const std::string& c
   e.cause = cause;
   Scene from_here = scene_;
   from_here.start = y;
-  from_here.goal = goal();
+  from_here.goal = goal;
   CorridorPipelineResult r = buildCorridorForScene(from_here, replan_.pipeline);
   if (r.ok) {
     install(std::move(r.corridor.corridor));

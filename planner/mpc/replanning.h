@@ -27,8 +27,8 @@ class ReplanningMpc {
 
   /// Re-plans if the output y (time t) is more than the tolerance outside H_i and re-planning is enabled.
   std::optional<ReplanEvent> check(const Vec2& y, double t);
-  /// The scene changed (an obstacle moved, was added or deleted): Algorithm 1 again from y, on the scene as it is
-  /// now. Runs whether or not `enabled` is set (the caller asked for it).
+  /// The scene changed (an obstacle moved, was added or deleted, the goal moved): Algorithm 1 again from y to the
+  /// scene's goal, on the scene as it is now. Runs whether or not `enabled` is set (the caller asked for it).
   ReplanEvent sceneChanged(const Vec2& y, double t);
 
   CorridorMpc::Solve solve(const LipState& x, Foot placed, double t, bool new_step) {
@@ -43,7 +43,7 @@ class ReplanningMpc {
   const std::vector<ReplanEvent>& events() const { return events_; }
 
  private:
-  ReplanEvent rebuild(const Vec2& y, double t, const std::string& cause);
+  ReplanEvent rebuild(const Vec2& y, const Vec2& goal, double t, const std::string& cause);
   void install(Corridor corridor);
 
   const Scene& scene_;
