@@ -21,6 +21,7 @@ PACKAGES=(
   libplplot-dev            # Fig. 4 bar chart (stride bench corridor --png)
   libglfw3-dev libimgui-dev   # stride gui: window and input (GLFW), panels (Dear ImGui 1.86 + its GLFW/OpenGL3 backends)
   xvfb xauth               # stride gui under a virtual X display (xvfb-run) for the GUI tests
+  xdotool                  # real mouse and key events for the GUI test Gui.RealMouseAndKeysEditTheScene
 )
 
 SUDO=""

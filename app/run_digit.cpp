@@ -63,6 +63,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
         if (mpc.events().size() != shown_replans) showCorridor(mpc.corridor()), shown_replans = mpc.events().size();
         FrameSnapshot snap = digitSnapshot(sim, scene.name);
         snap.active_polytope = mpc.index();
+        snap.predicted_path = mpc.prediction();
         OverlayDisc disc;  // the robot's safety disc around the COM
         disc.center = snap.com, disc.radius = scene.robot_radius, disc.flat = true, disc.z = 0.015;
         disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};

@@ -908,6 +908,71 @@ TEST_F(Gui, RunPlotsWindowShowsTheTrackingErrorAndTheSolveTimes) {
       << log;
 }
 
+// Issue 6: the real mouse and keyboard, through the X server (xdotool, Debian xdotool), not script actions: under
+// the top camera a drag of the box with the select tool moves it (by about 100 px / 37.4 px per m), Ctrl+Z undoes
+// it, Ctrl+Y redoes it, a click selects it and Delete deletes it. The script only opens, waits and saves; the
+// events come from a shell beside the GUI, timed from the moment its window appears to fall about 2 s into the
+// 10 s and the three 6 s waits; the pauses within each event (0.3-0.5 s) let the GUI draw frames in between (Dear
+// ImGui 1.86 samples the button and key state once per frame).
+TEST_F(Gui, RealMouseAndKeysEditTheScene) {
+  if (std::system("command -v xdotool > /dev/null") != 0) GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
+  const std::string a = path("a.json"), b = path("b.json"), c = path("c.json"), d = path("d.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [2, 2]},
+    {"action": "camera", "preset": "top"},
+    {"action": "wait", "seconds": 10},
+    {"action": "save_as", "path": ")" + a + R"("},
+    {"action": "wait", "seconds": 6},
+    {"action": "save_as", "path": ")" + b + R"("},
+    {"action": "wait", "seconds": 6},
+    {"action": "save_as", "path": ")" + c + R"("},
+    {"action": "wait", "seconds": 6},
+    {"action": "save_as", "path": ")" + d + R"("}
+  ])");
+  const std::string script = path("actions.json"), log = path("log.txt"), events = path("events.sh");
+  std::ofstream(script) << actions.dump(1);
+  // the window's view: the 10 m map around (580, 250) px in an 800 x 500 window with the 360 px panel
+  std::ofstream(events) << "set -e\n"
+                        << "XDG_CONFIG_HOME='" << path("cfg") << "' " << STRIDE_EXE << " gui --script " << script
+                        << " --exit --size 800x500 > " << log << " 2>&1 &\n"
+                        << "gui=$!\n"
+                        << "w=''\n"
+                        << "while [ -z \"$w\" ]; do sleep 0.2; w=$(xdotool search --name '^stride$' 2>/dev/null | head -1); "
+                           "done\n"
+                        << "sleep 3\n"
+                        << "xdotool mousemove --window $w 580 250 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 630 "
+                           "250 sleep 0.5 mousemove --window $w 680 250 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
+                           "700 450\n"
+                        << "sleep 6.5\n"  // about 2 s into the second wait
+                        << "xdotool keydown ctrl sleep 0.3 keydown z sleep 0.3 keyup z sleep 0.3 keyup ctrl\n"
+                        << "sleep 5.1\n"  // the third
+                        << "xdotool keydown ctrl sleep 0.3 keydown y sleep 0.3 keyup y sleep 0.3 keyup ctrl\n"
+                        << "sleep 5.1\n"  // the fourth
+                        << "xdotool mousemove --window $w 680 250 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
+                           "mousemove --window $w 700 450 sleep 0.5 key --delay 300 Delete\n"
+                        << "wait $gui\n";
+  const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1600x1000x24' sh " + events;
+  const int status = std::system(cmd.c_str());
+  std::stringstream ss;
+  ss << std::ifstream(log).rdbuf();
+  ASSERT_EQ(status, 0) << ss.str();
+  const Scene empty = loadScene(sourcePath("scenes/empty.json"));
+  const Scene moved = loadScene(a), undone = loadScene(b), redone = loadScene(c), deleted = loadScene(d);
+  ASSERT_EQ(moved.static_obstacles.size(), 1u) << ss.str();
+  Vec2 centre(0, 0);
+  for (const Vec2& v : moved.static_obstacles[0].vertices) centre += v / 4;
+  std::printf("dragged the box's centre from (5, 5) to (%.3f, %.3f)\n", centre.x(), centre.y());
+  EXPECT_GT(centre.x(), 6.5) << ss.str();  // 100 px at 37.4 px/m: 2.7 m
+  EXPECT_LT(centre.x(), 9.0) << ss.str();
+  EXPECT_NEAR(centre.y(), 5.0, 0.3) << ss.str();
+  Scene box = empty;
+  box.static_obstacles = {rect(4, 4, 6, 6)};
+  EXPECT_TRUE(undone == box) << ss.str();
+  EXPECT_TRUE(redone == moved) << ss.str();
+  EXPECT_TRUE(deleted == empty) << ss.str();
+}
+
 // Issue 6: the Open / Save As dialog lists a folder (".." first, folders, then *.json files, by name; hidden entries
 // and other files left out), enters folders and opens or saves the picked or typed file; it is drawn as a modal over
 // the window. On Open with unsaved changes the prompt comes first: Cancel keeps them, Discard shows the dialog.
@@ -936,7 +1001,16 @@ TEST_F(Gui, FileDialogListsAFolderOpensAndSaves) {
     {"action": "dialog_pick", "name": ")" + r + R"(/b.json"},
     {"action": "add_obstacle", "shape": "rectangle", "center": [5, 5], "size": [1, 1]},
     {"action": "open_dialog", "mode": "save_as"},
-    {"action": "dialog_pick", "name": "new.json"}
+    {"action": "dialog_pick", "name": "new.json"},
+    {"action": "add_obstacle", "shape": "rectangle", "center": [2, 7], "size": [1, 1]},
+    {"action": "open_dialog", "mode": "save_as"},
+    {"action": "dialog_pick", "name": "A.json"},
+    {"action": "confirm_overwrite", "replace": false},
+    {"action": "open_dialog", "mode": "save_as"},
+    {"action": "dialog_pick", "name": "A.json"},
+    {"action": "confirm_overwrite", "replace": true},
+    {"action": "open_dialog", "mode": "save_as"},
+    {"action": "dialog_pick", "name": "A.json"}
   ])");
   std::string log;
   ASSERT_EQ(runScript(actions, log, "--size 800x500"), 0) << log;
@@ -955,6 +1029,14 @@ TEST_F(Gui, FileDialogListsAFolderOpensAndSaves) {
   expected.static_obstacles = {rect(4.5, 4.5, 5.5, 5.5)};
   EXPECT_TRUE(loadScene((root / "new.json").string()) == expected);
   EXPECT_TRUE(loadScene((root / "b.json").string()) == loadScene(sourcePath("scenes/empty.json")));  // untouched
+  // Save As onto an existing file asks first: Cancel keeps it, Replace saves over it; the document's own file does
+  // not ask.
+  EXPECT_NE(log.find("[17] dialog_pick: " + r + "/A.json exists: replace it?\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[18] confirm_overwrite: not saved: kept " + r + "/A.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[21] confirm_overwrite: saved " + r + "/A.json\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("[23] dialog_pick: saved " + r + "/A.json\n"), std::string::npos) << log;
+  expected.static_obstacles.push_back(rect(1.5, 6.5, 2.5, 7.5));
+  EXPECT_TRUE(loadScene((root / "A.json").string()) == expected);
   // the modal covers the middle of the window
   const Image a = readPng(before), b = readPng(with);
   long diff = 0;
@@ -979,6 +1061,8 @@ TEST_F(Gui, FileDialogListsAFolderOpensAndSaves) {
       << log;
   EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "confirm_discard", "discard": true}])"), log), 2) << log;
   EXPECT_NE(log.find("actions[0]: confirm_discard: no unsaved-changes prompt"), std::string::npos) << log;
+  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "confirm_overwrite", "replace": true}])"), log), 2) << log;
+  EXPECT_NE(log.find("actions[0]: confirm_overwrite: no replace-file prompt"), std::string::npos) << log;
 }
 
 namespace {

@@ -109,6 +109,7 @@ DigitFrame DigitPlayer::take(const control::DigitSimulation& sim, const Replanni
   f.replans = mpc.events();
   f.frame = digitSnapshot(sim, title_);
   f.frame.active_polytope = mpc.index();
+  f.frame.predicted_path = mpc.prediction();
   f.t = sim.time();
   f.steps = sim.controller().steps();
   f.mpc_index = mpc.index();

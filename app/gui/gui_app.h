@@ -179,6 +179,10 @@ class GuiApp {
   /// The prompt's Discard (true) or Cancel (false).
   void answerDiscard(bool discard);
   void confirmDiscardPopup();
+  /// Save As chose an existing file other than the document's own: "Replace it?" Replace saves over it (the
+  /// atomic save), Cancel keeps it.
+  void answerOverwrite(bool replace);
+  void confirmOverwritePopup();
   // gui_script_runner.cpp: one action per frame
   /// Runs the current action; false while it waits (a run being planned, a play under way).
   bool runAction(const Action& a);
@@ -245,6 +249,8 @@ class GuiApp {
   std::string pending_open_;  ///< asked to open while dirty: waits for the discard prompt
   std::optional<std::filesystem::path> pending_open_dialog_;  ///< Open asked while dirty: the dialog's folder
   bool pending_quit_ = false;
+  std::string pending_overwrite_;  ///< Save As onto this existing file: waits for the replace prompt
+  bool open_overwrite_popup_ = false;
   bool open_discard_popup_ = false;
 
   // script

@@ -75,7 +75,38 @@ void GuiApp::showDialog(FileDialogMode mode, const fs::path& folder) {
 bool GuiApp::dialogChosen() {
   const std::optional<std::string> file = file_dialog_.takeChosen();
   if (!file) return true;
-  return file_dialog_.mode() == FileDialogMode::Open ? openNow(*file) : saveAs(*file);
+  if (file_dialog_.mode() == FileDialogMode::Open) return openNow(*file);
+  std::error_code ec;
+  const bool own = !doc_.path().empty() && fs::equivalent(*file, doc_.path(), ec);
+  if (fs::exists(*file, ec) && !own) {  // the prompt first; Replace then saves
+    pending_overwrite_ = *file;
+    open_overwrite_popup_ = true;
+    status_ = *file + " exists: replace it?";
+    return true;
+  }
+  return saveAs(*file);
+}
+
+void GuiApp::answerOverwrite(bool replace) {
+  const std::string file = pending_overwrite_;
+  pending_overwrite_.clear();
+  if (replace) saveAs(file);
+  else status_ = "not saved: kept " + file;
+}
+
+void GuiApp::confirmOverwritePopup() {
+  if (open_overwrite_popup_) {
+    ImGui::OpenPopup("Replace file");
+    open_overwrite_popup_ = false;
+  }
+  if (ImGui::BeginPopupModal("Replace file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s already exists. Replace it?", pending_overwrite_.c_str());
+    if (ImGui::Button("Replace")) answerOverwrite(true);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) answerOverwrite(false);
+    if (pending_overwrite_.empty()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
 }
 
 void GuiApp::saveDocument(bool save_as) {

@@ -265,6 +265,7 @@ void GuiApp::drawPanels() {
   ImGui::Separator();
   ImGui::TextWrapped("%s", status_.c_str());
   confirmDiscardPopup();
+  confirmOverwritePopup();
   file_dialog_.draw();
   dialogChosen();
   ImGui::End();

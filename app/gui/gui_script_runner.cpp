@@ -383,6 +383,10 @@ bool GuiApp::runAction(const Action& a) {
       if (!discardPending()) fail("no unsaved-changes prompt (open_dialog on a changed scene asks)");
       answerDiscard(a.discard);
       break;
+    case ActionKind::ConfirmOverwrite:
+      if (pending_overwrite_.empty()) fail("no replace-file prompt (Save As onto an existing file asks)");
+      answerOverwrite(a.discard);
+      break;
     case ActionKind::Camera:
       follow_camera_ = a.camera == "follow";
       view_.orbit.reset();

@@ -59,7 +59,8 @@ const std::map<std::string, ActionKind>& kinds() {
       {"wait", ActionKind::Wait},
       {"open_dialog", ActionKind::OpenDialog},
       {"dialog_pick", ActionKind::DialogPick},
-      {"confirm_discard", ActionKind::ConfirmDiscard}};
+      {"confirm_discard", ActionKind::ConfirmDiscard},
+      {"confirm_overwrite", ActionKind::ConfirmOverwrite}};
   return k;
 }
 
@@ -262,6 +263,9 @@ Action parseAction(const JsonField& f) {
       break;
     case ActionKind::ConfirmDiscard:
       a.discard = f["discard"].boolean();
+      break;
+    case ActionKind::ConfirmOverwrite:
+      a.discard = f["replace"].boolean();
       break;
     case ActionKind::ResetRun:
     case ActionKind::Save:

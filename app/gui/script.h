@@ -15,7 +15,7 @@ enum class ActionKind {
   SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot, DragVertex, RotateObstacle,
   AddMoving, DeleteMoving, SetMovingLoop, SetMovingSpeed, SetMovingTimes, SetMovingSemiAxes, AddMovingPoint,
   MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent, SavePlan, PolygonClick, PolygonFinish, PolygonCancel,
-  Play, PlayCorridor, Show, Robot, StepRun, ResetRun, Wait, OpenDialog, DialogPick, ConfirmDiscard
+  Play, PlayCorridor, Show, Robot, StepRun, ResetRun, Wait, OpenDialog, DialogPick, ConfirmDiscard, ConfirmOverwrite
 };
 
 /// What `show` switches on or off: the View panel's overlays and the run's plot window.
@@ -37,7 +37,7 @@ struct Action {
   int count = 1;             ///< sides (polygon), n (step, step_run), vertex (drag_vertex), point (moving path point)
   std::string mode;          ///< set_moving_loop: "once" | "repeat" | "pingpong"; robot: "lip" | "digit";
                              ///< open_dialog: "open" | "save_as"
-  bool discard = false;      ///< confirm_discard
+  bool discard = false;      ///< confirm_discard; confirm_overwrite: replace
   double margin = -1;        ///< robot: the Digit run's safety margin (m); < 0: unchanged
   std::vector<double> times; ///< set_moving_times
   unsigned seed = 1;         ///< build_corridor: RRT* seed

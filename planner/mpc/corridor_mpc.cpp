@@ -62,7 +62,11 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   if (previous_.size() > 0) warm = new_step ? shiftPlan(previous_, previous_theta_) : previous_;
   if (opt_.on_instance) opt_.on_instance(inst, warm);
   out.step = solveWithRecovery(inst, lip_, opt_.mpc, opt_.solver, opt_.solve, warm);
-  if (out.step.recovery != Recovery::Failed) previous_ = out.step.plan, previous_theta_ = x(4);
+  if (out.step.recovery != Recovery::Failed) {
+    previous_ = out.step.plan, previous_theta_ = x(4);
+    prediction_ = predictedOutputs(lip_, x, out.step.plan);
+    prediction_.insert(prediction_.begin(), outputOf(x));
+  }
   return out;
 }
 

@@ -33,6 +33,8 @@ class CorridorMpc {
   /// True when MPC(M) is running and y is within the goal tolerance of the last waypoint.
   bool atGoal(const Vec2& y) const;
   const Vec2& goal() const { return corridor_.waypoints.back(); }
+  /// The plan in force as outputs: C x_init of the last successful solve, then C x_1 .. C x_N (empty before one).
+  const std::vector<Vec2>& prediction() const { return prediction_; }
 
  private:
   const Scene& scene_;
@@ -42,6 +44,7 @@ class CorridorMpc {
   int i_ = 0;
   Eigen::VectorXd previous_;   // the last plan in force
   double previous_theta_ = 0;  // the heading it was solved from
+  std::vector<Vec2> prediction_;
 };
 
 }  // namespace stride

@@ -40,6 +40,16 @@ BetweenStepViolations checkBetweenSteps(const Scene& scene, const Corridor& corr
   return v;
 }
 
+std::vector<Vec2> predictedOutputs(const LipDiscrete& lip, const LipState& x, const Eigen::VectorXd& plan) {
+  std::vector<Vec2> out;
+  LipState xp = x;
+  for (int q = 0; q + 2 < static_cast<int>(plan.size()); q += 3) {
+    xp = lip.A * xp + lip.B * plan.segment<3>(q);  // (3) over the horizon
+    out.push_back(outputOf(xp));
+  }
+  return out;
+}
+
 int containingPolytope(const Corridor& c, const Vec2& y) {
   for (int i = 0; i < c.size(); ++i)
     if (c.polytopes[i].polytope.contains(y, 1e-9)) return i;
@@ -116,13 +126,7 @@ PlanResult runSequentialMpcFrom(const Scene& scene, const Corridor& corridor, co
     }
     st.u = s.plan.head<3>();
     st.foot << y.x() + st.u(0), y.y() + st.u(1), x(4) + st.u(2);
-    {
-      LipState xp = x;
-      for (int q = 0; q + 2 < static_cast<int>(s.plan.size()); q += 3) {
-        xp = lip.A * xp + lip.B * s.plan.segment<3>(q);  // (3) over the horizon
-        st.predicted.push_back(outputOf(xp));
-      }
-    }
+    st.predicted = predictedOutputs(lip, x, s.plan);
     out.steps.push_back(st);
     LipState next = lip.A * x + lip.B * st.u;  // (3)
     out.distance += (outputOf(next) - y).norm();

@@ -101,4 +101,7 @@ BetweenStepViolations checkBetweenSteps(const Scene& scene, const Corridor& corr
 /// Index of a corridor polytope containing y (tolerance 1e-9), or -1: "inside the corridor's union".
 int containingPolytope(const Corridor& c, const Vec2& y);
 
+/// The outputs C x_1 .. C x_N that the inputs `plan` (3N) give from x by (3): the MPC's prediction, for the view.
+std::vector<Vec2> predictedOutputs(const LipDiscrete& lip, const LipState& x, const Eigen::VectorXd& plan);
+
 }  // namespace stride
