@@ -911,9 +911,9 @@ TEST_F(Gui, RunPlotsWindowShowsTheTrackingErrorAndTheSolveTimes) {
 // Issue 6: the real mouse and keyboard, through the X server (xdotool, Debian xdotool), not script actions: under
 // the top camera a drag of the box with the select tool moves it (by about 100 px / 37.4 px per m), Ctrl+Z undoes
 // it, Ctrl+Y redoes it, a click selects it and Delete deletes it. The script only opens, waits and saves; the
-// events come from a shell beside the GUI, timed from the moment its window appears to fall about 2 s into the
-// 10 s and the three 6 s waits; the pauses within each event (0.3-0.5 s) let the GUI draw frames in between (Dear
-// ImGui 1.86 samples the button and key state once per frame).
+// events come from a shell beside the GUI, each 1.5 s after the GUI's log says the action before a wait is done
+// (the waits are 6-10 s); the pauses within each event (0.3-0.5 s) let the GUI draw frames in between (Dear ImGui
+// 1.86 samples the button and key state once per frame).
 TEST_F(Gui, RealMouseAndKeysEditTheScene) {
   if (std::system("command -v xdotool > /dev/null") != 0) GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
   const std::string a = path("a.json"), b = path("b.json"), c = path("c.json"), d = path("d.json");
@@ -938,17 +938,18 @@ TEST_F(Gui, RealMouseAndKeysEditTheScene) {
                         << " --exit --size 800x500 > " << log << " 2>&1 &\n"
                         << "gui=$!\n"
                         << "w=''\n"
-                        << "while [ -z \"$w\" ]; do sleep 0.2; w=$(xdotool search --name '^stride$' 2>/dev/null | head -1); "
-                           "done\n"
-                        << "sleep 3\n"
+                        << "while [ -z \"$w\" ] && kill -0 $gui; do sleep 0.2; w=$(xdotool search --name '^stride$' 2>/dev/null | "
+                           "head -1); done\n"
+                        << "after() { until grep -q \"^\\[$1\\] \" " << log << " || ! kill -0 $gui; do sleep 0.1; done; sleep 1.5; }\n"
+                        << "after 2\n"  // 1.5 s into the first wait
                         << "xdotool mousemove --window $w 580 250 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 630 "
                            "250 sleep 0.5 mousemove --window $w 680 250 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
                            "700 450\n"
-                        << "sleep 6.5\n"  // about 2 s into the second wait
+                        << "after 4\n"  // the second
                         << "xdotool keydown ctrl sleep 0.3 keydown z sleep 0.3 keyup z sleep 0.3 keyup ctrl\n"
-                        << "sleep 5.1\n"  // the third
+                        << "after 6\n"  // the third
                         << "xdotool keydown ctrl sleep 0.3 keydown y sleep 0.3 keyup y sleep 0.3 keyup ctrl\n"
-                        << "sleep 5.1\n"  // the fourth
+                        << "after 8\n"  // the fourth
                         << "xdotool mousemove --window $w 680 250 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
                            "mousemove --window $w 700 450 sleep 0.5 key --delay 300 Delete\n"
                         << "wait $gui\n";
@@ -971,6 +972,75 @@ TEST_F(Gui, RealMouseAndKeysEditTheScene) {
   EXPECT_TRUE(undone == box) << ss.str();
   EXPECT_TRUE(redone == moved) << ss.str();
   EXPECT_TRUE(deleted == empty) << ss.str();
+}
+
+// Issue 6: real X clicks on a panel widget and in the view, and the mouse's camera control (xdotool, as above): a
+// click on the "goal" radio button (its place in the 800 x 500 layout of the goldens) and one in the view at
+// (680, 150) px set the goal there, about (7.4, 7.4) m; three wheel clicks zoom the view and a right drag orbits it
+// (each changes most of the view's pixels).
+TEST_F(Gui, RealClicksSetTheGoalAndTheMouseMovesTheCamera) {
+  if (std::system("command -v xdotool > /dev/null") != 0) GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
+  const std::string a = path("a.json"), s1 = path("s1.png"), s2 = path("s2.png"), s3 = path("s3.png");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "camera", "preset": "top"},
+    {"action": "wait", "seconds": 8},
+    {"action": "save_as", "path": ")" + a + R"("},
+    {"action": "screenshot", "path": ")" + s1 + R"("},
+    {"action": "wait", "seconds": 5},
+    {"action": "screenshot", "path": ")" + s2 + R"("},
+    {"action": "wait", "seconds": 5},
+    {"action": "screenshot", "path": ")" + s3 + R"("}
+  ])");
+  const std::string script = path("actions.json"), log = path("log.txt"), events = path("events.sh");
+  std::ofstream(script) << actions.dump(1);
+  std::ofstream(events) << "set -e\n"
+                        << "XDG_CONFIG_HOME='" << path("cfg") << "' " << STRIDE_EXE << " gui --script " << script
+                        << " --exit --size 800x500 > " << log << " 2>&1 &\n"
+                        << "gui=$!\n"
+                        << "w=''\n"
+                        << "while [ -z \"$w\" ] && kill -0 $gui; do sleep 0.2; w=$(xdotool search --name '^stride$' 2>/dev/null | "
+                           "head -1); done\n"
+                        << "after() { until grep -q \"^\\[$1\\] \" " << log << " || ! kill -0 $gui; do sleep 0.1; done; sleep 1.5; }\n"
+                        << "after 1\n"
+                        << "xdotool mousemove --window $w 207 182 sleep 0.5 mousedown 1 sleep 0.3 mouseup 1 sleep 0.5 "
+                           "mousemove --window $w 680 150 sleep 0.5 mousedown 1 sleep 0.3 mouseup 1 sleep 0.5\n"
+                        << "after 4\n"  // the second wait
+                        << "xdotool mousemove --window $w 580 300 sleep 0.3 click 4 sleep 0.3 click 4 sleep 0.3 click 4 "
+                           "sleep 0.3\n"
+                        << "after 6\n"  // the third
+                        << "xdotool mousemove --window $w 500 250 sleep 0.3 mousedown 3 sleep 0.3 mousemove --window $w "
+                           "540 250 sleep 0.3 mousemove --window $w 580 250 sleep 0.3 mousemove --window $w 620 250 "
+                           "sleep 0.3 mousemove --window $w 660 260 sleep 0.3 mouseup 3\n"
+                        << "wait $gui\n";
+  const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1600x1000x24' sh " + events;
+  const int status = std::system(cmd.c_str());
+  std::stringstream ss;
+  ss << std::ifstream(log).rdbuf();
+  ASSERT_EQ(status, 0) << ss.str();
+  const Scene set = loadScene(a);
+  std::printf("the goal clicked at (%.3f, %.3f)\n", set.goal.x(), set.goal.y());
+  EXPECT_NEAR(set.goal.x(), 7.4, 0.5) << ss.str();
+  EXPECT_NEAR(set.goal.y(), 7.4, 0.5) << ss.str();
+  Scene expected = loadScene(sourcePath("scenes/empty.json"));
+  expected.goal = set.goal;
+  EXPECT_TRUE(set == expected) << ss.str();  // nothing else changed
+  // fraction of the view's pixels that differ by more than 8 (the floor's checker tiles differ by about 20)
+  auto viewChanged = [](const Image& x, const Image& y) {
+    long n = 0, all = 0;
+    for (int r = 0; r < x.height; ++r)
+      for (int c = 370; c < x.width; ++c, ++all) {
+        int m = 0;
+        for (int k = 0; k < 3; ++k) m = std::max(m, std::abs(int(x.pixel(c, r)[k]) - int(y.pixel(c, r)[k])));
+        n += m > 8;
+      }
+    return static_cast<double>(n) / all;
+  };
+  const Image i1 = readPng(s1), i2 = readPng(s2), i3 = readPng(s3);
+  const double zoomed = viewChanged(i1, i2), orbited = viewChanged(i2, i3);
+  std::printf("view pixels changed: %.2f by the wheel, %.2f by the right drag\n", zoomed, orbited);
+  EXPECT_GT(zoomed, 0.2);
+  EXPECT_GT(orbited, 0.2);
 }
 
 // Issue 6: the Open / Save As dialog lists a folder (".." first, folders, then *.json files, by name; hidden entries
