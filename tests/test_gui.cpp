@@ -46,6 +46,30 @@ class Gui : public ::testing::Test {
     return readPng(path(name));
   }
 
+  /// Runs `stride gui --script` (800 x 500) on `actions` under xvfb-run with a shell beside it that waits for the
+  /// window ($w) and defines `after N` (1.5 s after the GUI's log shows action N done), then runs `events`
+  /// (xdotool commands); returns the exit code, the GUI's log in `out`.
+  int runWithXEvents(const nlohmann::json& actions, const std::string& events, std::string& out) {
+    const std::string script = path("actions.json"), log = path("log.txt"), shell = path("events.sh");
+    std::ofstream(script) << actions.dump(1);
+    std::ofstream(shell) << "set -e\n"
+                         << "XDG_CONFIG_HOME='" << path("cfg") << "' " << STRIDE_EXE << " gui --script " << script
+                         << " --exit --size 800x500 > " << log << " 2>&1 &\n"
+                         << "gui=$!\n"
+                         << "w=''\n"
+                         << "while [ -z \"$w\" ] && kill -0 $gui; do sleep 0.2; w=$(xdotool search --name '^stride$' "
+                            "2>/dev/null | head -1); done\n"
+                         << "after() { until grep -q \"^\\[$1\\] \" " << log
+                         << " || ! kill -0 $gui; do sleep 0.1; done; sleep 1.5; }\n"
+                         << events << "wait $gui\n";
+    const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1600x1000x24' sh " + shell;
+    const int status = std::system(cmd.c_str());
+    std::stringstream ss;
+    ss << std::ifstream(log).rdbuf();
+    out = ss.str();
+    return status;
+  }
+
   /// Writes the script, runs `stride gui --script ... --exit EXTRA` under xvfb-run; returns the exit code and
   /// fills `out` with stdout and stderr.
   /// `env` prefixes the command (default: the recent-files list in the test's folder, never the user's); `cwd`
@@ -930,48 +954,36 @@ TEST_F(Gui, RealMouseAndKeysEditTheScene) {
     {"action": "wait", "seconds": 6},
     {"action": "save_as", "path": ")" + d + R"("}
   ])");
-  const std::string script = path("actions.json"), log = path("log.txt"), events = path("events.sh");
-  std::ofstream(script) << actions.dump(1);
   // the window's view: the 10 m map around (580, 250) px in an 800 x 500 window with the 360 px panel
-  std::ofstream(events) << "set -e\n"
-                        << "XDG_CONFIG_HOME='" << path("cfg") << "' " << STRIDE_EXE << " gui --script " << script
-                        << " --exit --size 800x500 > " << log << " 2>&1 &\n"
-                        << "gui=$!\n"
-                        << "w=''\n"
-                        << "while [ -z \"$w\" ] && kill -0 $gui; do sleep 0.2; w=$(xdotool search --name '^stride$' 2>/dev/null | "
-                           "head -1); done\n"
-                        << "after() { until grep -q \"^\\[$1\\] \" " << log << " || ! kill -0 $gui; do sleep 0.1; done; sleep 1.5; }\n"
-                        << "after 2\n"  // 1.5 s into the first wait
-                        << "xdotool mousemove --window $w 580 250 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 630 "
+  std::string out;
+  const int status = runWithXEvents(actions,
+                        "after 2\n"  // 1.5 s into the first wait
+                        "xdotool mousemove --window $w 580 250 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 630 "
                            "250 sleep 0.5 mousemove --window $w 680 250 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
                            "700 450\n"
-                        << "after 4\n"  // the second
-                        << "xdotool keydown ctrl sleep 0.3 keydown z sleep 0.3 keyup z sleep 0.3 keyup ctrl\n"
-                        << "after 6\n"  // the third
-                        << "xdotool keydown ctrl sleep 0.3 keydown y sleep 0.3 keyup y sleep 0.3 keyup ctrl\n"
-                        << "after 8\n"  // the fourth
-                        << "xdotool mousemove --window $w 680 250 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
+                        "after 4\n"  // the second
+                        "xdotool keydown ctrl sleep 0.3 keydown z sleep 0.3 keyup z sleep 0.3 keyup ctrl\n"
+                        "after 6\n"  // the third
+                        "xdotool keydown ctrl sleep 0.3 keydown y sleep 0.3 keyup y sleep 0.3 keyup ctrl\n"
+                        "after 8\n"  // the fourth
+                        "xdotool mousemove --window $w 680 250 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
                            "mousemove --window $w 700 450 sleep 0.5 key --delay 300 Delete\n"
-                        << "wait $gui\n";
-  const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1600x1000x24' sh " + events;
-  const int status = std::system(cmd.c_str());
-  std::stringstream ss;
-  ss << std::ifstream(log).rdbuf();
-  ASSERT_EQ(status, 0) << ss.str();
+                        , out);
+  ASSERT_EQ(status, 0) << out;
   const Scene empty = loadScene(sourcePath("scenes/empty.json"));
   const Scene moved = loadScene(a), undone = loadScene(b), redone = loadScene(c), deleted = loadScene(d);
-  ASSERT_EQ(moved.static_obstacles.size(), 1u) << ss.str();
+  ASSERT_EQ(moved.static_obstacles.size(), 1u) << out;
   Vec2 centre(0, 0);
   for (const Vec2& v : moved.static_obstacles[0].vertices) centre += v / 4;
   std::printf("dragged the box's centre from (5, 5) to (%.3f, %.3f)\n", centre.x(), centre.y());
-  EXPECT_GT(centre.x(), 6.5) << ss.str();  // 100 px at 37.4 px/m: 2.7 m
-  EXPECT_LT(centre.x(), 9.0) << ss.str();
-  EXPECT_NEAR(centre.y(), 5.0, 0.3) << ss.str();
+  EXPECT_GT(centre.x(), 6.5) << out;  // 100 px at 37.4 px/m: 2.7 m
+  EXPECT_LT(centre.x(), 9.0) << out;
+  EXPECT_NEAR(centre.y(), 5.0, 0.3) << out;
   Scene box = empty;
   box.static_obstacles = {rect(4, 4, 6, 6)};
-  EXPECT_TRUE(undone == box) << ss.str();
-  EXPECT_TRUE(redone == moved) << ss.str();
-  EXPECT_TRUE(deleted == empty) << ss.str();
+  EXPECT_TRUE(undone == box) << out;
+  EXPECT_TRUE(redone == moved) << out;
+  EXPECT_TRUE(deleted == empty) << out;
 }
 
 // Issue 6: real X clicks on a panel widget and in the view, and the mouse's camera control (xdotool, as above): a
@@ -992,39 +1004,27 @@ TEST_F(Gui, RealClicksSetTheGoalAndTheMouseMovesTheCamera) {
     {"action": "wait", "seconds": 5},
     {"action": "screenshot", "path": ")" + s3 + R"("}
   ])");
-  const std::string script = path("actions.json"), log = path("log.txt"), events = path("events.sh");
-  std::ofstream(script) << actions.dump(1);
-  std::ofstream(events) << "set -e\n"
-                        << "XDG_CONFIG_HOME='" << path("cfg") << "' " << STRIDE_EXE << " gui --script " << script
-                        << " --exit --size 800x500 > " << log << " 2>&1 &\n"
-                        << "gui=$!\n"
-                        << "w=''\n"
-                        << "while [ -z \"$w\" ] && kill -0 $gui; do sleep 0.2; w=$(xdotool search --name '^stride$' 2>/dev/null | "
-                           "head -1); done\n"
-                        << "after() { until grep -q \"^\\[$1\\] \" " << log << " || ! kill -0 $gui; do sleep 0.1; done; sleep 1.5; }\n"
-                        << "after 1\n"
-                        << "xdotool mousemove --window $w 207 182 sleep 0.5 mousedown 1 sleep 0.3 mouseup 1 sleep 0.5 "
+  std::string out;
+  const int status = runWithXEvents(actions,
+                        "after 1\n"
+                        "xdotool mousemove --window $w 207 182 sleep 0.5 mousedown 1 sleep 0.3 mouseup 1 sleep 0.5 "
                            "mousemove --window $w 680 150 sleep 0.5 mousedown 1 sleep 0.3 mouseup 1 sleep 0.5\n"
-                        << "after 4\n"  // the second wait
-                        << "xdotool mousemove --window $w 580 300 sleep 0.3 click 4 sleep 0.3 click 4 sleep 0.3 click 4 "
+                        "after 4\n"  // the second wait
+                        "xdotool mousemove --window $w 580 300 sleep 0.3 click 4 sleep 0.3 click 4 sleep 0.3 click 4 "
                            "sleep 0.3\n"
-                        << "after 6\n"  // the third
-                        << "xdotool mousemove --window $w 500 250 sleep 0.3 mousedown 3 sleep 0.3 mousemove --window $w "
+                        "after 6\n"  // the third
+                        "xdotool mousemove --window $w 500 250 sleep 0.3 mousedown 3 sleep 0.3 mousemove --window $w "
                            "540 250 sleep 0.3 mousemove --window $w 580 250 sleep 0.3 mousemove --window $w 620 250 "
                            "sleep 0.3 mousemove --window $w 660 260 sleep 0.3 mouseup 3\n"
-                        << "wait $gui\n";
-  const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1600x1000x24' sh " + events;
-  const int status = std::system(cmd.c_str());
-  std::stringstream ss;
-  ss << std::ifstream(log).rdbuf();
-  ASSERT_EQ(status, 0) << ss.str();
+                        , out);
+  ASSERT_EQ(status, 0) << out;
   const Scene set = loadScene(a);
   std::printf("the goal clicked at (%.3f, %.3f)\n", set.goal.x(), set.goal.y());
-  EXPECT_NEAR(set.goal.x(), 7.4, 0.5) << ss.str();
-  EXPECT_NEAR(set.goal.y(), 7.4, 0.5) << ss.str();
+  EXPECT_NEAR(set.goal.x(), 7.4, 0.5) << out;
+  EXPECT_NEAR(set.goal.y(), 7.4, 0.5) << out;
   Scene expected = loadScene(sourcePath("scenes/empty.json"));
   expected.goal = set.goal;
-  EXPECT_TRUE(set == expected) << ss.str();  // nothing else changed
+  EXPECT_TRUE(set == expected) << out;  // nothing else changed
   // fraction of the view's pixels that differ by more than 8 (the floor's checker tiles differ by about 20)
   auto viewChanged = [](const Image& x, const Image& y) {
     long n = 0, all = 0;
