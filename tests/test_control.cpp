@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "control/digit/digit_model.h"
@@ -548,12 +549,25 @@ TEST(ControlWalking, WalksForwardSixSeconds) {
   };
   DigitSimulation sim(dm, WalkingParams{}, DigitSimOptions{}, source);
   double max_loop = 0;  // the closed loops stay closed while walking (issue 5's model check)
+  std::vector<double> step_starts, durations;  // the single-support phases, start to touchdown
   while (sim.time() < 6.0 && !sim.fell()) {
     sim.step();
     max_loop = std::max(max_loop, loopResidual(*dm.model(), dm.index(), *sim.data()));
+    const double start = sim.controller().stepStart();
+    if (sim.controller().phase() == GaitPhase::Single && (step_starts.empty() || start != step_starts.back()))
+      step_starts.push_back(start);
   }
   std::printf("[ walk ] max loop residual while walking %.2e m\n", max_loop);
   EXPECT_LT(max_loop, 1e-3);
+  // The steps last the MPC's T (the x_init it plans from is the state at T): with the swing curve ending at T the
+  // foot touched down at 0.313 s (WalkingParams::swing_duration).
+  for (size_t j = 1; j < step_starts.size(); ++j) durations.push_back(step_starts[j] - step_starts[j - 1]);
+  ASSERT_GE(durations.size(), 5u);
+  std::sort(durations.begin(), durations.end());
+  const double T = WalkingParams{}.lip.T, median = durations[durations.size() / 2];
+  std::printf("[ walk ] step durations: min %.3f median %.3f max %.3f s (T = %.3f s)\n", durations.front(), median,
+              durations.back(), T);
+  EXPECT_NEAR(median, T, 0.05 * T);
   const Eigen::Vector3d com1(sim.data()->subtree_com + 3 * dm.index().torso_body);
   const DigitRunMetrics& mt = sim.metrics();
   std::printf("[ walk ] t %.2f s, fell %d, steps %d, COM dx %.3f m dy %.3f m, max error %.4f m (rms %.4f), "
@@ -601,8 +615,8 @@ TEST(ControlCorridorRun, DigitReachesTheGoalOfAShortScene) {
 
 TEST(ControlCorridorRun, DigitReachesTheGoalOfFig7) {
   // Issue 8's scene, as `stride run scenes/fig7.json` runs it (about 90 s of wall clock at 3x real time): the goal
-  // without a fall or a collision, the tracking error within the paper's 3.5 cm. Measured 2026-12-13: reached after
-  // 250.8 s, 8.0 mm, 98 mm clearance (docs/RESULTS.md).
+  // without a fall or a collision, the tracking error within the paper's 3.5 cm. Measured 2026-12-14: reached after
+  // 205.7 s, 8.0 mm, 43 mm clearance (docs/RESULTS.md).
   const Scene scene = loadScene(std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json");
   const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
   ASSERT_TRUE(cres.ok) << cres.reason;
@@ -675,6 +689,15 @@ TEST(ControlCorridorRun, AHardPushIsAFall) {
   std::printf("[ corridor ] pushed: %s after %.1f s (%s)\n", toString(r.outcome), r.time, r.reason.c_str());
   EXPECT_EQ(r.outcome, RunOutcome::Fell);
   EXPECT_LT(r.time, 6.0);
+}
+
+TEST(ControlWalking, RejectsInvalidTouchdownParameters) {
+  WalkingParams p;
+  p.swing_duration = 0;
+  EXPECT_THROW(WalkingController(digitModel().model(), digitModel().index(), p), std::invalid_argument);
+  p = WalkingParams{};
+  p.earliest_touchdown = 1.2;  // after latest_touchdown
+  EXPECT_THROW(WalkingController(digitModel().model(), digitModel().index(), p), std::invalid_argument);
 }
 
 TEST(ControlWalking, ZeroTorqueFalls) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace stride::control {
 namespace {
@@ -56,6 +57,9 @@ const char* toString(GaitPhase p) {
 WalkingController::WalkingController(const mjModel* m, const DigitIndex& index, WalkingParams params)
     : m_(m), idx_(index), p_(params), wb_(m) {
   validate(p_.lip);
+  if (!(p_.swing_duration > 0 && p_.earliest_touchdown > 0 && p_.earliest_touchdown < p_.latest_touchdown))
+    throw std::invalid_argument("walking parameters: need swing_duration > 0 and 0 < earliest_touchdown < "
+                                "latest_touchdown");
   // The sole corners: the four lowest corners of each foot box in the standing pose, in the foot body frame.
   mjData* d = mj_makeData(m);
   setStandingPose(*m, idx_, d);
@@ -154,7 +158,7 @@ void WalkingController::beginSingle(double t, Foot stance) {
   swing_target_ << st.x() - sign * std::sin(st.z()) * width, st.y() + sign * std::cos(st.z()) * width, st.z();
   const Eigen::Vector3d p1(swing_target_.x(), swing_target_.y(), -p_.landing_depth);
   const Eigen::Quaterniond q1(Eigen::AngleAxisd(swing_target_.z(), Eigen::Vector3d::UnitZ()));
-  swing_ = SwingTrajectory(p0, q0, p1, q1, p_.lip.T, p_.swing_height);
+  swing_ = SwingTrajectory(p0, q0, p1, q1, p_.swing_duration * p_.lip.T, p_.swing_height);
   lip_ref_ = LipReference(p_.lip.omega(), t, com_.head<2>(), com_vel_.head<2>(), st.head<2>(), p_.lip.H);
 }
 

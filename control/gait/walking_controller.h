@@ -41,6 +41,12 @@ struct TaskGains {
 struct WalkingParams {
   LipParams lip;                    ///< H: COM height while walking; T: single-support duration
   double swing_height = 0.08;       ///< m, apex of the swing foot above the straight line
+  /// Fraction of T at which the swing curve reaches the landing point. The foot touches the floor before its curve
+  /// ends (at 0.9 of it: the sole is 4 mm above the floor there and the tracking lags), so with 1.0 Digit's steps
+  /// lasted 0.313 s against the MPC's T = 0.35 s: the MPC planned from an x_init 37 ms later than the touchdown
+  /// (its lateral velocity 25 % larger than the measured one), and pushed runs fell into a growing lateral sway.
+  /// With 1.15 the steps last 0.345 s (median on scenes/fig7.json; docs/control.md).
+  double swing_duration = 1.15;
   double shift_duration = 0.8;      ///< s, double-support weight shift before the first step
   double settle_duration = 1.0;     ///< s, double support from the last step to standing
   double earliest_touchdown = 0.7;  ///< fraction of T after which swing-foot contact ends the step

@@ -20,6 +20,7 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   o.mpc.W1(2) *= 10;  // heading
   o.mpc.W2(2) *= 10;
   o.mpc.delta_max = 0.14;
+  o.mpc.gamma = 0.15;  // the static faces' CBF rate: pushed runs touched the first passage's walls with 0.3
   o.mpc.recovery_delta_max = 0.14;  // no looser retry: measured, 0.2 and 0.315 m make Digit fall on fig7
   o.waypoint_lead = 1.0;
   o.switch_depth = 0.1;
