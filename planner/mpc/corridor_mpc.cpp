@@ -45,16 +45,17 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   const Vec2 to_w = inst.waypoint - y;
   if (opt_.waypoint_lead > 0 && to_w.norm() > opt_.waypoint_lead)
     inst.waypoint = y + to_w * (opt_.waypoint_lead / to_w.norm());
+  const double r = scene_.robot_radius + opt_.moving_margin;
   for (const MovingObstacle& o : scene_.moving_obstacles) {
     if ((o.poseAt(t).center - y).norm() > opt_.mpc.moving_inclusion_distance) continue;
     std::vector<BarrierEllipse> traj;
-    for (int q = 0; q <= opt_.mpc.N; ++q) traj.push_back(barrierAt(o, scene_.robot_radius, t + q * T));
+    for (int q = 0; q <= opt_.mpc.N; ++q) traj.push_back(barrierAt(o, r, t + q * T));
     inst.moving.push_back(std::move(traj));
     const int S = opt_.mpc.continuous_safety_samples;
     if (S > 0) {
       std::vector<BarrierEllipse> mid;
       for (int q = 0; q < opt_.mpc.N; ++q)
-        for (int s = 1; s <= S; ++s) mid.push_back(barrierAt(o, scene_.robot_radius, t + q * T + T * s / (S + 1)));
+        for (int s = 1; s <= S; ++s) mid.push_back(barrierAt(o, r, t + q * T + T * s / (S + 1)));
       inst.moving_between.push_back(std::move(mid));
     }
   }

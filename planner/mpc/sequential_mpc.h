@@ -34,6 +34,10 @@ struct SequentialMpcOptions {
   /// (digitCorridorMpcOptions): switching on H_{i+1}'s boundary starts MPC(i+1) with h ~ 0 on a face while Digit's
   /// COM sways across it, and the corrections grew into a lateral oscillation of +-1.4 m/s (docs/control.md).
   double switch_depth = 0;
+  /// m added to the robot radius in the moving-obstacle barriers (10) alone; the outcome is still checked with the
+  /// radius. 0: the paper. Digit (digitCorridorMpcOptions): the discrete barrier lets the output creep up to a
+  /// stopped obstacle, and Digit's sway between the step instants closed the last centimetres (docs/RESULTS.md).
+  double moving_margin = 0;
   /// Online re-planning when the output leaves H_i (replanning.h); off by default, as in the paper.
   ReplanOptions replan;
   /// Called after every step with the step instant k + 1 and the state there; may change the state (pushes in
