@@ -404,6 +404,37 @@ TEST(Mpc, SwitchDepthDelaysMpcOfTheNextPolytopeAndIsCapped) {
   }
 }
 
+TEST(Mpc, MovingMarginInflatesOnlyTheMovingBarriers) {
+  // SequentialMpcOptions::moving_margin: the moving ellipses of MPC(i) are inflated by radius + margin; the polytope
+  // (the static obstacles' corridor) is the same.
+  Corridor c;
+  c.polytopes.resize(1);
+  c.polytopes[0].polytope.addFace(Vec2(1, 0), 4), c.polytopes[0].polytope.addFace(Vec2(-1, 0), 0);
+  c.polytopes[0].polytope.addFace(Vec2(0, 1), 2), c.polytopes[0].polytope.addFace(Vec2(0, -1), 0);
+  c.waypoints = {Vec2(3.5, 1)};
+  Scene s;
+  s.workspace = Box2{{0, 0}, {4, 2}};
+  s.robot_radius = 0.5;
+  MovingObstacle o;
+  o.semi_axes = Vec2(0.3, 0.3);
+  o.path = {{0, Vec2(2.5, 1), 0}};
+  s.moving_obstacles.push_back(o);
+  LipState x;
+  x << 1, 0, 1, 0, 0;
+  const Vec2 probe(2.5 - 0.85, 1);  // 0.85 m from the centre: outside 0.3 + 0.5, inside 0.3 + 0.5 + 0.1
+  for (double margin : {0.0, 0.1}) {
+    SequentialMpcOptions opt;
+    opt.moving_margin = margin;
+    CorridorMpc mpc(s, c, opt);
+    const CorridorMpc::Solve sol = mpc.solve(x, Foot::Left, 0, true);
+    ASSERT_EQ(sol.instance.moving.size(), 1u);
+    const double h = barrierValue(sol.instance.moving[0][0], probe);
+    if (margin == 0) EXPECT_GT(h, 0);
+    else EXPECT_LT(h, 0);
+    EXPECT_EQ(sol.instance.polytope.b, c.polytopes[0].polytope.b);
+  }
+}
+
 TEST(Mpc, HeadingFrameInputWeightsMakeThePlanIndependentOfTheWorldsOrientation) {
   // The same MPC(i) instance, and the instance rotated by alpha about the origin (state, polytope, waypoint): with
   // W3 in the heading frame the optimal inputs are the rotated ones, u^theta unchanged; with an anisotropic W3 in
