@@ -54,7 +54,7 @@ struct CorridorRunOptions {
   /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
   double capture_min_lateral = 0.1;
   /// m. The corridor (built by the caller on planningScene()) and the MPC's moving-obstacle barriers use the robot
-  /// radius plus this; the outcome checks the true radius. A buffer for what the LIP plan does not contain: Digit's
+  /// radius plus this (the barriers also add SequentialMpcOptions::moving_margin); the outcome checks the true radius. A buffer for what the LIP plan does not contain: Digit's
   /// COM tracking error (up to ~25 mm measured), its sway between step instants and pushes. Beyond the paper. 0 by
   /// default: on scenes/fig7.json 0.05 and 0.1 m made the MPC fail more often in the narrow passage and the run
   /// ended earlier (docs/RESULTS.md).
@@ -69,8 +69,8 @@ struct CorridorRunOptions {
 /// Digit walked along y, and pushed runs fell more often: docs/control.md), the
 /// heading weights of (13)-(14) x 10 (with x 1 the u^y weight turned the heading away from the path), delta_max
 /// 0.14 m, gamma of (9) 0.15 (pushes: 24 of 30 reached against 13 with 0.3), moving barriers (10) inflated by a
-/// further 0.1 m (`moving_margin`), the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}, and MPC(i+1) taking over only
-/// 0.1 m inside H_{i+1} (`switch_depth`).
+/// further 0.1 m (`moving_margin`), the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}, and
+/// MPC(i+1) taking over only 0.1 m inside H_{i+1} (`switch_depth`).
 SequentialMpcOptions digitCorridorMpcOptions();
 
 /// The scene the corridor and the MPC plan in: robot_radius + safety_margin.
