@@ -54,10 +54,10 @@ struct CorridorRunOptions {
   /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
   double capture_min_lateral = 0.1;
   /// m. The corridor (built by the caller on planningScene()) and the MPC's moving-obstacle barriers use the robot
-  /// radius plus this (the barriers also add SequentialMpcOptions::moving_margin); the outcome checks the true radius. A buffer for what the LIP plan does not contain: Digit's
-  /// COM tracking error (up to ~25 mm measured), its sway between step instants and pushes. Beyond the paper. 0 by
-  /// default: on scenes/fig7.json 0.05 and 0.1 m made the MPC fail more often in the narrow passage and the run
-  /// ended earlier (docs/RESULTS.md).
+  /// radius plus this (the barriers also add SequentialMpcOptions::moving_margin); the outcome checks the true radius.
+  /// A buffer for what the LIP plan does not contain: Digit's COM tracking error (up to ~25 mm measured), its sway
+  /// between step instants and pushes. Beyond the paper. 0 by default: on scenes/fig7.json 0.05 and 0.1 m made the MPC
+  /// fail more often in the narrow passage and the run ended earlier (docs/RESULTS.md).
   double safety_margin = 0;
   /// Disturbances applied during the run (MuJoCo xfrc_applied on the torso).
   std::vector<Push> pushes;
