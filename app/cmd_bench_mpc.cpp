@@ -1,5 +1,5 @@
 // stride bench mpc --maps DIR [--horizons 2,3,4] [--solver fast|ipopt] [--moving K] [--seed N] [--limit L]
-//                 [--continuous-safety] [--continuous-samples S] [--push DV] [--replan]
+//                 [--continuous-safety] [--continuous-samples S] [--dcm-safety] [--push DV] [--replan]
 // Per horizon and static-obstacle count: median / p99 time per MPC solve (all solver calls of a step, recovery
 // included) and the success rate (goal reached without collision), the paper's Fig. 5. --push kicks the LIP's
 // velocity by up to DV m/s every 3-6 steps (lip_pushes.h); --replan turns on online re-planning (replanning.h).
@@ -26,7 +26,7 @@ Runner addBenchMpc(CLI::App& cmd) {
     std::vector<int> horizons{2, 3, 4};
     int moving = 0, limit = 0;
     unsigned seed = 1;
-    bool quiet = false, continuous = false, replan = false;
+    bool quiet = false, continuous = false, dcm = false, replan = false;
     int continuous_samples = 3;
     double push = 0;
   };
@@ -39,6 +39,7 @@ Runner addBenchMpc(CLI::App& cmd) {
   cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
   cmd.add_flag("--continuous-safety", args->continuous, "CBF conditions also at interior instants of each step");
   cmd.add_option("--continuous-samples", args->continuous_samples, "interior instants per step (default 3)");
+  cmd.add_flag("--dcm-safety", args->dcm, "keep the LIP's DCM in the polytope too (continuous static safety)");
   cmd.add_option("--push", args->push, "random LIP velocity kicks of up to DV m/s every 3-6 steps (0: none)");
   cmd.add_flag("--replan", args->replan, "online re-planning when the output leaves the current polytope");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
@@ -85,6 +86,7 @@ Runner addBenchMpc(CLI::App& cmd) {
         opt.mpc.N = N;
         opt.solver = solver;
         if (args->continuous) opt.mpc.continuous_safety_samples = args->continuous_samples;
+        opt.mpc.dcm_safety = args->dcm;
         opt.replan.enabled = args->replan;
         opt.replan.pipeline = copt;
         int pushes = 0;
@@ -122,10 +124,10 @@ Runner addBenchMpc(CLI::App& cmd) {
       }
     }
     progress.finish();
-    std::printf("solver %s, %d moving obstacle(s), %zu maps, continuous safety %s, pushes up to %.2f m/s, "
-                "re-planning %s\n", toString(solver), args->moving, files.size(),
-                args->continuous ? std::to_string(args->continuous_samples).c_str() : "off", args->push,
-                args->replan ? "on" : "off");
+    std::printf("solver %s, %d moving obstacle(s), %zu maps, continuous safety %s, DCM safety %s, pushes up to "
+                "%.2f m/s, re-planning %s\n", toString(solver), args->moving, files.size(),
+                args->continuous ? std::to_string(args->continuous_samples).c_str() : "off", args->dcm ? "on" : "off",
+                args->push, args->replan ? "on" : "off");
     // Between-step samples are checked against the first corridor; after re-plans that is not the one in force.
     std::printf("| N | obstacles | runs | reached | success %% | collided | stuck | infeasible | solves | solve ms median | p90 | p99 "
                 "| between: outside corridor %% | inside moving %% | pushes | re-plans: rewired / rebuilt / failed |\n");

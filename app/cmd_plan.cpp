@@ -1,5 +1,5 @@
 // stride plan SCENE.json [-o plan.json] [--horizon N] [--solver fast|ipopt] [--seed N] [--continuous-safety]
-//             [--continuous-samples S] [--push DV] [--push-seed N] [--replan] [--quiet]
+//             [--continuous-samples S] [--dcm-safety] [--push DV] [--push-seed N] [--replan] [--quiet]
 #include <cstdio>
 
 #include "app/cli_common.h"
@@ -17,7 +17,7 @@ Runner addPlan(CLI::App& cmd) {
     std::string scene, out, solver = "fast";
     int horizon = MpcParams{}.N;
     unsigned seed = 1;
-    bool quiet = false, continuous = false, replan = false;
+    bool quiet = false, continuous = false, dcm = false, replan = false;
     int continuous_samples = 3;
     double push = 0;
     unsigned push_seed = 1;
@@ -32,6 +32,8 @@ Runner addPlan(CLI::App& cmd) {
                "also impose the CBF conditions at interior instants of every step (docs/mpc.md)");
   cmd.add_option("--continuous-samples", args->continuous_samples,
                  "interior instants per step for --continuous-safety (default 3)");
+  cmd.add_flag("--dcm-safety", args->dcm,
+               "keep the LIP's DCM in the polytope too: the whole path between step instants stays in it (docs/mpc.md)");
   cmd.add_option("--push", args->push, "random LIP velocity kicks of up to DV m/s every 3-6 steps (0: none)");
   cmd.add_option("--push-seed", args->push_seed, "random seed of the kicks");
   cmd.add_flag("--replan", args->replan, "online re-planning when the output leaves the current polytope");
@@ -42,6 +44,7 @@ Runner addPlan(CLI::App& cmd) {
     if (auto po = parsePushOption(args->push, args->push_seed)) opt.disturb = randomLipPushes(*po, &pushes);
     opt.mpc.N = args->horizon;
     if (args->continuous) opt.mpc.continuous_safety_samples = args->continuous_samples;
+    opt.mpc.dcm_safety = args->dcm;
     if (args->continuous && args->continuous_samples < 1)
       throw InputError("", "--continuous-samples", "must be >= 1");
     try {

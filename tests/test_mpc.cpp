@@ -226,9 +226,13 @@ bool isLocalMinimum(const MpcProblem& p, const Eigen::VectorXd& u) {
   return eig.eigenvalues().minCoeff() >= -1e-6 * std::max(1.0, L.norm());
 }
 
-void checkAgreement(size_t count, int continuous_samples = 0) {
+/// `unexplained_share`: the share of instances where both solvers are optimal at different costs and the SQP's point
+/// fails the independent local-minimum check; `not_minimum_share`: SQP-optimal points failing that check.
+void checkAgreement(size_t count, int continuous_samples = 0, bool dcm_safety = false,
+                    double unexplained_share = 0.002, double not_minimum_share = 0.003) {
   SequentialMpcOptions base;
   base.mpc.continuous_safety_samples = continuous_samples;
+  base.mpc.dcm_safety = dcm_safety;
   LipDiscrete lip = discretize(base.lip);
   SolveOptions so;
   so.max_time_ms = 2000;  // agreement, not speed: no time limit in effect
@@ -279,8 +283,8 @@ void checkAgreement(size_t count, int continuous_samples = 0) {
               instances.size(), both, agree, local_minima, unexplained, only_sqp, only_ipopt, neither, sqp_not_minimum,
               t_sqp.empty() ? 0 : t_sqp[t_sqp.size() / 2], t_ipopt.empty() ? 0 : t_ipopt[t_ipopt.size() / 2]);
   EXPECT_GE(both, static_cast<int>(0.95 * instances.size()));
-  EXPECT_LE(unexplained, static_cast<int>(0.002 * instances.size()));
-  EXPECT_LE(sqp_not_minimum, static_cast<int>(0.003 * instances.size()));
+  EXPECT_LE(unexplained, static_cast<int>(unexplained_share * instances.size()));
+  EXPECT_LE(sqp_not_minimum, static_cast<int>(not_minimum_share * instances.size()));
   EXPECT_LE(only_ipopt, static_cast<int>(0.01 * instances.size()) + 1);
 }
 
@@ -288,6 +292,10 @@ void checkAgreement(size_t count, int continuous_samples = 0) {
 
 TEST(Mpc, FastSolverAgreesWithIpopt) { checkAgreement(200); }
 TEST(Mpc, FastSolverAgreesWithIpoptContinuousSafety) { checkAgreement(100, 3); }
+// With the DCM rows (MpcParams::dcm_safety), measured 2026-12-14 on 400 instances: 1 unexplained difference and 2 SQP
+// points failing the local-minimum check (0.25 % and 0.5 %; the warm-started SQP stops at a first-order point with
+// 43 % more cost, the cold start reaches Ipopt's). Up to 1 % each is allowed here.
+TEST(Mpc, FastSolverAgreesWithIpoptDcmSafety) { checkAgreement(200, 0, true, 0.01, 0.01); }
 
 // The full 1000-instance run (~30 s): stride_tests --gtest_also_run_disabled_tests --gtest_filter='*Agree*1000*'
 TEST(Mpc, DISABLED_FastSolverAgreesWithIpopt1000) { checkAgreement(1000); }

@@ -17,6 +17,7 @@ void validate(const MpcParams& p) {
   rate(p.gamma, "gamma");
   rate(p.gamma_nu, "gamma_nu");
   rate(p.recovery_gamma, "recovery_gamma");
+  rate(p.dcm_gamma, "dcm_gamma");
   if (!(p.reach_x_min < p.reach_x_max)) fail("reach_x_min must be < reach_x_max");
   if (!(p.reach_y_inner >= 0 && p.reach_y_inner < p.reach_y_outer)) fail("need 0 <= reach_y_inner < reach_y_outer");
   if (!(p.delta_min >= 0 && p.delta_min < p.delta_max)) fail("need 0 <= delta_min < delta_max");

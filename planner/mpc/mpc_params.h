@@ -61,6 +61,21 @@ struct MpcParams {
   /// (1 - gamma) h(x_k) - h(C x(k T + tau_s)) <= 0. C x(tau) is affine in u, so the static rows stay linear and
   /// the moving rows quadratic. 0 = off (the paper). `--continuous-safety` sets 3.
   int continuous_safety_samples = 0;
+  /// Sound continuous-time safety against the static faces (beyond the paper): when true, the DCM (divergent
+  /// component of motion) xi = C x + C xdot / omega of every step instant of the horizon is kept in H_i by the CBF
+  /// rows (1 - dcm_gamma) h_ij(xi_k) - h_ij(xi_{k+1}) <= 0. Within step k the LIP has xi' = omega (xi - p) and
+  /// x' = omega (xi - x), so xi(t) runs along the segment [xi_k, xi_{k+1}] and x(t) is a convex combination of x_k
+  /// and that segment: x(t) is in conv{x_k, xi_k, xi_{k+1}}, inside the convex H_i whenever those three points are.
+  /// With (9) on x and h(xi_0) >= 0 the whole continuous LIP path stays in H_i, not only the step instants.
+  /// Linear rows (N l more). Remark 3's retries (recovery.h) drop them: after a push xi_0 can be outside H_i.
+  /// Moving ellipses are not convex complements, so (10) stays sampled (continuous_safety_samples).
+  bool dcm_safety = false;
+  /// The rate of the DCM rows, in (0, 1]. 1 (default): h(xi_{k+1}) >= 0, a plain state constraint. A paper-like
+  /// rate does not suit the DCM: the feet alternate at least reach_y_inner beside the COM, so xi swings across the
+  /// path by about reach_y_inner (e^{omega T} - 1) / 2 ~ 0.1 m every step, and (9) with gamma 0.15 would keep it
+  /// 0.7 m from a side face (measured: with dcm_gamma = gamma the LIP stalled on 2 of the 24 sample maps and Digit
+  /// at a thin overlap of fig7).
+  double dcm_gamma = 1.0;
 };
 
 /// Throws std::invalid_argument with a clear message for N <= 0, gamma outside (0, 1], empty or inverted ranges.

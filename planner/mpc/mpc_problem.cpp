@@ -19,9 +19,9 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
       omega_(lip.omega) {
   validate(params);
   const int S = params.continuous_safety_samples;
+  if ((S > 0 || params.dcm_safety) && !(lip.omega > 0 && lip.T > 0))
+    throw std::invalid_argument("MPC instance: continuous and DCM safety need the LIP's omega and T (use discretize())");
   if (S > 0) {
-    if (!(lip.omega > 0 && lip.T > 0))
-      throw std::invalid_argument("MPC instance: continuous safety needs the LIP's omega and T (use discretize())");
     if (inst.moving_between.size() != inst.moving.size())
       throw std::invalid_argument("MPC instance: continuous safety needs interior predictions of every moving obstacle");
     for (const auto& m : inst.moving_between)
@@ -76,8 +76,12 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
   const HPolytope& H = inst.polytope;
   const int l = H.faces();
   const Eigen::Matrix<double, 2, 5> C = outputMatrix();
-  lin_A_ = Eigen::MatrixXd::Zero(N_ * (2 + l) + N_ * S * l, n_);
-  lin_b_ = Eigen::VectorXd::Zero(N_ * (2 + l) + N_ * S * l);
+  const int D = params.dcm_safety ? 1 : 0;
+  // The DCM xi = C_xi x, xi = (x + xd / omega, y + yd / omega).
+  Eigen::Matrix<double, 2, 5> Cxi = C;
+  if (D) Cxi(0, 1) = Cxi(1, 3) = 1 / lip.omega;
+  lin_A_ = Eigen::MatrixXd::Zero(N_ * (2 + l) + N_ * S * l + N_ * D * l, n_);
+  lin_b_ = Eigen::VectorXd::Zero(N_ * (2 + l) + N_ * S * l + N_ * D * l);
   int r = 0;
   for (int k = 0; k < N_; ++k) {
     // (5) lb^theta <= u^theta <= ub^theta
@@ -91,6 +95,13 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
       double hk = H.b(j) - rc * xbar_[k], hk1 = H.b(j) - rc * xbar_[k + 1];
       lin_A_.row(r) = -(1 - params.gamma) * rc * G_[k] + rc * G_[k + 1];
       lin_b_(r++) = (1 - params.gamma) * hk - hk1;
+    }
+    // DCM safety: (1 - dcm_gamma) h_ij(xi_k) - h_ij(xi_{k+1}) <= 0 (x(t) in conv{x_k, xi_k, xi_{k+1}}).
+    for (int j = 0; j < l * D; ++j) {
+      Eigen::Matrix<double, 1, 5> rc = H.P.row(j) * Cxi;
+      double hk = H.b(j) - rc * xbar_[k], hk1 = H.b(j) - rc * xbar_[k + 1];
+      lin_A_.row(r) = -(1 - params.dcm_gamma) * rc * G_[k] + rc * G_[k + 1];
+      lin_b_(r++) = (1 - params.dcm_gamma) * hk - hk1;
     }
     // Continuous safety: the same CBF condition between x_k and the output at each interior instant tau_s,
     // (1 - gamma) h_ij(x_k) - h_ij(y(tau_s)) <= 0 with y(tau_s) = e0 + Z u affine in u by (1).

@@ -78,6 +78,8 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
                  {"moving_inclusion_distance", m.moving_inclusion_distance},
                  {"continuous_safety_samples", m.continuous_safety_samples},
                  {"input_weights_in_heading_frame", m.input_weights_in_heading_frame},
+                 {"dcm_safety", m.dcm_safety},
+                 {"dcm_gamma", m.dcm_gamma},
                  {"goal_tolerance", o.goal_tolerance}};
   j["corridor"] = corridor;
   nlohmann::ordered_json steps = nlohmann::ordered_json::array();
@@ -142,6 +144,8 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
   // Optional: plan files written before the field existed used the world frame.
   m.input_weights_in_heading_frame =
       p.has("input_weights_in_heading_frame") && p["input_weights_in_heading_frame"].boolean();
+  m.dcm_safety = p.has("dcm_safety") && p["dcm_safety"].boolean();  // optional: older files had no DCM rows
+  if (p.has("dcm_gamma")) m.dcm_gamma = p["dcm_gamma"].number();
   validated(p, [&] { validate(m); });
   o.goal_tolerance = p["goal_tolerance"].number();
   if (!(o.goal_tolerance >= 0)) p["goal_tolerance"].fail("must be >= 0");

@@ -38,6 +38,7 @@ bool stillSafe(const MpcInstance& inst, const LipDiscrete& lip, MpcParams params
   params.N = 1;
   params.gamma = params.gamma_nu = 1;  // (9), (10) with gamma = 1: h(x_{k+1}) >= 0
   params.delta_min = 0;
+  params.dcm_safety = false;
   MpcInstance one = inst;
   for (auto& traj : one.moving) traj.resize(2);
   for (auto& traj : one.moving_between) traj.resize(params.continuous_safety_samples);
@@ -54,7 +55,10 @@ StepSolve solveWithRecovery(const MpcInstance& inst, const LipDiscrete& lip, con
   const Recovery order[] = {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin,
                              Recovery::LooserTravelBound};
   for (Recovery r : order) {
-    if (r == Recovery::RaisedGamma) attempt.gamma = attempt.gamma_nu = params.recovery_gamma;
+    if (r == Recovery::RaisedGamma) {
+      attempt.gamma = attempt.gamma_nu = params.recovery_gamma;
+      attempt.dcm_safety = false;  // after a push the DCM can be outside H_i: the retries are the paper's program
+    }
     if (r == Recovery::RaisedGammaNoDeltaMin) attempt.delta_min = 0;
     if (r == Recovery::LooserTravelBound) attempt.delta_max = params.recovery_delta_max;
     MpcProblem problem(inst, lip, attempt);

@@ -1,12 +1,13 @@
 #pragma once
 // One MPC solve with the paper's Remark 3 recovery, warm-started from the shifted previous plan. A failed solve is
-// retried (1) with gamma and gamma_nu raised to
-// recovery_gamma, then (2) additionally with delta_min = 0, then (3, ours) additionally with the looser travel bound recovery_delta_max
-// delta_max: after a push the COM moves faster than the cruise speed whatever the foot does (a kick of dv moves it
-// about dv sinh(omega T) / omega = 0.4 dv m further within one step), so (5)'s speed bound, a preference and not
-// a safety condition, makes the program infeasible while the CBFs (9)-(10) still have solutions; (4) else the
-// previous plan's next input is kept if it is still safe now (reachability, heading bound, travel bound and
-// h(x_{k+1}) >= 0 for every face of H_i and every included moving ellipse); (5) else the step has no input.
+// retried (1) with gamma and gamma_nu raised to recovery_gamma and without MpcParams::dcm_safety, then (2)
+// additionally with delta_min = 0, then (3, ours) additionally with the looser travel bound recovery_delta_max
+// instead of delta_max: after a push the COM moves faster than the cruise speed whatever the foot does (a kick of
+// dv moves it about dv sinh(omega T) / omega = 0.4 dv m further within one step), so (5)'s speed bound, a
+// preference and not a safety condition, makes the program infeasible while the CBFs (9)-(10) still have
+// solutions; (4) else the previous plan's next input is kept if it is still safe now (reachability, heading bound,
+// travel bound and h(x_{k+1}) >= 0 for every face of H_i and every included moving ellipse); (5) else the step has
+// no input.
 
 #include "planner/mpc/mpc_solver.h"
 
