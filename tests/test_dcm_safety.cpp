@@ -108,6 +108,19 @@ TEST(DcmSafety, AWallHuggingPlanStaysInsideOnlyWithTheRows) {
         out += c.polytopes[0].polytope.margin(outputOf(lipStateAt(opt.lip, st.x, st.u, opt.lip.T * q / 40))) < -1e-9;
     return out;
   };
+  // dcm_margin: every step instant after a step solved with the rows has its DCM at least the margin inside.
+  {
+    SequentialMpcOptions opt;
+    opt.mpc.dcm_safety = true;
+    opt.mpc.dcm_margin = 0.05;
+    PlanResult plan = runSequentialMpc(s, c, opt);
+    EXPECT_EQ(plan.status, PlanStatus::Reached) << plan.reason;
+    double least = 1e9;
+    for (size_t k = 1; k < plan.steps.size(); ++k)
+      if (plan.steps[k - 1].recovery == Recovery::None)
+        least = std::min(least, c.polytopes[0].polytope.margin(dcmOf(plan.steps[k].x, opt.lip.omega())));
+    EXPECT_GE(least, 0.05 - 1e-9);
+  }
   const long with_rows = exits(true), without = exits(false);
   std::printf("wall-hugging plan: %ld of 39 samples per step outside H_0 with the DCM rows, %ld without\n", with_rows,
               without);

@@ -24,6 +24,8 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   o.mpc.recovery_delta_max = 0.14;  // no looser retry: measured, 0.2 and 0.315 m make Digit fall on fig7
   o.waypoint_lead = 1.0;
   o.switch_depth = 0.1;
+  o.mpc.dcm_safety = true;  // the DCM 0.05 m inside H_i: the LIP path between step instants keeps off the faces
+  o.mpc.dcm_margin = 0.05;
   o.moving_margin = 0.1;  // fig7's stopped obstacle was grazed on 3 of 8 RRT* seeds without it (docs/RESULTS.md)
   return o;
 }

@@ -28,6 +28,7 @@ void validate(const MpcParams& p) {
   if (p.continuous_safety_samples < 0 || p.continuous_safety_samples > 50)
     fail("continuous_safety_samples must be in [0, 50], got " + std::to_string(p.continuous_safety_samples));
   if (!(p.moving_inclusion_distance >= 0)) fail("moving_inclusion_distance must be >= 0");
+  if (!(p.dcm_margin >= 0 && p.dcm_margin < 1)) fail("dcm_margin must be in [0, 1) m");
 }
 
 }  // namespace stride

@@ -76,6 +76,11 @@ struct MpcParams {
   /// 0.7 m from a side face (measured: with dcm_gamma = gamma the LIP stalled on 2 of the 24 sample maps and Digit
   /// at a thin overlap of fig7).
   double dcm_gamma = 1.0;
+  /// m. The DCM rows use H_i shrunk by this: h_ij(xi) - dcm_margin in place of h_ij(xi). 0 (default): the proof
+  /// above. Digit (digitCorridorMpcOptions): a push that cancels the sway just before a foot lands makes the next
+  /// step drift toward a face (the foot must land reach_y_inner beside the COM); the margin keeps the DCM far
+  /// enough from the faces for that step to be caught (docs/control.md).
+  double dcm_margin = 0.0;
 };
 
 /// Throws std::invalid_argument with a clear message for N <= 0, gamma outside (0, 1], empty or inverted ranges.

@@ -96,10 +96,11 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
       lin_A_.row(r) = -(1 - params.gamma) * rc * G_[k] + rc * G_[k + 1];
       lin_b_(r++) = (1 - params.gamma) * hk - hk1;
     }
-    // DCM safety: (1 - dcm_gamma) h_ij(xi_k) - h_ij(xi_{k+1}) <= 0 (x(t) in conv{x_k, xi_k, xi_{k+1}}).
+    // DCM safety: (1 - dcm_gamma) h_ij(xi_k) - h_ij(xi_{k+1}) <= 0 (x(t) in conv{x_k, xi_k, xi_{k+1}}), with
+    // h_ij shrunk by dcm_margin.
     for (int j = 0; j < l * D; ++j) {
       Eigen::Matrix<double, 1, 5> rc = H.P.row(j) * Cxi;
-      double hk = H.b(j) - rc * xbar_[k], hk1 = H.b(j) - rc * xbar_[k + 1];
+      double hk = H.b(j) - params.dcm_margin - rc * xbar_[k], hk1 = H.b(j) - params.dcm_margin - rc * xbar_[k + 1];
       lin_A_.row(r) = -(1 - params.dcm_gamma) * rc * G_[k] + rc * G_[k + 1];
       lin_b_(r++) = (1 - params.dcm_gamma) * hk - hk1;
     }

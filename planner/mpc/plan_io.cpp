@@ -80,6 +80,7 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
                  {"input_weights_in_heading_frame", m.input_weights_in_heading_frame},
                  {"dcm_safety", m.dcm_safety},
                  {"dcm_gamma", m.dcm_gamma},
+                 {"dcm_margin", m.dcm_margin},
                  {"goal_tolerance", o.goal_tolerance}};
   j["corridor"] = corridor;
   nlohmann::ordered_json steps = nlohmann::ordered_json::array();
@@ -146,6 +147,7 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
       p.has("input_weights_in_heading_frame") && p["input_weights_in_heading_frame"].boolean();
   m.dcm_safety = p.has("dcm_safety") && p["dcm_safety"].boolean();  // optional: older files had no DCM rows
   if (p.has("dcm_gamma")) m.dcm_gamma = p["dcm_gamma"].number();
+  if (p.has("dcm_margin")) m.dcm_margin = p["dcm_margin"].number();
   validated(p, [&] { validate(m); });
   o.goal_tolerance = p["goal_tolerance"].number();
   if (!(o.goal_tolerance >= 0)) p["goal_tolerance"].fail("must be >= 0");
