@@ -615,8 +615,8 @@ TEST(ControlCorridorRun, DigitReachesTheGoalOfAShortScene) {
 
 TEST(ControlCorridorRun, DigitReachesTheGoalOfFig7) {
   // Issue 8's scene, as `stride run scenes/fig7.json` runs it (about 90 s of wall clock at 3x real time): the goal
-  // without a fall or a collision, the tracking error within the paper's 3.5 cm. Measured 2026-12-14: reached after
-  // 204.5 s, 8.0 mm, 43 mm clearance (docs/RESULTS.md).
+  // without a fall or a collision, the tracking error within the paper's 3.5 cm. Measured 2026-12-14 (session 8, the
+  // DCM rows): reached after 204.3 s, 8.0 mm, 107 mm clearance (docs/RESULTS.md).
   const Scene scene = loadScene(std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json");
   const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
   ASSERT_TRUE(cres.ok) << cres.reason;

@@ -69,8 +69,9 @@ struct CorridorRunOptions {
 /// Digit walked along y, and pushed runs fell more often: docs/control.md), the
 /// heading weights of (13)-(14) x 10 (with x 1 the u^y weight turned the heading away from the path), delta_max
 /// 0.14 m, gamma of (9) 0.15 (pushes: 24 of 30 reached against 13 with 0.3), moving barriers (10) inflated by a
-/// further 0.1 m (`moving_margin`), the cost's waypoint at most `waypoint_lead` = 1 m ahead toward w_{i+1}, and
-/// MPC(i+1) taking over only 0.1 m inside H_{i+1} (`switch_depth`).
+/// further 0.1 m (`moving_margin`), the DCM rows kept 0.05 m inside H_i (MpcParams::dcm_safety, dcm_margin: a push
+/// that cancels the sway before a foot lands makes the next step drift toward a face), the cost's waypoint at most
+/// `waypoint_lead` = 1 m ahead toward w_{i+1}, and MPC(i+1) taking over only 0.1 m inside H_{i+1} (`switch_depth`).
 SequentialMpcOptions digitCorridorMpcOptions();
 
 /// The scene the corridor and the MPC plan in: robot_radius + safety_margin.
