@@ -292,9 +292,10 @@ void checkAgreement(size_t count, int continuous_samples = 0, bool dcm_safety = 
 
 TEST(Mpc, FastSolverAgreesWithIpopt) { checkAgreement(200); }
 TEST(Mpc, FastSolverAgreesWithIpoptContinuousSafety) { checkAgreement(100, 3); }
-// With the DCM rows (MpcParams::dcm_safety), measured 2026-12-14 on 400 instances: 1 unexplained difference and 2 SQP
-// points failing the local-minimum check (0.25 % and 0.5 %; the warm-started SQP stops at a first-order point with
-// 43 % more cost, the cold start reaches Ipopt's). Up to 1 % each is allowed here.
+// With the DCM rows (MpcParams::dcm_safety), measured 2026-12-14: with the default dcm_gamma 1, 200 of 200 at the same
+// cost; with a rate dcm_gamma = gamma = 0.3 on 400 instances, 1 unexplained difference and 2 SQP points failing the
+// local-minimum check (0.25 % and 0.5 %; the warm-started SQP stopped at a first-order point with 43 % more cost, the
+// cold start reached Ipopt's). Up to 1 % each is allowed here.
 TEST(Mpc, FastSolverAgreesWithIpoptDcmSafety) { checkAgreement(200, 0, true, 0.01, 0.01); }
 
 // The full 1000-instance run (~30 s): stride_tests --gtest_also_run_disabled_tests --gtest_filter='*Agree*1000*'

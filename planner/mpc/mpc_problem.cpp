@@ -83,6 +83,16 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
   lin_A_ = Eigen::MatrixXd::Zero(N_ * (2 + l) + N_ * S * l + N_ * D * l, n_);
   lin_b_ = Eigen::VectorXd::Zero(N_ * (2 + l) + N_ * S * l + N_ * D * l);
   int r = 0;
+  // The CBF rows of every face for the point y = Cy x of step k: (1 - rate) h_j(y_k) - h_j(y_{k+1}) <= 0 with
+  // h_j(y) = b_j - margin - r_j^T y.
+  auto addFaceCbfRows = [&](int k, const Eigen::Matrix<double, 2, 5>& Cy, double rate, double margin) {
+    for (int j = 0; j < l; ++j) {
+      Eigen::Matrix<double, 1, 5> rc = H.P.row(j) * Cy;
+      double hk = H.b(j) - margin - rc * xbar_[k], hk1 = H.b(j) - margin - rc * xbar_[k + 1];
+      lin_A_.row(r) = -(1 - rate) * rc * G_[k] + rc * G_[k + 1];
+      lin_b_(r++) = (1 - rate) * hk - hk1;
+    }
+  };
   for (int k = 0; k < N_; ++k) {
     // (5) lb^theta <= u^theta <= ub^theta
     lin_A_(r, 3 * k + 2) = 1;
@@ -90,20 +100,10 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
     lin_A_(r, 3 * k + 2) = -1;
     lin_b_(r++) = -params.utheta_max;
     // (9) discrete-time CBF of each face: (1 - gamma) h_ij(x_k) - h_ij(x_{k+1}) <= 0, h_ij = b_j - r_j^T C x (7).
-    for (int j = 0; j < l; ++j) {
-      Eigen::Matrix<double, 1, 5> rc = H.P.row(j) * C;
-      double hk = H.b(j) - rc * xbar_[k], hk1 = H.b(j) - rc * xbar_[k + 1];
-      lin_A_.row(r) = -(1 - params.gamma) * rc * G_[k] + rc * G_[k + 1];
-      lin_b_(r++) = (1 - params.gamma) * hk - hk1;
-    }
+    addFaceCbfRows(k, C, params.gamma, 0.0);
     // DCM safety: (1 - dcm_gamma) h_ij(xi_k) - h_ij(xi_{k+1}) <= 0 (x(t) in conv{x_k, xi_k, xi_{k+1}}), with
     // h_ij shrunk by dcm_margin.
-    for (int j = 0; j < l * D; ++j) {
-      Eigen::Matrix<double, 1, 5> rc = H.P.row(j) * Cxi;
-      double hk = H.b(j) - params.dcm_margin - rc * xbar_[k], hk1 = H.b(j) - params.dcm_margin - rc * xbar_[k + 1];
-      lin_A_.row(r) = -(1 - params.dcm_gamma) * rc * G_[k] + rc * G_[k + 1];
-      lin_b_(r++) = (1 - params.dcm_gamma) * hk - hk1;
-    }
+    if (D) addFaceCbfRows(k, Cxi, params.dcm_gamma, params.dcm_margin);
     // Continuous safety: the same CBF condition between x_k and the output at each interior instant tau_s,
     // (1 - gamma) h_ij(x_k) - h_ij(y(tau_s)) <= 0 with y(tau_s) = e0 + Z u affine in u by (1).
     for (int s = 1; s <= S; ++s) {
