@@ -125,12 +125,12 @@ LipState WalkingController::measuredLipState() const {
   return x;
 }
 
-LipState WalkingController::predictStepEnd(double t) const {
+LipState WalkingController::predictState(double t, double t_end) const {
   const double w = p_.lip.omega();
   if (phase_ == GaitPhase::Single) {
     const Eigen::Vector2d pivot = foot_pose_[side(stance_)].head<2>();
     const LipReference r(w, t, com_.head<2>(), com_vel_.head<2>(), pivot, p_.lip.H);
-    const ComSample s = r.at(step_start_ + p_.lip.T);
+    const ComSample s = r.at(t_end);
     LipState x;
     x << s.position.x(), s.velocity.x(), s.position.y(), s.velocity.y(), foot_pose_[side(stance_)].z();
     return x;
@@ -141,10 +141,23 @@ LipState WalkingController::predictStepEnd(double t) const {
   return x;
 }
 
+double WalkingController::earliestStepEnd(double t) const {
+  return std::max(step_start_ + p_.shortest_step * p_.lip.T, t + p_.least_swing_remaining);
+}
+
+void WalkingController::setStepEnd(double t_end) {
+  if (phase_ != GaitPhase::Single) return;
+  const double end = std::clamp(t_end, std::min(earliestStepEnd(t_), step_start_ + p_.lip.T), step_start_ + p_.lip.T);
+  if (std::abs(end - stepEnd()) < 1e-6) return;
+  step_duration_ = end - step_start_;
+  swing_.retime(t_ - step_start_, p_.swing_duration * step_duration_);
+}
+
 void WalkingController::beginSingle(double t, Foot stance) {
   phase_ = GaitPhase::Single;
   stance_ = stance;
   step_start_ = phase_start_ = t;
+  step_duration_ = p_.lip.T;
   step_started_ = true;
   hint_.clear();
   const int sw = side(other(stance));
@@ -316,8 +329,8 @@ ControlTick WalkingController::update(double t, const double* qpos, const double
     beginSingle(t, stance_);
   } else if (phase_ == GaitPhase::Single) {
     const double tau = t - step_start_;
-    const bool landed = contact[side(swing())] && tau >= p_.earliest_touchdown * p_.lip.T;
-    if (landed || tau >= p_.latest_touchdown * p_.lip.T) {
+    const bool landed = contact[side(swing())] && tau >= p_.earliest_touchdown * step_duration_;
+    if (landed || tau >= p_.latest_touchdown * step_duration_) {
       ++steps_;
       if (stop_requested_)
         beginSettle(t);

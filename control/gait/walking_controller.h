@@ -49,8 +49,12 @@ struct WalkingParams {
   double swing_duration = 1.15;
   double shift_duration = 0.8;      ///< s, double-support weight shift before the first step
   double settle_duration = 1.0;     ///< s, double support from the last step to standing
-  double earliest_touchdown = 0.7;  ///< fraction of T after which swing-foot contact ends the step
-  double latest_touchdown = 1.15;   ///< fraction of T after which the step ends without contact
+  double earliest_touchdown = 0.7;  ///< fraction of the step's duration after which swing-foot contact ends it
+  double latest_touchdown = 1.15;   ///< fraction of the step's duration after which it ends without contact
+  /// Step-timing adaptation (setStepEnd): the shortest step, as a fraction of T, and the least time (s) the swing
+  /// foot is given from the moment the end is moved. Our choice: a 0.21 s step still lifts the foot 8 cm.
+  double shortest_step = 0.6;
+  double least_swing_remaining = 0.1;
   double landing_depth = 0;         ///< m, the swing target ends this far below the floor (5 mm fell after 14 s)
   double friction = 0.6;            ///< pyramid coefficient; the model's foot/floor friction is 0.7
   double min_corner_force = 2;      ///< N per foot corner in contact
@@ -96,6 +100,14 @@ class WalkingController {
   void setSwingTarget(const Eigen::Vector3d& xy_yaw);
   /// Re-anchor the LIP reference on the robot's measured COM at the next tick (a new MPC solution arrived).
   void reanchor() { reanchor_ = true; }
+  /// Step-timing adaptation (beyond the paper's fixed T): the current single-support phase is planned to end at
+  /// `t_end` instead, clamped to [earliestStepEnd(), step start + T]; the swing curve is re-timed to match
+  /// (its duration swing_duration x the step's) and the touchdown window scales with the step. No-op outside Single.
+  void setStepEnd(double t_end);
+  /// s: the earliest end setStepEnd accepts at time t: step start + shortest_step T, and t + least_swing_remaining.
+  double earliestStepEnd(double t) const;
+  /// s: the planned end of the current single-support phase (step start + T unless setStepEnd moved it).
+  double stepEnd() const { return step_start_ + step_duration_; }
 
   GaitPhase phase() const { return phase_; }
   Foot stance() const { return stance_; }
@@ -107,9 +119,12 @@ class WalkingController {
 
   /// The measured LIP state [x, xd, y, yd, theta] (COM and stance heading) at the last update.
   LipState measuredLipState() const;
-  /// x_init: the LIP state at the end of the current step predicted by (1) from the measured state about the
-  /// stance foot (in Shift: the state the shift ends in).
-  LipState predictStepEnd(double t) const;
+  /// x_init: the LIP state at the planned end of the current step (stepEnd()) predicted by (1) from the measured
+  /// state about the stance foot (in Shift: the state the shift ends in).
+  LipState predictStepEnd(double t) const { return predictState(t, stepEnd()); }
+  /// The LIP state at time t_end predicted by (1) from the state measured at t about the stance foot (in Shift:
+  /// the state the shift ends in, whatever t_end).
+  LipState predictState(double t, double t_end) const;
   /// World (x, y, yaw) of a foot's sole centre at the last update.
   Eigen::Vector3d footPose(Foot f) const;
   const Eigen::Vector3d& swingTarget() const { return swing_target_; }
@@ -142,7 +157,7 @@ class WalkingController {
   GaitPhase phase_ = GaitPhase::Stand;
   Foot stance_ = Foot::Left;
   bool started_ = false, stop_requested_ = false, reanchor_ = false, step_started_ = false, initialized_ = false;
-  double t_ = 0, phase_start_ = 0, step_start_ = 0;
+  double t_ = 0, phase_start_ = 0, step_start_ = 0, step_duration_ = 0;
   int steps_ = 0;
   QuinticComPath ds_path_;
   LipReference lip_ref_;

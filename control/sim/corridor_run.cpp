@@ -114,6 +114,14 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& start_scene,
   const double yaw0 = desiredHeading(x0, corridor.waypoints.front());
   DigitSimulation sim(model, options.walking, options.sim, footsteps, scene.start.x(), scene.start.y(), yaw0);
 
+  if (options.step_timing.enabled)
+    sim.setStepTimer([&](const StepClock& c) {
+      mpc.advance(outputOf(c.x_nominal));  // the MPC(i) that will plan this step's landing
+      const HPolytope& H = mpc.corridor().polytopes[mpc.index()].polytope;
+      return latestSafeStepEnd(c.x_now, c.pivot, mpc_opt.lip.omega(), c.t_now, c.t_earliest, c.t_nominal, H,
+                               options.step_timing.margin);
+    });
+
   double limit = runTimeLimit(corridor, options);
   double stop_at = -1;
   const int torso = model.index().torso_body;
@@ -174,6 +182,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& start_scene,
   out.time = sim.time();
   out.steps = sim.controller().steps();
   out.metrics = sim.metrics();
+  out.shortened_steps = out.metrics.shortened_steps;
   out.trace = sim.trace();
   out.replans = mpc.events();
   return out;

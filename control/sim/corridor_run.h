@@ -14,6 +14,7 @@
 #include "planner/corridor/corridor.h"
 #include "planner/mpc/corridor_mpc.h"
 #include "planner/mpc/replanning.h"
+#include "planner/mpc/step_timing.h"
 #include "planner/scene/scene.h"
 
 namespace stride::control {
@@ -59,6 +60,10 @@ struct CorridorRunOptions {
   /// between step instants and pushes. Beyond the paper. 0 by default: on scenes/fig7.json 0.05 and 0.1 m made the MPC
   /// fail more often in the narrow passage and the run ended earlier (docs/RESULTS.md).
   double safety_margin = 0;
+  /// Step-timing adaptation (planner/mpc/step_timing.h; beyond the paper): a step ends early (at the earliest
+  /// WalkingController::earliestStepEnd) when the LIP's DCM would otherwise leave H_i (of the MPC(i) that plans
+  /// its landing) before the step's nominal end. On for Digit.
+  StepTimingOptions step_timing{true, 0.0};
   /// Disturbances applied during the run (MuJoCo xfrc_applied on the torso).
   std::vector<Push> pushes;
 };
@@ -95,6 +100,7 @@ struct CorridorRunResult {
   std::vector<ReplanEvent> replans;   ///< every re-plan of the run, in order
   int safest_steps = 0;               ///< failed solves answered with the safest step
   int capture_steps = 0;              ///< failed solves answered with a capture step
+  int shortened_steps = 0;            ///< steps ended early by the step timing
   DigitRunMetrics metrics;            ///< tracking error, QP / MPC times, saturation (digit_simulation.h)
   DigitTrace trace;                   ///< per control tick: COM, reference, phase
 };

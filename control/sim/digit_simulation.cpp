@@ -42,7 +42,19 @@ std::array<bool, 2> DigitSimulation::footContacts() {
 void DigitSimulation::planFootstep() {
   if (!footsteps_) return;
   const WalkingController& c = controller_;
-  const double t_init = c.phase() == GaitPhase::Single ? c.stepStart() + c.params().lip.T : time();
+  if (timer_ && c.phase() == GaitPhase::Single) {
+    StepClock clock;
+    clock.t_now = time();
+    clock.t_nominal = c.stepStart() + c.params().lip.T;
+    clock.t_earliest = std::min(c.earliestStepEnd(time()), clock.t_nominal);
+    clock.x_now = c.measuredLipState();
+    clock.x_nominal = c.predictState(time(), clock.t_nominal);
+    clock.pivot = c.footPose(c.stance()).head<2>();
+    const bool was_short = c.stepEnd() < clock.t_nominal - 1e-6;
+    controller_.setStepEnd(timer_(clock));
+    if (!was_short && c.stepEnd() < clock.t_nominal - 1e-6) ++metrics_.shortened_steps;
+  }
+  const double t_init = c.phase() == GaitPhase::Single ? c.stepEnd() : time();
   double ms = 0;
   const auto landing = footsteps_(c.predictStepEnd(time()), c.swing(), c.steps(), t_init, &ms);
   metrics_.mpc_ms.push_back(ms);

@@ -29,9 +29,25 @@ struct DigitSimOptions {
 using FootstepSource = std::function<std::optional<Eigen::Vector3d>(const LipState& x_init, Foot placed, int step,
                                                                    double t_init, double* solve_ms)>;
 
+/// The current single-support step as a step-timing rule sees it, at every footstep plan (MPC solve).
+struct StepClock {
+  double t_now = 0;       ///< s
+  double t_earliest = 0;  ///< s, the earliest end the swing allows (WalkingController::earliestStepEnd)
+  double t_nominal = 0;   ///< s, step start + T
+  LipState x_now = LipState::Zero();      ///< measured: COM, its velocity, stance heading
+  LipState x_nominal = LipState::Zero();  ///< the LIP state predicted for t_nominal
+  Eigen::Vector2d pivot = Eigen::Vector2d::Zero();  ///< the stance foot (sole centre), the LIP's pivot
+};
+
+/// Step-timing adaptation (optional; beyond the paper): the end (s) the current step should have, asked before
+/// each footstep plan in single support; the simulation passes it to WalkingController::setStepEnd (which clamps
+/// it), then predicts x_init for that end.
+using StepTimer = std::function<double(const StepClock&)>;
+
 /// What the run measured, accumulated every control tick while walking (after the stand).
 struct DigitRunMetrics {
   long ticks = 0;
+  int shortened_steps = 0;                              ///< steps the StepTimer ended early
   double max_error = 0;                                 ///< m, max |COM - LIP reference|
   Eigen::Vector3d max_error_axis = Eigen::Vector3d::Zero();  ///< m, per axis
   Eigen::Vector3d sum_sq_axis = Eigen::Vector3d::Zero();     ///< for the RMS
@@ -61,6 +77,8 @@ class DigitSimulation {
 
   /// One physics step, with the controller and the MPC when they are due.
   void step();
+  /// Installs a step-timing rule (empty: every step lasts T, as in the paper).
+  void setStepTimer(StepTimer timer) { timer_ = std::move(timer); }
   /// Ask the controller to stop at its next touchdown and settle to standing.
   void requestStop() { controller_.requestStop(); }
 
@@ -82,6 +100,7 @@ class DigitSimulation {
   const DigitModel& model_;
   DigitSimOptions opt_;
   FootstepSource footsteps_;
+  StepTimer timer_;
   MjDataPtr d_;
   WalkingController controller_;
   ControlTick tick_;
