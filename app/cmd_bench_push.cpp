@@ -1,4 +1,5 @@
 // stride bench push SCENE.json [--trials 30] [--seed N] [--jobs 2] [--png paths.png] [-o results.json] [--replan]
+//                              [--fixed-step-timing]
 // Push recovery as in the paper's Fig. 7(c): Digit walks the scene's corridor (without its moving obstacles, as in
 // the paper) while forces with x, y, z components uniform in [-50, 50] N push the torso for 100 ms at random
 // instants at most 2 s apart; a trial succeeds if Digit reaches the goal without a fall or a collision.
@@ -26,7 +27,7 @@ Runner addBenchPush(CLI::App& cmd) {
     int trials = 30, jobs = 2;
     unsigned seed = 1;
     double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = control::CorridorRunOptions{}.safety_margin;
-    bool keep_moving = false, replan = false, quiet = false;
+    bool keep_moving = false, replan = false, quiet = false, fixed_step_timing = false;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
@@ -39,6 +40,7 @@ Runner addBenchPush(CLI::App& cmd) {
   cmd.add_option("--max-force", args->max_force, "N, each force component is uniform in [-F, F]");
   cmd.add_option("--safety-margin", args->safety_margin, "m added to the robot radius for planning (default 0)");
   cmd.add_flag("--replan", args->replan, "re-plan the corridor online when the COM leaves the current polytope");
+  cmd.add_flag("--fixed-step-timing", args->fixed_step_timing, "every step lasts T, as in the paper");
   cmd.add_flag("--keep-moving", args->keep_moving, "keep the scene's moving obstacles (the paper removes them)");
   cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
   return [args]() {
@@ -53,6 +55,7 @@ Runner addBenchPush(CLI::App& cmd) {
     base.mpc = control::digitCorridorMpcOptions();
     base.safety_margin = args->safety_margin;
     base.mpc.replan.enabled = args->replan;
+    base.step_timing.enabled = !args->fixed_step_timing;
     base.mpc.replan.pipeline = corridorPipelineOptions(1);
 
     // The push schedules, drawn up front so that the results do not depend on --jobs.
@@ -97,6 +100,7 @@ Runner addBenchPush(CLI::App& cmd) {
       trials.push_back({{"trial", k}, {"outcome", control::toString(r.outcome)}, {"reason", r.reason},
                         {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
                         {"max_tracking_error", r.metrics.max_error}, {"safest_steps", r.safest_steps}, {"capture_steps", r.capture_steps},
+                        {"shortened_steps", r.shortened_steps},
                         {"replans", r.replans.size()}});
       std::vector<Vec2> p;
       for (size_t i = 0; i < r.trace.com.size(); i += 20) p.push_back(Vec2(r.trace.com[i].x(), r.trace.com[i].y()));
@@ -104,7 +108,7 @@ Runner addBenchPush(CLI::App& cmd) {
     }
     nlohmann::json out = {{"format", "sc-push-results/1"}, {"scene", args->scene}, {"seed", args->seed},
                           {"max_force", args->max_force}, {"push_duration", args->duration},
-                          {"max_gap", args->max_gap}, {"moving_obstacles", args->keep_moving}, {"replan", args->replan},
+                          {"max_gap", args->max_gap}, {"moving_obstacles", args->keep_moving}, {"replan", args->replan}, {"step_timing", !args->fixed_step_timing},
                           {"trials", args->trials}, {"reached", reached}, {"runs", trials}};
     if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
     if (!args->png.empty()) writeComPathsPng(args->png, scene, &corridor, paths);

@@ -28,7 +28,7 @@ Runner addRun(CLI::App& cmd) {
     int fps = 30;
     double png_at = -1, safety_margin = control::CorridorRunOptions{}.safety_margin;
     unsigned seed = 1;
-    bool quiet = false, replan = false;
+    bool quiet = false, replan = false, fixed_step_timing = false;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
@@ -50,6 +50,8 @@ Runner addRun(CLI::App& cmd) {
                  "Digit: m added to the robot radius for the corridor and the MPC (default 0)");
   cmd.add_flag("--replan", args->replan,
                "Digit: re-plan the corridor online when the COM leaves the current polytope (beyond the paper)");
+  cmd.add_flag("--fixed-step-timing", args->fixed_step_timing,
+               "Digit: every step lasts T, as in the paper (no step-timing adaptation)");
   cmd.add_option("--corridor-method", args->corridor_method, "iris (Algorithm 1, default) | liu (Liu et al. 2017)");
   cmd.add_option("--plan", args->plan, "lip: replay this plan file (sc-plan/1, from stride plan -o), no planning");
   return [args]() {
@@ -90,6 +92,7 @@ Runner addRun(CLI::App& cmd) {
       d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
       d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
       d.safety_margin = args->safety_margin;
+      d.fixed_step_timing = args->fixed_step_timing;
       d.replan = args->replan, d.pipeline = corridorPipelineOptions(args->seed, method);
       return runDigitScene(scene, corridor, d);
     }

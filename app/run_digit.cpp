@@ -28,6 +28,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   opt.safety_margin = args.safety_margin;
   opt.mpc.replan.enabled = args.replan;
   opt.mpc.replan.pipeline = args.pipeline;
+  opt.step_timing.enabled = !args.fixed_step_timing;
 
   std::unique_ptr<OffscreenContext> gl;
   std::unique_ptr<SceneModel> scene_model;
@@ -95,6 +96,8 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   rep["mpc_failed_solves"] = failed;
   rep["safest_steps"] = r.safest_steps;
   rep["capture_steps"] = r.capture_steps;
+  rep["step_timing"] = opt.step_timing.enabled;
+  rep["shortened_steps"] = r.shortened_steps;
   rep["replans"] = nlohmann::json(replansToJson(r.replans));
   rep["real_time_factor"] = wall > 0 ? r.time / wall : 0;
   if (!args.plots.empty()) {
@@ -119,10 +122,10 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   if (!args.report.empty()) writeFileAtomic(args.report, rep.dump(2) + "\n");
   if (!args.quiet)
     std::printf("%s (digit): %s after %.1f s, %d steps%s%s; tracking error max %.1f mm rms %.1f mm; MPC p50 %.2f ms "
-                "p99 %.2f ms (%ld failed: %d safest, %d capture steps); QP p50 %.0f us p99 %.0f us; %.2fx real time\n",
+                "p99 %.2f ms (%ld failed: %d safest, %d capture steps); %d steps shortened; QP p50 %.0f us p99 %.0f us; %.2fx real time\n",
                 scene.name.c_str(), control::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
                 r.reason.c_str(), 1000 * m.max_error, 1000 * m.rmsError(), quantile(m.mpc_ms, 0.5),
-                quantile(m.mpc_ms, 0.99), failed, r.safest_steps, r.capture_steps, quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
+                quantile(m.mpc_ms, 0.99), failed, r.safest_steps, r.capture_steps, r.shortened_steps, quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
                 rep["real_time_factor"].get<double>());
   if (!args.quiet && !r.replans.empty()) {
     int failed_replans = 0;

@@ -21,6 +21,8 @@ struct DigitRunArgs {
   /// the first corridor.
   bool replan = false;
   CorridorPipelineOptions pipeline;
+  /// Every step lasts T, as in the paper (--fixed-step-timing): control::CorridorRunOptions::step_timing off.
+  bool fixed_step_timing = false;
   bool quiet = false;
 };
 
