@@ -8,13 +8,13 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <thread>
 
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/run_charts.h"
 #include "control/sim/corridor_run.h"
+#include "control/sim/push_schedule.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/scene/scene_io.h"
@@ -59,12 +59,10 @@ Runner addBenchPush(CLI::App& cmd) {
     base.mpc.replan.pipeline = corridorPipelineOptions(1);
 
     // The push schedules, drawn up front so that the results do not depend on --jobs.
-    std::mt19937 rng(args->seed);
-    std::uniform_real_distribution<double> force(-args->max_force, args->max_force), gap(0.2, args->max_gap);
-    std::vector<std::vector<control::Push>> schedules(args->trials);
-    for (auto& sched : schedules)
-      for (double t = base.sim.stand_time + 1.0 + gap(rng); t < 600; t += gap(rng))
-        sched.push_back(control::Push{t, args->duration, Eigen::Vector3d(force(rng), force(rng), force(rng))});
+    control::PushScheduleOptions po;
+    po.max_force = args->max_force, po.duration = args->duration, po.max_gap = args->max_gap;
+    po.first_after = base.sim.stand_time + 1.0;
+    const std::vector<std::vector<control::Push>> schedules = control::pushSchedules(args->seed, args->trials, po);
 
     std::vector<control::CorridorRunResult> results(args->trials);
     Progress progress("bench push: trials", args->trials, args->quiet);

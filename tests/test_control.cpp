@@ -23,6 +23,7 @@
 #include "control/osc/osc_qp.h"
 #include "control/osc/whole_body.h"
 #include "control/sim/corridor_run.h"
+#include "control/sim/push_schedule.h"
 #include "control/sim/digit_simulation.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
@@ -624,8 +625,8 @@ TEST(ControlCorridorRun, DigitReachesTheGoalOfFig7) {
   o.mpc = digitCorridorMpcOptions();
   const CorridorRunResult r = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
   std::printf("[ corridor ] fig7: %s after %.1f s, %d steps, max error %.4f m, clearance %.3f m, %d safest, %d "
-              "capture steps\n", toString(r.outcome), r.time, r.steps, r.metrics.max_error, r.min_static_clearance,
-              r.safest_steps, r.capture_steps);
+              "capture steps, %d steps shortened\n", toString(r.outcome), r.time, r.steps, r.metrics.max_error,
+              r.min_static_clearance, r.safest_steps, r.capture_steps, r.shortened_steps);
   EXPECT_EQ(r.outcome, RunOutcome::Reached) << r.reason;
   EXPECT_GT(r.min_static_clearance, 0);
   EXPECT_GT(r.min_moving_barrier, 0);
@@ -675,6 +676,33 @@ TEST(ControlCorridorRun, AnObstacleDroppedOnTheCorridorMidRunIsWalkedAround) {
   std::printf("[ corridor ] not re-planned: %s after %.1f s (%s)\n", toString(blind.outcome), blind.time,
               blind.reason.c_str());
   EXPECT_EQ(blind.outcome, RunOutcome::Collided);
+}
+
+TEST(ControlCorridorRun, StepTimingCatchesThePushesThatMadeFixedStepsCollide) {
+  // Trial 1 of `stride bench push scenes/fig7.json --seed 1`: with every step lasting T (session 8) a push cancels
+  // the sway before a foot lands, the next step drifts toward the first passage's wall and the disc touches it at
+  // 26.1 s. With the step timing (planner/mpc/step_timing.h) the steps after such pushes end early and the robot
+  // is still walking, clear of the walls, at 28 s. Each run takes about 25 s of wall clock.
+  Scene scene = loadScene(std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json");
+  scene.moving_obstacles.clear();  // as the bench (and the paper's Fig. 7(c))
+  const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
+  ASSERT_TRUE(cres.ok) << cres.reason;
+  CorridorRunOptions o;
+  o.mpc = digitCorridorMpcOptions();
+  o.pushes = pushSchedules(1, 2)[1];
+  o.time_limit = 28;
+  o.step_timing.enabled = false;
+  const CorridorRunResult fixed = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
+  o.step_timing.enabled = true;
+  const CorridorRunResult timed = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
+  std::printf("[ corridor ] trial 1's pushes: fixed T %s at %.1f s; step timing %s at %.1f s, %d steps shortened, "
+              "clearance %.3f m\n", toString(fixed.outcome), fixed.time, toString(timed.outcome), timed.time,
+              timed.shortened_steps, timed.min_static_clearance);
+  EXPECT_EQ(fixed.outcome, RunOutcome::Collided) << fixed.reason;
+  EXPECT_EQ(fixed.shortened_steps, 0);
+  EXPECT_EQ(timed.outcome, RunOutcome::Timeout) << timed.reason;  // walking until the limit
+  EXPECT_GT(timed.min_static_clearance, 0);
+  EXPECT_GT(timed.shortened_steps, 0);
 }
 
 TEST(ControlCorridorRun, AHardPushIsAFall) {
