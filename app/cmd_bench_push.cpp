@@ -97,7 +97,8 @@ Runner addBenchPush(CLI::App& cmd) {
       for (const auto& p : schedules[k]) pushes_applied += p.t < r.time;
       trials.push_back({{"trial", k}, {"outcome", control::toString(r.outcome)}, {"reason", r.reason},
                         {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
-                        {"max_tracking_error", r.metrics.max_error}, {"safest_steps", r.safest_steps}, {"capture_steps", r.capture_steps},
+                        {"max_tracking_error", r.metrics.max_error},
+                        {"min_static_clearance", r.min_static_clearance}, {"safest_steps", r.safest_steps}, {"capture_steps", r.capture_steps},
                         {"shortened_steps", r.shortened_steps},
                         {"replans", r.replans.size()}});
       std::vector<Vec2> p;
