@@ -98,8 +98,8 @@ Runner addBenchPush(CLI::App& cmd) {
       trials.push_back({{"trial", k}, {"outcome", control::toString(r.outcome)}, {"reason", r.reason},
                         {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
                         {"max_tracking_error", r.metrics.max_error},
-                        {"min_static_clearance", r.min_static_clearance}, {"safest_steps", r.safest_steps}, {"capture_steps", r.capture_steps},
-                        {"shortened_steps", r.shortened_steps},
+                        {"min_static_clearance", r.min_static_clearance}, {"safest_steps", r.safest_steps},
+                        {"capture_steps", r.capture_steps}, {"shortened_steps", r.shortened_steps},
                         {"replans", r.replans.size()}});
       std::vector<Vec2> p;
       for (size_t i = 0; i < r.trace.com.size(); i += 20) p.push_back(Vec2(r.trace.com[i].x(), r.trace.com[i].y()));
@@ -107,7 +107,8 @@ Runner addBenchPush(CLI::App& cmd) {
     }
     nlohmann::json out = {{"format", "sc-push-results/1"}, {"scene", args->scene}, {"seed", args->seed},
                           {"max_force", args->max_force}, {"push_duration", args->duration},
-                          {"max_gap", args->max_gap}, {"moving_obstacles", args->keep_moving}, {"replan", args->replan}, {"step_timing", !args->fixed_step_timing},
+                          {"max_gap", args->max_gap}, {"moving_obstacles", args->keep_moving}, {"replan", args->replan},
+                          {"step_timing", !args->fixed_step_timing},
                           {"trials", args->trials}, {"reached", reached}, {"runs", trials}};
     if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
     if (!args->png.empty()) writeComPathsPng(args->png, scene, &corridor, paths);

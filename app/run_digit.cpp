@@ -122,10 +122,12 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   if (!args.report.empty()) writeFileAtomic(args.report, rep.dump(2) + "\n");
   if (!args.quiet)
     std::printf("%s (digit): %s after %.1f s, %d steps%s%s; tracking error max %.1f mm rms %.1f mm; MPC p50 %.2f ms "
-                "p99 %.2f ms (%ld failed: %d safest, %d capture steps); %d steps shortened; QP p50 %.0f us p99 %.0f us; %.2fx real time\n",
+                "p99 %.2f ms (%ld failed: %d safest, %d capture steps); %d steps shortened; QP p50 %.0f us p99 %.0f us; "
+                "%.2fx real time\n",
                 scene.name.c_str(), control::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
                 r.reason.c_str(), 1000 * m.max_error, 1000 * m.rmsError(), quantile(m.mpc_ms, 0.5),
-                quantile(m.mpc_ms, 0.99), failed, r.safest_steps, r.capture_steps, r.shortened_steps, quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
+                quantile(m.mpc_ms, 0.99), failed, r.safest_steps, r.capture_steps, r.shortened_steps,
+                quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
                 rep["real_time_factor"].get<double>());
   if (!args.quiet && !r.replans.empty()) {
     int failed_replans = 0;

@@ -7,7 +7,8 @@ namespace stride::control {
 
 SwingTrajectory::SwingTrajectory(const Eigen::Vector3d& p0, const Eigen::Quaterniond& q0, const Eigen::Vector3d& p1,
                                  const Eigen::Quaterniond& q1, double duration, double height)
-    : p0_(p0), p1_(p1), q0_(q0.normalized()), q1_(q1.normalized()), T_(std::max(duration, 1e-3)), h_(height), rate_(1 / T_) {}
+    : p0_(p0), p1_(p1), q0_(q0.normalized()), q1_(q1.normalized()), T_(std::max(duration, 1e-3)), h_(height),
+      rate_(1 / T_) {}
 
 void SwingTrajectory::retime(double t, double duration) {
   const double s = std::clamp(s0_ + (t - t0_) * rate_, 0.0, 1.0);

@@ -52,7 +52,7 @@ struct WalkingParams {
   double earliest_touchdown = 0.7;  ///< fraction of the step's duration after which swing-foot contact ends it
   double latest_touchdown = 1.15;   ///< fraction of the step's duration after which it ends without contact
   /// Step-timing adaptation (setStepEnd): the shortest step, as a fraction of T, and the least time (s) the swing
-  /// foot is given from the moment the end is moved. Our choice: a 0.21 s step still lifts the foot 8 cm.
+  /// foot is given from the moment the end is moved. Our choice, not tuned.
   double shortest_step = 0.6;
   double least_swing_remaining = 0.1;
   double landing_depth = 0;         ///< m, the swing target ends this far below the floor (5 mm fell after 14 s)

@@ -50,9 +50,11 @@ void DigitSimulation::planFootstep() {
     clock.x_now = c.measuredLipState();
     clock.x_nominal = c.predictState(time(), clock.t_nominal);
     clock.pivot = c.footPose(c.stance()).head<2>();
-    const bool was_short = c.stepEnd() < clock.t_nominal - 1e-6;
     controller_.setStepEnd(timer_(clock));
-    if (!was_short && c.stepEnd() < clock.t_nominal - 1e-6) ++metrics_.shortened_steps;
+    if (c.stepEnd() < clock.t_nominal - 1e-6 && shortened_step_ != c.steps()) {
+      ++metrics_.shortened_steps;
+      shortened_step_ = c.steps();
+    }
   }
   const double t_init = c.phase() == GaitPhase::Single ? c.stepEnd() : time();
   double ms = 0;

@@ -108,6 +108,7 @@ class DigitSimulation {
   long physics_steps_ = 0;
   int steps_per_tick_ = 5;
   double next_mpc_ = 0;
+  int shortened_step_ = -1;  // the last step counted in metrics_.shortened_steps
   bool fell_ = false, walking_ = false;
   DigitRunMetrics metrics_;
   DigitTrace trace_;
