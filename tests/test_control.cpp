@@ -705,8 +705,10 @@ TEST(ControlCorridorRun, StepTimingCatchesThePushesThatMadeFixedStepsCollide) {
   EXPECT_GT(timed.shortened_steps, 0);
 }
 
-TEST(ControlCorridorRun, AHardPushIsAFall) {
-  // 600 N sideways for 0.2 s, about ten times the paper's pushes: the run must end as a fall, not hang or pass.
+TEST(ControlCorridorRun, AHardPushEndsTheRunAsAFailure) {
+  // 600 N sideways for 0.2 s, about ten times the paper's pushes: the run must end promptly as a reported failure,
+  // not hang or pass. With every step lasting T it is a fall; with the step timing the shortened steps come so fast
+  // that three of them without an MPC solution end the run as infeasible first (measured: at 3.9 s).
   const Scene scene = shortScene();
   const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
   ASSERT_TRUE(cres.ok) << cres.reason;
@@ -714,9 +716,14 @@ TEST(ControlCorridorRun, AHardPushIsAFall) {
   o.mpc = digitCorridorMpcOptions();
   o.pushes.push_back(Push{3.0, 0.2, Eigen::Vector3d(0, 600, 0)});
   const CorridorRunResult r = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
-  std::printf("[ corridor ] pushed: %s after %.1f s (%s)\n", toString(r.outcome), r.time, r.reason.c_str());
-  EXPECT_EQ(r.outcome, RunOutcome::Fell);
+  o.step_timing.enabled = false;
+  const CorridorRunResult fixed = runCorridor(digitModel(), scene, cres.corridor.corridor, o);
+  std::printf("[ corridor ] pushed: %s after %.1f s (%s); fixed T: %s after %.1f s\n", toString(r.outcome), r.time,
+              r.reason.c_str(), toString(fixed.outcome), fixed.time);
+  EXPECT_TRUE(r.outcome == RunOutcome::Fell || r.outcome == RunOutcome::Infeasible) << toString(r.outcome);
   EXPECT_LT(r.time, 6.0);
+  EXPECT_EQ(fixed.outcome, RunOutcome::Fell);
+  EXPECT_LT(fixed.time, 6.0);
 }
 
 TEST(ControlWalking, RejectsInvalidTouchdownParameters) {
