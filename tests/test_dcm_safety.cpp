@@ -16,8 +16,6 @@
 namespace stride {
 namespace {
 
-Vec2 dcmOf(const LipState& x, double omega) { return Vec2(x(0) + x(1) / omega, x(2) + x(3) / omega); }
-
 TEST(DcmSafety, StepPathLiesInTheHullOfComAndDcms) {
   // Support functions: for every direction a, a . x(t) <= max(a . x_k, a . xi_k, a . xi_{k+1}). The hull of the two
   // step instants' COMs alone does not contain the path (the sway bulges out of the chord): counted as a check
@@ -70,7 +68,9 @@ TEST(DcmSafety, PlansStayInsideTheirPolytopeBetweenStepInstants) {
         long out = 0;
         for (int q = 1; q < 40; ++q) out += H.margin(outputOf(lipStateAt(opt.lip, st.x, st.u, opt.lip.T * q / 40))) < -1e-9;
         *exits += out > 0;
-        if (dcm) EXPECT_EQ(out, 0) << f << " step " << st.k;
+        if (dcm) {
+          EXPECT_EQ(out, 0) << f << " step " << st.k;
+        }
       }
     }
   };

@@ -15,8 +15,6 @@
 namespace stride {
 namespace {
 
-Vec2 dcmOf(const LipState& x, double omega) { return Vec2(x(0) + x(1) / omega, x(2) + x(3) / omega); }
-
 /// A random convex polygon around the origin: faces at random angles and distances 0.3-1.5 m.
 HPolytope randomPolytope(std::mt19937& rng) {
   std::uniform_real_distribution<double> ang(0, 2 * M_PI), dist(0.3, 1.5);

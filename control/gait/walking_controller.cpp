@@ -142,12 +142,13 @@ LipState WalkingController::predictState(double t, double t_end) const {
 }
 
 double WalkingController::earliestStepEnd(double t) const {
-  return std::max(step_start_ + p_.shortest_step * p_.lip.T, t + p_.least_swing_remaining);
+  return std::min(std::max(step_start_ + p_.shortest_step * p_.lip.T, t + p_.least_swing_remaining),
+                  step_start_ + p_.lip.T);
 }
 
 void WalkingController::setStepEnd(double t_end) {
   if (phase_ != GaitPhase::Single) return;
-  const double end = std::clamp(t_end, std::min(earliestStepEnd(t_), step_start_ + p_.lip.T), step_start_ + p_.lip.T);
+  const double end = std::clamp(t_end, earliestStepEnd(t_), step_start_ + p_.lip.T);
   if (std::abs(end - stepEnd()) < 1e-6) return;
   step_duration_ = end - step_start_;
   swing_.retime(t_ - step_start_, p_.swing_duration * step_duration_);

@@ -104,7 +104,8 @@ class WalkingController {
   /// `t_end` instead, clamped to [earliestStepEnd(), step start + T]; the swing curve is re-timed to match
   /// (its duration swing_duration x the step's) and the touchdown window scales with the step. No-op outside Single.
   void setStepEnd(double t_end);
-  /// s: the earliest end setStepEnd accepts at time t: step start + shortest_step T, and t + least_swing_remaining.
+  /// s: the earliest end setStepEnd accepts at time t: step start + shortest_step T, and t + least_swing_remaining
+  /// (at most step start + T).
   double earliestStepEnd(double t) const;
   /// s: the planned end of the current single-support phase (step start + T unless setStepEnd moved it).
   double stepEnd() const { return step_start_ + step_duration_; }

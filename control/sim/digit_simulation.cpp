@@ -46,7 +46,7 @@ void DigitSimulation::planFootstep() {
     StepClock clock;
     clock.t_now = time();
     clock.t_nominal = c.stepStart() + c.params().lip.T;
-    clock.t_earliest = std::min(c.earliestStepEnd(time()), clock.t_nominal);
+    clock.t_earliest = c.earliestStepEnd(time());
     clock.x_now = c.measuredLipState();
     clock.x_nominal = c.predictState(time(), clock.t_nominal);
     clock.pivot = c.footPose(c.stance()).head<2>();

@@ -34,4 +34,7 @@ Eigen::Matrix<double, 5, 5> selectionMatrix();
 
 inline Vec2 outputOf(const LipState& x) { return Vec2(x(0), x(2)); }
 
+/// The divergent component of motion (DCM, capture point) xi = C x + (xd, yd) / omega.
+inline Vec2 dcmOf(const LipState& x, double omega) { return Vec2(x(0) + x(1) / omega, x(2) + x(3) / omega); }
+
 }  // namespace stride

@@ -7,8 +7,7 @@ namespace stride {
 
 double latestSafeStepEnd(const LipState& x, const Vec2& pivot, double omega, double t_now, double t_earliest,
                          double t_nominal, const HPolytope& H, double margin) {
-  const Vec2 xi(x(0) + x(1) / omega, x(2) + x(3) / omega);
-  const Vec2 d = xi - pivot;  // xi(t) = pivot + d e^{omega (t - t_now)}
+  const Vec2 d = dcmOf(x, omega) - pivot;  // xi(t) = pivot + d e^{omega (t - t_now)}
   double t_end = t_nominal;
   for (int j = 0; j < H.faces(); ++j) {
     const Vec2 a = H.P.row(j).transpose();
