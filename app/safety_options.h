@@ -15,6 +15,8 @@ struct SafetyArgs {
   bool no_dcm_safety = false;             ///< MpcParams::dcm_safety off
   std::optional<double> capture_lookahead;  ///< s; unset: the program's own (the LIP's or Digit's)
   std::optional<double> swept_lookahead;    ///< s; unset: MpcParams::swept_lookahead
+  std::optional<double> moving_lead;        ///< s; unset: the program's own
+  std::optional<double> moving_margin;      ///< m; unset: the program's own (the LIP's or Digit's)
   double solve_budget_ms = 0;  ///< SolveOptions::max_time_ms
 };
 
@@ -29,11 +31,19 @@ inline void addSafetyOptions(CLI::App& cmd, SafetyArgs& a) {
                "without the rows that keep the DCM inside the polytope (the robot can then not always stop inside it)");
   cmd.add_option("--capture-lookahead", a.capture_lookahead,
                  "s past the horizon that a stop at its end must stay clear of the moving obstacles (0: off) [LIP 1.4, "
-                 "Digit 2.8]")
+                 "Digit 4.2]")
       ->check(CLI::Range(0.0, 60.0));
   cmd.add_option("--swept-lookahead", a.swept_lookahead,
                  "s of a moving obstacle's motion the separating lines are chosen to clear (0: the present only) [2]")
       ->check(CLI::Range(0.0, 60.0));
+  cmd.add_option("--moving-lead", a.moving_lead,
+                 "s of a moving obstacle's motion ahead of it that the barriers also keep the robot off (0: off) [LIP 0, "
+                 "Digit 0]")
+      ->check(CLI::Range(0.0, 60.0));
+  cmd.add_option("--moving-margin", a.moving_margin,
+                 "m by which the moving-obstacle barriers grow the obstacles beyond the robot radius (the outcome checks "
+                 "the true radius) [LIP 0, Digit 0.2]")
+      ->check(CLI::Range(0.0, 2.0));
   cmd.add_option("--solve-budget-ms", a.solve_budget_ms,
                  "wall-clock cap per MPC solve, ms, for real-time use; 0 (default): none, so that the outcome does not "
                  "depend on the machine's load (iteration bounds end every solve)")
@@ -48,6 +58,8 @@ inline void applySafetyOptions(const SafetyArgs& a, SequentialMpcOptions& o) {
   if (a.no_dcm_safety) m.dcm_safety = false;
   if (a.capture_lookahead) m.capture_lookahead = *a.capture_lookahead;
   if (a.swept_lookahead) m.swept_lookahead = *a.swept_lookahead;
+  if (a.moving_lead) m.moving_lead = *a.moving_lead;
+  if (a.moving_margin) o.moving_margin = *a.moving_margin;
 }
 
 }  // namespace stride::app

@@ -25,15 +25,18 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   o.switch_depth = 0.1;
   o.mpc.dcm_safety = true;  // the DCM 0.05 m inside H_i: the LIP path between step instants keeps off the faces
   o.mpc.dcm_margin = 0.05;
-  o.moving_margin = 0.1;  // fig7's stopped obstacle was grazed on 3 of 8 RRT* seeds without it (docs/RESULTS.md)
+  // The moving barriers 0.2 m wider than the robot: one step of Digit's sway moves the COM up to |v| (1 - e^{-omega
+  // T}) / omega ~ 0.2 m toward an obstacle (|v| up to 1 m/s at a step's end, measured), room that the escape step
+  // may spend; 0.1 m cornered Digit on 3 of 42 crossing scenes (docs/RESULTS.md).
+  o.moving_margin = 0.2;
   // x_des moving toward the waypoint at 0.3 m/s (the public Digit MPC's speed bound): with x_des at rest the x 50
   // velocity weights braked Digit to 0.4 of its plan's speed; 0.2 m/s reached as many crossing scenes, slower
   // (docs/control.md).
   o.mpc.desired_speed = 0.3;
-  // A stop at the horizon's end clear of the moving obstacles for 2.8 s, not 1.4: Digit starts each plan a step
-  // later than the LIP (x_init is predicted for the step end) and deviates from it by its tracking error; on 42
-  // generated crossing scenes 2.8 s reached 39 against 36 (docs/RESULTS.md).
-  o.mpc.capture_lookahead = 2.8;
+  // A stop at the horizon's end clear of the moving obstacles for 4.2 s (12 T), not the LIP's 1.4: about the time
+  // Digit needs at 0.3 m/s to leave a disc's track from its middle ((0.5 + 0.5 + 0.2) m / 0.3 m/s = 4 s), and Digit
+  // starts each plan a step later than the LIP (x_init is predicted for the step end) (docs/RESULTS.md).
+  o.mpc.capture_lookahead = 4.2;
   return o;
 }
 

@@ -83,11 +83,11 @@ struct CorridorRunOptions {
 /// Digit walked along y, and pushed runs fell more often: docs/control.md), the
 /// heading weights of (13)-(14) x 10 (with x 1 the u^y weight turned the heading away from the path), delta_max
 /// 0.14 m, gamma of (9) 0.15 (pushes: 24 of 30 reached against 13 with 0.3), moving barriers (10) inflated by a
-/// further 0.1 m (`moving_margin`), the DCM rows kept 0.05 m inside H_i (MpcParams::dcm_safety, dcm_margin: a push
+/// further 0.2 m (`moving_margin`), the DCM rows kept 0.05 m inside H_i (MpcParams::dcm_safety, dcm_margin: a push
 /// that cancels the sway before a foot lands makes the next step drift toward a face), the cost's waypoint at most
 /// `waypoint_lead` = 1 m ahead toward w_{i+1}, MPC(i+1) taking over only 0.1 m inside H_{i+1} (`switch_depth`), and
 /// x_des moving toward the waypoint at 0.3 m/s (MpcParams::desired_speed), so that Digit walks at its plan's speed,
-/// and a capture look-ahead of 2.8 s (MpcParams::capture_lookahead; the LIP's 1.4 s).
+/// and a capture look-ahead of 4.2 s (MpcParams::capture_lookahead; the LIP's 1.4 s).
 SequentialMpcOptions digitCorridorMpcOptions();
 
 /// The scene the corridor and the MPC plan in: robot_radius + safety_margin.

@@ -76,4 +76,8 @@ Eigen::Matrix<double, 5, 5> selectionMatrix() {
   return S;
 }
 
+double captureStepTravel(const LipState& x0, const LipDiscrete& lip) {
+  return std::hypot(x0(1), x0(3)) * (1 - std::exp(-lip.omega * lip.T)) / lip.omega;
+}
+
 }  // namespace stride

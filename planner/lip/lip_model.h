@@ -37,4 +37,9 @@ inline Vec2 outputOf(const LipState& x) { return Vec2(x(0), x(2)); }
 /// The divergent component of motion (DCM, capture point) xi = C x + (xd, yd) / omega.
 inline Vec2 dcmOf(const LipState& x, double omega) { return Vec2(x(0) + x(1) / omega, x(2) + x(3) / omega); }
 
+/// m: how far the COM moves over one step whose foot is at the DCM (the capture step, which brings the LIP to rest
+/// over the foot): |C x_1 - C x_0| = |(xd, yd)| (1 - e^{-omega T}) / omega. Stopping within a step travels about
+/// this far: a foot that stops the COM in less lies beyond the DCM, by coth(omega T / 2) ~ 1.9 times as far.
+double captureStepTravel(const LipState& x0, const LipDiscrete& lip);
+
 }  // namespace stride

@@ -66,6 +66,7 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   inst.first_foot = placed;
   inst.polytope = corridor_.polytopes[i_].polytope;
   if (i_ > 0) inst.previous_polytope = corridor_.polytopes[i_ - 1].polytope;
+  if (i_ + 1 < corridor_.size()) inst.next_polytope = corridor_.polytopes[i_ + 1].polytope;
   inst.waypoint = corridor_.waypoints[i_];
   const Vec2 to_w = inst.waypoint - y;
   if (opt_.waypoint_lead > 0 && to_w.norm() > opt_.waypoint_lead)
@@ -75,7 +76,8 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   const bool swept = opt_.mpc.moving_barriers == MovingBarriers::Swept;
   for (size_t j = 0; j < scene_.moving_obstacles.size(); ++j) {
     const MovingObstacle& o = scene_.moving_obstacles[j];
-    const std::vector<SweptObstacle> pieces = sweptObstacles(o, static_cast<int>(j), r, t, T, opt_.mpc.N, opt_.mpc.capture_lookahead);
+    const std::vector<SweptObstacle> pieces = sweptObstacles(o, static_cast<int>(j), r, t, T, opt_.mpc.N, opt_.mpc.capture_lookahead,
+                                                                 opt_.mpc.moving_lead);
     if (!withinInclusionDistance(pieces, y, opt_.mpc.moving_inclusion_distance)) continue;
     if (swept) {
       inst.swept.insert(inst.swept.end(), pieces.begin(), pieces.end());

@@ -1,5 +1,6 @@
 #include "planner/mpc/escape_step.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,15 +39,33 @@ double stepClearance(const MpcInstance& inst, const LipParams& lp, const LipInpu
   return best;
 }
 
-/// Whether every point is inside `a`, or every point inside `b` (when b has faces).
-bool insideEither(const std::vector<Vec2>& points, const HPolytope& a, const HPolytope& b) {
-  auto inside = [&](const HPolytope& h) {
-    if (h.faces() == 0) return false;
-    for (const Vec2& p : points)
-      if (h.margin(p) < 0) return false;
-    return true;
-  };
-  return inside(a) || inside(b);
+/// The clearance of the robot's rest after the step from the later pieces (step >= 1: the rest of the horizon and
+/// the capture look-ahead): the foot after the step placed at xi_1 brings the COM from C x_1 to xi_1 along
+/// y(tau) = xi_1 + (C x_1 - xi_1) e^{-omega (tau - T)}; sampled every kRestSample s. A ranking, not a certificate.
+double restClearance(const MpcInstance& inst, const LipDiscrete& lip, const LipState& x1) {
+  constexpr double kRestSample = 0.05;
+  const Vec2 y1 = outputOf(x1), xi1 = dcmOf(x1, lip.omega);
+  double best = std::numeric_limits<double>::infinity();
+  for (const SweptObstacle& s : inst.swept) {
+    if (s.step < 1 || !(s.t1 > s.t0)) continue;
+    const int n = std::max(1, static_cast<int>(std::ceil((s.t1 - s.t0) / kRestSample)));
+    for (int k = 0; k <= n; ++k) {
+      const double a = static_cast<double>(k) / n, tau = s.t0 + a * (s.t1 - s.t0);
+      const Vec2 y = xi1 + (y1 - xi1) * std::exp(-lip.omega * std::max(0.0, tau - lip.T));
+      const Vec2 c = s.c0 + a * (s.c1 - s.c0);
+      best = std::min(best, ellipseSignedDistance(s.semi_axes, c, s.yaw0 + a * (s.yaw1 - s.yaw0), y) - s.radius);
+    }
+  }
+  return best;
+}
+
+/// The first of H_i, H_{i-1} and H_{i+1} (those with faces) that contains every point, or nullptr.
+const HPolytope* containing(const std::vector<Vec2>& points, const MpcInstance& inst) {
+  for (const HPolytope* h : {&inst.polytope, &inst.previous_polytope, &inst.next_polytope}) {
+    if (h->faces() == 0) continue;
+    if (std::all_of(points.begin(), points.end(), [&](const Vec2& p) { return h->margin(p) >= 0; })) return h;
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -60,8 +79,10 @@ std::optional<EscapeStep> escapeStep(const MpcInstance& inst, const LipDiscrete&
   const double th = inst.x0(4), sign = inst.first_foot == Foot::Left ? 1 : -1;
   const Vec2 fwd(std::cos(th), std::sin(th)), left(-std::sin(th), std::cos(th));
   const double floor = -inst.moving_margin;  // the robot's true radius clear of the obstacles
-  // Lexicographic: the next DCM inside H_i (the robot can stop there), then the clearance up to kEnough, then the
-  // slowest next state: the clearest foot alone runs away at up to 1.5 m/s into states with no next step.
+  // Lexicographic: the next DCM inside H_i (the robot can stop there), then the clearance of the step and of the
+  // rest after it up to kEnough (a foot clear of the step alone lets an obstacle on its way in push the robot
+  // back step by step), then the slowest next state: the clearest foot alone runs away at up to 1.5 m/s into
+  // states with no next step.
   struct Score {
     bool capturable = false;
     double clearance = -1, speed = 1e9;
@@ -72,6 +93,9 @@ std::optional<EscapeStep> escapeStep(const MpcInstance& inst, const LipDiscrete&
       return speed < o.speed;
     }
   };
+  // The travel bound: recovery_delta_max, or the capture step's travel (the foot at xi_0, what the robot does when
+  // the escape finds nothing) when the robot moves faster than that allows (a wide sway, a push).
+  const double max_travel = std::max(params.recovery_delta_max, captureStepTravel(inst.x0, lip));
   std::optional<EscapeStep> best;
   Score best_score;
   for (int i = 0; i < kForeAft; ++i)
@@ -81,12 +105,14 @@ std::optional<EscapeStep> escapeStep(const MpcInstance& inst, const LipDiscrete&
       const Vec2 off = fx * fwd + sign * fy * left;
       const LipInput u(off.x(), off.y(), 0);
       const LipState x1 = lip.A * inst.x0 + lip.B * u;
-      if ((outputOf(x1) - x0).norm() > params.recovery_delta_max) continue;
+      if ((outputOf(x1) - x0).norm() > max_travel) continue;
       const std::vector<Vec2> polygon = stepHullVertices(hull, x0, xi0, x0 + off);
-      if (!insideEither(polygon, inst.polytope, inst.previous_polytope)) continue;
+      const HPolytope* region = containing(polygon, inst);
+      if (!region) continue;
       const double c = stepClearance(inst, lp, u, floor);
       if (c < floor) continue;
-      const Score score{inst.polytope.margin(dcmOf(x1, lip.omega)) >= 0, c, std::hypot(x1(1), x1(3))};
+      const double rest = std::min(c, restClearance(inst, lip, x1));
+      const Score score{region->margin(dcmOf(x1, lip.omega)) >= 0, rest, std::hypot(x1(1), x1(3))};
       if (!best || score > best_score) best = EscapeStep{u, c}, best_score = score;
     }
   return best;

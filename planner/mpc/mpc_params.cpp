@@ -40,6 +40,7 @@ void validate(const MpcParams& p) {
   if (!(p.dcm_margin >= 0 && p.dcm_margin < 1)) fail("dcm_margin must be in [0, 1) m");
   if (!(p.capture_lookahead >= 0 && p.capture_lookahead <= 60)) fail("capture_lookahead must be in [0, 60] s");
   if (!(p.swept_lookahead >= 0 && p.swept_lookahead <= 60)) fail("swept_lookahead must be in [0, 60] s");
+  if (!(p.moving_lead >= 0 && p.moving_lead <= 60)) fail("moving_lead must be in [0, 60] s");
 }
 
 }  // namespace stride

@@ -87,6 +87,12 @@ struct MpcParams {
   /// guarantee. 2 s: on 200 generated crossing scenes 0, 2 and 4 s reached 93.0, 93.5 and 93.0 % (docs/RESULTS.md);
   /// 0 picks the line of the widest margin now.
   double swept_lookahead = 2.0;
+  /// s, >= 0 (Swept only; beyond the paper): each piece's rows also keep the robot off the place the obstacle
+  /// reaches moving on at its velocity for moving_lead seconds (SweptObstacle::ahead), a velocity-aware keep-out
+  /// in front of it in the sense of Wang & Hubicki 2025 (arXiv 2505.13715), who stretch the ellipse along the
+  /// velocity: the robot stays out of a crossing obstacle's way instead of waiting in it. 0 (default): the sweep
+  /// alone.
+  double moving_lead = 0;
   /// Remark 3 recovery: the gamma (both kinds) of the first retry.
   double recovery_gamma = 1.0;
   /// The travel bound of the last retry (recovery.h), m per step: 3 x delta_max (0.9 m/s). Not unbounded: without a

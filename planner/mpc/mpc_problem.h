@@ -21,6 +21,8 @@ struct MpcInstance {
   /// H_{i-1} (no faces for MPC(0)): step 0's path rows may hold in it instead of H_i, whichever the step-0 polygon
   /// fits better at the linearization point; that step was planned in H_{i-1} when MPC(i) has just taken over.
   HPolytope previous_polytope;
+  /// H_{i+1} (no faces for the last MPC): not in the program; the escape step (escape_step.h) may step into it.
+  HPolytope next_polytope;
   Vec2 waypoint{0, 0};             ///< w_{i+1}
   /// Included moving obstacles, MovingBarriers::Discrete: for each, its inflated ellipse at the step instants
   /// kappa = 0..N of the horizon, rows (10).

@@ -113,6 +113,7 @@ nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOpt
                  {"dcm_margin", m.dcm_margin},
                  {"capture_lookahead", m.capture_lookahead},
                  {"swept_lookahead", m.swept_lookahead},
+                 {"moving_lead", m.moving_lead},
                  {"desired_speed", m.desired_speed},
                  {"desired_speed_taper", m.desired_speed_taper},
                  {"goal_tolerance", o.goal_tolerance}};
@@ -190,6 +191,7 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
   // Optional: absent, the defaults.
   if (p.has("capture_lookahead")) m.capture_lookahead = p["capture_lookahead"].number();
   if (p.has("swept_lookahead")) m.swept_lookahead = p["swept_lookahead"].number();
+  if (p.has("moving_lead")) m.moving_lead = p["moving_lead"].number();
   if (p.has("desired_speed")) m.desired_speed = p["desired_speed"].number();
   if (p.has("desired_speed_taper")) m.desired_speed_taper = p["desired_speed_taper"].number();
   validated(p, [&] { validate(m); });

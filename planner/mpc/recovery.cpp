@@ -74,9 +74,15 @@ StepSolve solveWithRecovery(const MpcInstance& inst, const LipDiscrete& lip, con
 
 namespace {
 
-StepSolve solveWithRecoveryUntimed(const MpcInstance& inst, const LipDiscrete& lip, const MpcParams& params,
+StepSolve solveWithRecoveryUntimed(const MpcInstance& own, const LipDiscrete& lip, const MpcParams& params,
                                    SolverKind kind, const SolveOptions& options, const Eigen::VectorXd& previous_shifted) {
   StepSolve out;
+  // The retries keep what the step's safety needs: the keep-out ahead of the moving obstacles (MpcParams::
+  // moving_lead) is dropped with the capture look-ahead.
+  MpcInstance bare = own;
+  for (SweptObstacle& s : bare.swept) s.ahead.setZero();
+  const MpcInstance* in_force = &own;
+  const MpcInstance& inst = bare;
   MpcParams attempt = params;
   const Recovery order[] = {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin,
                              Recovery::LooserTravelBound};
@@ -87,11 +93,16 @@ StepSolve solveWithRecoveryUntimed(const MpcInstance& inst, const LipDiscrete& l
     if (r == Recovery::RaisedGamma) {
       attempt.gamma = attempt.gamma_nu = params.recovery_gamma;
       attempt.dcm_safety = params.dcm_safety && dcm_inside;
-      attempt.capture_lookahead = 0;  // a look-ahead past the horizon, not a condition of the planned steps' safety
+      attempt.capture_lookahead = 0;  // look-aheads past the horizon, not conditions of the planned steps' safety
     }
     if (r == Recovery::RaisedGammaNoDeltaMin) attempt.delta_min = 0;
-    if (r == Recovery::LooserTravelBound) attempt.delta_max = params.recovery_delta_max;
-    MpcProblem problem(inst, lip, attempt);
+    // (3) At least the capture step's travel: a robot moving faster than delta_max allows (a wide sway, a push)
+    // cannot meet it, whatever the foot; the capture step (what follows when every retry fails) travels this far.
+    if (r == Recovery::LooserTravelBound)
+      attempt.delta_max = attempt.recovery_delta_max =
+          std::max(params.recovery_delta_max, 1.01 * captureStepTravel(inst.x0, lip));
+    if (r == Recovery::RaisedGamma) in_force = &bare;
+    MpcProblem problem(*in_force, lip, attempt);
     bool warm = previous_shifted.size() == problem.numVars();
     out.solve = solveMpc(problem, warm ? previous_shifted : problem.nominalInputs(), kind, options);
     if (out.solve.ok()) {

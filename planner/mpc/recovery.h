@@ -2,10 +2,12 @@
 // One MPC solve with the paper's Remark 3 recovery, warm-started from the shifted previous plan. A failed solve is
 // retried (1) with gamma and gamma_nu raised to recovery_gamma (the DCM rows of MpcParams::dcm_safety kept only
 // while the DCM at x_init is inside H_i, which their proof needs), then (2) additionally with delta_min = 0, then
-// (3, ours) additionally with the looser travel bound recovery_delta_max instead of delta_max: after a push the COM
-// moves faster than the cruise speed whatever the foot does (a kick of dv moves it about dv sinh(omega T) / omega
-// = 0.4 dv m further within one step), so (5)'s speed bound, a preference and not a safety condition, makes the
-// program infeasible while the CBFs (9)-(10) still have solutions; (4, ours) the first step alone (N = 1, the
+// (3, ours) additionally with the looser travel bound recovery_delta_max instead of delta_max, and at least the
+// capture step's travel (captureStepTravel): after a push or in a wide sway the COM moves faster than the cruise
+// speed whatever the foot does (a kick of dv moves it about dv sinh(omega T) / omega = 0.4 dv m further within one
+// step), so (5)'s speed bound, a preference and not a safety condition, makes the program infeasible while the
+// CBFs (9)-(10) still have solutions; the look-aheads past the horizon (MpcParams::capture_lookahead, moving_lead)
+// are dropped from (1) on; (4, ours) the first step alone (N = 1, the
 // settings of (3)): every row of that step holds, so the step is as safe as any, though the N-step program had no
 // solution; (5) else the previous plan's next input is kept if it is still safe now (reachability, heading bound,
 // travel bound and h(x_{k+1}) >= 0 for every face of H_i and every moving-obstacle row of the step); (6, ours) else

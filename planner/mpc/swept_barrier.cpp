@@ -11,12 +11,14 @@
 namespace stride {
 
 std::vector<SweptObstacle> sweptObstacles(const MovingObstacle& o, int index, double radius, double t, double T, int N,
-                                          double stop) {
+                                          double stop, double lead) {
   std::vector<SweptObstacle> out;
   for (int k = 0; k <= N; ++k)
-    for (const TrajectoryPiece& p : trajectoryPieces(o, t + k * T, t + (k < N ? (k + 1) * T : N * T + stop)))
-      out.push_back({k, index, p.a.center, p.b.center, p.a.yaw, p.b.yaw, o.semi_axes, radius,
-                     (p.b.center - p.a.center) / (p.t1 - p.t0), p.t0 - t, p.t1 - t});
+    for (const TrajectoryPiece& p : trajectoryPieces(o, t + k * T, t + (k < N ? (k + 1) * T : N * T + stop))) {
+      const Vec2 v = (p.b.center - p.a.center) / (p.t1 - p.t0);
+      out.push_back({k, index, p.a.center, p.b.center, p.a.yaw, p.b.yaw, o.semi_axes, radius, v, p.t0 - t, p.t1 - t,
+                     lead * v});
+    }
   return out;
 }
 
@@ -40,7 +42,7 @@ double maxSquaredSupport(double a, double b, double phi, double lo, double hi) {
 double sweptSupport(const SweptObstacle& s, const Vec2& n) {
   const double phi = std::atan2(n.y(), n.x());
   const double lo = std::min(s.yaw0, s.yaw1), hi = std::max(s.yaw0, s.yaw1);
-  return std::max(n.dot(s.c0), n.dot(s.c1)) +
+  return std::max({n.dot(s.c0), n.dot(s.c1), n.dot(s.c1 + s.ahead)}) +
          std::sqrt(maxSquaredSupport(s.semi_axes.x(), s.semi_axes.y(), phi, lo, hi)) + s.radius;
 }
 
@@ -90,10 +92,10 @@ double slack(const std::vector<Vec2>& v, const SweptObstacle& s, const Vec2& n) 
 }  // namespace
 
 Vec2 separatingNormal(const std::vector<Vec2>& v, const SweptObstacle& s, double lookahead) {
-  const Vec2 now = maxMinNormal(v, {s.c0, s.c1}, s);
+  const Vec2 now = maxMinNormal(v, {s.c0, s.c1, s.c1 + s.ahead}, s);
   if (!(lookahead > 0) || s.velocity.squaredNorm() == 0) return now;
   // Also separate the obstacle's next `lookahead` seconds at its velocity, unless that line does not separate now.
-  const Vec2 ahead = maxMinNormal(v, {s.c0, s.c1, s.c1 + lookahead * s.velocity}, s);
+  const Vec2 ahead = maxMinNormal(v, {s.c0, s.c1, s.c1 + s.ahead, s.c1 + lookahead * s.velocity}, s);
   return slack(v, s, ahead) >= std::min(0.0, slack(v, s, now)) ? ahead : now;
 }
 

@@ -6,7 +6,7 @@
 // [t + kappa T, t + (kappa + 1) T] the obstacle, grown by the robot's disc, stays inside the set it sweeps. Cut at
 // its trajectory's vertices (trajectory_pieces.h), the centre of each piece runs along a segment [c0, c1] and the
 // yaw through an interval, so for a unit direction n
-//   sweptSupport(n) = max(n.c0, n.c1) + max_yaw sqrt(a^2 (n.e(yaw))^2 + b^2 (n.e_perp(yaw))^2) + r
+//   sweptSupport(n) = max(n.c0, n.c1, n.(c1 + ahead)) + max_yaw sqrt(a^2 (n.e(yaw))^2 + b^2 (n.e_perp(yaw))^2) + r
 // bounds n.z for every point z of the grown obstacle at every instant of the piece (the support function of the
 // ellipse (a, b) plus that of the disc r; exact when the yaw is constant). If every vertex v of the triangle has
 //   n.v - sweptSupport(n) >= 0,
@@ -32,12 +32,16 @@ struct SweptObstacle {
   double radius = 0;          ///< m, the robot radius (plus any margin) the obstacle is grown by
   Vec2 velocity{0, 0};        ///< m/s of the centre over the piece
   double t0 = 0, t1 = 0;      ///< s after the horizon's start: the piece's interval
+  /// m: the keep-out in front of the obstacle, velocity x MpcParams::moving_lead (zero: the piece alone). The rows
+  /// bound the piece's sweep with c1 + ahead included, so they also keep the robot off the obstacle's way ahead.
+  Vec2 ahead{0, 0};
 };
 
-/// The pieces of obstacle `index` of `scene` over the N steps [t + kappa T, t + (kappa + 1) T] of a horizon,
-/// grown by `radius`.
+/// The pieces of obstacle `index` of `scene` over the N steps [t + kappa T, t + (kappa + 1) T] of a horizon and
+/// [t + N T, t + N T + stop] (the capture look-ahead), grown by `radius`, each with a keep-out of `lead` s of its
+/// velocity in front.
 std::vector<SweptObstacle> sweptObstacles(const MovingObstacle& o, int index, double radius, double t, double T, int N,
-                                          double stop);
+                                          double stop, double lead = 0);
 
 /// The bound above of n.z over the grown obstacle swept over the piece, for a unit vector n.
 double sweptSupport(const SweptObstacle& s, const Vec2& n);
