@@ -44,7 +44,6 @@ class SceneModel {
   mjModel* model() const { return model_; }
   mjData* data() const { return data_; }
   const Scene& scene() const { return scene_; }
-  int corridorSize() const { return static_cast<int>(polytope_geoms_.size()); }
   /// Highlights polytope `index` (-1: none).
   void highlightPolytope(int index);
   const std::string& xml() const { return xml_; }

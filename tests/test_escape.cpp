@@ -15,6 +15,7 @@
 #include "planner/mpc/path_clearance.h"
 #include "planner/mpc/recovery.h"
 #include "planner/mpc/swept_barrier.h"
+#include "tests/free_box.h"
 
 namespace stride {
 namespace {
@@ -145,18 +146,13 @@ TEST(Escape, TheLeadKeepsTheRobotOffTheObstaclesWayAhead) {
     bare.c0 = bare.c1 = s.c1 + s.ahead;
     EXPECT_GE(sweptSupport(s, n), sweptSupport(bare, n) - 1e-12) << trial;
   }
-  Corridor c;
-  c.polytopes.resize(1);
-  c.polytopes[0].polytope = boxPolytope(Box2{{0, 0}, {10, 6}});
-  c.waypoints = {Vec2(9, 3)};
-  Scene s;
-  s.workspace = Box2{{-1, -1}, {11, 7}};
-  s.robot_radius = 0.5;
   MovingObstacle o;
   o.semi_axes = Vec2(0.5, 0.5);
   o.path = {{0, Vec2(5, 0.5), 0}, {15, Vec2(5, 5.5), 0}};
   o.loop = LoopMode::PingPong;
-  s.moving_obstacles.push_back(o);
+  const FreeBox box = freeBoxWith(o);
+  const Corridor& c = box.corridor;
+  const Scene& s = box.scene;
   SequentialMpcOptions opt;
   opt.mpc.moving_lead = 1.0;
   const LipDiscrete lip = discretize(opt.lip);

@@ -23,6 +23,7 @@
 #include "planner/scene/crossing_scenes.h"
 #include "planner/scene/scene_io.h"
 #include "planner/scene/trajectory_pieces.h"
+#include "tests/free_box.h"
 
 namespace stride {
 namespace {
@@ -226,18 +227,13 @@ TEST(SweptSafety, SolvedPlansKeepEveryStepOfTheHorizonClearOfTheObstacle) {
   // MPC(0) in a free box with a disc crossing in front of the robot, from random states and times: whenever the
   // program is solved with its swept rows (no recovery), each of the N planned steps keeps the robot's disc
   // (radius + margin) off the obstacle along its continuous path, by the certified clearance.
-  Corridor c;
-  c.polytopes.resize(1);
-  c.polytopes[0].polytope = boxPolytope(Box2{{0, 0}, {10, 6}});
-  c.waypoints = {Vec2(9, 3)};
-  Scene s;
-  s.workspace = Box2{{-1, -1}, {11, 7}};
-  s.robot_radius = 0.5;
   MovingObstacle o;
   o.semi_axes = Vec2(0.6, 0.35);
   o.path = {{0, Vec2(4, 0.5), 0.3}, {12, Vec2(5, 5.5), 1.8}};
   o.loop = LoopMode::PingPong;
-  s.moving_obstacles.push_back(o);
+  const FreeBox box = freeBoxWith(o);
+  const Corridor& c = box.corridor;
+  const Scene& s = box.scene;
   SequentialMpcOptions opt;
   const LipDiscrete lip = discretize(opt.lip);
   int solved = 0, close = 0;

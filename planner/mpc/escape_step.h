@@ -7,8 +7,8 @@
 // (planner/lip/step_hull.h) is inside H_i, H_{i-1} or H_{i+1} (a neighbour can be the way out of a crossing
 // obstacle's path) and whose continuous path keeps a certified clearance >= -MpcInstance::moving_margin (the true
 // radius clear) from the instance's obstacles over the step (path_clearance.h: exact, not linearized), with travel
-// within recovery_delta_max or the capture step's travel, whichever is larger (captureStepTravel: no slower step
-// exists for a fast robot); of those, one whose next DCM is inside its polytope, then the clearest (up to 0.1 m)
+// within recovery_delta_max or the capture step's travel, whichever is larger (captureStepTravel: about what
+// stopping a fast robot takes); of those, one whose next DCM is inside its polytope, then the clearest (up to 0.1 m)
 // over the step and over the rest after it (the COM from C x_1 to a foot at xi_1, against the obstacles' pieces
 // until the end of the capture look-ahead: a foot clear of the step alone lets an obstacle on its way in push the
 // robot back step by step), then the slowest. The step is as safe as a solved program's first step; nothing is
