@@ -155,7 +155,6 @@ TEST(Escape, TheLeadKeepsTheRobotOffTheObstaclesWayAhead) {
   const Scene& s = box.scene;
   SequentialMpcOptions opt;
   opt.mpc.moving_lead = 1.0;
-  const LipDiscrete lip = discretize(opt.lip);
   int solved = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const double t = uniform(0, 30);
