@@ -78,11 +78,16 @@ StepSolve solveWithRecoveryUntimed(const MpcInstance& own, const LipDiscrete& li
                                    SolverKind kind, const SolveOptions& options, const Eigen::VectorXd& previous_shifted) {
   StepSolve out;
   // The retries keep what the step's safety needs: the keep-out ahead of the moving obstacles (MpcParams::
-  // moving_lead) is dropped with the capture look-ahead.
-  MpcInstance bare = own;
-  for (SweptObstacle& s : bare.swept) s.ahead.setZero();
+  // moving_lead) is dropped with the capture look-ahead. Copied only when there is one (every solve passes here).
+  const bool lead = std::any_of(own.swept.begin(), own.swept.end(),
+                                [](const SweptObstacle& s) { return s.ahead.squaredNorm() > 0; });
+  MpcInstance bare;
+  if (lead) {
+    bare = own;
+    for (SweptObstacle& s : bare.swept) s.ahead.setZero();
+  }
+  const MpcInstance& inst = lead ? bare : own;
   const MpcInstance* in_force = &own;
-  const MpcInstance& inst = bare;
   MpcParams attempt = params;
   const Recovery order[] = {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin,
                              Recovery::LooserTravelBound};
@@ -101,7 +106,7 @@ StepSolve solveWithRecoveryUntimed(const MpcInstance& own, const LipDiscrete& li
     if (r == Recovery::LooserTravelBound)
       attempt.delta_max = attempt.recovery_delta_max =
           std::max(params.recovery_delta_max, 1.01 * captureStepTravel(inst.x0, lip));
-    if (r == Recovery::RaisedGamma) in_force = &bare;
+    if (r == Recovery::RaisedGamma) in_force = &inst;
     MpcProblem problem(*in_force, lip, attempt);
     bool warm = previous_shifted.size() == problem.numVars();
     out.solve = solveMpc(problem, warm ? previous_shifted : problem.nominalInputs(), kind, options);

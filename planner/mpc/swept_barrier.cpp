@@ -82,6 +82,12 @@ Vec2 maxMinNormal(const std::vector<Vec2>& v, const std::vector<Vec2>& centres, 
   return Vec2(R * best.cwiseQuotient(scale)).normalized();  // L^-T n'
 }
 
+/// The centres the piece's rows bound: its ends, and the keep-out ahead when it has one.
+std::vector<Vec2> centres(const SweptObstacle& s) {
+  if (s.ahead.squaredNorm() == 0) return {s.c0, s.c1};
+  return {s.c0, s.c1, s.c1 + s.ahead};
+}
+
 /// min over v of n.v - sweptSupport(s, n): the line's slack at the points.
 double slack(const std::vector<Vec2>& v, const SweptObstacle& s, const Vec2& n) {
   double m = std::numeric_limits<double>::infinity();
@@ -92,10 +98,12 @@ double slack(const std::vector<Vec2>& v, const SweptObstacle& s, const Vec2& n) 
 }  // namespace
 
 Vec2 separatingNormal(const std::vector<Vec2>& v, const SweptObstacle& s, double lookahead) {
-  const Vec2 now = maxMinNormal(v, {s.c0, s.c1, s.c1 + s.ahead}, s);
+  std::vector<Vec2> c = centres(s);
+  const Vec2 now = maxMinNormal(v, c, s);
   if (!(lookahead > 0) || s.velocity.squaredNorm() == 0) return now;
   // Also separate the obstacle's next `lookahead` seconds at its velocity, unless that line does not separate now.
-  const Vec2 ahead = maxMinNormal(v, {s.c0, s.c1, s.c1 + s.ahead, s.c1 + lookahead * s.velocity}, s);
+  c.push_back(s.c1 + lookahead * s.velocity);
+  const Vec2 ahead = maxMinNormal(v, c, s);
   return slack(v, s, ahead) >= std::min(0.0, slack(v, s, now)) ? ahead : now;
 }
 
