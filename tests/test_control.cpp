@@ -424,7 +424,7 @@ TEST(ControlOscQp, StandingTickIsConsistentWithMuJoCo) {
   WalkingController ctl(m, ix);
   const ControlTick tick = ctl.update(0, d->qpos, d->qvel, {true, true});
   ASSERT_EQ(tick.status, qp::QpStatus::Optimal) << qp::toString(tick.status);
-  const Eigen::VectorXd& x = ctl.lastSolution().x;
+  const Eigen::VectorXd x = ctl.lastFullSolution();
   const int nv = m->nv, nu = m->nu;
   const int nf = 2 * 4 * 3;  // two feet, four sole corners each, 3-D forces
   ASSERT_GE(x.size(), nv + nu + nf);
@@ -458,7 +458,7 @@ TEST(ControlOscQp, StandingTickIsConsistentWithMuJoCo) {
     if (d->time < 0.5) continue;
     mj_forward(m, d.get());  // MuJoCo's forward dynamics at this state with the commanded ctrl
     ASSERT_GT(d->ncon, 0);
-    const Eigen::VectorXd& xs = ctl.lastSolution().x;
+    const Eigen::VectorXd xs = ctl.lastFullSolution();
     for (int a = 0; a < nu; ++a) {
       const int dof = ix.motor_joint[a].dof;
       worst_joint = std::max(worst_joint, std::abs(d->qacc[dof] - xs(dof)));

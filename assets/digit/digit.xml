@@ -16,8 +16,9 @@
 -->
 <mujoco model="digit">
   <compiler angle="degree" eulerseq="xyz" autolimits="false"/>
-  <!-- 2 kHz; solver settings of the source model. -->
-  <option timestep="0.0005" gravity="0 0 -9.80665" solver="Newton" iterations="50"/>
+  <!-- 2 kHz; solver settings of the source model. jacobian="sparse" (MuJoCo's "auto" picks dense below nv = 60;
+       this model has nv = 54): the same constraint solution to round-off, faster (assets/digit/README.md). -->
+  <option timestep="0.0005" gravity="0 0 -9.80665" solver="Newton" iterations="50" jacobian="sparse"/>
 
   <visual>
     <global offwidth="1280" offheight="720"/>

@@ -363,9 +363,14 @@ ControlTick WalkingController::update(double t, const double* qpos, const double
     addContact(Foot::Right, in);
   }
   addHolonomicRows(in);
-  const qp::DenseQpProblem qp = buildOscQp(in);
   const auto t0 = std::chrono::steady_clock::now();
-  solver_.solve(qp, solution_, hint_);
+  if (buildReducedOscQp(in, osc_)) {
+    solver_.solve(osc_.qp, solution_, hint_);
+  } else {  // the inertia is not positive definite: no torque this tick
+    solution_ = qp::QpSolution{};
+    solution_.status = qp::QpStatus::NonConvex;
+    solution_.x = Eigen::VectorXd::Zero(layoutOf(in).size() - layoutOf(in).nv);
+  }
   out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   out.status = solution_.status;
   out.iterations = solution_.iterations;
@@ -375,7 +380,7 @@ ControlTick WalkingController::update(double t, const double* qpos, const double
   out.ctrl = Eigen::VectorXd::Zero(nu);
   if (solution_.status == qp::QpStatus::Optimal) {
     hint_ = solution_.active_set;
-    out.tau = solution_.x.segment(layoutOf(in).tau(), nu);
+    out.tau = solution_.x.head(nu);
   } else {
     hint_.clear();
   }

@@ -76,7 +76,7 @@ struct ControlTick {
   Eigen::VectorXd tau;   ///< nu joint torques
   qp::QpStatus status = qp::QpStatus::InvalidInput;
   int iterations = 0;
-  double solve_us = 0;   ///< wall time of the QP solve
+  double solve_us = 0;   ///< wall time of building the reduced QP and solving it
   int saturated = 0;     ///< motors within 0.5 % of their torque limit
   ComSample com_reference;
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
@@ -130,8 +130,10 @@ class WalkingController {
   Eigen::Vector3d footPose(Foot f) const;
   const Eigen::Vector3d& swingTarget() const { return swing_target_; }
   const WalkingParams& params() const { return p_; }
-  /// The last QP solve: x = [vdot; tau; f; lambda] (layout of osc_qp.h), for diagnostics and tests.
+  /// The last QP solve, of the reduced OSC-QP: x = [tau; f; lambda] (osc_qp.h), for diagnostics and tests.
   const qp::QpSolution& lastSolution() const { return solution_; }
+  /// The last solve's x = [vdot; tau; f; lambda] (the full form's layout, osc_qp.h).
+  Eigen::VectorXd lastFullSolution() const { return osc_.full(solution_.x); }
 
  private:
   int side(Foot f) const { return f == Foot::Left ? digit::kLeft : digit::kRight; }
@@ -147,6 +149,7 @@ class WalkingController {
   WalkingParams p_;
   WholeBody wb_;
   qp::ActiveSetQpSolver solver_;
+  ReducedOscQp osc_;  // kept between ticks: its matrices are reused
   qp::QpSolution solution_;
   std::vector<int> hint_;
   std::array<std::vector<Eigen::Vector3d>, 2> corners_;  // foot-box sole corners, foot body frame

@@ -73,7 +73,25 @@ struct OscLayout {
 
 OscLayout layoutOf(const OscQpInput& in);
 
-/// The QP above as a DenseQpProblem with the layout of layoutOf(in).
+/// The QP above as a DenseQpProblem with the layout of layoutOf(in): the full form, over vdot as well. The
+/// controller solves the reduced form below; this one is the reference it is tested against.
 qp::DenseQpProblem buildOscQp(const OscQpInput& in);
+
+/// The same QP with vdot eliminated through the dynamics (16). D is positive definite, so every u = [tau; f; lambda]
+/// fixes vdot = D^-1 (S^T tau + sum_p J_p^T f_p + J_h^T lambda - c) = G u + v0, and the QP over u has the same
+/// optimum. It has nu + nf + nh variables and only the stance and loop rows as equalities (Digit in double support:
+/// 56 variables and 24 equality rows instead of 110 and 78), which makes the equality elimination of the QP solver
+/// several times cheaper. The inequalities (friction pyramids, normal-force and torque bounds) do not involve vdot.
+struct ReducedOscQp {
+  qp::DenseQpProblem qp;  ///< over u = [tau (nu); f (nf); lambda (nh)]
+  Eigen::MatrixXd G;      ///< nv x (nu + nf + nh)
+  Eigen::VectorXd v0;     ///< nv: -D^-1 c
+  OscLayout layout;       ///< of the full form
+  /// x = [vdot; u], in the full form's layout, of a solution u of qp.
+  Eigen::VectorXd full(const Eigen::VectorXd& u) const;
+};
+
+/// The reduced QP; false if D is not positive definite (then `out` is left unusable).
+bool buildReducedOscQp(const OscQpInput& in, ReducedOscQp& out);
 
 }  // namespace stride::control
