@@ -641,6 +641,37 @@ TEST(ControlCorridorRun, AStallRePlansFromWhereTheRobotStands) {
   EXPECT_EQ(runCorridor(digitModel(), scene, cres.corridor.corridor, o).stalls, 0);
 }
 
+TEST(ControlCorridorRun, ADiscParkedInTheOnlyPassageStopsTheRobotAsBlocked) {
+  // A wall with one gap between start and goal; a disc comes to rest in the gap at t = 3 s, before the robot gets
+  // there. The corridor planned at t = 0 runs through the gap; the robot stalls in front of the disc, the stall
+  // re-plan (which counts the parked disc as an obstacle) finds no way, and the robot stops: `infeasible`,
+  // "blocked", long before the time limit, without touching anything.
+  Scene s;
+  s.name = "blocked";
+  s.workspace = Box2{{0, 0}, {7, 4}};
+  s.start = Vec2(1, 2);
+  s.goal = Vec2(6, 2);
+  s.static_obstacles.push_back(ConvexPolygon{{Vec2(3.3, 0), Vec2(3.7, 0), Vec2(3.7, 1.3), Vec2(3.3, 1.3)}});
+  s.static_obstacles.push_back(ConvexPolygon{{Vec2(3.3, 2.7), Vec2(3.7, 2.7), Vec2(3.7, 4), Vec2(3.3, 4)}});
+  MovingObstacle disc;
+  disc.semi_axes = Vec2(0.5, 0.5);
+  disc.path = {{0, Vec2(5.5, 3.2), 0}, {3, Vec2(3.5, 2), 0}};
+  s.moving_obstacles.push_back(disc);
+  const auto cres = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(cres.ok) << cres.reason;
+  CorridorRunOptions o;
+  o.mpc = digitCorridorMpcOptions();
+  const CorridorRunResult r = runCorridor(digitModel(), s, cres.corridor.corridor, o);
+  std::printf("[ blocked ] %s after %.1f s, %d stalls; clearances %.3f / %.3f m; %s\n", toString(r.outcome), r.time,
+              r.stalls, r.clearance.statics.value, r.clearance.moving.value, r.reason.c_str());
+  EXPECT_EQ(r.outcome, RunOutcome::Infeasible) << r.reason;
+  EXPECT_EQ(r.reason.rfind("blocked", 0), 0u) << r.reason;
+  EXPECT_GE(r.stalls, 1);
+  EXPECT_GT(r.clearance.statics.value, 0);
+  EXPECT_GT(r.clearance.moving.value, 0);
+  EXPECT_LT(r.time, 0.5 * runTimeLimit(cres.corridor.corridor, o));
+}
+
 TEST(ControlCorridorRun, TheReportDoesNotDependOnTheMachinesLoad) {
   // The short scene with a crossing disc, run twice: alone and beside a thread that keeps a core busy (and, on a
   // 2-core machine, contends with the run). No wall-clock budget by default, so every number of the report is the

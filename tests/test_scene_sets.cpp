@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "planner/geometry/ellipse_distance.h"
 #include "planner/scene/crossing_scenes.h"
 #include "planner/scene/map_generator.h"
 #include "planner/scene/scene_io.h"
@@ -125,4 +127,50 @@ TEST(BenchDigit, ABadSceneIsReportedByNameAndTheOthersRun) {
   fs::create_directories(d / "empty");
   EXPECT_EQ(rc("bench digit --maps " + (d / "empty").string() + " -q"), 2);
   fs::remove_all(d);
+}
+
+TEST(ParkedObstacles, TheEnclosingPolygonContainsTheEllipseAndOnlyRestingDiscsCount) {
+  MovingObstacle o;
+  o.semi_axes = Vec2(0.7, 0.3);
+  o.path = {{2, Vec2(1, 1), 0.3}, {6, Vec2(4, 2), 1.1}};
+  for (int sides : {3, 8, 16}) {
+    const ConvexPolygon p = enclosingPolygon(o, o.poseAt(6), sides);
+    ASSERT_EQ(static_cast<int>(p.vertices.size()), sides);
+    EXPECT_FALSE(polygonProblem(p.vertices)) << *polygonProblem(p.vertices);
+    const ObstaclePose q = o.poseAt(6);
+    double worst = -1;
+    for (int k = 0; k < 720; ++k) {  // the ellipse's boundary, inside the polygon (signed distance <= 0)
+      const double a = 2 * M_PI * k / 720;
+      const Vec2 e(o.semi_axes.x() * std::cos(a), o.semi_axes.y() * std::sin(a));
+      const Vec2 y = q.center + Vec2(std::cos(q.yaw) * e.x() - std::sin(q.yaw) * e.y(),
+                                     std::sin(q.yaw) * e.x() + std::cos(q.yaw) * e.y());
+      worst = std::max(worst, polygonSignedDistance(p, y));
+    }
+    EXPECT_LE(worst, 1e-12) << sides << " sides";
+    if (sides == 16) EXPECT_GT(worst, -0.02);  // and hugs it: 16 sides overshoot a 0.7 m axis by 1.4 %
+  }
+  EXPECT_FALSE(parkedFrom(o, 5.9));
+  EXPECT_TRUE(parkedFrom(o, 6));
+  Scene s;
+  s.moving_obstacles = {o};
+  EXPECT_EQ(withParkedObstacles(s, 5).static_obstacles.size(), 0u);
+  EXPECT_EQ(withParkedObstacles(s, 7).static_obstacles.size(), 1u);
+  EXPECT_EQ(withParkedObstacles(s, 7).moving_obstacles.size(), 1u);
+  o.loop = LoopMode::PingPong;  // never at rest
+  s.moving_obstacles = {o};
+  EXPECT_EQ(withParkedObstacles(s, 100).static_obstacles.size(), 0u);
+}
+
+TEST(GenMaps, ADiscThatPassesOnceComesToRestWhereTheRoomStaysPassable) {
+  // Over 60 crossing rooms: with every disc that passes once counted, at rest, as a static obstacle, a start-to-goal
+  // path with the generator's clearance still exists (the robot is never walled in by a disc that parked).
+  int once = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Scene s = generateCrossingScene(i, 31);
+    double end = 0;
+    for (const MovingObstacle& o : s.moving_obstacles)
+      if (o.loop == LoopMode::Once) ++once, end = std::max(end, o.path.back().t);
+    EXPECT_TRUE(passable(withParkedObstacles(s, end), MapGenOptions{}.passage_clearance)) << s.name;
+  }
+  EXPECT_GE(once, 20);
 }

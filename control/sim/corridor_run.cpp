@@ -155,6 +155,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& start_scene,
 
   double limit = runTimeLimit(corridor, options);
   double stop_at = -1;
+  std::string blocked;  // why the robot was stopped short of the goal
   const int torso = model.index().torso_body;
   const double dt = model.model()->opt.timestep;
   SampledPathClearance clearance;
@@ -198,15 +199,22 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& start_scene,
     }
     if (stop_at < 0 && out.stalls < options.max_stalls && stall.stalled(mpc, y, t, options)) {
       ++out.stalls;
-      mpc.stalled(y, t, options.stall_min_overlap);
+      const ReplanEvent e = mpc.stalled(y, t, options.stall_min_overlap);
       stall = StallWatch{};
+      if (e.kind == ReplanKind::Failed && e.reason.rfind("no seed path", 0) == 0) {
+        blocked = "blocked: stalled at t = " + std::to_string(t) + " s and no corridor to the goal from (" +
+                  std::to_string(y.x()) + ", " + std::to_string(y.y()) + ") (" + e.reason + "); stopped there";
+        sim.requestStop();
+        stop_at = t;
+      }
     }
     if (stop_at < 0 && mpc.atGoal(y)) {
       sim.requestStop();
       stop_at = t;
     }
     if (stop_at >= 0 && t >= stop_at + options.settle) {
-      out.outcome = RunOutcome::Reached;
+      out.outcome = blocked.empty() ? RunOutcome::Reached : RunOutcome::Infeasible;
+      out.reason = blocked;
       break;
     }
     if (t >= limit) {

@@ -70,7 +70,10 @@ struct CorridorRunOptions {
   /// Stall recovery (beyond the paper): when for `stall_time` s neither MPC(i) advanced nor the COM came
   /// `stall_progress` m closer to the waypoint w_{i+1} than it had been, the run re-plans from where it stands
   /// (ReplanningMpc::stalled: Algorithm 1 with a minimum overlap radius of at least `stall_min_overlap`, room for
-  /// Digit's ~0.1 m sway) and counts a stall; at most `max_stalls` times, then the time limit decides.
+  /// Digit's ~0.1 m sway) and counts a stall; at most `max_stalls` times, then the time limit decides. A stall
+  /// re-plan that finds no seed path from where the robot stands (the way is blocked, e.g. by a disc that came to
+  /// rest on the passage) stops the robot: it settles in place and the run ends `infeasible`, "blocked", instead
+  /// of stepping about in front of the obstacle until the time limit.
   double stall_time = 8.0;          ///< s: about 23 steps of T = 0.35 s
   double stall_progress = 0.2;      ///< m
   double stall_min_overlap = 0.15;  ///< m

@@ -70,7 +70,7 @@ ReplanEvent ReplanningMpc::rebuild(const Vec2& y, const Vec2& goal, double t, co
   e.t = t;
   e.from = y;
   e.cause = cause;
-  Scene from_here = scene_;
+  Scene from_here = withParkedObstacles(scene_, t);  // a disc at rest on the old corridor's passage blocks it
   from_here.start = y;
   from_here.goal = goal;
   CorridorPipelineResult r = buildCorridorForScene(from_here, pipeline);

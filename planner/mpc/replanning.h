@@ -5,7 +5,8 @@
 //  - the output is pushed out of H_i but is still inside the corridor's union: Remark 1 rewiring, the chain from
 //    the polytope that contains it to the goal, without running Algorithm 1 again;
 //  - it is outside the union (or the scene changed under the corridor): Algorithm 1 again, from the current
-//    position, on the current scene.
+//    position, on the current scene. Every Algorithm 1 re-plan also avoids the moving obstacles that have come to
+//    rest for good (withParkedObstacles, scene.h): a disc parked on the old corridor's passage blocks it.
 // A failed re-plan (e.g. the position is inside an inflated obstacle, so no seed path starts there) keeps the
 // corridor in force; the CBFs (9) then steer the output back, h < 0 being allowed to grow at rate gamma.
 #include <memory>

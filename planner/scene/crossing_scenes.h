@@ -2,7 +2,8 @@
 // Fig. 7-class scenes for measuring the reactive loop on scenes it was not tuned on: a 10-15 m square room with
 // 8-12 convex obstacles (the three map types of map_generator.h, ~15 % coverage), start and goal 1 m from opposite
 // corners, and one or two discs crossing the start-goal line at 0.2-0.4 m/s, timed to meet the robot near the
-// crossing (it walks at about 0.28 m/s), either once (then resting well off the line) or back and forth.
+// crossing (it walks at about 0.28 m/s), either once (then resting off the line, where the room stays passable:
+// a disc at rest counts as a static obstacle in that check) or back and forth.
 #include <optional>
 #include <random>
 

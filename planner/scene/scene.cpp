@@ -63,4 +63,29 @@ double staticClearance(const Scene& scene, const Vec2& y) {
   return d;
 }
 
+bool parkedFrom(const MovingObstacle& o, double t) {
+  if (o.path.size() == 1) return true;
+  return !o.path.empty() && o.loop == LoopMode::Once && t >= o.path.back().t;
+}
+
+ConvexPolygon enclosingPolygon(const MovingObstacle& o, const ObstaclePose& q, int sides) {
+  sides = std::max(sides, 3);
+  const double grow = 1.0 / std::cos(M_PI / sides);  // a regular n-gon with inradius 1
+  const double c = std::cos(q.yaw), s = std::sin(q.yaw);
+  ConvexPolygon p;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * M_PI * (k + 0.5) / sides;
+    const double ex = o.semi_axes.x() * grow * std::cos(a), ey = o.semi_axes.y() * grow * std::sin(a);
+    p.vertices.push_back(q.center + Vec2(c * ex - s * ey, s * ex + c * ey));
+  }
+  return p;
+}
+
+Scene withParkedObstacles(const Scene& scene, double t) {
+  Scene out = scene;
+  for (const MovingObstacle& o : scene.moving_obstacles)
+    if (parkedFrom(o, t)) out.static_obstacles.push_back(enclosingPolygon(o, o.poseAt(t)));
+  return out;
+}
+
 }  // namespace stride

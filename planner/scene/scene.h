@@ -60,4 +60,16 @@ double movingClearance(const MovingObstacle& o, const ObstaclePose& q, double ra
 /// The smallest staticClearance over the static obstacles (+inf without any).
 double staticClearance(const Scene& scene, const Vec2& y);
 
+/// True when `o` stays at one pose from time t on: a single path point, or loop once and t at or after the last.
+bool parkedFrom(const MovingObstacle& o, double t);
+
+/// A convex polygon (counter-clockwise, `sides` vertices) that contains o's ellipse at pose q: the image of the
+/// regular polygon circumscribed about the unit circle under the map of the unit circle onto the ellipse.
+ConvexPolygon enclosingPolygon(const MovingObstacle& o, const ObstaclePose& q, int sides = 16);
+
+/// The scene with every moving obstacle parked from time t on (parkedFrom) added to the static obstacles as its
+/// enclosingPolygon at its resting pose (it stays a moving obstacle too). What a corridor planned at time t must
+/// avoid for good: a disc that came to rest on the corridor's passage blocks it from then on.
+Scene withParkedObstacles(const Scene& scene, double t);
+
 }  // namespace stride
