@@ -18,7 +18,11 @@
   <compiler angle="degree" eulerseq="xyz" autolimits="false"/>
   <!-- 2 kHz; solver settings of the source model. jacobian="sparse" (MuJoCo's "auto" picks dense below nv = 60;
        this model has nv = 54): the same constraint solution to round-off, faster (assets/digit/README.md). -->
-  <option timestep="0.0005" gravity="0 0 -9.80665" solver="Newton" iterations="50" jacobian="sparse"/>
+  <!-- The sensor stage is off: stride's controller reads the state (qpos, qvel), not the IMU, and skipping the
+       accelerometer's post-constraint pass saves ~4 % of a step; the IMU stays declared (clear the flag to use it). -->
+  <option timestep="0.0005" gravity="0 0 -9.80665" solver="Newton" iterations="50" jacobian="sparse">
+    <flag sensor="disable"/>
+  </option>
 
   <visual>
     <global offwidth="1280" offheight="720"/>

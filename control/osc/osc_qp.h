@@ -80,7 +80,7 @@ qp::DenseQpProblem buildOscQp(const OscQpInput& in);
 /// The same QP with vdot eliminated through the dynamics (16). D is positive definite, so every u = [tau; f; lambda]
 /// fixes vdot = D^-1 (S^T tau + sum_p J_p^T f_p + J_h^T lambda - c) = G u + v0, and the QP over u has the same
 /// optimum. It has nu + nf + nh variables and only the stance and loop rows as equalities (Digit in double support:
-/// 56 variables and 24 equality rows instead of 110 and 78), which makes the equality elimination of the QP solver
+/// 66 variables and 34 equality rows instead of 120 and 88), which makes the equality elimination of the QP solver
 /// several times cheaper. The inequalities (friction pyramids, normal-force and torque bounds) do not involve vdot.
 struct ReducedOscQp {
   qp::DenseQpProblem qp;  ///< over u = [tau (nu); f (nf); lambda (nh)]

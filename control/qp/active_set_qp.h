@@ -1,6 +1,7 @@
 #pragma once
 // A dense dual active-set solver for strictly convex QPs (dense_qp_problem.h), sized for the Digit OSC-QP
-// (n ~ 110 variables, ~80 equality rows, ~90 inequality rows, solved at 400 Hz with a warm start).
+// (54-66 variables, 28-34 equality rows, 64-88 inequality rows in its reduced form; 120 variables and 88 equality
+// rows in the full form), solved at 400 Hz with a warm start.
 //
 // Method (docs/qp.md):
 //  1. Equalities by elimination: a column-pivoted Householder QR of A_eq^T gives the numerical rank (redundant rows
