@@ -139,18 +139,22 @@ bool buildReducedOscQp(const OscQpInput& in, ReducedOscQp& r) {
   r.G = llt.solve(B);
   r.v0 = -llt.solve(in.c);
 
-  // Cost: 1/2 (G u + v0)^T Hv (G u + v0) + gv^T (G u + v0) + the effort terms.
+  // Cost: 1/2 (G u + v0)^T Hv (G u + v0) + gv^T (G u + v0) + the effort terms. Hv = U^T U (Cholesky; Hv is positive
+  // definite through the acceleration term), so G^T Hv G = (U G)^T (U G): a symmetric rank update, half the work of
+  // the two products.
   Eigen::MatrixXd Hv;
   Eigen::VectorXd gv;
   vdotCost(in, L.nv, Hv, gv);
-  const Eigen::MatrixXd HvG = Hv * r.G;
+  const Eigen::LLT<Eigen::MatrixXd> lv(Hv);
+  if (lv.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd UG = lv.matrixU() * r.G;
   qp::DenseQpProblem& p = r.qp;
-  p.H.noalias() = r.G.transpose() * HvG;
-  for (int i = 0; i < m; ++i)  // exactly symmetric (the QP solver checks it)
-    for (int j = i + 1; j < m; ++j) p.H(i, j) = p.H(j, i) = 0.5 * (p.H(i, j) + p.H(j, i));
+  p.H.setZero(m, m);
+  p.H.selfadjointView<Eigen::Lower>().rankUpdate(UG.transpose());
+  for (int j = 1; j < m; ++j) p.H.col(j).head(j) = p.H.row(j).head(j).transpose();  // exactly symmetric
   effortCost(in, L, 0, p.H);
-  p.g.noalias() = HvG.transpose() * r.v0;
-  p.g.noalias() += r.G.transpose() * gv;
+  gv.noalias() += Hv * r.v0;
+  p.g.noalias() = r.G.transpose() * gv;
 
   // Equalities: the stance-foot rows and the loop and spring rows, J (G u + v0) = a.
   const int me = 6 * static_cast<int>(in.contacts.size()) + L.nh;
