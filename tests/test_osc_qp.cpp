@@ -7,21 +7,16 @@
 
 #include "control/osc/osc_qp.h"
 #include "control/qp/active_set_qp.h"
+#include "control/qp/random_qp.h"
 
 namespace stride::control {
 namespace {
 
-Eigen::MatrixXd randomMatrix(int r, int c, std::mt19937& rng) {
-  std::normal_distribution<double> n(0, 1);
-  Eigen::MatrixXd M(r, c);
-  for (int i = 0; i < r; ++i)
-    for (int j = 0; j < c; ++j) M(i, j) = n(rng);
-  return M;
-}
+Eigen::MatrixXd randomMatrix(int r, int c, std::mt19937_64& rng) { return qp::gaussian(r, c, rng); }
 
 // A floating-base system: nv = 6 + joints, every joint actuated except `passive` of them, `feet` stance feet with
 // 4 contact points each, nh loop rows, 3 tasks. Gravity-like bias so that the contacts must carry load.
-OscQpInput randomInput(std::mt19937& rng, int joints, int passive, int feet, int nh) {
+OscQpInput randomInput(std::mt19937_64& rng, int joints, int passive, int feet, int nh) {
   const int nv = 6 + joints, nu = joints - passive;
   OscQpInput in;
   const Eigen::MatrixXd A = randomMatrix(nv, nv, rng);
@@ -60,7 +55,7 @@ OscQpInput randomInput(std::mt19937& rng, int joints, int passive, int feet, int
 }
 
 TEST(ControlOscQp, ReducedFormHasTheFullFormsOptimum) {
-  std::mt19937 rng(7);
+  std::mt19937_64 rng(7);
   int compared = 0, with_active = 0;
   double worst_tau = 0, worst_vdot = 0;
   for (int trial = 0; trial < 200; ++trial) {
@@ -101,7 +96,7 @@ TEST(ControlOscQp, ReducedFormHasTheFullFormsOptimum) {
 }
 
 TEST(ControlOscQp, ReducedFormRefusesAnInertiaThatIsNotPositiveDefinite) {
-  std::mt19937 rng(3);
+  std::mt19937_64 rng(3);
   OscQpInput in = randomInput(rng, 8, 0, 1, 0);
   in.D(0, 0) = -1;
   ReducedOscQp reduced;

@@ -4,7 +4,6 @@
 #include <numeric>
 
 namespace stride::qp {
-namespace {
 
 Eigen::MatrixXd gaussian(int rows, int cols, std::mt19937_64& rng) {
   std::normal_distribution<double> N(0, 1);
@@ -13,6 +12,8 @@ Eigen::MatrixXd gaussian(int rows, int cols, std::mt19937_64& rng) {
     for (int i = 0; i < rows; ++i) M(i, j) = N(rng);
   return M;
 }
+
+namespace {
 
 void recombine(RandomQp& qp) {
   auto& A = qp.problem.A_eq;

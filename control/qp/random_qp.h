@@ -38,6 +38,9 @@ struct RandomQp {
   double tikhonov = 0;
 };
 
+/// A rows x cols matrix of independent standard normal entries, drawn column by column.
+Eigen::MatrixXd gaussian(int rows, int cols, std::mt19937_64& rng);
+
 /// A random feasible OSC-shaped QP with known optimum. spec.active + independent equality rows must be <= n.
 RandomQp randomQp(const RandomQpSpec& spec, std::mt19937_64& rng);
 
