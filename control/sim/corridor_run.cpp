@@ -201,7 +201,7 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& start_scene,
       ++out.stalls;
       const ReplanEvent e = mpc.stalled(y, t, options.stall_min_overlap);
       stall = StallWatch{};
-      if (e.kind == ReplanKind::Failed && e.reason.rfind("no seed path", 0) == 0) {
+      if (e.kind == ReplanKind::Failed && e.no_path) {
         blocked = "blocked: stalled at t = " + std::to_string(t) + " s and no corridor to the goal from (" +
                   std::to_string(y.x()) + ", " + std::to_string(y.y()) + ") (" + e.reason + "); stopped there";
         sim.requestStop();

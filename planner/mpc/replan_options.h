@@ -29,6 +29,7 @@ struct ReplanEvent {
   ReplanKind kind = ReplanKind::Failed;
   std::string cause;   ///< "left H_i" | "left the corridor" | "scene changed" | "stalled"
   std::string reason;  ///< why it failed (Failed only)
+  bool no_path = false;  ///< failed because no seed path starts here (Failed only): the way to the goal is blocked
   int polytopes = 0;   ///< of the corridor now in force
   double ms = 0;       ///< wall clock of the re-plan
 };

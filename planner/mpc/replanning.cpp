@@ -80,6 +80,7 @@ ReplanEvent ReplanningMpc::rebuild(const Vec2& y, const Vec2& goal, double t, co
   } else {
     e.kind = ReplanKind::Failed;
     e.reason = r.reason;
+    e.no_path = !r.seed_path.found;
   }
   e.polytopes = corridor_->size();
   e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
