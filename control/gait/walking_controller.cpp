@@ -369,7 +369,6 @@ ControlTick WalkingController::update(double t, const double* qpos, const double
   } else {  // the inertia is not positive definite: no torque this tick
     solution_ = qp::QpSolution{};
     solution_.status = qp::QpStatus::NonConvex;
-    solution_.x = Eigen::VectorXd::Zero(layoutOf(in).size() - layoutOf(in).nv);
   }
   out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   out.status = solution_.status;

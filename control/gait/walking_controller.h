@@ -132,8 +132,10 @@ class WalkingController {
   const WalkingParams& params() const { return p_; }
   /// The last QP solve, of the reduced OSC-QP: x = [tau; f; lambda] (osc_qp.h), for diagnostics and tests.
   const qp::QpSolution& lastSolution() const { return solution_; }
-  /// The last solve's x = [vdot; tau; f; lambda] (the full form's layout, osc_qp.h).
-  Eigen::VectorXd lastFullSolution() const { return osc_.full(solution_.x); }
+  /// The last solve's x = [vdot; tau; f; lambda] (the full form's layout, osc_qp.h); empty unless it was optimal.
+  Eigen::VectorXd lastFullSolution() const {
+    return solution_.status == qp::QpStatus::Optimal ? osc_.full(solution_.x) : Eigen::VectorXd();
+  }
 
  private:
   int side(Foot f) const { return f == Foot::Left ? digit::kLeft : digit::kRight; }

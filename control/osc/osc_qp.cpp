@@ -39,8 +39,8 @@ void effortCost(const OscQpInput& in, const OscLayout& L, int u0, Eigen::MatrixX
 void addInequalities(const OscQpInput& in, const OscLayout& L, int u0, qp::DenseQpProblem& p) {
   int mi = 2 * L.nu;
   for (const OscContact& c : in.contacts) mi += 6 * static_cast<int>(c.point_J.size());
-  p.A_in = Eigen::MatrixXd::Zero(mi, p.H.rows());
-  p.b_in = Eigen::VectorXd::Zero(mi);
+  p.A_in.setZero(mi, p.H.rows());  // reuses the storage of the previous tick's QP when the size repeats
+  p.b_in.setZero(mi);
   int row = 0;
   int col = u0 + L.nu;
   for (const OscContact& c : in.contacts) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace stride {
 namespace {
@@ -34,10 +35,11 @@ std::optional<MovingObstacle> crossingDisc(const Scene& s, const CrossingSceneOp
     o.semi_axes = Vec2(opt.disc_radius, opt.disc_radius);
     o.path = {{t0, a, 0}, {t1, b, 0}};
     o.loop = U(rng) < opt.pingpong_share ? LoopMode::PingPong : LoopMode::Once;
-    if (o.loop == LoopMode::Once) {  // at rest at b for good: the room must stay passable around it
+    if (o.loop == LoopMode::Once) {  // at rest at b for good: the room must stay passable with every disc at rest
       Scene with = s;
       with.moving_obstacles.push_back(o);
-      if (!passable(withParkedObstacles(with, t1), MapGenOptions{}.passage_clearance)) continue;
+      const double forever = std::numeric_limits<double>::infinity();
+      if (!passable(withParkedObstacles(with, forever), MapGenOptions{}.passage_clearance)) continue;
     }
     return o;
   }
