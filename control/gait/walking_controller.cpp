@@ -1,5 +1,7 @@
 #include "control/gait/walking_controller.h"
 
+#include "control/gait/support_polygon.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -176,15 +178,30 @@ void WalkingController::beginSingle(double t, Foot stance) {
   lip_ref_ = LipReference(p_.lip.omega(), t, com_.head<2>(), com_vel_.head<2>(), st.head<2>(), p_.lip.H);
 }
 
-void WalkingController::beginSettle(double t) {
+Eigen::Vector2d WalkingController::supportCentre() const {
+  return 0.5 * (foot_pose_[0].head<2>() + foot_pose_[1].head<2>());
+}
+
+void WalkingController::beginSettle(double t, bool capture) {
   phase_ = GaitPhase::Settle;
   phase_start_ = t;
   hint_.clear();
   ComSample from{com_, com_vel_, Eigen::Vector3d::Zero()};
   ComSample to;
-  to.position << 0.5 * (foot_pose_[0].head<2>() + foot_pose_[1].head<2>()), stand_com_height_;
+  to.position << supportCentre(), stand_com_height_;
   to.velocity.setZero();
   to.acceleration.setZero();
+  centre_after_settle_ = capture && p_.settle_at_capture_point;
+  if (centre_after_settle_) {
+    std::vector<Eigen::Vector2d> corners;
+    for (int s = 0; s < 2; ++s) {
+      const int body = idx_.foot_body[s];
+      for (const Eigen::Vector3d& c : corners_[s])
+        corners.push_back((wb_.rotation(body) * c + wb_.position(body)).head<2>());
+    }
+    const Eigen::Vector2d capture_point = com_.head<2>() + com_vel_.head<2>() / p_.lip.omega();
+    to.position.head<2>() = keptInside(convexHull(corners), supportCentre(), capture_point, p_.settle_margin);
+  }
   ds_path_ = QuinticComPath(t, p_.settle_duration, from, to);
 }
 
@@ -304,7 +321,7 @@ ControlTick WalkingController::update(double t, const double* qpos, const double
   if (!initialized_) {
     initialized_ = true;
     stand_com_height_ = com_.z();
-    beginSettle(t);
+    beginSettle(t, false);
     phase_ = GaitPhase::Stand;
   }
   // Phase transitions.
@@ -334,12 +351,16 @@ ControlTick WalkingController::update(double t, const double* qpos, const double
     if (landed || tau >= p_.latest_touchdown * step_duration_) {
       ++steps_;
       if (stop_requested_)
-        beginSettle(t);
+        beginSettle(t, true);
       else
         beginSingle(t, swing());
     }
   } else if (phase_ == GaitPhase::Settle && t >= ds_path_.endTime()) {
-    phase_ = GaitPhase::Stand;
+    if (centre_after_settle_) {  // at rest over the capture point: on to the feet's midpoint
+      beginSettle(t, false);
+    } else {
+      phase_ = GaitPhase::Stand;
+    }
   }
   if (reanchor_ && phase_ == GaitPhase::Single) {
     lip_ref_ = LipReference(p_.lip.omega(), t, com_.head<2>(), com_vel_.head<2>(), lip_ref_.pivot(), p_.lip.H);

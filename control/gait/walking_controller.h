@@ -4,8 +4,8 @@
 //
 //   Stand ──startWalking──► Shift (double support: the COM moves onto the LIP orbit of the first step)
 //        ──► Single (single support on one foot; the other swings to the MPC's foot placement u_k)
-//        ──touchdown──► Single on the other foot ... ──requestStop + touchdown──► Settle (double support, COM to
-//        the feet's midpoint) ──► Stand.
+//        ──touchdown──► Single on the other foot ... ──requestStop + touchdown──► Settle (double support: the COM to
+//        rest at its capture point, then to the feet's midpoint) ──► Stand.
 //
 // Tasks (Psi_1..Psi_4 of Sec. IV-B): the COM on the LIP reference (1) about the stance foot, the torso upright
 // with the yaw (phi_st + phi_sw) / 2, the swing foot on a quintic to u_k with slerped orientation, centroidal
@@ -48,7 +48,14 @@ struct WalkingParams {
   /// With 1.15 the steps last 0.345 s (median on scenes/fig7.json; docs/control.md).
   double swing_duration = 1.15;
   double shift_duration = 0.8;      ///< s, double-support weight shift before the first step
-  double settle_duration = 1.0;     ///< s, double support from the last step to standing
+  double settle_duration = 1.0;     ///< s, each of the stop's two legs (settle_at_capture_point)
+  /// The stop (Settle, beyond the paper): from the last touchdown the COM first comes to rest at the LIP's capture
+  /// point c + cdot / omega (where a LIP on a fixed COP comes to rest), kept `settle_margin` inside the support
+  /// polygon (the feet's sole corners), then moves to the feet's midpoint, each leg in settle_duration. Off: one
+  /// leg straight to the midpoint, which a COM arriving at walking speed overshoots by ~5 cm and is brought back
+  /// with the COP near the toe, leaving little of the support polygon for a push (docs/control.md).
+  bool settle_at_capture_point = true;
+  double settle_margin = 0.04;      ///< m, our choice: a third of the sole's half-length
   double earliest_touchdown = 0.7;  ///< fraction of the step's duration after which swing-foot contact ends it
   double latest_touchdown = 1.15;   ///< fraction of the step's duration after which it ends without contact
   /// Step-timing adaptation (setStepEnd): the shortest step, as a fraction of T, and the least time (s) the swing
@@ -140,7 +147,9 @@ class WalkingController {
  private:
   int side(Foot f) const { return f == Foot::Left ? digit::kLeft : digit::kRight; }
   void beginSingle(double t, Foot stance);
-  void beginSettle(double t);
+  /// Settle to the feet's midpoint, or first to the capture point (`capture`, settle_at_capture_point).
+  void beginSettle(double t, bool capture);
+  Eigen::Vector2d supportCentre() const;
   void buildTasks(double t, OscQpInput& in, ComSample& com_ref);
   void addContact(Foot f, OscQpInput& in) const;
   void addHolonomicRows(OscQpInput& in) const;
@@ -162,6 +171,7 @@ class WalkingController {
 
   GaitPhase phase_ = GaitPhase::Stand;
   Foot stance_ = Foot::Left;
+  bool centre_after_settle_ = false;  // the settle's second leg (to the midpoint) is still to come
   bool started_ = false, stop_requested_ = false, reanchor_ = false, step_started_ = false, initialized_ = false;
   double t_ = 0, phase_start_ = 0, step_start_ = 0, step_duration_ = 0;
   int steps_ = 0;
