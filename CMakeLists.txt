@@ -41,6 +41,7 @@ find_package(mujoco 2.2 REQUIRED)
 
 add_subdirectory(planner)
 add_subdirectory(control)
+add_subdirectory(loop)
 add_subdirectory(render)
 add_subdirectory(app)
 

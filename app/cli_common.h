@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/shared_options.h"
 #include "planner/core/input_error.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/lip_pushes.h"
@@ -34,12 +35,8 @@ inline std::optional<LipPushOptions> parsePushOption(double dv, unsigned seed) {
   return o;
 }
 
-/// `--shard K/N`, one definition for the benches: the items i with i % N == K - 1 (K = 1..N) of `items`; all of
-/// them for an empty spec. Throws InputError for a malformed spec.
-inline void addShardOption(CLI::App& cmd, std::string& spec) {
-  cmd.add_option("--shard", spec, "K/N: run only the K-th of N shares of the items (K = 1..N; item i in share i % N + 1)");
-}
-
+/// The items i with i % N == K - 1 (K = 1..N) of `items` for `--shard K/N` (addShardOption); all of them for an
+/// empty spec. Throws InputError for a malformed spec.
 inline std::vector<std::string> shardOf(const std::vector<std::string>& items, const std::string& spec) {
   if (spec.empty()) return items;
   int k = 0, n = 0;

@@ -163,21 +163,21 @@ Runner addBenchCorridor(CLI::App& cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("--maps", args->maps, "folder of sc-scene/1 maps")->required();
-  cmd.add_option("--csv", args->csv, "per-map results (CSV)");
-  cmd.add_option("--jobs", args->jobs, "worker threads (timings are per thread; use 1 for the reported numbers)");
+  cmd.add_option("--csv", args->csv, "per-map results (CSV)")->check(writableOutput());
+  addJobsOption(cmd, args->jobs, "maps built in parallel (timings are per thread; use 1 for the reported numbers)");
   addShardOption(cmd, args->shard);
   cmd.add_option("--repeat", args->repeat, "corridor runs per map; the median is reported");
-  cmd.add_option("--seed", args->seed, "RRT* seed");
+  addSeedOption(cmd, args->seed);
   cmd.add_option("--methods", args->methods, "comma-separated corridor methods: iris (Algorithm 1), liu (Liu et al. "
                  "2017); both run on the same seed paths");
-  cmd.add_option("--png", args->png, "with --methods iris,liu: bar chart like the paper's Fig. 4 (PNG)");
+  cmd.add_option("--png", args->png, "with --methods iris,liu: bar chart like the paper's Fig. 4 (PNG)")->check(writableOutput());
   cmd.add_option("--liu-bbox", args->liu_bbox, "Liu et al.: local box margin (m) beyond the segment's ends and sides");
   cmd.add_flag("--liu-boundary-only", args->liu_boundary_only,
                "Liu et al.: sample only the obstacle outlines into the cloud (default: outlines and interior grid)");
   cmd.add_flag("--no-exact", args->no_exact, "skip the CGAL union area and exact validity checks");
   cmd.add_flag("--keep-thin-overlaps", args->keep_thin,
                "Algorithm 1 as the paper has it: no extra region where an overlap is thinner than the minimum radius");
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
+  addQuietFlag(cmd, args->quiet, "no progress line");
   return [args]() {
     std::vector<std::string> files;
     if (!std::filesystem::is_directory(args->maps)) throw InputError(args->maps, "--maps", "not a folder");

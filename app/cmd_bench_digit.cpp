@@ -1,6 +1,6 @@
 // stride bench digit (--maps DIR | SCENE.json...) [--jobs 2] [--shard K/N] [--moving K] [--pushes] [--limit L]
 //                    [-o results.json] [--png paths.png] [--seed N] [safety options]
-// Digit through many scenes, as `stride run` walks one (control/sim/corridor_run.h), beside the LIP plan of
+// Digit through many scenes, as `stride run` walks one (loop/corridor_run.h), beside the LIP plan of
 // `stride plan` on the same corridor: per scene the outcome and reason, the times (Digit's against its plan's), the
 // mean speed, the clearances of the continuous paths (the LIP's closed form, Digit's COM disc at every physics
 // step), the tracking error during the start-up and after it, failed solves, stalls and re-plans; in all the share
@@ -20,8 +20,8 @@
 #include "app/run_report.h"
 #include "app/safety_options.h"
 #include "app/stats.h"
-#include "control/sim/corridor_run.h"
-#include "control/sim/push_schedule.h"
+#include "loop/corridor_run.h"
+#include "loop/push_schedule.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/mpc/plan_io.h"
@@ -46,7 +46,7 @@ struct SceneResult {
   bool corridor = false;
   std::string corridor_reason;
   PlanResult plan;
-  control::CorridorRunResult digit;
+  loop::CorridorRunResult digit;
   double wall = 0;  // s
   int pushes = 0;   // pushes that began before the run ended
   int discs_added = 0;  // --moving: the discs that found room (crossingDisc)
@@ -80,26 +80,26 @@ SceneResult runScene(const DigitModel& model, const std::string& file, const Ben
   std::seed_seq seq{a.seed, nameHash(r.name)};
   std::mt19937_64 rng(seq);
   if (a.moving > 0) r.discs_added = addCrossingDiscs(r.scene, a.moving, CrossingSceneOptions{}, rng);
-  control::CorridorRunOptions opt;
-  opt.mpc = control::digitCorridorMpcOptions();
+  loop::CorridorRunOptions opt;
+  opt.mpc = loop::digitCorridorMpcOptions();
   applySafetyOptions(a.safety, opt.mpc);
   opt.mpc.replan.pipeline = corridorPipelineOptions(a.seed);
   if (a.pushes) {
-    control::PushScheduleOptions po;
+    loop::PushScheduleOptions po;
     po.first_after = opt.sim.stand_time + 1.0;
-    opt.pushes = control::pushSchedules(rng(), 1, po).front();
+    opt.pushes = loop::pushSchedules(rng(), 1, po).front();
     r.scene.moving_obstacles.clear();  // as bench push: the paper's push trials have none
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cres = buildCorridorForScene(control::planningScene(r.scene, opt.safety_margin), opt.mpc.replan.pipeline);
+  const auto cres = buildCorridorForScene(loop::planningScene(r.scene, opt.safety_margin), opt.mpc.replan.pipeline);
   r.corridor = cres.ok;
   r.corridor_reason = cres.reason;
   if (cres.ok) {
     SequentialMpcOptions lip;
     applySafetyOptions(a.safety, lip);
     r.plan = runSequentialMpc(r.scene, cres.corridor.corridor, lip);
-    r.digit = control::runCorridor(model, r.scene, cres.corridor.corridor, opt);
-    for (const control::Push& p : opt.pushes) r.pushes += p.t < r.digit.time;
+    r.digit = loop::runCorridor(model, r.scene, cres.corridor.corridor, opt);
+    for (const loop::Push& p : opt.pushes) r.pushes += p.t < r.digit.time;
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
@@ -124,7 +124,7 @@ nlohmann::ordered_json digitJson(const SceneResult& r) {
   const double dist = (r.scene.goal - r.scene.start).norm();
   int failed = 0;
   for (int rec : d.recovery) failed += rec == static_cast<int>(Recovery::Failed);
-  nlohmann::ordered_json j = {{"outcome", control::toString(d.outcome)}, {"reason", d.reason},
+  nlohmann::ordered_json j = {{"outcome", loop::toString(d.outcome)}, {"reason", d.reason},
                               {"simulated_time", d.time}, {"wall_time", r.wall}, {"steps", d.steps},
                               {"mean_speed", d.time > 0 ? dist / d.time : 0.0}, {"path_length", pathLength(d.trace)},
                               {"max_tracking_error", d.metrics.max_error_after_first_step},
@@ -144,7 +144,7 @@ void printRow(const SceneResult& r, double lip_time) {
     return (void)std::printf("| %s | no corridor | | | | | | | | | %s |\n", r.name.c_str(), r.corridor_reason.c_str());
   const auto& d = r.digit;
   std::printf("| %s | %s | %.1f | %s | %.1f | %.2f | %.3f | %.3f / %.3f | %.1f | %d | %s |\n", r.name.c_str(),
-              toString(r.plan.status), lip_time, control::toString(d.outcome), d.time, d.time / lip_time,
+              toString(r.plan.status), lip_time, loop::toString(d.outcome), d.time, d.time / lip_time,
               d.time > 0 ? (r.scene.goal - r.scene.start).norm() / d.time : 0.0, d.clearance.statics.value,
               d.clearance.moving.value, d.metrics.max_error_after_first_step * 1000, d.stalls,
               (d.reason.empty() ? r.plan.reason : d.reason).c_str());
@@ -157,8 +157,7 @@ Runner addBenchDigit(CLI::App& cmd) {
   cmd.add_option("scenes", args->scenes, "scene files (sc-scene/1), beside or instead of --maps");
   cmd.add_option("--maps", args->maps, "folder of sc-scene/1 scenes");
   cmd.add_option("--limit", args->limit, "use only the first L scenes (sorted by name)");
-  cmd.add_option("--jobs", args->jobs, "scenes run in parallel (the results do not depend on it)")
-      ->check(CLI::Range(1, 64))->capture_default_str();
+  addJobsOption(cmd, args->jobs, "scenes run in parallel (the results do not depend on it)");
   addShardOption(cmd, args->shard);
   cmd.add_option("--moving", args->moving,
                  "add K discs per scene crossing its start-goal line at 0.2-0.4 m/s (where one finds room: "
@@ -167,16 +166,14 @@ Runner addBenchDigit(CLI::App& cmd) {
   cmd.add_flag("--pushes", args->pushes,
                "push the torso as bench push does (forces uniform in [-50, 50] N per axis for 0.1 s, at most 2 s "
                "apart; a schedule per scene), without the moving obstacles")->excludes("--moving");
-  cmd.add_option("--seed", args->seed, "RRT* random seed; also seeds --moving and --pushes")->capture_default_str();
-  cmd.add_option("-o,--out", args->out, "results JSON (sc-digit-bench/1)");
-  cmd.add_option("--png", args->png, "the COM paths of every scene as small multiples (PNG), failures in red");
-  cmd.add_option("--model", args->model, "the Digit MJCF (default assets/digit/digit.xml)");
+  addSeedOption(cmd, args->seed, "RRT*, --moving and --pushes");
+  cmd.add_option("-o,--out", args->out, "results JSON (sc-digit-bench/1)")->check(writableOutput());
+  cmd.add_option("--png", args->png, "the COM paths of every scene as small multiples (PNG), failures in red")->check(writableOutput());
+  addDigitModelOption(cmd, args->model);
   addSafetyOptions(cmd, args->safety);
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress or table");
+  addQuietFlag(cmd, args->quiet, "no progress or table");
   return [args]() {
     const std::vector<std::string> files = sceneFiles(*args);
-    checkWritable(args->out);
-    checkWritable(args->png);
     const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
 
     std::vector<SceneResult> results(files.size());
@@ -208,9 +205,9 @@ Runner addBenchDigit(CLI::App& cmd) {
         runs.push_back(j);
         continue;
       }
-      const bool lip_ok = r.plan.status == PlanStatus::Reached, digit_ok = r.digit.outcome == control::RunOutcome::Reached;
+      const bool lip_ok = r.plan.status == PlanStatus::Reached, digit_ok = r.digit.outcome == loop::RunOutcome::Reached;
       lip_reached += lip_ok, digit_reached += digit_ok;
-      falls += r.digit.outcome == control::RunOutcome::Fell;
+      falls += r.digit.outcome == loop::RunOutcome::Fell;
       if (r.plan.clearance.smallest() < 0) ++lip_entered, lip_deepest = std::min(lip_deepest, r.plan.clearance.smallest());
       if (r.digit.clearance.smallest() < 0) ++digit_entered, digit_deepest = std::min(digit_deepest, r.digit.clearance.smallest());
       if (lip_ok && digit_ok) ratio.push_back(r.digit.time / lip_time);

@@ -40,19 +40,19 @@ Runner addBenchMpc(CLI::App& cmd) {
   auto args = std::make_shared<Args>();
   cmd.add_option("--maps", args->maps, "folder of sc-scene/1 maps")->required();
   cmd.add_option("--horizons", args->horizons, "comma-separated horizons N")->delimiter(',');
-  cmd.add_option("--solver", args->solver, "fast (our SQP) or ipopt (reference)");
+  addSolverOption(cmd, args->solver);
   cmd.add_option("--moving", args->moving, "random moving obstacles crossing each seed path");
-  cmd.add_option("--seed", args->seed, "RRT* and moving-obstacle random seed");
+  addSeedOption(cmd, args->seed, "RRT* and the moving obstacles");
   cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
   addSafetyOptions(cmd, args->safety);
   cmd.add_flag("--with-discrete-baseline", args->baseline,
                "also run every map with the paper's (10) and compare the solve times in this run");
   cmd.add_option("--push", args->push, "random LIP velocity kicks of up to DV m/s every 3-6 steps (0: none)");
-  cmd.add_flag("--replan", args->replan, "online re-planning when the output leaves the current polytope");
+  addReplanFlag(cmd, args->replan, "the output leaves the current polytope");
   cmd.add_option("--failures", args->failures,
                  "write the scene of every run that does not reach the goal here (with its added moving obstacles), "
                  "to replay it with stride plan");
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
+  addQuietFlag(cmd, args->quiet, "no progress line");
   return [args]() {
     SolverKind solver;
     try {

@@ -13,8 +13,8 @@
 #include "app/parallel_for.h"
 #include "app/run_charts.h"
 #include "app/safety_options.h"
-#include "control/sim/corridor_run.h"
-#include "control/sim/push_schedule.h"
+#include "loop/corridor_run.h"
+#include "loop/push_schedule.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/mpc/plan_io.h"
@@ -27,37 +27,35 @@ Runner addBenchPush(CLI::App& cmd) {
     std::string scene, png, out, model;
     int trials = 30, jobs = 2;
     unsigned seed = 1;
-    double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = control::CorridorRunOptions{}.safety_margin;
+    double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = loop::CorridorRunOptions{}.safety_margin;
     bool keep_moving = false, replan = false, quiet = false, fixed_step_timing = false;
     SafetyArgs safety;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
   cmd.add_option("--trials", args->trials, "number of trials")->check(CLI::Range(1, 10000));
-  cmd.add_option("--seed", args->seed, "random seed of the pushes");
-  cmd.add_option("--jobs", args->jobs, "trials run in parallel")->check(CLI::Range(1, 64));
-  cmd.add_option("--png", args->png, "all COM paths over the map (PNG)");
-  cmd.add_option("-o,--out", args->out, "results JSON (sc-push-results/1)");
-  cmd.add_option("--model", args->model, "the Digit MJCF (default assets/digit/digit.xml)");
+  addSeedOption(cmd, args->seed, "the pushes");
+  addJobsOption(cmd, args->jobs, "trials run in parallel (the results do not depend on it)");
+  cmd.add_option("--png", args->png, "all COM paths over the map (PNG)")->check(writableOutput());
+  cmd.add_option("-o,--out", args->out, "results JSON (sc-push-results/1)")->check(writableOutput());
+  addDigitModelOption(cmd, args->model);
   cmd.add_option("--max-force", args->max_force, "N, each force component is uniform in [-F, F]");
   cmd.add_option("--safety-margin", args->safety_margin, "m added to the robot radius for planning");
-  cmd.add_flag("--replan", args->replan, "re-plan the corridor online when the COM leaves the current polytope");
+  addReplanFlag(cmd, args->replan, "the COM leaves the current polytope");
   cmd.add_flag("--fixed-step-timing", args->fixed_step_timing, "every step lasts T, as in the paper");
   cmd.add_flag("--keep-moving", args->keep_moving, "keep the scene's moving obstacles (the paper removes them)");
   addSafetyOptions(cmd, args->safety);
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
+  addQuietFlag(cmd, args->quiet);
   return [args]() {
     Scene scene = loadScene(args->scene);
-    checkWritable(args->out);
-    checkWritable(args->png);
     if (!args->keep_moving) scene.moving_obstacles.clear();
     parseSafetyMarginOption(args->safety_margin);
-    auto cres = corridorOrReport(control::planningScene(scene, args->safety_margin), args->scene, 1);
+    auto cres = corridorOrReport(loop::planningScene(scene, args->safety_margin), args->scene, 1);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
     const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
-    control::CorridorRunOptions base;
-    base.mpc = control::digitCorridorMpcOptions();
+    loop::CorridorRunOptions base;
+    base.mpc = loop::digitCorridorMpcOptions();
     applySafetyOptions(args->safety, base.mpc);
     base.safety_margin = args->safety_margin;
     base.mpc.replan.enabled = args->replan;
@@ -65,17 +63,17 @@ Runner addBenchPush(CLI::App& cmd) {
     base.mpc.replan.pipeline = corridorPipelineOptions(1);
 
     // The push schedules, drawn up front so that the results do not depend on --jobs.
-    control::PushScheduleOptions po;
+    loop::PushScheduleOptions po;
     po.max_force = args->max_force, po.duration = args->duration, po.max_gap = args->max_gap;
     po.first_after = base.sim.stand_time + 1.0;
-    const std::vector<std::vector<control::Push>> schedules = control::pushSchedules(args->seed, args->trials, po);
+    const std::vector<std::vector<loop::Push>> schedules = loop::pushSchedules(args->seed, args->trials, po);
 
-    std::vector<control::CorridorRunResult> results(args->trials);
+    std::vector<loop::CorridorRunResult> results(args->trials);
     Progress progress("bench push: trials", args->trials, args->quiet);
     parallelFor(args->trials, args->jobs, [&](size_t k) {
-      control::CorridorRunOptions o = base;
+      loop::CorridorRunOptions o = base;
       o.pushes = schedules[k];
-      results[k] = control::runCorridor(model, scene, corridor, o);
+      results[k] = loop::runCorridor(model, scene, corridor, o);
       progress.advance();
     });
     progress.finish();
@@ -86,12 +84,12 @@ Runner addBenchPush(CLI::App& cmd) {
     std::vector<std::vector<Vec2>> paths;
     for (int k = 0; k < args->trials; ++k) {
       const auto& r = results[k];
-      reached += r.outcome == control::RunOutcome::Reached;
+      reached += r.outcome == loop::RunOutcome::Reached;
       const double depth = r.clearance.smallest();
       if (depth < 0) ++entered, deepest = std::min(deepest, depth);
       int pushes_applied = 0;
       for (const auto& p : schedules[k]) pushes_applied += p.t < r.time;
-      nlohmann::ordered_json t = {{"trial", k}, {"outcome", control::toString(r.outcome)}, {"reason", r.reason},
+      nlohmann::ordered_json t = {{"trial", k}, {"outcome", loop::toString(r.outcome)}, {"reason", r.reason},
                                   {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
                                   {"max_tracking_error", r.metrics.max_error}};
       clearanceToJson(r.clearance, t);

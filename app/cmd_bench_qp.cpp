@@ -10,6 +10,7 @@
 #include <random>
 
 #include "app/commands.h"
+#include "app/shared_options.h"
 #include "app/stats.h"
 #include "control/qp/active_set_qp.h"
 #include "control/qp/random_qp.h"
@@ -28,7 +29,7 @@ Runner addBenchQp(CLI::App& cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("--problems", args->problems, "QPs in all (each solved warm and cold)");
-  cmd.add_option("--seed", args->seed, "random seed");
+  addSeedOption(cmd, args->seed, "the random QPs");
   cmd.add_option("--n", args->n, "variables");
   cmd.add_option("--eq", args->eq, "equality rows (redundant ones included)");
   cmd.add_option("--in", args->in, "inequality rows");
@@ -36,8 +37,8 @@ Runner addBenchQp(CLI::App& cmd) {
   cmd.add_option("--redundant", args->redundant, "redundant equality rows");
   cmd.add_option("--sequence", args->sequence, "QPs per drifting sequence (a fresh random QP starts each)");
   cmd.add_option("--drift", args->drift, "relative random-walk step of every datum between consecutive QPs");
-  cmd.add_option("-o,--out", args->out, "results JSON");
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
+  cmd.add_option("-o,--out", args->out, "results JSON")->check(writableOutput());
+  addQuietFlag(cmd, args->quiet, "no progress line");
   return [args]() {
     const Args& a = *args;
     if (a.problems < 1 || a.sequence < 1) throw InputError("", "--problems/--sequence", "must be >= 1");

@@ -8,7 +8,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
-#include "app/size_option.h"
+#include "app/shared_options.h"
 #include "app/stats.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
@@ -27,7 +27,7 @@ Runner addBenchRender(CLI::App& cmd) {
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file")->required();
   cmd.add_option("--frames", args->frames, "frames to render and encode")->check(CLI::Range(1, 100000));
-  cmd.add_option("--size", args->size, "frame size WxH");
+  addSizeOption(cmd, args->size, "frame");
   cmd.add_option("--camera", args->camera, "top | follow");
   return [args]() {
     Scene scene = loadScene(args->scene);

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
-#include "app/size_option.h"
+#include "app/shared_options.h"
 #include "planner/core/progress.h"
 #include "planner/core/atomic_file.h"
 #include "planner/corridor/pipeline.h"
@@ -33,19 +33,19 @@ Runner addCorridor(CLI::App& cmd) {
   cmd.add_option("--method", args->method, "corridor method: iris (Algorithm 1, default) or liu (Liu et al. 2017, "
                  "the comparison of Fig. 4; docs/corridor.md)")
       ->check(CLI::IsMember({"iris", "liu"}));
-  cmd.add_option("-o,--output", args->out, "write the corridor (sc-corridor/1) here");
-  cmd.add_option("--seed", args->seed, "RRT* random seed");
-  cmd.add_option("--trace", args->trace, "write the construction trace (sc-trace/1) here");
-  cmd.add_option("--video", args->video, "write an MP4 animation of the construction (from the trace) here");
+  cmd.add_option("-o,--output", args->out, "write the corridor (sc-corridor/1) here")->check(writableOutput());
+  addSeedOption(cmd, args->seed);
+  cmd.add_option("--trace", args->trace, "write the construction trace (sc-trace/1) here")->check(writableOutput());
+  cmd.add_option("--video", args->video, "write an MP4 animation of the construction (from the trace) here")->check(writableOutput());
   cmd.add_option("--fps", args->fps, "video frames per second")->check(CLI::Range(1, 120));
-  cmd.add_option("--size", args->size, "video frame size WxH (even)");
+  addSizeOption(cmd, args->size, "video frame");
   cmd.add_option("--png-at", args->png_at, "also write the animation's frame at this time (s; default: the last) ...");
-  cmd.add_option("--png", args->png, "... to this PNG (--size)");
+  cmd.add_option("--png", args->png, "... to this PNG (--size)")->check(writableOutput());
   cmd.add_option("--rrt-iterations", args->iterations, "RRT* iterations");
   cmd.add_option("--min-overlap", args->min_overlap, "minimum Chebyshev radius (m) of consecutive overlaps");
   cmd.add_option("--from-trace", args->from_trace,
                  "animate this saved trace (sc-trace/1) with --video / --png instead of building the corridor");
-  cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
+  addQuietFlag(cmd, args->quiet, "no summary line");
   return [args]() {
     Scene scene = loadScene(args->scene);
     const auto [w, h] = parseSize(args->size);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "app/commands.h"
+#include "app/shared_options.h"
 #include "planner/core/progress.h"
 #include "planner/scene/crossing_scenes.h"
 #include "planner/scene/map_generator.h"
@@ -86,7 +87,7 @@ void crossingScenes(const GenArgs& a, Progress& progress) {
 Runner addGenMaps(CLI::App& cmd) {
   auto args = std::make_shared<GenArgs>();
   cmd.add_option("--out", args->out, "output folder (created if missing)")->required();
-  cmd.add_option("--seed", args->seed, "random seed")->capture_default_str();
+  addSeedOption(cmd, args->seed, "the maps");
   cmd.add_option("--family", args->family,
                  "paper (square maps, Sec. III-C) | crossing (10-15 m rooms, 8-12 obstacles, 1-2 crossing discs)")
       ->capture_default_str();
@@ -106,7 +107,7 @@ Runner addGenMaps(CLI::App& cmd) {
                  "discs per scene crossing the start-goal line at 0.2-0.4 m/s, once or back and forth "
                  "[paper 0, crossing 1-2 drawn]")
       ->check(CLI::Range(0, 20));
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress line");
+  addQuietFlag(cmd, args->quiet, "no progress line");
   return [args]() {
     const bool paper = args->family == "paper";
     if (!paper && args->family != "crossing")

@@ -2,7 +2,7 @@
 // The interactive GUI (app/gui/, docs/gui.md): needs a display (under Xvfb: xvfb-run -a stride gui ...).
 #include "app/commands.h"
 #include "app/gui/gui_app.h"
-#include "app/size_option.h"
+#include "app/shared_options.h"
 
 namespace stride::app {
 
@@ -14,9 +14,9 @@ Runner addGui(CLI::App& cmd) {
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file to open (sc-scene/1); default: a new 10 m x 10 m scene");
   cmd.add_option("--script", args->script, "run these actions (JSON array, docs/gui.md), one per frame");
-  cmd.add_option("--screenshot", args->screenshot, "write a PNG of the window after the script (or the first frames)");
+  cmd.add_option("--screenshot", args->screenshot, "write a PNG of the window after the script (or the first frames)")->check(writableOutput());
   cmd.add_flag("--exit", args->exit_after, "quit after the script and the screenshot");
-  cmd.add_option("--size", args->size, "window size WxH");
+  addSizeOption(cmd, args->size, "window");
   return [args]() {
     gui::GuiOptions opt;
     opt.scene = args->scene;

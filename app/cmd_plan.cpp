@@ -26,15 +26,15 @@ Runner addPlan(CLI::App& cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
-  cmd.add_option("-o,--output", args->out, "write the plan (sc-plan/1) here");
+  cmd.add_option("-o,--output", args->out, "write the plan (sc-plan/1) here")->check(writableOutput());
   cmd.add_option("--horizon", args->horizon, "MPC horizon N (steps)");
-  cmd.add_option("--solver", args->solver, "fast (our SQP) or ipopt (reference)");
-  cmd.add_option("--seed", args->seed, "RRT* random seed");
+  addSolverOption(cmd, args->solver);
+  addSeedOption(cmd, args->seed);
   addSafetyOptions(cmd, args->safety);
   cmd.add_option("--push", args->push, "random LIP velocity kicks of up to DV m/s every 3-6 steps (0: none)");
   cmd.add_option("--push-seed", args->push_seed, "random seed of the kicks");
-  cmd.add_flag("--replan", args->replan, "online re-planning when the output leaves the current polytope");
-  cmd.add_flag("-q,--quiet", args->quiet, "no summary line");
+  addReplanFlag(cmd, args->replan, "the output leaves the current polytope");
+  addQuietFlag(cmd, args->quiet, "no summary line");
   return [args]() {
     SequentialMpcOptions opt;
     int pushes = 0;
@@ -48,7 +48,6 @@ Runner addPlan(CLI::App& cmd) {
       throw InputError("", args->solver != "fast" && args->solver != "ipopt" ? "--solver" : "--horizon", e.what());
     }
     Scene scene = loadScene(args->scene);
-    checkWritable(args->out);
     CorridorPipelineOptions copt;
     copt.seed_path.seed = args->seed;
     auto cres = buildCorridorForScene(scene, copt);

@@ -4,7 +4,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
-#include "app/size_option.h"
+#include "app/shared_options.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
 #include "render/lip_snapshot.h"
@@ -22,11 +22,11 @@ Runner addRender(CLI::App& cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
-  cmd.add_option("--png", args->png, "output PNG")->required();
+  cmd.add_option("--png", args->png, "output PNG")->required()->check(writableOutput());
   cmd.add_flag("--corridor", args->corridor, "plan and draw the seed path and the safe corridor");
-  cmd.add_option("--size", args->size, "image size WxH");
+  addSizeOption(cmd, args->size, "image");
   cmd.add_option("--camera", args->camera, "top | follow");
-  cmd.add_option("--seed", args->seed, "RRT* random seed (with --corridor)");
+  addSeedOption(cmd, args->seed, "RRT* (with --corridor)");
   cmd.add_option("--plan", args->plan, "draw this plan file (sc-plan/1, from stride plan -o) instead of planning");
   cmd.add_option("--at", args->at, "with --plan: the time (s) of the frame (default: the end of the plan)");
   return [args]() {

@@ -8,14 +8,14 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/run_digit.h"
-#include "control/sim/corridor_run.h"
-#include "render/lip_snapshot.h"
-#include "app/size_option.h"
+#include "app/shared_options.h"
 #include "app/stats.h"
+#include "loop/corridor_run.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
+#include "render/lip_snapshot.h"
 #include "render/offscreen_context.h"
 #include "render/video_encoder.h"
 #include "render/view.h"
@@ -27,31 +27,30 @@ Runner addRun(CLI::App& cmd) {
     std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot;
     std::string report, plots, model, corridor_method = "iris", plan;
     int fps = 30;
-    double png_at = -1, safety_margin = control::CorridorRunOptions{}.safety_margin;
+    double png_at = -1, safety_margin = loop::CorridorRunOptions{}.safety_margin;
     unsigned seed = 1;
     bool quiet = false, replan = false, fixed_step_timing = false;
     SafetyArgs safety;
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
-  cmd.add_option("--video", args->video, "output MP4 (H.264, yuv420p)");
+  cmd.add_option("--video", args->video, "output MP4 (H.264, yuv420p)")->check(writableOutput());
   cmd.add_option("--fps", args->fps, "frames per second")->check(CLI::Range(1, 120));
-  cmd.add_option("--size", args->size, "frame size WxH (even)");
+  addSizeOption(cmd, args->size, "frame");
   cmd.add_option("--camera", args->camera, "top | follow");
-  cmd.add_option("--solver", args->solver, "fast | ipopt");
+  addSolverOption(cmd, args->solver);
   cmd.add_option("--png-at", args->png_at, "also write the frame at this time (s) ...");
-  cmd.add_option("--png", args->png, "... to this PNG");
-  cmd.add_option("--seed", args->seed, "RRT* random seed");
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
+  cmd.add_option("--png", args->png, "... to this PNG")->check(writableOutput());
+  addSeedOption(cmd, args->seed);
+  addQuietFlag(cmd, args->quiet);
   cmd.add_option("--robot", args->robot,
                  "digit (Digit in MuJoCo, OSC-QP; the default) | lip (the LIP plan; the default with --plan)");
-  cmd.add_option("-o,--report", args->report, "digit: report JSON (sc-run-report/1)");
-  cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv");
-  cmd.add_option("--model", args->model, "digit: the Digit MJCF (default assets/digit/digit.xml)");
+  cmd.add_option("-o,--report", args->report, "digit: report JSON (sc-run-report/1)")->check(writableOutput());
+  cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv")->check(writableOutput("_trace.csv"));
+  addDigitModelOption(cmd, args->model);
   cmd.add_option("--safety-margin", args->safety_margin,
                  "Digit: m added to the robot radius for the corridor and the MPC");
-  cmd.add_flag("--replan", args->replan,
-               "Digit: re-plan the corridor online when the COM leaves the current polytope (beyond the paper)");
+  addReplanFlag(cmd, args->replan, "the COM leaves the current polytope (Digit)");
   cmd.add_flag("--fixed-step-timing", args->fixed_step_timing,
                "Digit: every step lasts T, as in the paper (no step-timing adaptation)");
   addSafetyOptions(cmd, args->safety);
@@ -59,9 +58,6 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--plan", args->plan, "lip: replay this plan file (sc-plan/1, from stride plan -o), no planning");
   return [args]() {
     Scene scene = loadScene(args->scene);
-    for (const std::string& out : {args->video, args->png, args->report})
-      checkWritable(out);
-    if (!args->plots.empty()) checkWritable(args->plots + "_trace.csv");
     auto [w, h] = parseSize(args->size);
     ViewOptions view;
     view.camera = parseCameraOption(args->camera);
@@ -89,7 +85,7 @@ Runner addRun(CLI::App& cmd) {
       opt = replay->options;
     } else {
       applySafetyOptions(args->safety, opt);
-      cres = corridorOrReport(digit ? control::planningScene(scene, args->safety_margin) : scene, args->scene,
+      cres = corridorOrReport(digit ? loop::planningScene(scene, args->safety_margin) : scene, args->scene,
                               args->seed, method);
       if (!cres) return static_cast<int>(kNoResult);
     }

@@ -9,7 +9,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
-#include "app/size_option.h"
+#include "app/shared_options.h"
 #include "app/run_report.h"
 #include "app/stats.h"
 #include "control/sim/digit_simulation.h"
@@ -54,19 +54,19 @@ Runner addWalk(CLI::App& cmd) {
   cmd.add_option("--cmd", args->command, "forward:V | turn:W | arc:V,W (m/s, rad/s)");
   cmd.add_option("--duration", args->duration, "s of walking (after 0.5 s of standing), then stop")
       ->check(CLI::Range(0.0, 3600.0));
-  cmd.add_option("--video", args->video, "output MP4 (H.264), follow camera");
+  cmd.add_option("--video", args->video, "output MP4 (H.264), follow camera")->check(writableOutput());
   cmd.add_option("--png-at", args->png_at, "also write the frame at this simulated time (s) ...");
-  cmd.add_option("--png", args->png, "... to this PNG");
+  cmd.add_option("--png", args->png, "... to this PNG")->check(writableOutput());
   cmd.add_option("--fps", args->fps, "video frames per second")->check(CLI::Range(1, 120));
-  cmd.add_option("--size", args->size, "video frame size WxH (even)");
-  cmd.add_option("-o,--report", args->report, "report JSON (sc-walk-report/1)");
-  cmd.add_option("--model", args->model, "Digit MJCF (default: assets/digit/digit.xml)");
+  addSizeOption(cmd, args->size, "video frame");
+  cmd.add_option("-o,--report", args->report, "report JSON (sc-walk-report/1)")->check(writableOutput());
+  addDigitModelOption(cmd, args->model);
   cmd.add_option("--qp-rate", args->qp_rate, "OSC-QP rate, Hz")->check(CLI::Range(50.0, 2000.0));
   cmd.add_option("--mpc-rate", args->mpc_rate, "MPC re-solves per second within a step, Hz")
       ->check(CLI::Range(1.0, 400.0));
-  cmd.add_option("--solver", args->solver, "MPC solver: fast | ipopt");
+  addSolverOption(cmd, args->solver);
   cmd.add_option("--settle", args->settle, "s simulated after the stop request")->check(CLI::Range(0.0, 60.0));
-  cmd.add_flag("-q,--quiet", args->quiet, "no progress or summary");
+  addQuietFlag(cmd, args->quiet);
   return [args]() {
     const VelocityCommand vc = parseVelocityCommand(args->command);
     const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);

@@ -1,6 +1,6 @@
 #pragma once
-// The stride subcommands. Each add* registers its options on the CLI11 app and returns the subcommand; run()
-// executes it and returns the process exit code (0 ok, 2 bad input, 3 no path / no corridor / bound hit).
+// The stride subcommands (listed in app/main.cpp's command table). Each add* registers its options on the CLI11
+// subcommand and returns its runner, which executes it and returns the process exit code (ExitCode).
 #include <CLI/CLI.hpp>
 #include <functional>
 
@@ -8,7 +8,13 @@
 
 namespace stride::app {
 
-enum ExitCode { kOk = 0, kFailure = 1, kBadInput = 2, kNoResult = 3 };
+/// The exit codes of every command, documented for users in README.md.
+enum ExitCode {
+  kOk = 0,        ///< done; for runs and benches: the outcome is in the report
+  kFailure = 1,   ///< an internal error (a bug or an exhausted resource), printed as "error: ..."
+  kBadInput = 2,  ///< bad input: a malformed or unreadable file or option (named with the field), an unwritable output
+  kNoResult = 3,  ///< no result: no seed path or corridor, an unreachable goal, a run or plan that did not reach the goal
+};
 
 using Runner = std::function<int()>;
 

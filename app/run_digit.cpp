@@ -11,7 +11,7 @@
 #include "app/run_charts.h"
 #include "app/run_report.h"
 #include "app/stats.h"
-#include "control/sim/corridor_run.h"
+#include "loop/corridor_run.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/mpc/plan_io.h"
@@ -22,8 +22,8 @@
 namespace stride::app {
 int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunArgs& args) {
   const DigitModel model = loadDigitModel(args.model.empty() ? defaultDigitModelPath() : args.model);
-  control::CorridorRunOptions opt;
-  opt.mpc = control::digitCorridorMpcOptions();
+  loop::CorridorRunOptions opt;
+  opt.mpc = loop::digitCorridorMpcOptions();
   opt.sim.qp_rate = args.qp_rate;
   opt.sim.mpc_rate = args.mpc_rate;
   opt.safety_margin = args.safety_margin;
@@ -54,12 +54,12 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
     encoder = std::make_unique<VideoEncoder>(args.video, args.width, args.height, vopt);
   }
   // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
-  const double limit = control::runTimeLimit(corridor, opt);
+  const double limit = loop::runTimeLimit(corridor, opt);
   Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
   double next_frame = 0, next_tick = 1, render_s = 0;
   const auto wall0 = std::chrono::steady_clock::now();
-  const control::CorridorRunResult r =
-      control::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
+  const loop::CorridorRunResult r =
+      loop::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
         if (sim.time() >= next_tick) progress.advance(), next_tick += 1;
         if (!encoder || sim.time() < next_frame) return;
         const auto r0 = std::chrono::steady_clock::now();
@@ -85,7 +85,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   rep["format"] = "sc-run-report/1";
   rep["scene"] = args.scene_path;
   rep["robot"] = "digit";
-  rep["outcome"] = control::toString(r.outcome);
+  rep["outcome"] = loop::toString(r.outcome);
   rep["reason"] = r.reason;
   rep["simulated_time"] = r.time;
   rep["steps"] = r.steps;
@@ -131,7 +131,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
     std::printf("%s (digit): %s after %.1f s, %d steps%s%s; tracking error after the first step max %.1f mm rms %.1f "
                 "mm (start-up %.1f mm); MPC p50 %.2f ms p99 %.2f ms (%ld failed: %d safest, %d capture steps); %d steps "
                 "shortened, %d stalls; QP p50 %.0f us p99 %.0f us; %.2fx real time\n  %s\n",
-                scene.name.c_str(), control::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
+                scene.name.c_str(), loop::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
                 r.reason.c_str(), 1000 * m.max_error_after_first_step, 1000 * m.rmsErrorAfterFirstStep(),
                 1000 * m.max_error_startup, quantile(m.mpc_ms, 0.5), quantile(m.mpc_ms, 0.99), failed,
                 r.safest_steps, r.capture_steps, r.shortened_steps, r.stalls,
@@ -144,7 +144,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
     std::printf("%zu re-plans (%d failed); the last at t = %.1f s: %s, %s\n", r.replans.size(), failed_replans,
                 r.replans.back().t, r.replans.back().cause.c_str(), toString(r.replans.back().kind));
   }
-  return r.outcome == control::RunOutcome::Reached ? 0 : 3;
+  return r.outcome == loop::RunOutcome::Reached ? 0 : 3;
 }
 
 }  // namespace stride::app

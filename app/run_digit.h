@@ -1,5 +1,5 @@
 #pragma once
-// `stride run SCENE --robot digit`: Digit through the scene on the safe corridor (control/sim/corridor_run.h),
+// `stride run SCENE --robot digit`: Digit through the scene on the safe corridor (loop/corridor_run.h),
 // with the report JSON (sc-run-report/1), the Fig. 7-style PNG charts and CSV beside them, and the video through
 // the one render path.
 #include <string>
@@ -17,12 +17,12 @@ struct DigitRunArgs {
   int width = 1280, height = 720, fps = 30;
   ViewOptions view;
   double qp_rate = 400, mpc_rate = 15;
-  double safety_margin = 0;  ///< m, control::CorridorRunOptions::safety_margin
+  double safety_margin = 0;  ///< m, loop::CorridorRunOptions::safety_margin
   /// Online re-planning when the COM leaves H_i (--replan; ReplanOptions::enabled), with Algorithm 1's options of
   /// the first corridor.
   bool replan = false;
   CorridorPipelineOptions pipeline;
-  /// Every step lasts T, as in the paper (--fixed-step-timing): control::CorridorRunOptions::step_timing off.
+  /// Every step lasts T, as in the paper (--fixed-step-timing): loop::CorridorRunOptions::step_timing off.
   bool fixed_step_timing = false;
   SafetyArgs safety;  ///< --discrete-moving-barriers, --no-path-safety
   bool quiet = false;

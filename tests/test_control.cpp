@@ -24,17 +24,18 @@
 #include "control/gait/walking_controller.h"
 #include "control/osc/osc_qp.h"
 #include "control/osc/whole_body.h"
-#include "control/sim/corridor_run.h"
-#include "control/sim/push_schedule.h"
 #include "control/sim/digit_simulation.h"
-#include "planner/corridor/pipeline.h"
-#include "planner/scene/scene_io.h"
+#include "loop/corridor_run.h"
+#include "loop/push_schedule.h"
 #include "planner/core/input_error.h"
+#include "planner/corridor/pipeline.h"
 #include "planner/lip/lip_model.h"
 #include "planner/mpc/velocity_command.h"
+#include "planner/scene/scene_io.h"
 
 using namespace stride;
 using namespace stride::control;
+using namespace stride::loop;
 
 namespace {
 
@@ -779,7 +780,7 @@ TEST(ControlCorridorRun, AnObstacleDroppedOnTheCorridorMidRunIsWalkedAround) {
 TEST(ControlCorridorRun, StepTimingCatchesThePushesThatMadeFixedStepsCollide) {
   // Trial 1 of `stride bench push scenes/fig7.json --seed 1`: with every step lasting T (`--fixed-step-timing`) a push cancels
   // the sway before a foot lands, the next step drifts toward the first passage's wall and the disc touches it at
-  // 26.1 s. With the step timing (planner/mpc/step_timing.h) the steps after such pushes end early and the robot
+  // 26.1 s. With the step timing (loop/step_timing.h) the steps after such pushes end early and the robot
   // is still walking, clear of the walls, at 28 s. Each run takes about 25 s of wall clock.
   Scene scene = loadScene(std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json");
   scene.moving_obstacles.clear();  // as the bench (and the paper's Fig. 7(c))

@@ -1,4 +1,4 @@
-// The safest step (planner/mpc/safest_step.h), against a brute-force search over the reachability rectangle: on
+// The safest step (loop/safest_step.h), against a brute-force search over the reachability rectangle: on
 // random polytopes and states (including states rushing out of H_i, where MPC(i) is infeasible), the LP's foot is
 // reachable and no foot of a fine grid puts C x_1 and its capture point deeper inside.
 #include <gtest/gtest.h>
@@ -7,10 +7,11 @@
 #include <cmath>
 #include <random>
 
+#include "loop/safest_step.h"
 #include "planner/geometry/hpolytope.h"
-#include "planner/mpc/safest_step.h"
 
 using namespace stride;
+using namespace stride::loop;
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Step-timing adaptation (planner/mpc/step_timing.h): the latest step end at which the LIP's DCM is still inside
+// Step-timing adaptation (loop/step_timing.h): the latest step end at which the LIP's DCM is still inside
 // H_i, checked against the LIP propagated by lipStateAt (not the closed form the rule uses), and the swing curve's
 // re-timing (control/gait/swing_trajectory.h).
 #include <gtest/gtest.h>
@@ -8,11 +8,11 @@
 #include <random>
 
 #include "control/gait/swing_trajectory.h"
+#include "loop/step_timing.h"
 #include "planner/geometry/hpolytope.h"
 #include "planner/lip/lip_model.h"
-#include "planner/mpc/step_timing.h"
 
-namespace stride {
+namespace stride::loop {
 namespace {
 
 /// A random convex polygon around the origin: faces at random angles and distances 0.3-1.5 m.
@@ -156,4 +156,4 @@ TEST(StepTiming, SwingRetimeKeepsThePointAndEndsAtRest) {
 }
 
 }  // namespace
-}  // namespace stride
+}  // namespace stride::loop

@@ -24,7 +24,7 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 DigitPlayer::~DigitPlayer() { stop(); }
 
 void DigitPlayer::start(const DigitModel& model, const Scene& scene, const Corridor& corridor,
-                        const control::CorridorRunOptions& options, bool paused) {
+                        const loop::CorridorRunOptions& options, bool paused) {
   stop();
   latest_ = {};
   outcome_.reset();
@@ -57,11 +57,11 @@ void DigitPlayer::stop() {
   outcome_.reset();
 }
 
-void DigitPlayer::work(const DigitModel& model, Scene scene, Corridor corridor, control::CorridorRunOptions options) {
+void DigitPlayer::work(const DigitModel& model, Scene scene, Corridor corridor, loop::CorridorRunOptions options) {
   DigitOutcome o;
   try {
-    const control::CorridorRunResult r =
-        control::runCorridor(
+    const loop::CorridorRunResult r =
+        loop::runCorridor(
             model, scene, corridor, options,
             [this](const control::DigitSimulation& sim, const ReplanningMpc& mpc) { observe(sim, mpc); },
             [this] { return takeEdit(); });

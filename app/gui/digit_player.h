@@ -1,6 +1,6 @@
 #pragma once
 // The Digit run of the GUI: Digit in MuJoCo walking the safe corridor, driven by the sequential MPC
-// (control::runCorridor, the run of `stride run --robot digit`), on a worker thread, as MuJoCo's `simulate` keeps
+// (loop::runCorridor, the run of `stride run --robot digit`), on a worker thread, as MuJoCo's `simulate` keeps
 // physics apart from drawing. The run's observer, called after every physics step, copies a DigitFrame (what the
 // view and the plot window show) under a mutex at the display rate, and paces the simulation: while paused it
 // waits on a condition variable; unless the speed is "max" it keeps simulated time at speed x wall time. The UI
@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "control/sim/corridor_run.h"
+#include "loop/corridor_run.h"
 #include "render/snapshot.h"
 
 namespace stride::gui {
@@ -42,10 +42,10 @@ struct DigitFrame {
   std::vector<ReplanEvent> replans;
 };
 
-/// How a Digit run ended (control::CorridorRunResult's outcome), or why it could not run.
+/// How a Digit run ended (loop::CorridorRunResult's outcome), or why it could not run.
 struct DigitOutcome {
   bool failed = false;  ///< runCorridor threw (reason: its message); `outcome` is meaningless then
-  control::RunOutcome outcome = control::RunOutcome::Timeout;
+  loop::RunOutcome outcome = loop::RunOutcome::Timeout;
   std::string reason;
   double time = 0;  ///< s, simulated
   int steps = 0;
@@ -54,11 +54,11 @@ struct DigitOutcome {
 class DigitPlayer {
  public:
   ~DigitPlayer();
-  /// Starts the run of `scene` through `corridor` (planned on control::planningScene(scene,
+  /// Starts the run of `scene` through `corridor` (planned on loop::planningScene(scene,
   /// options.safety_margin); both copied) on a worker thread, playing, or paused after its first physics step.
   /// `model` must outlive the run. Stops any earlier run.
   void start(const DigitModel& model, const Scene& scene, const Corridor& corridor,
-             const control::CorridorRunOptions& options, bool paused);
+             const loop::CorridorRunOptions& options, bool paused);
   /// Aborts the worker (wakes it if paused), joins it and forgets the run.
   void stop();
   /// The scene was edited: the run re-plans from Digit's COM on `scene` (its start is ignored) before its next
@@ -89,7 +89,7 @@ class DigitPlayer {
 
  private:
   struct Aborted {};  ///< thrown by the observer on stop(), caught by the worker
-  void work(const DigitModel& model, Scene scene, Corridor corridor, control::CorridorRunOptions options);
+  void work(const DigitModel& model, Scene scene, Corridor corridor, loop::CorridorRunOptions options);
   /// The run's observer: publishes frames, pauses, paces; throws Aborted on stop().
   void observe(const control::DigitSimulation& sim, const ReplanningMpc& mpc);
   /// runCorridor's SceneEdits: the pending edit, taken.

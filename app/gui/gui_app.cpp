@@ -215,7 +215,7 @@ void GuiApp::redo() {
 }
 
 Scene GuiApp::corridorScene() const {
-  return robot_ == Robot::Digit ? control::planningScene(doc_.scene(), digit_options_.safety_margin) : doc_.scene();
+  return robot_ == Robot::Digit ? loop::planningScene(doc_.scene(), digit_options_.safety_margin) : doc_.scene();
 }
 
 void GuiApp::buildCorridor() {

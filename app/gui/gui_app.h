@@ -101,7 +101,7 @@ class GuiApp {
   /// The corridor the 3-D view includes (nullptr: none): the built one, or a re-planned run's.
   const Corridor* shownCorridor() const;
   void buildCorridor();
-  /// The scene the corridor is planned on: the Digit run's control::planningScene (robot radius + safety margin),
+  /// The scene the corridor is planned on: the Digit run's loop::planningScene (robot radius + safety margin),
   /// the document's scene for the LIP.
   Scene corridorScene() const;
   double corridorMargin() const { return robot_ == Robot::Digit ? digit_options_.safety_margin : 0.0; }
@@ -200,7 +200,7 @@ class GuiApp {
   DigitFrame digit_frame_;                   ///< the worker's latest frame, copied once per frame (pollPlayer)
   bool digit_outcome_shown_ = false;         ///< the outcome went to the status line
   size_t digit_replans_awaited_ = 0;         ///< the frames' re-plan count that an edit's re-plan will reach
-  control::CorridorRunOptions digit_options_;
+  loop::CorridorRunOptions digit_options_;
   ViewMode mode_ = ViewMode::Edit;
   Tool tool_ = Tool::Select;
 

@@ -1,4 +1,4 @@
-// The Digit run of `stride gui`: started on the corridor (planned on control::planningScene), simulated by
+// The Digit run of `stride gui`: started on the corridor (planned on loop::planningScene), simulated by
 // DigitPlayer on its worker thread, drawn from its latest frame through the same FrameRenderer (the Digit model
 // posed by the frame's qpos), controlled from the run panel.
 #include <imgui.h>
@@ -11,11 +11,11 @@
 namespace stride::gui {
 namespace {
 
-const char* outcomeName(const DigitOutcome& o) { return o.failed ? "failed" : control::toString(o.outcome); }
+const char* outcomeName(const DigitOutcome& o) { return o.failed ? "failed" : loop::toString(o.outcome); }
 
 ImVec4 outcomeColor(const std::optional<DigitOutcome>& o) {
   if (!o) return ImVec4(0.9f, 0.9f, 0.9f, 1);  // running
-  return !o->failed && o->outcome == control::RunOutcome::Reached ? ImVec4(0.3f, 0.9f, 0.3f, 1)
+  return !o->failed && o->outcome == loop::RunOutcome::Reached ? ImVec4(0.3f, 0.9f, 0.3f, 1)
                                                                    : ImVec4(1.0f, 0.35f, 0.3f, 1);
 }
 
@@ -46,8 +46,8 @@ void GuiApp::startDigitRun(bool paused) {
       return;
     }
   }
-  control::CorridorRunOptions options = digit_options_;
-  options.mpc = control::digitCorridorMpcOptions();
+  loop::CorridorRunOptions options = digit_options_;
+  options.mpc = loop::digitCorridorMpcOptions();
   options.mpc.solver = solver_index_ == 0 ? SolverKind::Fast : SolverKind::Ipopt;
   options.mpc.replan.pipeline = corridor_options_;  // edits re-plan with the options of the first corridor
   digit_.start(*digit_model_, doc_.scene(), stepper_.corridor(), options, paused);

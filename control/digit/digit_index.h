@@ -4,7 +4,7 @@
 //
 // The model's layout (assets/digit/README.md) follows Agility's digit-v3 model as published by osudrl/roadrunner
 // (MIT, commit 55a092eb326f18606d61ed69c6120ae78bb9596d, sim/digit_sim/digit-v3-fast.xml; facts in
-// /work/shared/reference/digit/README.md): a free-floating torso, per leg 6 motors (hip roll, yaw, pitch, knee,
+// assets/digit/README.md): a free-floating torso, per leg 6 motors (hip roll, yaw, pitch, knee,
 // toe A, toe B), 2 leaf springs (shin, heel), 3 passive hinges (tarsus, toe pitch, toe roll) and 3 rods on ball
 // joints closed by <connect> constraints (achilles rod, toe A rod, toe B rod); per arm 4 motors.
 #include <mujoco/mujoco.h>

@@ -26,7 +26,6 @@
 #include "control/osc/whole_body.h"
 #include "control/qp/active_set_qp.h"
 #include "planner/lip/lip_model.h"
-#include "planner/mpc/mpc_params.h"
 
 namespace stride::control {
 

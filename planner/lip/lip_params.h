@@ -4,7 +4,7 @@ namespace stride {
 
 struct LipParams {
   /// m, constant COM height. Digit's whole-robot COM stands at 0.955 m in the reference model
-  /// (/work/shared/reference/digit/README.md, "whole-robot COM height, standing pose"); walking is slightly crouched.
+  /// (assets/digit/README.md, "standing COM"); walking is slightly crouched.
   double H = 0.95;
   /// s, step duration. Public Digit LIP/ALIP controllers use T = 0.3-0.4 s; we take the middle.
   double T = 0.35;
@@ -13,6 +13,11 @@ struct LipParams {
 
   double omega() const;  ///< sqrt(g / H), rad/s
 };
+
+/// The stance (or placed) foot of a step.
+enum class Foot { Left, Right };
+inline Foot other(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
+inline const char* toString(Foot f) { return f == Foot::Left ? "left" : "right"; }
 
 /// Throws std::invalid_argument naming the field unless H, T, g are finite and positive.
 void validate(const LipParams& p);

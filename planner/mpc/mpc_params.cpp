@@ -6,8 +6,6 @@
 
 namespace stride {
 
-const char* toString(Foot f) { return f == Foot::Left ? "left" : "right"; }
-
 const char* toString(MovingBarriers m) { return m == MovingBarriers::Swept ? "swept" : "discrete"; }
 
 MovingBarriers movingBarriersFromString(const std::string& s) {

@@ -10,10 +10,6 @@
 namespace stride {
 
 /// Which foot is placed (becomes the stance foot) at a step. Feet alternate every step.
-enum class Foot { Left, Right };
-inline Foot other(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
-const char* toString(Foot f);
-
 /// How moving obstacles enter MPC(i).
 enum class MovingBarriers {
   /// Beyond the paper (default): the linear rows of swept_barrier.h keep the robot's disc off every obstacle over

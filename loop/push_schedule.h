@@ -3,9 +3,9 @@
 // [-F, F] N, each for `duration` s, at instants at most `max_gap` s apart.
 #include <vector>
 
-#include "control/sim/corridor_run.h"
+#include "loop/corridor_run.h"
 
-namespace stride::control {
+namespace stride::loop {
 
 struct PushScheduleOptions {
   double max_force = 50;   ///< N, the paper's bound on each component
@@ -19,4 +19,4 @@ struct PushScheduleOptions {
 /// trials run or in which order (std::mt19937 and libstdc++'s uniform_real_distribution).
 std::vector<std::vector<Push>> pushSchedules(unsigned seed, int trials, const PushScheduleOptions& options = {});
 
-}  // namespace stride::control
+}  // namespace stride::loop

@@ -1,8 +1,8 @@
-#include "control/sim/push_schedule.h"
+#include "loop/push_schedule.h"
 
 #include <random>
 
-namespace stride::control {
+namespace stride::loop {
 
 std::vector<std::vector<Push>> pushSchedules(unsigned seed, int trials, const PushScheduleOptions& o) {
   std::mt19937 rng(seed);
@@ -18,4 +18,4 @@ std::vector<std::vector<Push>> pushSchedules(unsigned seed, int trials, const Pu
   return schedules;
 }
 
-}  // namespace stride::control
+}  // namespace stride::loop

@@ -1,11 +1,11 @@
-#include "planner/mpc/safest_step.h"
+#include "loop/safest_step.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "planner/geometry/small_lp.h"
 
-namespace stride {
+namespace stride::loop {
 
 std::optional<SafestStep> safestStep(const LipState& x0, Foot placed, const HPolytope& H, const LipDiscrete& lip,
                                      const MpcParams& params) {
@@ -68,4 +68,4 @@ Eigen::Vector2d towardSafety(const LipState& x0, const Eigen::Vector2d& preferre
   return preferred + hi * (best - preferred);
 }
 
-}  // namespace stride
+}  // namespace stride::loop

@@ -12,7 +12,7 @@
 #include "planner/lip/lip_model.h"
 #include "planner/mpc/mpc_params.h"
 
-namespace stride {
+namespace stride::loop {
 
 struct SafestStep {
   LipInput u = LipInput::Zero();  ///< (u^x, u^y, 0): foot - C x_0, world frame
@@ -32,4 +32,4 @@ double stepDepth(const LipState& x0, const Eigen::Vector2d& u, const HPolytope& 
 Eigen::Vector2d towardSafety(const LipState& x0, const Eigen::Vector2d& preferred, const SafestStep& safe,
                              double depth, const HPolytope& H, const LipDiscrete& lip);
 
-}  // namespace stride
+}  // namespace stride::loop

@@ -1,9 +1,9 @@
-#include "planner/mpc/step_timing.h"
+#include "loop/step_timing.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace stride {
+namespace stride::loop {
 
 double latestSafeStepEnd(const LipState& x, const Vec2& pivot, double omega, double t_now, double t_earliest,
                          double t_nominal, const HPolytope& H, double margin) {
@@ -20,4 +20,4 @@ double latestSafeStepEnd(const LipState& x, const Vec2& pivot, double omega, dou
   return std::clamp(t_end, t_earliest, t_nominal);
 }
 
-}  // namespace stride
+}  // namespace stride::loop

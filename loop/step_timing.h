@@ -15,10 +15,10 @@
 #include "planner/geometry/hpolytope.h"
 #include "planner/lip/lip_model.h"
 
-namespace stride {
+namespace stride::loop {
 
 struct StepTimingOptions {
-  /// Off by default (the paper's fixed T); Digit's corridor runs turn it on (control/sim/corridor_run.h).
+  /// Off by default (the paper's fixed T); Digit's corridor runs turn it on (loop/corridor_run.h).
   bool enabled = false;
   /// m: the DCM at the step's end at least this far inside H_i. 0: inside H_i, the hull argument's requirement.
   double margin = 0.0;
@@ -31,4 +31,4 @@ struct StepTimingOptions {
 double latestSafeStepEnd(const LipState& x, const Vec2& pivot, double omega, double t_now, double t_earliest,
                          double t_nominal, const HPolytope& H, double margin);
 
-}  // namespace stride
+}  // namespace stride::loop

@@ -2,23 +2,24 @@
 // Digit through a scene (paper Sec. V): the sequential MPC on the safe corridor (planner/mpc/corridor_mpc.h) is
 // the footstep source of the Digit simulation; every physics step checks the outcome: the robot's disc (radius of
 // the scene, around the COM) against the true static obstacles and the moving ellipses at the current time, and
-// along the chord to the next physics step (planner/mpc/path_clearance.h), falls, and the goal. Moving obstacles follow their known trajectories in scene time (= simulation time). Beyond the
-// paper, the corridor can be re-planned during the run (planner/mpc/replanning.h): when the COM leaves H_i
-// (SequentialMpcOptions::replan) and when the scene is edited (SceneEdits, the GUI).
+// along the chord to the next physics step (planner/mpc/path_clearance.h), falls, and the goal. Moving obstacles
+// follow their known trajectories in scene time (= simulation time). Beyond the paper, the corridor can be
+// re-planned during the run (planner/mpc/replanning.h): when the COM leaves H_i (SequentialMpcOptions::replan) and
+// when the scene is edited (SceneEdits, the GUI).
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "control/sim/digit_simulation.h"
+#include "loop/step_timing.h"
 #include "planner/corridor/corridor.h"
 #include "planner/mpc/corridor_mpc.h"
 #include "planner/mpc/path_clearance.h"
 #include "planner/mpc/replanning.h"
-#include "planner/mpc/step_timing.h"
 #include "planner/scene/scene.h"
 
-namespace stride::control {
+namespace stride::loop {
 
 /// An external force on the torso (paper Fig. 7(c)): `force` (N, world frame) at the torso's centre of mass for
 /// [t, t + duration).
@@ -29,8 +30,8 @@ struct Push {
 };
 
 struct CorridorRunOptions {
-  WalkingParams walking;
-  DigitSimOptions sim;
+  control::WalkingParams walking;
+  control::DigitSimOptions sim;
   /// The MPC: the paper's parameters with the Digit changes of digitCorridorMpcOptions(). Its `replan` options
   /// also drive the Digit run: with replan.enabled, a COM more than replan.outside_tolerance outside H_i at a step
   /// start re-plans (Remark 1 rewiring, else Algorithm 1 from there); replan.pipeline is what Algorithm 1 runs
@@ -44,7 +45,7 @@ struct CorridorRunOptions {
   int infeasible_steps = 3;
   /// When MPC(i) and its Remark 3 recovery fail (beyond the paper), the foot goes to the LIP's capture point
   /// x + xd / omega (the divergent component of motion at x_init, which brings the LIP to rest over the foot) if
-  /// `capture_step_fallback`, moved toward the safest step (planner/mpc/safest_step.h: the reachable foot that
+  /// `capture_step_fallback`, moved toward the safest step (loop/safest_step.h: the reachable foot that
   /// puts C x_1 and its capture point deepest inside H_i) just enough that both are `safest_step_depth` inside H_i
   /// (or as deep as the safest step gets) if `safest_step_fallback`. Counted in CorridorRunResult::safest_steps
   /// (the safest step was used) and ::capture_steps (a plain capture step: the LP failed or is off). Off by
@@ -61,7 +62,7 @@ struct CorridorRunOptions {
   /// between step instants and pushes. Beyond the paper. 0 by default: on scenes/fig7.json 0.05 and 0.1 m made the MPC
   /// fail more often in the narrow passage and the run ended earlier (docs/control.md).
   double safety_margin = 0;
-  /// Step-timing adaptation (planner/mpc/step_timing.h; beyond the paper): a step ends early (at the earliest
+  /// Step-timing adaptation (loop/step_timing.h; beyond the paper): a step ends early (at the earliest
   /// WalkingController::earliestStepEnd) when the LIP's DCM would otherwise leave H_i (of the MPC(i) that plans
   /// its landing) before the step's nominal end. On for Digit.
   StepTimingOptions step_timing{true, 0.0};
@@ -118,13 +119,13 @@ struct CorridorRunResult {
   int capture_steps = 0;              ///< failed solves answered with a capture step
   int shortened_steps = 0;            ///< steps ended early by the step timing
   int stalls = 0;                     ///< stalls detected (each re-planned: a ReplanEvent with cause "stalled")
-  DigitRunMetrics metrics;            ///< tracking error, QP / MPC times, saturation (digit_simulation.h)
-  DigitTrace trace;                   ///< per control tick: COM, reference, phase
+  control::DigitRunMetrics metrics;   ///< tracking error, QP / MPC times, saturation (digit_simulation.h)
+  control::DigitTrace trace;          ///< per control tick: COM, reference, phase
 };
 
 /// Observer called after every physics step and after the re-plan of an edit (video frames, GUI snapshots); must
 /// not change the simulation. The MPC gives the corridor in force (replaced by re-plans) and i of MPC(i).
-using RunObserver = std::function<void(const DigitSimulation&, const ReplanningMpc&)>;
+using RunObserver = std::function<void(const control::DigitSimulation&, const ReplanningMpc&)>;
 
 /// Edits of the scene during the run (the GUI), polled before every physics step: the scene as it is now when it
 /// changed since the last call, else nullopt. An edit replaces the obstacles and the goal the outcome is checked
@@ -138,4 +139,4 @@ CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const
                               const CorridorRunOptions& options, const RunObserver& observer = {},
                               const SceneEdits& edits = {});
 
-}  // namespace stride::control
+}  // namespace stride::loop

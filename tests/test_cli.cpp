@@ -1,0 +1,100 @@
+// The CLI's shared contract (app/main.cpp, app/shared_options.h): every output option is checked writable while
+// the options are parsed (exit 2 naming the option and the path, before any work), every listed command exists,
+// and --help shows the shared options' defaults.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result runStride(const std::string& args) {
+  const std::string cmd = std::string("'") + STRIDE_EXE + "' " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kScene = std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json";
+const std::string kMissing = "/nonexistent-stride-folder/out";
+
+TEST(Cli, EveryOutputInAMissingFolderIsRefusedBeforeAnyWork) {
+  // Each of these would otherwise plan, simulate or render for seconds to minutes before writing.
+  const std::string maps = std::string(STRIDE_SOURCE_DIR) + "/tests/data/maps-sample";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"corridor " + kScene + " -o", "--output"},
+      {"corridor " + kScene + " --trace", "--trace"},
+      {"corridor " + kScene + " --video", "--video"},
+      {"corridor " + kScene + " --png", "--png"},
+      {"plan " + kScene + " -o", "--output"},
+      {"render " + kScene + " --png", "--png"},
+      {"run " + kScene + " -o", "--report"},
+      {"run " + kScene + " --plots", "--plots"},
+      {"run " + kScene + " --video", "--video"},
+      {"run " + kScene + " --png", "--png"},
+      {"walk -o", "--report"},
+      {"walk --video", "--video"},
+      {"walk --png", "--png"},
+      {"gui --screenshot", "--screenshot"},
+      {"bench corridor --maps " + maps + " --csv", "--csv"},
+      {"bench corridor --maps " + maps + " --png", "--png"},
+      {"bench digit " + kScene + " -o", "--out"},
+      {"bench digit " + kScene + " --png", "--png"},
+      {"bench push " + kScene + " -o", "--out"},
+      {"bench push " + kScene + " --png", "--png"},
+      {"bench qp -o", "--out"},
+  };
+  for (const auto& [args, option] : cases) {
+    const Result r = runStride(args + " " + kMissing + ".x -q");
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(option), std::string::npos) << args << ": the error should name " << option << "\n"
+                                                        << r.output;
+    EXPECT_NE(r.output.find(kMissing), std::string::npos) << args << ": the error should name the path\n" << r.output;
+  }
+}
+
+TEST(Cli, AWritableOutputPassesTheCheckAndLeavesNoProbeBehind) {
+  const std::string dir = ::testing::TempDir() + "cli_probe";
+  std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
+  const Result r = runStride("corridor " + kScene + " -o " + dir + "/c.json -q");
+  EXPECT_EQ(r.code, 0) << r.output;
+  FILE* p = popen(("ls -A '" + dir + "'").c_str(), "r");
+  std::array<char, 512> buf{};
+  std::string listing;
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) listing.append(buf.data(), n);
+  pclose(p);
+  EXPECT_EQ(listing, "c.json\n");
+}
+
+TEST(Cli, EveryCommandOfTheTableIsListedAndTheSharedOptionsShowTheirDefaults) {
+  const Result top = runStride("--help");
+  for (const char* c : {"corridor", "render", "run", "gen-maps", "plan", "walk", "gui", "bench"})
+    EXPECT_NE(top.output.find(c), std::string::npos) << c;
+  const Result bench = runStride("bench --help");
+  for (const char* c : {"corridor", "render", "mpc", "push", "digit", "qp"})
+    EXPECT_NE(bench.output.find(c), std::string::npos) << c;
+  const Result push = runStride("bench push --help");
+  EXPECT_NE(push.output.find("--seed UINT=1"), std::string::npos) << push.output;
+  EXPECT_NE(push.output.find("--jobs INT:INT in [1 - 64]=2"), std::string::npos) << push.output;
+  const Result plan = runStride("plan --help");
+  EXPECT_NE(plan.output.find("--solver TEXT:{fast,ipopt}=fast"), std::string::npos) << plan.output;
+  const Result bad = runStride("plan " + kScene + " --solver foo -q");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+}
+
+}  // namespace
