@@ -46,7 +46,7 @@ Scene walkScene(const VelocityCommand& cmd, double duration) {
 Runner addWalk(CLI::App& cmd) {
   struct Args {
     std::string command = "forward:0.3", video, png, report, model, size = "1280x720", solver = "fast";
-    double duration = 30, qp_rate = 400, mpc_rate = 15, settle = 2.0, png_at = -1;
+    double duration = 30, qp_rate = 400, mpc_rate = 15, settle = 3.0, png_at = -1;
     int fps = 30;
     bool quiet = false;
   };
@@ -65,7 +65,9 @@ Runner addWalk(CLI::App& cmd) {
   cmd.add_option("--mpc-rate", args->mpc_rate, "MPC re-solves per second within a step, Hz")
       ->check(CLI::Range(1.0, 400.0));
   addSolverOption(cmd, args->solver);
-  cmd.add_option("--settle", args->settle, "s simulated after the stop request")->check(CLI::Range(0.0, 60.0));
+  cmd.add_option("--settle", args->settle,
+                 "s simulated after the stop request: up to one step, then the stop's two legs of 1 s each")
+      ->check(CLI::Range(0.0, 60.0));
   addQuietFlag(cmd, args->quiet);
   return [args]() {
     const VelocityCommand vc = parseVelocityCommand(args->command);

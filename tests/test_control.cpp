@@ -590,6 +590,63 @@ TEST(ControlWalking, WalksForwardSixSeconds) {
   EXPECT_EQ(mt.mpc_failures, 0);
 }
 
+// The stop (WalkingController's Settle): from 0.3 m/s the COM first comes to rest at its capture point, then moves
+// to the feet's midpoint. Against the single quintic straight to the midpoint, which the arriving COM overshoots and
+// must be brought back from, the reference asks for less horizontal acceleration (so less of the support polygon
+// for the COP), and both end standing over the midpoint.
+struct StopResult {
+  double peak_acceleration = 0;  // m/s^2, of the COM reference during the stop
+  double final_offset = 0;       // m, COM to the feet's midpoint at the end
+  double final_speed = 0;        // m/s
+  bool fell = true;
+};
+
+StopResult walkAndStop(bool at_capture_point) {
+  const DigitModel& dm = digitModel();
+  const VelocityCommand cmd = parseVelocityCommand("forward:0.3");
+  MjDataPtr d0 = dm.makeStandingData();
+  const Eigen::Vector3d com0 = mjCom(dm.model(), dm.index().torso_body, d0->qpos);
+  auto mpc = std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions(cmd));
+  FootstepSource source = [mpc](const LipState& x, Foot placed, int step, double t_init,
+                                double* ms) -> std::optional<Eigen::Vector3d> {
+    const auto f = mpc->plan(x, placed, step, t_init);
+    if (ms) *ms = f ? f->solve.solve_ms : 0;
+    if (!f) return std::nullopt;
+    return f->landing;
+  };
+  WalkingParams params;
+  params.settle_at_capture_point = at_capture_point;
+  DigitSimulation sim(dm, params, DigitSimOptions{}, source);
+  StopResult r;
+  while (sim.time() < 4.0 && !sim.fell()) sim.step();
+  sim.requestStop();
+  while (sim.time() < 7.0 && !sim.fell()) {
+    sim.step();
+    if (sim.controller().phase() == GaitPhase::Settle)
+      r.peak_acceleration = std::max(r.peak_acceleration, sim.lastTick().com_reference.acceleration.head<2>().norm());
+  }
+  const WalkingController& c = sim.controller();
+  const Eigen::Vector2d mid = 0.5 * (c.footPose(Foot::Left).head<2>() + c.footPose(Foot::Right).head<2>());
+  r.final_offset = (sim.lastTick().com.head<2>() - mid).norm();
+  r.final_speed = sim.lastTick().com_velocity.head<2>().norm();
+  r.fell = sim.fell();
+  EXPECT_EQ(c.phase(), GaitPhase::Stand);
+  return r;
+}
+
+TEST(ControlWalking, TheStopComesToRestAtTheCapturePointThenCentres) {
+  const StopResult capture = walkAndStop(true), direct = walkAndStop(false);
+  std::printf("[ stop ] peak reference acceleration %.2f m/s^2 at the capture point, %.2f straight to the midpoint; "
+              "final offset %.1f / %.1f mm, speed %.3f / %.3f m/s\n",
+              capture.peak_acceleration, direct.peak_acceleration, 1e3 * capture.final_offset,
+              1e3 * direct.final_offset, capture.final_speed, direct.final_speed);
+  EXPECT_FALSE(capture.fell);
+  EXPECT_FALSE(direct.fell);
+  EXPECT_LT(capture.peak_acceleration, 0.75 * direct.peak_acceleration);
+  EXPECT_LT(capture.final_offset, 0.01);
+  EXPECT_LT(capture.final_speed, 0.02);
+}
+
 // A short scene: one box between start and goal, so the corridor has a bend.
 Scene shortScene() {
   Scene s;
