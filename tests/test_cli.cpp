@@ -8,6 +8,8 @@
 #include <memory>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -35,29 +37,26 @@ const std::string kMissing = "/nonexistent-stride-folder/out";
 TEST(Cli, EveryOutputInAMissingFolderIsRefusedBeforeAnyWork) {
   // Each of these would otherwise plan, simulate or render for seconds to minutes before writing.
   const std::string maps = std::string(STRIDE_SOURCE_DIR) + "/tests/data/maps-sample";
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"corridor " + kScene + " -o", "--output"},
-      {"corridor " + kScene + " --trace", "--trace"},
-      {"corridor " + kScene + " --video", "--video"},
-      {"corridor " + kScene + " --png", "--png"},
-      {"plan " + kScene + " -o", "--output"},
-      {"render " + kScene + " --png", "--png"},
-      {"run " + kScene + " -o", "--report"},
-      {"run " + kScene + " --plots", "--plots"},
-      {"run " + kScene + " --video", "--video"},
-      {"run " + kScene + " --png", "--png"},
-      {"walk -o", "--report"},
-      {"walk --video", "--video"},
-      {"walk --png", "--png"},
-      {"gui --screenshot", "--screenshot"},
-      {"bench corridor --maps " + maps + " --csv", "--csv"},
-      {"bench corridor --maps " + maps + " --png", "--png"},
-      {"bench digit " + kScene + " -o", "--out"},
-      {"bench digit " + kScene + " --png", "--png"},
-      {"bench push " + kScene + " -o", "--out"},
-      {"bench push " + kScene + " --png", "--png"},
-      {"bench qp -o", "--out"},
+  // Per command, its output options: the flag given and the name the error should use.
+  struct Outputs {
+    std::string command;
+    std::vector<std::pair<std::string, std::string>> options;
   };
+  const std::vector<Outputs> commands = {
+      {"corridor " + kScene, {{"-o", "--output"}, {"--trace", "--trace"}, {"--video", "--video"}, {"--png", "--png"}}},
+      {"plan " + kScene, {{"-o", "--output"}}},
+      {"render " + kScene, {{"--png", "--png"}}},
+      {"run " + kScene, {{"-o", "--report"}, {"--plots", "--plots"}, {"--video", "--video"}, {"--png", "--png"}}},
+      {"walk", {{"-o", "--report"}, {"--video", "--video"}, {"--png", "--png"}}},
+      {"gui", {{"--screenshot", "--screenshot"}}},
+      {"bench corridor --maps " + maps, {{"--csv", "--csv"}, {"--png", "--png"}}},
+      {"bench digit " + kScene, {{"-o", "--out"}, {"--png", "--png"}}},
+      {"bench push " + kScene, {{"-o", "--out"}, {"--png", "--png"}}},
+      {"bench qp", {{"-o", "--out"}}},
+  };
+  std::vector<std::pair<std::string, std::string>> cases;
+  for (const Outputs& c : commands)
+    for (const auto& [flag, name] : c.options) cases.push_back({c.command + " " + flag, name});
   for (const auto& [args, option] : cases) {
     const Result r = runStride(args + " " + kMissing + ".x -q");
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
