@@ -3,6 +3,8 @@
 // `channel_tolerance`; the images match when at most `max_fraction` of the pixels differ.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -10,6 +12,13 @@
 #include "render/image.h"
 
 namespace stride::test {
+
+/// The tolerance of every golden comparison, offscreen and GUI: a pixel differs when a channel differs by more than
+/// 24/255 (antialiasing, rasterizer rounding); a frame matches when at most 1e-4 of its pixels differ (13 of
+/// 480 x 270, 40 of 800 x 500). Tight enough that one obstacle moved by 0.1 m or one polytope face by 0.05 m fails
+/// (tests/test_render.cpp, tests/test_gui.cpp show both).
+constexpr int kGoldenChannel = 24;
+constexpr double kGoldenFraction = 1e-4;
 
 struct ImageDiff {
   bool same_size = false;
@@ -44,26 +53,33 @@ inline ImageDiff compareImages(const Image& got, const Image& golden, int channe
   return d;
 }
 
-/// Compares `img` with tests/golden/NAME.png (or rewrites the golden when STRIDE_UPDATE_GOLDENS is set). A channel
-/// may differ by 24/255 (antialiasing, rasterizer rounding); at most 0.5 % of the pixels may exceed that. On failure
-/// writes NAME.actual.png and NAME.diff.png into the working folder and reports the measured numbers.
-inline void expectMatchesGolden(const Image& img, const std::string& name) {
+/// Compares `img` with tests/golden/NAME.png (or rewrites the golden when STRIDE_UPDATE_GOLDENS is set) under
+/// kGoldenChannel / kGoldenFraction. On failure writes NAME.actual.png and NAME.diff.png into the working folder and
+/// reports the measured numbers. Returns the golden (empty when it was rewritten or is missing).
+inline Image expectMatchesGolden(const Image& img, const std::string& name) {
   const std::string golden = std::string(STRIDE_SOURCE_DIR) + "/tests/golden/" + name + ".png";
   if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
     writePng(img, golden);
-    GTEST_SKIP() << "golden rewritten: " << golden;
+    std::printf("[ golden ] rewritten: %s\n", golden.c_str());
+    return Image{};
   }
-  ASSERT_TRUE(std::filesystem::exists(golden)) << "missing golden " << golden;
+  EXPECT_TRUE(std::filesystem::exists(golden)) << "missing golden " << golden;
+  if (!std::filesystem::exists(golden)) return Image{};
   const Image ref = readPng(golden);
-  auto d = compareImages(img, ref, 24);
-  if (!d.same_size || d.fraction > 0.005) {
+  auto d = compareImages(img, ref, kGoldenChannel);
+  std::printf("[ golden ] %s: %ld pixels differ by more than %d (limit %ld)\n", name.c_str(),
+              std::lround(d.fraction * img.width * img.height), kGoldenChannel,
+              std::lround(kGoldenFraction * img.width * img.height));
+  if (!d.same_size || d.fraction > kGoldenFraction) {
     const std::string out = std::filesystem::current_path().string() + "/" + name;
     writePng(img, out + ".actual.png");
     if (d.same_size) writePng(d.diff, out + ".diff.png");
     ADD_FAILURE() << name << ": " << (d.same_size ? "" : "size differs; ") << 100 * d.fraction
-                  << " % of pixels differ by more than 24 (limit 0.5 %), max channel difference " << d.max_channel_diff
-                  << "; wrote " << out << ".actual.png and .diff.png";
+                  << " % of pixels differ by more than " << kGoldenChannel << " (limit " << 100 * kGoldenFraction
+                  << " %), max channel difference " << d.max_channel_diff << "; wrote " << out
+                  << ".actual.png and .diff.png";
   }
+  return ref;
 }
 
 }  // namespace stride::test

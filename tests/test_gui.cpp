@@ -1278,10 +1278,10 @@ TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditReplansIt) {
 
 namespace {
 
-/// Window goldens: at most 0.01 % of the pixels (40 of 800 x 500) may differ by more than 24/255, tighter than
-/// expectMatchesGolden's 0.5 %, so a golden fails when an obstacle moves by 0.1 m.
-constexpr int kGoldenChannel = 24;
-constexpr double kGoldenFraction = 1e-4;
+/// Window goldens use the tolerance of every golden (tests/image_compare.h): at most 40 of 800 x 500 pixels may
+/// differ by more than 24/255.
+using test::kGoldenChannel;
+using test::kGoldenFraction;
 
 /// Pixels of `frame` differing from `golden` by more than kGoldenChannel (printed with `what`).
 double pixelsBeyond(const Image& frame, const Image& golden, const std::string& what) {
@@ -1384,23 +1384,28 @@ TEST_F(Gui, RunFrameMatchesGolden) {
   EXPECT_GT(pixelsBeyond(shoot(20.35, "later.png"), *ref, "the frame a step later"), kGoldenFraction * 800 * 500);
 }
 
-// A Digit run frame: the empty map's run paused at t = 3 s by `run` (the simulation is deterministic), the follow
-// camera, HUD off (it shows measured QP times). One LIP step (0.35 s) later must fail.
 // An obstacle dropped on the corridor during a (paused) Digit run; the view shows the re-planned corridor
-// around it at once, with Digit where it stood (t = 1 s).
+// around it at once, with Digit where it stood (t = 1 s). The obstacle dropped 0.1 m to the right must fail.
 TEST_F(Gui, DigitRunReplanFrameMatchesGolden) {
-  const nlohmann::json actions = nlohmann::json::parse(R"([
-    {"action": "open", "path": "scenes/empty.json"},
-    {"action": "robot", "robot": "digit"},
-    {"action": "show", "hud": false},
-    {"action": "camera", "preset": "top"},
-    {"action": "run", "seconds": 1},
-    {"action": "add_obstacle", "shape": "rectangle", "center": [3, 3], "size": [1, 1]}
-  ])");
-  if (!expectMatchesWindowGolden(shootWindow(actions, "800x500", "frame.png"), "gui_digit_replan"))
-    GTEST_SKIP() << "golden rewritten: gui_digit_replan";
+  auto shoot = [&](double dx, const std::string& name) {
+    const nlohmann::json actions = nlohmann::json::parse(R"([
+      {"action": "open", "path": "scenes/empty.json"},
+      {"action": "robot", "robot": "digit"},
+      {"action": "show", "hud": false},
+      {"action": "camera", "preset": "top"},
+      {"action": "run", "seconds": 1},
+      {"action": "add_obstacle", "shape": "rectangle", "center": [)" + std::to_string(3 + dx) + R"(, 3], "size": [1, 1]}
+    ])");
+    return shootWindow(actions, "800x500", name);
+  };
+  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(0, "frame.png"), "gui_digit_replan");
+  if (!ref) GTEST_SKIP() << "golden rewritten: gui_digit_replan";
+  EXPECT_GT(pixelsBeyond(shoot(0.1, "moved.png"), *ref, "the obstacle 0.1 m to the right"),
+            kGoldenFraction * 800 * 500);
 }
 
+// A Digit run frame: the empty map's run paused at t = 3 s by `run` (the simulation is deterministic), the follow
+// camera, HUD off (it shows measured QP times). One LIP step (0.35 s) later must fail.
 TEST_F(Gui, DigitRunFrameMatchesGolden) {
   auto shoot = [&](double seconds, const std::string& name) {
     const nlohmann::json actions = nlohmann::json::parse(R"([

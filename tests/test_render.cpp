@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstdio>
 #include <filesystem>
 
 #include "render/lip_snapshot.h"
@@ -76,6 +77,39 @@ TEST(RenderGolden, LipRunMidFrame) {
   for (size_t i = 0; i < snap.hud_left.size(); ++i)
     if (snap.hud_left[i] == "solve") snap.hud_right[i] = "-";  // wall-clock time: not reproducible
   expectMatchesGolden(r.render(snap, view), "fig7_lip_mid_follow");
+}
+
+// The tolerance catches small real changes: fig7's corridor frame with one obstacle moved by 0.1 m, or with one
+// polytope face moved out by 0.05 m, must fail against the golden.
+TEST(RenderGolden, AnObstacleMovedByATenthOfAMetreOrAFaceByFiveCentimetresFails) {
+  Gl gl;
+  Scene s = loadScene(sourcePath("scenes/fig7.json"));
+  auto res = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(res.ok) << res.reason;
+  const Corridor& corridor = res.corridor.corridor;
+  auto render = [&](const Scene& scene, const Corridor& c) {
+    SceneModel model(scene, &c, small());
+    FrameSnapshot snap;
+    snap.com = scene.start;
+    return FrameRenderer(model, kW, kH).render(snap, ViewOptions{});
+  };
+  const Image ref = expectMatchesGolden(render(s, corridor), "fig7_corridor_top");
+  if (ref.width == 0) GTEST_SKIP() << "golden rewritten";
+  const double limit = test::kGoldenFraction;
+  for (size_t k = 0; k < s.static_obstacles.size(); k += 3) {
+    Scene moved = s;
+    for (Vec2& v : moved.static_obstacles[k].vertices) v.x() += 0.1;
+    const auto d = test::compareImages(render(moved, corridor), ref, test::kGoldenChannel);
+    std::printf("[ golden ] obstacle %zu moved 0.1 m: %.0f pixels differ\n", k, d.fraction * kW * kH);
+    EXPECT_GT(d.fraction, limit) << "obstacle " << k;
+  }
+  for (int i = 0; i < corridor.size(); i += 4) {
+    Corridor moved = corridor;
+    moved.polytopes[i].polytope.b(0) += 0.05;
+    const auto d = test::compareImages(render(s, moved), ref, test::kGoldenChannel);
+    std::printf("[ golden ] polytope %d face 0 moved 0.05 m: %.0f pixels differ\n", i, d.fraction * kW * kH);
+    EXPECT_GT(d.fraction, limit) << "polytope " << i;
+  }
 }
 
 TEST(RenderGolden, DetectsAChange) {
