@@ -183,9 +183,22 @@ class GuiApp {
   /// atomic save), Cancel keeps it.
   void answerOverwrite(bool replace);
   void confirmOverwritePopup();
-  // gui_script_runner.cpp: one action per frame
-  /// Runs the current action; false while it waits (a run being planned, a play under way).
+  // gui_script_runner.cpp: one action per frame, dispatched through a table of handlers, one per job; each returns
+  // false while the action needs more frames (a run being planned, a play under way).
+  /// Runs the current action.
   bool runAction(const Action& a);
+  bool runFileAction(const Action& a);      ///< open, save, save_as, open_recent, save_plan, the file dialog
+  bool runCorridorAction(const Action& a);  ///< build_corridor, step, play_corridor
+  bool runRunAction(const Action& a);       ///< robot, run, step_run, reset_run, wait
+  bool runPlayAction(const Action& a);      ///< play, the LIP run or the Digit run
+  bool runViewAction(const Action& a);      ///< preview_time, show, camera, screenshot, undo, redo, the polygon tool
+  /// Throws InputError naming the script, the action's index and `problem`.
+  [[noreturn]] void failAction(const Action& a, const std::string& problem) const;
+  /// The LIP run of run / play / step_run: planned first if there is none; false while it plans.
+  bool scriptRunPlanned(const Action& a);
+  /// The Digit run of run / play / step_run: `seconds` of simulated time (speed > 0: paced at speed x real time,
+  /// 0: as fast as it goes, < 0: the panel's setting), started paused if there is none; false while it simulates.
+  bool scriptDigitRun(const Action& a, double seconds, double speed);
   /// The show_... flag that `show` sets.
   bool& shownFlag(Shown s);
 
