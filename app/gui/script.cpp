@@ -6,63 +6,12 @@
 #include <map>
 #include <sstream>
 
+#include "app/gui/scene_edits.h"
 #include "planner/core/input_error.h"
 #include "planner/scene/json_reader.h"
-#include "app/gui/scene_edits.h"
 
 namespace stride::gui {
 namespace {
-
-const std::map<std::string, ActionKind>& kinds() {
-  static const std::map<std::string, ActionKind> k = {
-      {"open", ActionKind::Open},
-      {"save", ActionKind::Save},
-      {"save_as", ActionKind::SaveAs},
-      {"add_obstacle", ActionKind::AddObstacle},
-      {"move_obstacle", ActionKind::MoveObstacle},
-      {"delete_obstacle", ActionKind::DeleteObstacle},
-      {"duplicate_obstacle", ActionKind::DuplicateObstacle},
-      {"set_start", ActionKind::SetStart},
-      {"set_goal", ActionKind::SetGoal},
-      {"set_robot_radius", ActionKind::SetRobotRadius},
-      {"set_workspace", ActionKind::SetWorkspace},
-      {"undo", ActionKind::Undo},
-      {"redo", ActionKind::Redo},
-      {"build_corridor", ActionKind::BuildCorridor},
-      {"step", ActionKind::Step},
-      {"run", ActionKind::Run},
-      {"camera", ActionKind::Camera},
-      {"screenshot", ActionKind::Screenshot},
-      {"drag_vertex", ActionKind::DragVertex},
-      {"rotate_obstacle", ActionKind::RotateObstacle},
-      {"add_moving", ActionKind::AddMoving},
-      {"delete_moving", ActionKind::DeleteMoving},
-      {"set_moving_loop", ActionKind::SetMovingLoop},
-      {"set_moving_speed", ActionKind::SetMovingSpeed},
-      {"set_moving_times", ActionKind::SetMovingTimes},
-      {"set_moving_semi_axes", ActionKind::SetMovingSemiAxes},
-      {"add_moving_point", ActionKind::AddMovingPoint},
-      {"move_moving_point", ActionKind::MoveMovingPoint},
-      {"delete_moving_point", ActionKind::DeleteMovingPoint},
-      {"preview_time", ActionKind::PreviewTime},
-      {"open_recent", ActionKind::OpenRecent},
-      {"save_plan", ActionKind::SavePlan},
-      {"polygon_click", ActionKind::PolygonClick},
-      {"polygon_finish", ActionKind::PolygonFinish},
-      {"polygon_cancel", ActionKind::PolygonCancel},
-      {"play", ActionKind::Play},
-      {"play_corridor", ActionKind::PlayCorridor},
-      {"show", ActionKind::Show},
-      {"robot", ActionKind::Robot},
-      {"step_run", ActionKind::StepRun},
-      {"reset_run", ActionKind::ResetRun},
-      {"wait", ActionKind::Wait},
-      {"open_dialog", ActionKind::OpenDialog},
-      {"dialog_pick", ActionKind::DialogPick},
-      {"confirm_discard", ActionKind::ConfirmDiscard},
-      {"confirm_overwrite", ActionKind::ConfirmOverwrite}};
-  return k;
-}
 
 const std::map<std::string, Shown>& shownNames() {
   static const std::map<std::string, Shown> k = {
@@ -90,191 +39,273 @@ int integer(const JsonField& f, int lo, int hi) {
   return static_cast<int>(v);
 }
 
+int index(const JsonField& f) { return integer(f, 0, 1 << 30); }
+
+void parsePath(const JsonField& f, Action& a) {
+  a.path = f["path"].string();
+  if (a.path.empty()) f["path"].fail("empty path");
+}
+
+void parseSeconds(const JsonField& f, Action& a) {
+  a.value = f["seconds"].number();
+  if (a.value < 0) f["seconds"].fail("must be >= 0");
+}
+
+void parseAddObstacle(const JsonField& f, Action& a) {
+  a.shape = f["shape"].string();
+  if (a.shape == "rectangle") {
+    a.point = f["center"].point();
+    a.point2 = f["size"].point();
+  } else if (a.shape == "polygon") {
+    a.point = f["center"].point();
+    a.value = f["radius"].number();
+    a.count = integer(f["sides"], 3, 64);
+    if (f.has("rotation")) a.rotation = f["rotation"].number();
+  } else if (a.shape == "vertices") {
+    const JsonField v = f["vertices"];
+    for (size_t i = 0; i < v.arraySize(); ++i) a.vertices.push_back(v[i].point());
+  } else {
+    f["shape"].fail("unknown shape \"" + a.shape + "\" (expected rectangle, polygon or vertices)");
+  }
+}
+
+void parseShow(const JsonField& f, Action& a) {
+  for (const auto& item : f.value().items()) {
+    if (item.key() == "action") continue;
+    const auto it = shownNames().find(item.key());
+    if (it == shownNames().end())
+      f[item.key()].fail("unknown (expected polytopes, paths, footsteps, predictions, hud, chart or plots)");
+    a.shown.emplace_back(it->second, f[item.key()].boolean());
+  }
+  if (a.shown.empty())
+    f.fail("show: expected at least one of polytopes, paths, footsteps, predictions, hud, chart, plots (true or "
+           "false)");
+}
+
+void parseAddMoving(const JsonField& f, Action& a) {
+  a.point = f["semi_axes"].point();
+  const JsonField v = f["points"];
+  for (size_t i = 0; i < v.arraySize(); ++i) a.vertices.push_back(v[i].point());
+  if (a.vertices.empty()) v.fail("expected at least one path point");
+  a.value = f.has("speed") ? f["speed"].number() : 1.0;
+  if (!(a.value > 0)) f["speed"].fail("must be > 0");
+}
+
+void parseNothing(const JsonField&, Action&) {}
+
+/// Every script action (docs/gui.md): its name as written, its kind and the parser of its fields.
+struct ActionSyntax {
+  ActionKind kind;
+  void (*parse)(const JsonField& f, Action& a);
+};
+
+using K = ActionKind;
+using F = const JsonField&;
+using NamedSyntax = std::pair<const char*, ActionSyntax>;
+
+/// Script actions: files.
+const NamedSyntax kFileActions[] = {
+  {"open", {K::Open, parsePath}},
+  {"save", {K::Save, parseNothing}},
+  {"save_as", {K::SaveAs, parsePath}},
+  {"open_recent", {K::OpenRecent, [](F f, Action& a) { a.index = index(f["index"]); }}},
+  {"save_plan", {K::SavePlan, parsePath}},
+  {"open_dialog",
+   {K::OpenDialog,
+    [](F f, Action& a) {
+      a.mode = f["mode"].string();
+      if (a.mode != "open" && a.mode != "save_as") f["mode"].fail("expected open or save_as");
+      if (f.has("folder")) a.path = f["folder"].string();
+    }}},
+  {"dialog_pick",
+   {K::DialogPick,
+    [](F f, Action& a) {
+      a.path = f["name"].string();
+      if (a.path.empty()) f["name"].fail("empty name");
+    }}},
+  {"confirm_discard", {K::ConfirmDiscard, [](F f, Action& a) { a.discard = f["discard"].boolean(); }}},
+  {"confirm_overwrite", {K::ConfirmOverwrite, [](F f, Action& a) { a.discard = f["replace"].boolean(); }}},
+};
+
+/// Script actions: scene edits.
+const NamedSyntax kEditActions[] = {
+  {"add_obstacle", {K::AddObstacle, parseAddObstacle}},
+  {"move_obstacle",
+   {K::MoveObstacle,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.point = f["delta"].point();
+    }}},
+  {"delete_obstacle", {K::DeleteObstacle, [](F f, Action& a) { a.index = index(f["index"]); }}},
+  {"duplicate_obstacle",
+   {K::DuplicateObstacle,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.point = f.has("offset") ? f["offset"].point() : Vec2(0.5, 0.5);
+    }}},
+  {"set_start", {K::SetStart, [](F f, Action& a) { a.point = f["point"].point(); }}},
+  {"set_goal", {K::SetGoal, [](F f, Action& a) { a.point = f["point"].point(); }}},
+  {"set_robot_radius", {K::SetRobotRadius, [](F f, Action& a) { a.value = f["radius"].number(); }}},
+  {"set_workspace",
+   {K::SetWorkspace,
+    [](F f, Action& a) {
+      a.point = f["min"].point();
+      a.point2 = f["max"].point();
+    }}},
+  {"drag_vertex",
+   {K::DragVertex,
+    [](F f, Action& a) {
+      a.index = index(f["obstacle"]);
+      a.count = index(f["vertex"]);
+      a.point = f["to"].point();
+    }}},
+  {"rotate_obstacle",
+   {K::RotateObstacle,
+    [](F f, Action& a) {
+      a.index = index(f["obstacle"]);
+      a.value = f["degrees"].number();
+    }}},
+  {"add_moving", {K::AddMoving, parseAddMoving}},
+  {"delete_moving", {K::DeleteMoving, [](F f, Action& a) { a.index = index(f["index"]); }}},
+  {"set_moving_loop",
+   {K::SetMovingLoop,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.mode = f["mode"].string();
+      if (!loopModeFromString(a.mode)) f["mode"].fail("expected once, repeat or pingpong");
+    }}},
+  {"set_moving_speed",
+   {K::SetMovingSpeed,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.value = f["speed"].number();
+      if (!(a.value > 0)) f["speed"].fail("must be > 0");
+    }}},
+  {"set_moving_times",
+   {K::SetMovingTimes,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      const JsonField v = f["times"];
+      for (size_t i = 0; i < v.arraySize(); ++i) a.times.push_back(v[i].number());
+    }}},
+  {"set_moving_semi_axes",
+   {K::SetMovingSemiAxes,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.point = f["semi_axes"].point();
+    }}},
+  {"add_moving_point",
+   {K::AddMovingPoint,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.point = f["point"].point();
+    }}},
+  {"move_moving_point",
+   {K::MoveMovingPoint,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.count = index(f["point"]);
+      a.point = f["to"].point();
+    }}},
+  {"delete_moving_point",
+   {K::DeleteMovingPoint,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.count = index(f["point"]);
+    }}},
+  {"undo", {K::Undo, parseNothing}},
+  {"redo", {K::Redo, parseNothing}},
+};
+
+/// Script actions: the polygon tool.
+const NamedSyntax kPolygonActions[] = {
+  {"polygon_click", {K::PolygonClick, [](F f, Action& a) { a.point = f["at"].point(); }}},
+  {"polygon_finish", {K::PolygonFinish, parseNothing}},
+  {"polygon_cancel", {K::PolygonCancel, parseNothing}},
+};
+
+/// Script actions: the corridor.
+const NamedSyntax kCorridorActions[] = {
+  {"build_corridor",
+   {K::BuildCorridor,
+    [](F f, Action& a) {
+      if (f.has("seed")) a.seed = static_cast<unsigned>(index(f["seed"]));
+    }}},
+  {"step", {K::Step, [](F f, Action& a) { a.count = f.has("n") ? integer(f["n"], -(1 << 30), 1 << 30) : 1; }}},
+  {"play_corridor",
+   {K::PlayCorridor,
+    [](F f, Action& a) {
+      parseSeconds(f, a);
+      a.rate = optionalIn(f, "speed", 1, 100);  // the panel's slider: 1-100 events per second
+    }}},
+};
+
+/// Script actions: runs.
+const NamedSyntax kRunActions[] = {
+  {"robot",
+   {K::Robot,
+    [](F f, Action& a) {
+      a.mode = f["robot"].string();
+      if (a.mode != "lip" && a.mode != "digit") f["robot"].fail("expected lip or digit");
+      if (f.has("safety_margin")) a.margin = optionalIn(f, "safety_margin", 0, 1);
+    }}},
+  {"run", {K::Run, parseSeconds}},
+  {"play",
+   {K::Play,
+    [](F f, Action& a) {
+      parseSeconds(f, a);
+      a.rate = optionalIn(f, "speed", 0.1, 10);  // the panel's slider: 0.1x-10x
+    }}},
+  {"step_run", {K::StepRun, [](F f, Action& a) { a.count = f.has("n") ? integer(f["n"], 1, 1000) : 1; }}},
+  {"reset_run", {K::ResetRun, parseNothing}},
+  {"wait",
+   {K::Wait,
+    [](F f, Action& a) {
+      a.value = f["seconds"].number();
+      if (a.value < 0 || a.value > 60) f["seconds"].fail("expected a number in 0 .. 60");
+    }}},
+};
+
+/// Script actions: the view.
+const NamedSyntax kViewActions[] = {
+  {"preview_time",
+   {K::PreviewTime,
+    [](F f, Action& a) {
+      a.value = f["t"].number();
+      if (a.value < 0) f["t"].fail("must be >= 0");
+    }}},
+  {"show", {K::Show, parseShow}},
+  {"camera",
+   {K::Camera,
+    [](F f, Action& a) {
+      a.camera = f["preset"].string();
+      if (a.camera != "top" && a.camera != "follow") f["preset"].fail("expected top or follow");
+    }}},
+  {"screenshot", {K::Screenshot, parsePath}},
+};
+
+const std::map<std::string, ActionSyntax>& actionSyntax() {
+  static const std::map<std::string, ActionSyntax> table = [] {
+    std::map<std::string, ActionSyntax> t;
+    t.insert(std::begin(kFileActions), std::end(kFileActions));
+    t.insert(std::begin(kEditActions), std::end(kEditActions));
+    t.insert(std::begin(kPolygonActions), std::end(kPolygonActions));
+    t.insert(std::begin(kCorridorActions), std::end(kCorridorActions));
+    t.insert(std::begin(kRunActions), std::end(kRunActions));
+    t.insert(std::begin(kViewActions), std::end(kViewActions));
+    return t;
+  }();
+  return table;
+}
+
 Action parseAction(const JsonField& f) {
   if (!f.value().is_object()) f.fail("expected an action object {\"action\": ...}");
   Action a;
   a.name = f["action"].string();
-  const auto it = kinds().find(a.name);
-  if (it == kinds().end()) f["action"].fail("unknown action \"" + a.name + "\"");
-  a.kind = it->second;
-  switch (a.kind) {
-    case ActionKind::Open:
-    case ActionKind::SaveAs:
-    case ActionKind::Screenshot:
-    case ActionKind::SavePlan:
-      a.path = f["path"].string();
-      if (a.path.empty()) f["path"].fail("empty path");
-      break;
-    case ActionKind::AddObstacle:
-      a.shape = f["shape"].string();
-      if (a.shape == "rectangle") {
-        a.point = f["center"].point();
-        a.point2 = f["size"].point();
-      } else if (a.shape == "polygon") {
-        a.point = f["center"].point();
-        a.value = f["radius"].number();
-        a.count = integer(f["sides"], 3, 64);
-        if (f.has("rotation")) a.rotation = f["rotation"].number();
-      } else if (a.shape == "vertices") {
-        const JsonField v = f["vertices"];
-        for (size_t i = 0; i < v.arraySize(); ++i) a.vertices.push_back(v[i].point());
-      } else {
-        f["shape"].fail("unknown shape \"" + a.shape + "\" (expected rectangle, polygon or vertices)");
-      }
-      break;
-    case ActionKind::MoveObstacle:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.point = f["delta"].point();
-      break;
-    case ActionKind::DeleteObstacle:
-      a.index = integer(f["index"], 0, 1 << 30);
-      break;
-    case ActionKind::DuplicateObstacle:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.point = f.has("offset") ? f["offset"].point() : Vec2(0.5, 0.5);
-      break;
-    case ActionKind::SetStart:
-    case ActionKind::SetGoal:
-      a.point = f["point"].point();
-      break;
-    case ActionKind::SetRobotRadius:
-      a.value = f["radius"].number();
-      break;
-    case ActionKind::SetWorkspace:
-      a.point = f["min"].point();
-      a.point2 = f["max"].point();
-      break;
-    case ActionKind::BuildCorridor:
-      if (f.has("seed")) a.seed = static_cast<unsigned>(integer(f["seed"], 0, 1 << 30));
-      break;
-    case ActionKind::Step:
-      a.count = f.has("n") ? integer(f["n"], -(1 << 30), 1 << 30) : 1;
-      break;
-    case ActionKind::Run:
-      a.value = f["seconds"].number();
-      if (a.value < 0) f["seconds"].fail("must be >= 0");
-      break;
-    case ActionKind::Play:
-    case ActionKind::PlayCorridor:
-      a.value = f["seconds"].number();
-      if (a.value < 0) f["seconds"].fail("must be >= 0");
-      // the panels' slider ranges: 0.1x-10x for the run, 1-100 events per second for the step-through
-      a.rate = a.kind == ActionKind::Play ? optionalIn(f, "speed", 0.1, 10) : optionalIn(f, "speed", 1, 100);
-      break;
-    case ActionKind::PolygonClick:
-      a.point = f["at"].point();
-      break;
-    case ActionKind::Show:
-      for (const auto& item : f.value().items()) {
-        if (item.key() == "action") continue;
-        const auto it = shownNames().find(item.key());
-        if (it == shownNames().end())
-          f[item.key()].fail("unknown (expected polytopes, paths, footsteps, predictions, hud, chart or plots)");
-        a.shown.emplace_back(it->second, f[item.key()].boolean());
-      }
-      if (a.shown.empty()) f.fail("show: expected at least one of polytopes, paths, footsteps, predictions, hud, "
-                                  "chart, plots (true or false)");
-      break;
-    case ActionKind::Camera:
-      a.camera = f["preset"].string();
-      if (a.camera != "top" && a.camera != "follow") f["preset"].fail("expected top or follow");
-      break;
-    case ActionKind::DragVertex:
-      a.index = integer(f["obstacle"], 0, 1 << 30);
-      a.count = integer(f["vertex"], 0, 1 << 30);
-      a.point = f["to"].point();
-      break;
-    case ActionKind::RotateObstacle:
-      a.index = integer(f["obstacle"], 0, 1 << 30);
-      a.value = f["degrees"].number();
-      break;
-    case ActionKind::AddMoving: {
-      a.point = f["semi_axes"].point();
-      const JsonField v = f["points"];
-      for (size_t i = 0; i < v.arraySize(); ++i) a.vertices.push_back(v[i].point());
-      if (a.vertices.empty()) v.fail("expected at least one path point");
-      a.value = f.has("speed") ? f["speed"].number() : 1.0;
-      if (!(a.value > 0)) f["speed"].fail("must be > 0");
-      break;
-    }
-    case ActionKind::DeleteMoving:
-      a.index = integer(f["index"], 0, 1 << 30);
-      break;
-    case ActionKind::SetMovingLoop:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.mode = f["mode"].string();
-      if (!loopModeFromString(a.mode)) f["mode"].fail("expected once, repeat or pingpong");
-      break;
-    case ActionKind::SetMovingSpeed:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.value = f["speed"].number();
-      if (!(a.value > 0)) f["speed"].fail("must be > 0");
-      break;
-    case ActionKind::SetMovingTimes: {
-      a.index = integer(f["index"], 0, 1 << 30);
-      const JsonField v = f["times"];
-      for (size_t i = 0; i < v.arraySize(); ++i) a.times.push_back(v[i].number());
-      break;
-    }
-    case ActionKind::SetMovingSemiAxes:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.point = f["semi_axes"].point();
-      break;
-    case ActionKind::AddMovingPoint:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.point = f["point"].point();
-      break;
-    case ActionKind::MoveMovingPoint:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.count = integer(f["point"], 0, 1 << 30);
-      a.point = f["to"].point();
-      break;
-    case ActionKind::DeleteMovingPoint:
-      a.index = integer(f["index"], 0, 1 << 30);
-      a.count = integer(f["point"], 0, 1 << 30);
-      break;
-    case ActionKind::PreviewTime:
-      a.value = f["t"].number();
-      if (a.value < 0) f["t"].fail("must be >= 0");
-      break;
-    case ActionKind::OpenRecent:
-      a.index = integer(f["index"], 0, 1 << 30);
-      break;
-    case ActionKind::Robot:
-      a.mode = f["robot"].string();
-      if (a.mode != "lip" && a.mode != "digit") f["robot"].fail("expected lip or digit");
-      if (f.has("safety_margin")) a.margin = optionalIn(f, "safety_margin", 0, 1);
-      break;
-    case ActionKind::StepRun:
-      a.count = f.has("n") ? integer(f["n"], 1, 1000) : 1;
-      break;
-    case ActionKind::Wait:
-      a.value = f["seconds"].number();
-      if (a.value < 0 || a.value > 60) f["seconds"].fail("expected a number in 0 .. 60");
-      break;
-    case ActionKind::OpenDialog:
-      a.mode = f["mode"].string();
-      if (a.mode != "open" && a.mode != "save_as") f["mode"].fail("expected open or save_as");
-      if (f.has("folder")) a.path = f["folder"].string();
-      break;
-    case ActionKind::DialogPick:
-      a.path = f["name"].string();
-      if (a.path.empty()) f["name"].fail("empty name");
-      break;
-    case ActionKind::ConfirmDiscard:
-      a.discard = f["discard"].boolean();
-      break;
-    case ActionKind::ConfirmOverwrite:
-      a.discard = f["replace"].boolean();
-      break;
-    case ActionKind::ResetRun:
-    case ActionKind::Save:
-    case ActionKind::Undo:
-    case ActionKind::Redo:
-    case ActionKind::PolygonFinish:
-    case ActionKind::PolygonCancel:
-      break;
-  }
+  const auto it = actionSyntax().find(a.name);
+  if (it == actionSyntax().end()) f["action"].fail("unknown action \"" + a.name + "\"");
+  a.kind = it->second.kind;
+  it->second.parse(f, a);
   return a;
 }
 
