@@ -17,9 +17,9 @@
 
 namespace stride::app {
 
-inline CameraPreset parseCameraOption(const std::string& s) {
+inline render::CameraPreset parseCameraOption(const std::string& s) {
   try {
-    return cameraFromString(s);
+    return render::cameraFromString(s);
   } catch (const std::invalid_argument& e) {
     throw InputError("", "--camera", e.what());
   }

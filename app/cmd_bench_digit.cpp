@@ -66,7 +66,7 @@ double pathLength(const control::DigitTrace& tr) {
 }
 
 /// One scene: the corridor (on the Digit planning scene, as `stride run`), the LIP plan, the Digit run.
-SceneResult runScene(const DigitModel& model, const std::string& file, const BenchArgs& a) {
+SceneResult runScene(const control::DigitModel& model, const std::string& file, const BenchArgs& a) {
   SceneResult r;
   r.file = file;
   r.name = std::filesystem::path(file).stem().string();
@@ -174,7 +174,7 @@ Runner addBenchDigit(CLI::App& cmd) {
   addQuietFlag(cmd, args->quiet, "no progress or table");
   return [args]() {
     const std::vector<std::string> files = sceneFiles(*args);
-    const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
+    const control::DigitModel model = control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
 
     std::vector<SceneResult> results(files.size());
     Progress progress("bench digit: scenes", files.size(), args->quiet);

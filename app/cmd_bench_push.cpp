@@ -53,7 +53,7 @@ Runner addBenchPush(CLI::App& cmd) {
     auto cres = corridorOrReport(loop::planningScene(scene, args->safety_margin), args->scene, 1);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
-    const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
+    const control::DigitModel model = control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
     loop::CorridorRunOptions base;
     base.mpc = loop::digitCorridorMpcOptions();
     applySafetyOptions(args->safety, base.mpc);

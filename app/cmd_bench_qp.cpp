@@ -46,11 +46,11 @@ Runner addBenchQp(CLI::App& cmd) {
       throw InputError("", "--n/--eq/--in/--active/--redundant/--drift", "must be >= 0 (n >= 1)");
     if (a.eq - std::min(a.redundant, a.eq / 3) + std::min(a.active, a.in) > a.n)
       throw InputError("", "--eq/--active", "independent equalities + active inequalities must be <= n");
-    qp::RandomQpSpec spec;
+    control::qp::RandomQpSpec spec;
     spec.n = a.n, spec.n_eq = a.eq, spec.n_in = a.in, spec.active = a.active, spec.redundant = a.redundant;
     std::mt19937_64 rng(a.seed);
-    qp::ActiveSetQpSolver solver;
-    qp::QpSolution warm, cold, prev;
+    control::qp::ActiveSetQpSolver solver;
+    control::qp::QpSolution warm, cold, prev;
     struct Sample {
       std::vector<double> us, iters;
       int optimal = 0;
@@ -58,27 +58,27 @@ Runner addBenchQp(CLI::App& cmd) {
     std::vector<double> active_sizes;
     double max_disagreement = 0;  // |x_warm - x_cold|_inf / max(1, |x_cold|_inf)
     using Clock = std::chrono::steady_clock;
-    auto timed = [&](const qp::DenseQpProblem& p, qp::QpSolution& s, const std::vector<int>& hint, Sample& out) {
+    auto timed = [&](const control::qp::DenseQpProblem& p, control::qp::QpSolution& s, const std::vector<int>& hint, Sample& out) {
       const auto t0 = Clock::now();
       solver.solve(p, s, hint);
       const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
       out.us.push_back(us);
       out.iters.push_back(s.iterations);
-      out.optimal += s.status == qp::QpStatus::Optimal;
+      out.optimal += s.status == control::qp::QpStatus::Optimal;
     };
     Progress progress("bench qp", a.problems, a.quiet);
-    qp::RandomQp qp;
+    control::qp::RandomQp qp;
     const std::vector<int> no_hint;
     for (int k = 0; k < a.problems; ++k) {
       if (k % a.sequence == 0) {
-        qp = qp::randomQp(spec, rng);
+        qp = control::qp::randomQp(spec, rng);
         solver.solve(qp.problem, prev);  // the loop's first solve (and the workspace allocation), not timed
       } else {
-        qp::drift(qp, a.drift, rng);
+        control::qp::drift(qp, a.drift, rng);
       }
       timed(qp.problem, warm, prev.active_set, w);
       timed(qp.problem, cold, no_hint, c);
-      if (warm.status == qp::QpStatus::Optimal && cold.status == qp::QpStatus::Optimal)
+      if (warm.status == control::qp::QpStatus::Optimal && cold.status == control::qp::QpStatus::Optimal)
         max_disagreement = std::max(max_disagreement, (warm.x - cold.x).lpNorm<Eigen::Infinity>() /
                                                           std::max(1.0, cold.x.lpNorm<Eigen::Infinity>()));
       active_sizes.push_back(static_cast<double>(cold.active_set.size()));

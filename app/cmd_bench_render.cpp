@@ -32,27 +32,27 @@ Runner addBenchRender(CLI::App& cmd) {
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
-    ViewOptions view;
+    render::ViewOptions view;
     view.camera = parseCameraOption(args->camera);
     auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
     if (!cres.ok) return static_cast<int>(kNoResult);
     SequentialMpcOptions opt;
     PlanResult plan = runSequentialMpc(scene, cres.corridor.corridor, opt);
-    OffscreenContext gl(w, h);
-    SceneModelOptions mopt;
+    render::OffscreenContext gl(w, h);
+    render::SceneModelOptions mopt;
     mopt.offscreen_width = w, mopt.offscreen_height = h;
-    SceneModel model(scene, &cres.corridor.corridor, mopt);
-    FrameRenderer renderer(model, w, h);
+    render::SceneModel model(scene, &cres.corridor.corridor, mopt);
+    render::FrameRenderer renderer(model, w, h);
     const std::string path = std::filesystem::temp_directory_path().string() + "/stride_bench_render_" +
                              std::to_string(::getpid()) + ".mp4";
-    VideoEncoder enc(path, w, h);
+    render::VideoEncoder enc(path, w, h);
     std::vector<double> render_ms, encode_ms, total_ms;
-    const double duration = planDuration(plan, opt.lip);
+    const double duration = render::planDuration(plan, opt.lip);
     using clock = std::chrono::steady_clock;
     for (int f = 0; f < args->frames; ++f) {
       const double t = duration * f / std::max(1, args->frames - 1);
       auto t0 = clock::now();
-      Image img = renderer.render(lipSnapshot(scene, cres.corridor.corridor, plan, opt, t), view);
+      render::Image img = renderer.render(render::lipSnapshot(scene, cres.corridor.corridor, plan, opt, t), view);
       auto t1 = clock::now();
       enc.addFrame(img);
       auto t2 = clock::now();

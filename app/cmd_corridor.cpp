@@ -52,23 +52,23 @@ Runner addCorridor(CLI::App& cmd) {
     // The construction animation (--video, --png) of the trace `events`.
     auto animate = [&](const std::vector<nlohmann::ordered_json>& events) {
       const auto t0 = std::chrono::steady_clock::now();
-      OffscreenContext gl(w, h);
-      TraceVideoOptions vopt;
+      render::OffscreenContext gl(w, h);
+      render::TraceVideoOptions vopt;
       vopt.width = w, vopt.height = h;
       vopt.animation.fps = args->fps;
       if (!args->png.empty()) {
-        TraceAnimation anim(scene, events, vopt.animation);
-        SceneModelOptions mopt;
+        render::TraceAnimation anim(scene, events, vopt.animation);
+        render::SceneModelOptions mopt;
         mopt.offscreen_width = w, mopt.offscreen_height = h;
-        SceneModel model(scene, nullptr, mopt);
-        FrameRenderer renderer(model, w, h);
+        render::SceneModel model(scene, nullptr, mopt);
+        render::FrameRenderer renderer(model, w, h);
         const int f = args->png_at >= 0 ? static_cast<int>(args->png_at * args->fps) : anim.frames() - 1;
-        writePng(renderer.render(anim.snapshotAtFrame(f), ViewOptions{}), args->png);
+        render::writePng(renderer.render(anim.snapshotAtFrame(f), render::ViewOptions{}), args->png);
       }
       if (!args->video.empty()) {
-        Progress progress("corridor video: frames", TraceAnimation(scene, events, vopt.animation).frames(),
+        Progress progress("corridor video: frames", render::TraceAnimation(scene, events, vopt.animation).frames(),
                           args->quiet);
-        const int frames = writeTraceVideo(scene, events, args->video, vopt, [&](int, int) { progress.advance(); });
+        const int frames = render::writeTraceVideo(scene, events, args->video, vopt, [&](int, int) { progress.advance(); });
         progress.finish();
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!args->quiet)

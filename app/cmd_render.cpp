@@ -32,7 +32,7 @@ Runner addRender(CLI::App& cmd) {
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
-    ViewOptions view;
+    render::ViewOptions view;
     view.camera = parseCameraOption(args->camera);
     if (!args->plan.empty() && args->corridor)
       throw InputError("", "--plan", "--plan draws the plan's own corridor: leave out --corridor");
@@ -47,22 +47,22 @@ Runner addRender(CLI::App& cmd) {
       if (!res) return static_cast<int>(kNoResult);
       corridor = res->corridor.corridor;
     }
-    OffscreenContext gl(w, h);
-    SceneModelOptions mopt;
+    render::OffscreenContext gl(w, h);
+    render::SceneModelOptions mopt;
     mopt.offscreen_width = w, mopt.offscreen_height = h;
     if (plan) mopt.com_height = plan->options.lip.H;
-    SceneModel model(scene, args->corridor || plan ? &corridor : nullptr, mopt);
-    FrameRenderer renderer(model, w, h);
-    FrameSnapshot snap;
+    render::SceneModel model(scene, args->corridor || plan ? &corridor : nullptr, mopt);
+    render::FrameRenderer renderer(model, w, h);
+    render::FrameSnapshot snap;
     if (plan) {
-      const double end = planDuration(plan->plan, plan->options.lip);
-      snap = lipSnapshot(scene, corridor, plan->plan, plan->options, args->at >= 0 ? std::min(args->at, end) : end);
+      const double end = render::planDuration(plan->plan, plan->options.lip);
+      snap = render::lipSnapshot(scene, corridor, plan->plan, plan->options, args->at >= 0 ? std::min(args->at, end) : end);
     } else {
       snap.com = scene.start;
       snap.hud_left = {"scene", "polytopes"};
       snap.hud_right = {scene.name, std::to_string(corridor.size())};
     }
-    writePng(renderer.render(snap, view), args->png);
+    render::writePng(renderer.render(snap, view), args->png);
     return static_cast<int>(kOk);
   };
 }

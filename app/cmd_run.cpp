@@ -59,7 +59,7 @@ Runner addRun(CLI::App& cmd) {
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
-    ViewOptions view;
+    render::ViewOptions view;
     view.camera = parseCameraOption(args->camera);
     view.chart = true;  // tracking-error strip chart
     SequentialMpcOptions opt;
@@ -103,28 +103,28 @@ Runner addRun(CLI::App& cmd) {
     const auto wall0 = std::chrono::steady_clock::now();
     const PlanResult plan = replay ? replay->plan : runSequentialMpc(scene, corridor, opt);
 
-    OffscreenContext gl(w, h);
-    SceneModelOptions mopt;
+    render::OffscreenContext gl(w, h);
+    render::SceneModelOptions mopt;
     mopt.offscreen_width = w, mopt.offscreen_height = h;
     mopt.com_height = opt.lip.H;
-    SceneModel model(scene, &corridor, mopt);
-    FrameRenderer renderer(model, w, h);
+    render::SceneModel model(scene, &corridor, mopt);
+    render::FrameRenderer renderer(model, w, h);
     if (!args->png.empty()) {
-      const double t = args->png_at >= 0 ? args->png_at : planDuration(plan, opt.lip);
-      writePng(renderer.render(lipSnapshot(scene, corridor, plan, opt, t), view), args->png);
+      const double t = args->png_at >= 0 ? args->png_at : render::planDuration(plan, opt.lip);
+      render::writePng(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, t), view), args->png);
     }
     double frame_ms_total = 0;
     int frames = 0;
     if (!args->video.empty()) {
-      VideoOptions vopt;
+      render::VideoOptions vopt;
       vopt.fps = args->fps;
-      VideoEncoder enc(args->video, w, h, vopt);
-      const double duration = planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
+      render::VideoEncoder enc(args->video, w, h, vopt);
+      const double duration = render::planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
       frames = static_cast<int>(std::ceil(duration * args->fps));
       Progress progress("run: frames", frames, args->quiet);
       for (int f = 0; f < frames; ++f) {
         const auto t0 = std::chrono::steady_clock::now();
-        enc.addFrame(renderer.render(lipSnapshot(scene, corridor, plan, opt, f / double(args->fps)), view));
+        enc.addFrame(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, f / double(args->fps)), view));
         frame_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         progress.advance();
       }

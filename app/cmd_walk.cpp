@@ -71,7 +71,7 @@ Runner addWalk(CLI::App& cmd) {
   addQuietFlag(cmd, args->quiet);
   return [args]() {
     const VelocityCommand vc = parseVelocityCommand(args->command);
-    const DigitModel model = loadDigitModel(args->model.empty() ? defaultDigitModelPath() : args->model);
+    const control::DigitModel model = control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
     control::WalkingParams walking;
     FootstepMpcOptions fo = walkFootstepOptions(vc);
     fo.lip = walking.lip;
@@ -91,28 +91,28 @@ Runner addWalk(CLI::App& cmd) {
     control::DigitSimulation sim(model, walking, so, footsteps);
 
     // Optional video through the one render path; the Digit model replaces the LIP marker.
-    std::unique_ptr<OffscreenContext> gl;
-    std::unique_ptr<SceneModel> scene_model;
-    std::unique_ptr<FrameRenderer> renderer;
-    std::unique_ptr<VideoEncoder> encoder;
-    ViewOptions view;
-    view.camera = CameraPreset::Follow;
+    std::unique_ptr<render::OffscreenContext> gl;
+    std::unique_ptr<render::SceneModel> scene_model;
+    std::unique_ptr<render::FrameRenderer> renderer;
+    std::unique_ptr<render::VideoEncoder> encoder;
+    render::ViewOptions view;
+    view.camera = render::CameraPreset::Follow;
     view.chart = true;
     const Scene scene = walkScene(vc, args->duration);
     if (args->png.empty() != (args->png_at < 0)) throw InputError("", "--png", "--png and --png-at go together");
     const auto [w, h] = parseSize(args->size);
     if (!args->video.empty() || !args->png.empty()) {
-      gl = std::make_unique<OffscreenContext>(w, h);
-      SceneModelOptions mopt;
+      gl = std::make_unique<render::OffscreenContext>(w, h);
+      render::SceneModelOptions mopt;
       mopt.offscreen_width = w, mopt.offscreen_height = h;
-      scene_model = std::make_unique<SceneModel>(scene, nullptr, mopt);
-      renderer = std::make_unique<FrameRenderer>(*scene_model, w, h);
+      scene_model = std::make_unique<render::SceneModel>(scene, nullptr, mopt);
+      renderer = std::make_unique<render::FrameRenderer>(*scene_model, w, h);
       renderer->setRobotModel(model.model());
     }
     if (!args->video.empty()) {
-      VideoOptions vopt;
+      render::VideoOptions vopt;
       vopt.fps = args->fps;
-      encoder = std::make_unique<VideoEncoder>(args->video, w, h, vopt);
+      encoder = std::make_unique<render::VideoEncoder>(args->video, w, h, vopt);
     }
 
     const double t_stop = so.stand_time + args->duration, t_end = t_stop + args->settle;
@@ -137,12 +137,12 @@ Runner addWalk(CLI::App& cmd) {
       }
       if (encoder && sim.time() >= next_frame) {
         const auto r0 = std::chrono::steady_clock::now();
-        encoder->addFrame(renderer->render(digitSnapshot(sim, "walk " + args->command), view));
+        encoder->addFrame(renderer->render(render::digitSnapshot(sim, "walk " + args->command), view));
         render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
         next_frame += 1.0 / args->fps;
       }
       if (!args->png.empty() && args->png_at >= 0 && sim.time() >= args->png_at) {
-        writePng(renderer->render(digitSnapshot(sim, "walk " + args->command), view), args->png);
+        render::writePng(renderer->render(render::digitSnapshot(sim, "walk " + args->command), view), args->png);
         args->png_at = -1;
       }
       if (sim.fell()) {
@@ -170,7 +170,7 @@ Runner addWalk(CLI::App& cmd) {
     addRunMetrics(rep, m);
     nlohmann::json sat = nlohmann::json::object();
     for (int a = 0; a < model.model()->nu; ++a)
-      if (m.saturated_per_motor[a] > 0) sat[digit::motorName(a)] = m.saturated_per_motor[a];
+      if (m.saturated_per_motor[a] > 0) sat[control::digit::motorName(a)] = m.saturated_per_motor[a];
     rep["torque_saturation_per_motor"] = sat;
     rep["mpc_failures"] = m.mpc_failures;
     rep["real_time_factor"] = wall > 0 ? sim.time() / wall : 0;

@@ -30,7 +30,7 @@ void bar(plstream& pls, double x0, double x1, double y, int colour) {
 }  // namespace
 
 void writeFig4Png(const std::string& path, const std::vector<Fig4Group>& groups, int width, int height) {
-  Image img;
+  render::Image img;
   img.width = width, img.height = height;
   img.rgb.assign(static_cast<size_t>(width) * height * 3, 255);  // the memory device draws on what is there
   const int n = static_cast<int>(groups.size());
@@ -97,7 +97,7 @@ void writeFig4Png(const std::string& path, const std::vector<Fig4Group>& groups,
     pls.col0(3), pls.fill(4, bx1, by2), pls.col0(1), pls.line(5, bx1, by2);
     pls.ptex(lx + w + 0.08, ly - dy + 0.01 * tmax, 1, 0, 0, "Algorithm 1 (ours)");
   }  // ~plstream ends the plot: the buffer is complete
-  writePng(img, path);
+  render::writePng(img, path);
 }
 
 }  // namespace stride::app

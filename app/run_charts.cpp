@@ -10,8 +10,8 @@
 namespace stride::app {
 namespace {
 
-Image blank(int width, int height) {
-  Image img;
+render::Image blank(int width, int height) {
+  render::Image img;
   img.width = width, img.height = height;
   img.rgb.assign(static_cast<size_t>(width) * height * 3, 255);  // the memory device draws on what is there
   return img;
@@ -47,7 +47,7 @@ void polyline(plstream& pls, const std::vector<double>& x, const std::vector<dou
 }  // namespace
 
 void writeTrackingErrorPng(const std::string& path, const ErrorSeries& e, int width, int height) {
-  Image img = blank(width, height);
+  render::Image img = blank(width, height);
   {
     plstream pls;
     pls.sdev("mem");
@@ -78,12 +78,12 @@ void writeTrackingErrorPng(const std::string& path, const ErrorSeries& e, int wi
     pls.mtex("l", 4.5, 0.5, 0.5, "COM - LIP reference (m)");
     pls.mtex("t", 1.2, 0.5, 0.5, "tracking error: x red, y green, z blue; dots: MPC solutions");
   }
-  writePng(img, path);
+  render::writePng(img, path);
 }
 
 void writeComPathsPng(const std::string& path, const Scene& scene, const Corridor* corridor,
                       const std::vector<std::vector<Vec2>>& paths, int width, int height) {
-  Image img = blank(width, height);
+  render::Image img = blank(width, height);
   {
     plstream pls;
     pls.sdev("mem");
@@ -119,13 +119,13 @@ void writeComPathsPng(const std::string& path, const Scene& scene, const Corrido
     pls.mtex("b", 3.0, 0.5, 0.5, "x (m)");
     pls.mtex("l", 3.5, 0.5, 0.5, "y (m)");
   }
-  writePng(img, path);
+  render::writePng(img, path);
 }
 
 void writeScenePanelsPng(const std::string& path, const std::vector<ScenePanel>& panels, int panel_size) {
   const int n = std::max<int>(1, static_cast<int>(panels.size()));
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))), rows = (n + cols - 1) / cols;
-  Image img = blank(cols * panel_size, rows * panel_size);
+  render::Image img = blank(cols * panel_size, rows * panel_size);
   {
     plstream pls;
     pls.sdev("mem");
@@ -164,7 +164,7 @@ void writeScenePanelsPng(const std::string& path, const std::vector<ScenePanel>&
       pls.mtex("t", 0.8, 0.5, 0.5, p.title.c_str());
     }
   }
-  writePng(img, path);
+  render::writePng(img, path);
 }
 
 }  // namespace stride::app

@@ -21,7 +21,7 @@
 
 namespace stride::app {
 int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunArgs& args) {
-  const DigitModel model = loadDigitModel(args.model.empty() ? defaultDigitModelPath() : args.model);
+  const control::DigitModel model = control::loadDigitModel(args.model.empty() ? control::defaultDigitModelPath() : args.model);
   loop::CorridorRunOptions opt;
   opt.mpc = loop::digitCorridorMpcOptions();
   opt.sim.qp_rate = args.qp_rate;
@@ -32,26 +32,26 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   opt.step_timing.enabled = !args.fixed_step_timing;
   applySafetyOptions(args.safety, opt.mpc);
 
-  std::unique_ptr<OffscreenContext> gl;
-  std::unique_ptr<SceneModel> scene_model;
-  std::unique_ptr<FrameRenderer> renderer;
-  std::unique_ptr<VideoEncoder> encoder;
+  std::unique_ptr<render::OffscreenContext> gl;
+  std::unique_ptr<render::SceneModel> scene_model;
+  std::unique_ptr<render::FrameRenderer> renderer;
+  std::unique_ptr<render::VideoEncoder> encoder;
   // The scene model holds the corridor's polytopes: it is rebuilt when a re-plan replaces the corridor.
   size_t shown_replans = 0;
   auto showCorridor = [&](const Corridor& c) {
     renderer.reset();
-    SceneModelOptions mopt;
+    render::SceneModelOptions mopt;
     mopt.offscreen_width = args.width, mopt.offscreen_height = args.height;
-    scene_model = std::make_unique<SceneModel>(scene, &c, mopt);
-    renderer = std::make_unique<FrameRenderer>(*scene_model, args.width, args.height);
+    scene_model = std::make_unique<render::SceneModel>(scene, &c, mopt);
+    renderer = std::make_unique<render::FrameRenderer>(*scene_model, args.width, args.height);
     renderer->setRobotModel(model.model());
   };
   if (!args.video.empty()) {
-    gl = std::make_unique<OffscreenContext>(args.width, args.height);
+    gl = std::make_unique<render::OffscreenContext>(args.width, args.height);
     showCorridor(corridor);
-    VideoOptions vopt;
+    render::VideoOptions vopt;
     vopt.fps = args.fps;
-    encoder = std::make_unique<VideoEncoder>(args.video, args.width, args.height, vopt);
+    encoder = std::make_unique<render::VideoEncoder>(args.video, args.width, args.height, vopt);
   }
   // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
   const double limit = loop::runTimeLimit(corridor, opt);
@@ -64,10 +64,10 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
         if (!encoder || sim.time() < next_frame) return;
         const auto r0 = std::chrono::steady_clock::now();
         if (mpc.events().size() != shown_replans) showCorridor(mpc.corridor()), shown_replans = mpc.events().size();
-        FrameSnapshot snap = digitSnapshot(sim, scene.name);
+        render::FrameSnapshot snap = render::digitSnapshot(sim, scene.name);
         snap.active_polytope = mpc.index();
         snap.predicted_path = mpc.prediction();
-        OverlayDisc disc;  // the robot's safety disc around the COM
+        render::OverlayDisc disc;  // the robot's safety disc around the COM
         disc.center = snap.com, disc.radius = scene.robot_radius, disc.flat = true, disc.z = 0.015;
         disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};
         disc.tag = "robot-disc";

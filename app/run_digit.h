@@ -15,7 +15,7 @@ namespace stride::app {
 struct DigitRunArgs {
   std::string scene_path, video, report, plots, model;
   int width = 1280, height = 720, fps = 30;
-  ViewOptions view;
+  render::ViewOptions view;
   double qp_rate = 400, mpc_rate = 15;
   double safety_margin = 0;  ///< m, loop::CorridorRunOptions::safety_margin
   /// Online re-planning when the COM leaves H_i (--replan; ReplanOptions::enabled), with Algorithm 1's options of

@@ -98,7 +98,7 @@ Eigen::Vector2d captureStep(const LipState& x, Foot placed, double th, double om
 /// One Digit run through a scene: what runCorridor's loop carries from one physics step to the next.
 class CorridorRun {
  public:
-  CorridorRun(const DigitModel& model, const Scene& scene, const Corridor& corridor, const CorridorRunOptions& options,
+  CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor, const CorridorRunOptions& options,
               const RunObserver& observer, const SceneEdits& edits);
   CorridorRunResult run();
 
@@ -135,7 +135,7 @@ SequentialMpcOptions CorridorRun::mpcOptions(const CorridorRunOptions& o) {
   return m;
 }
 
-CorridorRun::CorridorRun(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+CorridorRun::CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                          const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits)
     : options_(options),
       observer_(observer),
@@ -291,7 +291,7 @@ CorridorRunResult CorridorRun::run() {
 
 }  // namespace
 
-CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+CorridorRunResult runCorridor(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                               const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits) {
   CorridorRun run(model, scene, corridor, options, observer, edits);
   return run.run();

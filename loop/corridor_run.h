@@ -135,7 +135,7 @@ using SceneEdits = std::function<std::optional<Scene>()>;
 
 /// Runs Digit from the scene's start (heading toward w_1) until an outcome. `corridor` should be planned on
 /// planningScene(scene, options.safety_margin). Throws std::invalid_argument for an empty corridor.
-CorridorRunResult runCorridor(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+CorridorRunResult runCorridor(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                               const CorridorRunOptions& options, const RunObserver& observer = {},
                               const SceneEdits& edits = {});
 

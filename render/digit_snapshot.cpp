@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace stride {
+namespace stride::render {
 
 FrameSnapshot digitSnapshot(const control::DigitSimulation& sim, const std::string& title, double chart_window) {
   FrameSnapshot s;
@@ -41,4 +41,4 @@ FrameSnapshot digitSnapshot(const control::DigitSimulation& sim, const std::stri
   return s;
 }
 
-}  // namespace stride
+}  // namespace stride::render

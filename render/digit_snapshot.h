@@ -7,10 +7,10 @@
 #include "control/sim/digit_simulation.h"
 #include "render/snapshot.h"
 
-namespace stride {
+namespace stride::render {
 
 /// `title` heads the HUD (e.g. the command). The chart shows |COM - LIP reference| over the last `chart_window` s.
 FrameSnapshot digitSnapshot(const control::DigitSimulation& sim, const std::string& title,
                             double chart_window = 10.0);
 
-}  // namespace stride
+}  // namespace stride::render

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace stride {
+namespace stride::render {
 
 struct Image {
   int width = 0, height = 0;
@@ -18,4 +18,4 @@ void writePng(const Image& image, const std::string& path);
 /// Reads an 8-bit RGB or RGBA PNG (alpha dropped); throws std::runtime_error naming the path on failure.
 Image readPng(const std::string& path);
 
-}  // namespace stride
+}  // namespace stride::render

@@ -6,7 +6,7 @@
 
 #include "planner/lip/lip_model.h"
 
-namespace stride {
+namespace stride::render {
 
 double planDuration(const PlanResult& plan, const LipParams& lip) { return plan.steps.size() * lip.T; }
 
@@ -60,4 +60,4 @@ FrameSnapshot lipSnapshot(const Scene& scene, const Corridor& corridor, const Pl
   return snap;
 }
 
-}  // namespace stride
+}  // namespace stride::render

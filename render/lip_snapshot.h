@@ -5,7 +5,7 @@
 #include "planner/scene/scene.h"
 #include "render/snapshot.h"
 
-namespace stride {
+namespace stride::render {
 
 /// The frame at time t of `plan` (continuous-time LIP motion (1) within each step). `horizon` sets how many
 /// upcoming footsteps and moving-obstacle positions are drawn as the prediction.
@@ -15,4 +15,4 @@ FrameSnapshot lipSnapshot(const Scene& scene, const Corridor& corridor, const Pl
 /// Duration of the run: steps x T.
 double planDuration(const PlanResult& plan, const LipParams& lip);
 
-}  // namespace stride
+}  // namespace stride::render

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace stride {
+namespace stride::render {
 
 struct OffscreenContext::Impl {
   OSMesaContext ctx = nullptr;
@@ -28,4 +28,4 @@ OffscreenContext::~OffscreenContext() {
   if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
 }
 
-}  // namespace stride
+}  // namespace stride::render

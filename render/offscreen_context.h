@@ -3,7 +3,7 @@
 // framebuffer inside it; this context only has to be current.
 #include <memory>
 
-namespace stride {
+namespace stride::render {
 
 class OffscreenContext {
  public:
@@ -21,4 +21,4 @@ class OffscreenContext {
   int width_, height_;
 };
 
-}  // namespace stride
+}  // namespace stride::render

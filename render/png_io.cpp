@@ -6,7 +6,7 @@
 #include "planner/core/atomic_file.h"
 #include "render/image.h"
 
-namespace stride {
+namespace stride::render {
 
 void writePng(const Image& image, const std::string& path) {
   writeFileAtomicWith(path, [&](const std::string& tmp) {
@@ -46,4 +46,4 @@ Image readPng(const std::string& path) {
   return out;
 }
 
-}  // namespace stride
+}  // namespace stride::render

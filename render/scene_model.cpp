@@ -6,7 +6,7 @@
 
 #include "planner/geometry/hpolytope.h"
 
-namespace stride {
+namespace stride::render {
 namespace {
 
 std::string prismVertices(const std::vector<Vec2>& poly, double z0, double z1) {
@@ -167,4 +167,4 @@ void SceneModel::highlightPolytope(int index) {
     model_->geom_rgba[4 * polytope_geoms_[i] + 3] = static_cast<int>(i) == index ? 0.55f : 0.22f;
 }
 
-}  // namespace stride
+}  // namespace stride::render

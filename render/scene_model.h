@@ -11,7 +11,7 @@
 #include "planner/corridor/corridor.h"
 #include "planner/scene/scene.h"
 
-namespace stride {
+namespace stride::render {
 
 /// Geom group of the robot marker (the LIP's sphere and disc): hidden when a robot model is drawn instead.
 inline constexpr int kRobotMarkerGroup = 3;
@@ -59,4 +59,4 @@ class SceneModel {
   std::vector<int> polytope_geoms_;
 };
 
-}  // namespace stride
+}  // namespace stride::render

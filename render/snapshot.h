@@ -7,7 +7,7 @@
 
 #include "planner/geometry/vec2.h"
 
-namespace stride {
+namespace stride::render {
 
 struct Footprint {
   Vec2 position{0, 0};
@@ -57,4 +57,4 @@ struct FrameSnapshot {
   std::vector<OverlayDisc> discs;
 };
 
-}  // namespace stride
+}  // namespace stride::render

@@ -12,7 +12,7 @@
 #include "render/video_encoder.h"
 #include "render/view.h"
 
-namespace stride {
+namespace stride::render {
 
 using nlohmann::ordered_json;
 
@@ -359,4 +359,4 @@ int writeTraceVideo(const Scene& scene, const std::vector<ordered_json>& events,
   return n;
 }
 
-}  // namespace stride
+}  // namespace stride::render

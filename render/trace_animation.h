@@ -15,7 +15,7 @@
 #include "planner/scene/scene.h"
 #include "render/snapshot.h"
 
-namespace stride {
+namespace stride::render {
 
 struct TraceAnimationOptions {
   int fps = 30;
@@ -70,4 +70,4 @@ struct TraceVideoOptions {
 int writeTraceVideo(const Scene& scene, const std::vector<nlohmann::ordered_json>& events, const std::string& path,
                     const TraceVideoOptions& options, const std::function<void(int frame, int frames)>& on_frame = {});
 
-}  // namespace stride
+}  // namespace stride::render

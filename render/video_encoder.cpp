@@ -13,7 +13,7 @@ extern "C" {
 #include <cstdio>
 #include <stdexcept>
 
-namespace stride {
+namespace stride::render {
 namespace {
 
 std::string averr(int code) {
@@ -199,4 +199,4 @@ VideoInfo probeVideo(const std::string& path) {
   return info;
 }
 
-}  // namespace stride
+}  // namespace stride::render

@@ -7,7 +7,7 @@
 
 #include "render/image.h"
 
-namespace stride {
+namespace stride::render {
 
 struct VideoOptions {
   int fps = 30;
@@ -43,4 +43,4 @@ struct VideoInfo {
 /// Decodes the whole file with libavformat/libavcodec and counts frames; throws std::runtime_error on failure.
 VideoInfo probeVideo(const std::string& path);
 
-}  // namespace stride
+}  // namespace stride::render

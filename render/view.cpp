@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace stride {
+namespace stride::render {
 namespace {
 
 void addGeom(mjvScene& scn, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4]) {
@@ -204,4 +204,4 @@ void FrameRenderer::draw(const FrameSnapshot& snap, const ViewOptions& options, 
   }
 }
 
-}  // namespace stride
+}  // namespace stride::render

@@ -12,7 +12,7 @@
 #include "render/scene_model.h"
 #include "render/snapshot.h"
 
-namespace stride {
+namespace stride::render {
 
 enum class CameraPreset { Top, Follow };
 CameraPreset cameraFromString(const std::string& s);  ///< "top" | "follow"; throws std::invalid_argument
@@ -70,4 +70,4 @@ class FrameRenderer {
   mjData* robot_data_ = nullptr;  // the renderer's own copy, posed from the snapshot
 };
 
-}  // namespace stride
+}  // namespace stride::render

@@ -24,10 +24,10 @@ struct ImageDiff {
   bool same_size = false;
   double fraction = 1.0;  ///< of pixels beyond the tolerance
   int max_channel_diff = 255;
-  Image diff;             ///< differing pixels red on a dimmed copy of the golden
+  render::Image diff;             ///< differing pixels red on a dimmed copy of the golden
 };
 
-inline ImageDiff compareImages(const Image& got, const Image& golden, int channel_tolerance) {
+inline ImageDiff compareImages(const render::Image& got, const render::Image& golden, int channel_tolerance) {
   ImageDiff d;
   if (got.width != golden.width || got.height != golden.height) return d;
   d.same_size = true;
@@ -56,24 +56,24 @@ inline ImageDiff compareImages(const Image& got, const Image& golden, int channe
 /// Compares `img` with tests/golden/NAME.png (or rewrites the golden when STRIDE_UPDATE_GOLDENS is set) under
 /// kGoldenChannel / kGoldenFraction. On failure writes NAME.actual.png and NAME.diff.png into the working folder and
 /// reports the measured numbers. Returns the golden (empty when it was rewritten or is missing).
-inline Image expectMatchesGolden(const Image& img, const std::string& name) {
+inline render::Image expectMatchesGolden(const render::Image& img, const std::string& name) {
   const std::string golden = std::string(STRIDE_SOURCE_DIR) + "/tests/golden/" + name + ".png";
   if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
-    writePng(img, golden);
+    render::writePng(img, golden);
     std::printf("[ golden ] rewritten: %s\n", golden.c_str());
-    return Image{};
+    return render::Image{};
   }
   EXPECT_TRUE(std::filesystem::exists(golden)) << "missing golden " << golden;
-  if (!std::filesystem::exists(golden)) return Image{};
-  const Image ref = readPng(golden);
+  if (!std::filesystem::exists(golden)) return render::Image{};
+  const render::Image ref = render::readPng(golden);
   auto d = compareImages(img, ref, kGoldenChannel);
   std::printf("[ golden ] %s: %ld pixels differ by more than %d (limit %ld)\n", name.c_str(),
               std::lround(d.fraction * img.width * img.height), kGoldenChannel,
               std::lround(kGoldenFraction * img.width * img.height));
   if (!d.same_size || d.fraction > kGoldenFraction) {
     const std::string out = std::filesystem::current_path().string() + "/" + name;
-    writePng(img, out + ".actual.png");
-    if (d.same_size) writePng(d.diff, out + ".diff.png");
+    render::writePng(img, out + ".actual.png");
+    if (d.same_size) render::writePng(d.diff, out + ".diff.png");
     ADD_FAILURE() << name << ": " << (d.same_size ? "" : "size differs; ") << 100 * d.fraction
                   << " % of pixels differ by more than " << kGoldenChannel << " (limit " << 100 * kGoldenFraction
                   << " %), max channel difference " << d.max_channel_diff << "; wrote " << out

@@ -57,13 +57,13 @@ double orientationDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond
   return Eigen::AngleAxisd(a * b.inverse()).angle();
 }
 
-const DigitModel& digitModel() {
-  static const DigitModel* model = new DigitModel(loadDigitModel(defaultDigitModelPath()));
+const control::DigitModel& digitModel() {
+  static const control::DigitModel* model = new control::DigitModel(control::loadDigitModel(control::defaultDigitModelPath()));
   return *model;
 }
 
 // Same criterion as DigitSimulation: a robot geom other than a foot in a contact.
-bool nonFootContact(const DigitIndex& ix, const mjData& d) {
+bool nonFootContact(const control::DigitIndex& ix, const mjData& d) {
   for (int i = 0; i < d.ncon; ++i)
     for (int g : {d.contact[i].geom1, d.contact[i].geom2})
       if (g >= ix.robot_geom_begin && g < ix.robot_geom_end && g != ix.foot_geom[0] && g != ix.foot_geom[1])
@@ -71,7 +71,7 @@ bool nonFootContact(const DigitIndex& ix, const mjData& d) {
   return false;
 }
 
-std::array<bool, 2> footContacts(const DigitIndex& ix, const mjData& d) {
+std::array<bool, 2> footContacts(const control::DigitIndex& ix, const mjData& d) {
   std::array<bool, 2> c{false, false};
   for (int i = 0; i < d.ncon; ++i)
     for (int g : {d.contact[i].geom1, d.contact[i].geom2}) {
@@ -83,7 +83,7 @@ std::array<bool, 2> footContacts(const DigitIndex& ix, const mjData& d) {
 
 // Whole-robot COM (subtree of the torso) from a fresh mj_forward of (qpos, qvel).
 Eigen::Vector3d mjCom(const mjModel* m, int root, const double* qpos) {
-  MjDataPtr d(mj_makeData(m));
+  control::MjDataPtr d(mj_makeData(m));
   mju_copy(d->qpos, qpos, m->nq);
   mj_kinematics(m, d.get());
   mj_comPos(m, d.get());
@@ -232,10 +232,10 @@ TEST(ControlLipReference, QuinticComPathHitsBoundaryConditions) {
 class ControlWholeBody : public ::testing::Test {
  protected:
   void SetUp() override {
-    const DigitModel& dm = digitModel();
+    const control::DigitModel& dm = digitModel();
     m_ = dm.model();
     ix_ = &dm.index();
-    MjDataPtr d = dm.makeStandingData();
+    control::MjDataPtr d = dm.makeStandingData();
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> U(-1, 1);
     // A slightly perturbed pose: integrate the standing pose along a random direction (keeps quaternions unit).
@@ -257,7 +257,7 @@ class ControlWholeBody : public ::testing::Test {
   }
 
   const mjModel* m_ = nullptr;
-  const DigitIndex* ix_ = nullptr;
+  const control::DigitIndex* ix_ = nullptr;
   std::vector<double> qpos_, qvel_;
   std::unique_ptr<WholeBody> wb_;
 };
@@ -269,7 +269,7 @@ class ControlWholeBody : public ::testing::Test {
 TEST_F(ControlWholeBody, PointDriftEqualsSecondDerivativeAlongPath) {
   const Eigen::Vector3d local(0.03, -0.02, 0.05);
   auto positions = [&](double t) {
-    MjDataPtr d(mj_makeData(m_));
+    control::MjDataPtr d(mj_makeData(m_));
     const std::vector<double> q = along(t);
     mju_copy(d->qpos, q.data(), m_->nq);
     mj_kinematics(m_, d.get());
@@ -309,7 +309,7 @@ TEST_F(ControlWholeBody, PointDriftEqualsSecondDerivativeAlongPath) {
 
   // The angular drift: along the path the body's world angular velocity is J_r v, so Jdot_r v is its derivative.
   auto angular = [&](double t) {
-    MjDataPtr d(mj_makeData(m_));
+    control::MjDataPtr d(mj_makeData(m_));
     const std::vector<double> q = along(t);
     mju_copy(d->qpos, q.data(), m_->nq);
     mju_copy(d->qvel, qvel_.data(), m_->nv);
@@ -361,7 +361,7 @@ TEST_F(ControlWholeBody, ComMatchesMuJoCoAndFiniteDifferences) {
 
 TEST_F(ControlWholeBody, CentroidalAngularMomentumMatchesBodySum) {
   const int root = ix_->torso_body;
-  MjDataPtr d(mj_makeData(m_));
+  control::MjDataPtr d(mj_makeData(m_));
   mju_copy(d->qpos, qpos_.data(), m_->nq);
   mju_copy(d->qvel, qvel_.data(), m_->nv);
   mj_forward(m_, d.get());
@@ -397,7 +397,7 @@ TEST_F(ControlWholeBody, InertiaAndBiasMatchMjForward) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (D + D.transpose()));
   EXPECT_GT(eig.eigenvalues().minCoeff(), 0) << eig.eigenvalues().minCoeff();
 
-  MjDataPtr d(mj_makeData(m_));
+  control::MjDataPtr d(mj_makeData(m_));
   mju_copy(d->qpos, qpos_.data(), m_->nq);
   mju_copy(d->qvel, qvel_.data(), m_->nv);
   mj_forward(m_, d.get());
@@ -418,20 +418,20 @@ TEST_F(ControlWholeBody, InertiaAndBiasMatchMjForward) {
 // 4. One OSC-QP tick against MuJoCo
 
 TEST(ControlOscQp, StandingTickIsConsistentWithMuJoCo) {
-  const DigitModel& dm = digitModel();
+  const control::DigitModel& dm = digitModel();
   const mjModel* m = dm.model();
-  const DigitIndex& ix = dm.index();
-  MjDataPtr d = dm.makeStandingData();
+  const control::DigitIndex& ix = dm.index();
+  control::MjDataPtr d = dm.makeStandingData();
   WalkingController ctl(m, ix);
   const ControlTick tick = ctl.update(0, d->qpos, d->qvel, {true, true});
-  ASSERT_EQ(tick.status, qp::QpStatus::Optimal) << qp::toString(tick.status);
+  ASSERT_EQ(tick.status, control::qp::QpStatus::Optimal) << control::qp::toString(tick.status);
   const Eigen::VectorXd x = ctl.lastFullSolution();
   const int nv = m->nv, nu = m->nu;
   const int nf = 2 * 4 * 3;  // two feet, four sole corners each, 3-D forces
   ASSERT_GE(x.size(), nv + nu + nf);
   const Eigen::VectorXd tau = x.segment(nv, nu);
   for (int a = 0; a < nu; ++a) {
-    EXPECT_LE(std::abs(tau(a)), ix.torque_limit[a] * (1 + 1e-9)) << digit::motorName(a);
+    EXPECT_LE(std::abs(tau(a)), ix.torque_limit[a] * (1 + 1e-9)) << control::digit::motorName(a);
     EXPECT_NEAR(tick.ctrl(a) * ix.gear[a], tau(a), 1e-9);
     EXPECT_LE(std::abs(tick.ctrl(a)), ix.ctrl_limit[a] * (1 + 1e-9));
   }
@@ -454,7 +454,7 @@ TEST(ControlOscQp, StandingTickIsConsistentWithMuJoCo) {
     mj_step(m, d.get());
     if (i % 5 != 0) continue;
     const ControlTick k = ctl.update(d->time, d->qpos, d->qvel, footContacts(ix, *d));
-    ASSERT_EQ(k.status, qp::QpStatus::Optimal) << "t=" << d->time;
+    ASSERT_EQ(k.status, control::qp::QpStatus::Optimal) << "t=" << d->time;
     for (int a = 0; a < nu; ++a) d->ctrl[a] = k.ctrl(a);
     if (d->time < 0.5) continue;
     mj_forward(m, d.get());  // MuJoCo's forward dynamics at this state with the commanded ctrl
@@ -481,10 +481,10 @@ TEST(ControlOscQp, StandingTickIsConsistentWithMuJoCo) {
 // 5. Standing under the controller
 
 TEST(ControlStanding, StandsTwoSecondsWithoutDrift) {
-  const DigitModel& dm = digitModel();
+  const control::DigitModel& dm = digitModel();
   const mjModel* m = dm.model();
-  const DigitIndex& ix = dm.index();
-  MjDataPtr d = dm.makeStandingData();
+  const control::DigitIndex& ix = dm.index();
+  control::MjDataPtr d = dm.makeStandingData();
   WalkingController ctl(m, ix);
   const Eigen::Vector3d com0 = mjCom(m, ix.torso_body, d->qpos);
   // The controller's standing target: at its first update it settles the COM to the sole centres' midpoint over
@@ -503,7 +503,7 @@ TEST(ControlStanding, StandsTwoSecondsWithoutDrift) {
   for (int i = 0; i < steps; ++i) {
     if (i % 5 == 0) {
       const ControlTick tick = ctl.update(d->time, d->qpos, d->qvel, footContacts(ix, *d));
-      if (tick.status == qp::QpStatus::Optimal)
+      if (tick.status == control::qp::QpStatus::Optimal)
         for (int a = 0; a < m->nu; ++a) d->ctrl[a] = tick.ctrl(a);
       else
         ++failures;
@@ -518,7 +518,7 @@ TEST(ControlStanding, StandsTwoSecondsWithoutDrift) {
       max_target_err = std::max(max_target_err, (c - mid).norm());
       max_late_drift = std::max(max_late_drift, (c - com_at_settle).norm());
     }
-    max_loop = std::max(max_loop, loopResidual(*m, ix, *d));
+    max_loop = std::max(max_loop, control::loopResidual(*m, ix, *d));
   }
   EXPECT_EQ(ctl.phase(), GaitPhase::Stand);
   std::printf("[ stand ] min torso z %.4f m, max COM xy move from start %.4g m (start-to-target offset %.4g m), "
@@ -537,9 +537,9 @@ TEST(ControlStanding, StandsTwoSecondsWithoutDrift) {
 // 6. Walking smoke test and the negative control of the fall criterion
 
 TEST(ControlWalking, WalksForwardSixSeconds) {
-  const DigitModel& dm = digitModel();
+  const control::DigitModel& dm = digitModel();
   const VelocityCommand cmd = parseVelocityCommand("forward:0.2");
-  MjDataPtr d0 = dm.makeStandingData();
+  control::MjDataPtr d0 = dm.makeStandingData();
   const Eigen::Vector3d com0 = mjCom(dm.model(), dm.index().torso_body, d0->qpos);
   auto mpc = std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions(cmd));
   long mpc_calls = 0;
@@ -556,7 +556,7 @@ TEST(ControlWalking, WalksForwardSixSeconds) {
   std::vector<double> step_starts, durations;  // the single-support phases, start to touchdown
   while (sim.time() < 6.0 && !sim.fell()) {
     sim.step();
-    max_loop = std::max(max_loop, loopResidual(*dm.model(), dm.index(), *sim.data()));
+    max_loop = std::max(max_loop, control::loopResidual(*dm.model(), dm.index(), *sim.data()));
     const double start = sim.controller().stepStart();
     if (sim.controller().phase() == GaitPhase::Single && (step_starts.empty() || start != step_starts.back()))
       step_starts.push_back(start);
@@ -602,9 +602,9 @@ struct StopResult {
 };
 
 StopResult walkAndStop(bool at_capture_point) {
-  const DigitModel& dm = digitModel();
+  const control::DigitModel& dm = digitModel();
   const VelocityCommand cmd = parseVelocityCommand("forward:0.3");
-  MjDataPtr d0 = dm.makeStandingData();
+  control::MjDataPtr d0 = dm.makeStandingData();
   const Eigen::Vector3d com0 = mjCom(dm.model(), dm.index().torso_body, d0->qpos);
   auto mpc = std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions(cmd));
   FootstepSource source = [mpc](const LipState& x, Foot placed, int step, double t_init,
@@ -892,10 +892,10 @@ TEST(ControlWalking, RejectsInvalidTouchdownParameters) {
 }
 
 TEST(ControlWalking, ZeroTorqueFalls) {
-  const DigitModel& dm = digitModel();
+  const control::DigitModel& dm = digitModel();
   const mjModel* m = dm.model();
-  const DigitIndex& ix = dm.index();
-  MjDataPtr d = dm.makeStandingData();
+  const control::DigitIndex& ix = dm.index();
+  control::MjDataPtr d = dm.makeStandingData();
   const DigitSimOptions opt;
   bool fell = false;
   double fall_time = -1;

@@ -21,14 +21,14 @@ std::string modelPath() { return std::string(STRIDE_SOURCE_DIR) + "/assets/digit
 
 class DigitModelTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { digit_ = new DigitModel(loadDigitModel(modelPath())); }
+  static void SetUpTestSuite() { digit_ = new control::DigitModel(control::loadDigitModel(modelPath())); }
   static void TearDownTestSuite() {
     delete digit_;
     digit_ = nullptr;
   }
-  static DigitModel* digit_;
+  static control::DigitModel* digit_;
 };
-DigitModel* DigitModelTest::digit_ = nullptr;
+control::DigitModel* DigitModelTest::digit_ = nullptr;
 
 // Largest |efc_pos| over the equality rows of the last mj_forward/mj_step (MuJoCo's own loop violation).
 double equalityEfcResidual(const mjData& d) {
@@ -39,7 +39,7 @@ double equalityEfcResidual(const mjData& d) {
 }
 
 // Lowest point of the two foot boxes in world z.
-double lowestFootPoint(const mjModel& m, const DigitIndex& ix, const mjData& d) {
+double lowestFootPoint(const mjModel& m, const control::DigitIndex& ix, const mjData& d) {
   double lowest = 1e9;
   for (int g : ix.foot_geom) {
     const double* s = m.geom_size + 3 * g;
@@ -52,7 +52,7 @@ double lowestFootPoint(const mjModel& m, const DigitIndex& ix, const mjData& d) 
   return lowest;
 }
 
-bool hasNonFootContact(const DigitIndex& ix, const mjData& d) {
+bool hasNonFootContact(const control::DigitIndex& ix, const mjData& d) {
   for (int i = 0; i < d.ncon; ++i)
     for (int g : {d.contact[i].geom1, d.contact[i].geom2})
       if (g >= ix.robot_geom_begin && g < ix.robot_geom_end && g != ix.foot_geom[0] && g != ix.foot_geom[1])
@@ -73,16 +73,16 @@ struct StandResult {
 // tau = kp (q* - q) - kd qd, ctrl = tau / gear, clipped to ctrlrange (MuJoCo clips too). Gains: the "5x" row,
 // kp hip roll/yaw 400, hip pitch 550, knee 700, toe A/B 200, shoulder roll/pitch and elbow 400, shoulder yaw 250
 // Nm/rad; kd 17.9, 22.4, 26.8, 13.4, 20.1, 15.7 Nm s/rad. With `pd` false every ctrl stays 0.
-StandResult runStand(const DigitModel& digit, bool pd, double seconds) {
+StandResult runStand(const control::DigitModel& digit, bool pd, double seconds) {
   const mjModel* m = digit.model();
-  const DigitIndex& ix = digit.index();
-  MjDataPtr data = digit.makeStandingData();
+  const control::DigitIndex& ix = digit.index();
+  control::MjDataPtr data = digit.makeStandingData();
   mjData* d = data.get();
   // Per motor within a limb: leg hip roll, hip yaw, hip pitch, knee, toe A, toe B; arm roll, pitch, yaw, elbow.
   const double kp_leg[6] = {400, 400, 550, 700, 200, 200}, kd_leg[6] = {17.9, 17.9, 22.4, 26.8, 13.4, 13.4};
   const double kp_arm[4] = {400, 400, 250, 400}, kd_arm[4] = {20.1, 20.1, 15.7, 20.1};
-  double kp[digit::kNumMotors], kd[digit::kNumMotors], target[digit::kNumMotors];
-  for (int k = 0; k < digit::kNumMotors; ++k) {
+  double kp[control::digit::kNumMotors], kd[control::digit::kNumMotors], target[control::digit::kNumMotors];
+  for (int k = 0; k < control::digit::kNumMotors; ++k) {
     const int limb = k % 10;  // 0..5 leg, 6..9 arm (actuator order: leg, arm, leg, arm)
     kp[k] = limb < 6 ? kp_leg[limb] : kp_arm[limb - 6];
     kd[k] = limb < 6 ? kd_leg[limb] : kd_arm[limb - 6];
@@ -94,8 +94,8 @@ StandResult runStand(const DigitModel& digit, bool pd, double seconds) {
   const int steps = static_cast<int>(std::lround(seconds / m->opt.timestep));
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) {
-    for (int k = 0; k < digit::kNumMotors; ++k) {
-      const JointAddress& j = ix.motor_joint[k];
+    for (int k = 0; k < control::digit::kNumMotors; ++k) {
+      const control::JointAddress& j = ix.motor_joint[k];
       const double tau = pd ? kp[k] * (target[k] - d->qpos[j.qpos]) - kd[k] * d->qvel[j.dof] : 0.0;
       d->ctrl[ix.actuator[k]] = std::fmax(-ix.ctrl_limit[k], std::fmin(ix.ctrl_limit[k], tau / ix.gear[k]));
     }
@@ -103,7 +103,7 @@ StandResult runStand(const DigitModel& digit, bool pd, double seconds) {
     z_min = std::fmin(z_min, d->qpos[ix.base_qpos + 2]);
     const double cos_tilt = d->xmat[9 * ix.torso_body + 8];
     r.max_tilt_deg = std::fmax(r.max_tilt_deg, std::acos(std::fmin(1.0, cos_tilt)) * 180 / M_PI);
-    r.max_loop = std::fmax(r.max_loop, loopResidual(*m, ix, *d));
+    r.max_loop = std::fmax(r.max_loop, control::loopResidual(*m, ix, *d));
     r.max_efc = std::fmax(r.max_efc, equalityEfcResidual(*d));
     r.non_foot_contact = r.non_foot_contact || hasNonFootContact(ix, *d);
   }
@@ -136,23 +136,23 @@ TEST_F(DigitModelTest, TotalMassMatchesReference) {
 
 TEST_F(DigitModelTest, IndexResolvesMotorsSpringsAndLimits) {
   const mjModel* m = digit_->model();
-  const DigitIndex& ix = digit_->index();
+  const control::DigitIndex& ix = digit_->index();
   EXPECT_EQ(ix.base_qpos, 0);
   EXPECT_EQ(ix.base_dof, 0);
   // Joint-side torque limits gear * ctrlrange (reference README, actuator table).
   const double gear[10] = {80, 50, 16, 16, 50, 50, 80, 80, 50, 80};
   const double limit[10] = {113.0, 79.18, 216.93, 231.32, 41.98, 41.98, 113.0, 113.0, 79.18, 113.0};
-  for (int k = 0; k < digit::kNumMotors; ++k) {
-    SCOPED_TRACE(digit::motorName(k));
+  for (int k = 0; k < control::digit::kNumMotors; ++k) {
+    SCOPED_TRACE(control::digit::motorName(k));
     EXPECT_EQ(ix.actuator[k], k);
     EXPECT_DOUBLE_EQ(ix.gear[k], gear[k % 10]);
     EXPECT_NEAR(ix.torque_limit[k], limit[k % 10], 0.01);
     EXPECT_EQ(m->jnt_qposadr[ix.motor_joint[k].joint], ix.motor_joint[k].qpos);
   }
-  EXPECT_DOUBLE_EQ(ix.spring_stiffness[digit::kLeftShin], 6000);
-  EXPECT_DOUBLE_EQ(ix.spring_stiffness[digit::kRightShin], 6000);
-  EXPECT_DOUBLE_EQ(ix.spring_stiffness[digit::kLeftHeel], 4375);
-  EXPECT_DOUBLE_EQ(ix.spring_stiffness[digit::kRightHeel], 4375);
+  EXPECT_DOUBLE_EQ(ix.spring_stiffness[control::digit::kLeftShin], 6000);
+  EXPECT_DOUBLE_EQ(ix.spring_stiffness[control::digit::kRightShin], 6000);
+  EXPECT_DOUBLE_EQ(ix.spring_stiffness[control::digit::kLeftHeel], 4375);
+  EXPECT_DOUBLE_EQ(ix.spring_stiffness[control::digit::kRightHeel], 4375);
   // Every qpos entry is accounted for exactly once: 7 base + 20 motors + 4 springs + 6 passive + 6 * 4 rods.
   std::vector<int> owner(m->nq, 0);
   for (int i = 0; i < 7; ++i) ++owner[ix.base_qpos + i];
@@ -178,8 +178,8 @@ TEST_F(DigitModelTest, IndexResolvesMotorsSpringsAndLimits) {
 
 TEST_F(DigitModelTest, StandingPoseRestsOnTheFloorWithTheReferenceComHeight) {
   const mjModel* m = digit_->model();
-  const DigitIndex& ix = digit_->index();
-  MjDataPtr d = digit_->makeStandingData();
+  const control::DigitIndex& ix = digit_->index();
+  control::MjDataPtr d = digit_->makeStandingData();
   const double com_z = d->subtree_com[3 * ix.torso_body + 2];
   std::printf("[ digit    ] standing COM (%.4f, %.4f, %.4f) m, base z %.4f m\n", d->subtree_com[3 * ix.torso_body],
               d->subtree_com[3 * ix.torso_body + 1], com_z, d->qpos[2]);
@@ -188,7 +188,7 @@ TEST_F(DigitModelTest, StandingPoseRestsOnTheFloorWithTheReferenceComHeight) {
   for (int s = 0; s < 2; ++s) {
     const double* p = d->site_xpos + 3 * ix.foot_site[s];
     EXPECT_NEAR(p[2], 0.0, 0.005);                        // sole centre just above the floor
-    EXPECT_NEAR(p[1], s == digit::kLeft ? 0.131 : -0.131, 0.002);  // stance width 0.262 m
+    EXPECT_NEAR(p[1], s == control::digit::kLeft ? 0.131 : -0.131, 0.002);  // stance width 0.262 m
     const double* R = d->site_xmat + 9 * ix.foot_site[s];
     EXPECT_GT(R[0], 0.99);  // site x axis points forward (+x world)
     EXPECT_GT(R[8], 0.99);  // site z axis points up
@@ -197,25 +197,25 @@ TEST_F(DigitModelTest, StandingPoseRestsOnTheFloorWithTheReferenceComHeight) {
 }
 
 TEST_F(DigitModelTest, LoopsCloseAtTheStandingPose) {
-  MjDataPtr d = digit_->makeStandingData();
-  const double anchors = loopResidual(*digit_->model(), digit_->index(), *d);
+  control::MjDataPtr d = digit_->makeStandingData();
+  const double anchors = control::loopResidual(*digit_->model(), digit_->index(), *d);
   const double efc = equalityEfcResidual(*d);
   std::printf("[ digit    ] standing loop residual: anchors %.3g m, efc_pos %.3g m\n", anchors, efc);
   EXPECT_LT(anchors, 1e-4);
   EXPECT_LT(efc, 1e-4);
   // At qpos0 MuJoCo's connect anchors coincide by construction; the standing pose is what must close them.
-  MjDataPtr d0 = digit_->makeData();
-  EXPECT_LT(loopResidual(*digit_->model(), digit_->index(), *d0), 1e-9);
+  control::MjDataPtr d0 = digit_->makeData();
+  EXPECT_LT(control::loopResidual(*digit_->model(), digit_->index(), *d0), 1e-9);
 }
 
 TEST_F(DigitModelTest, StandingPoseHonoursPlacementAndHeading) {
-  const DigitIndex& ix = digit_->index();
-  MjDataPtr d = digit_->makeData();
-  setStandingPose(*digit_->model(), ix, d.get(), 1.5, -2.0, M_PI / 2);
-  EXPECT_LT(loopResidual(*digit_->model(), ix, *d), 1e-4);
+  const control::DigitIndex& ix = digit_->index();
+  control::MjDataPtr d = digit_->makeData();
+  control::setStandingPose(*digit_->model(), ix, d.get(), 1.5, -2.0, M_PI / 2);
+  EXPECT_LT(control::loopResidual(*digit_->model(), ix, *d), 1e-4);
   EXPECT_NEAR(lowestFootPoint(*digit_->model(), ix, *d), 0.0, 1e-4);
   // Heading +y: the left foot is now on the -x side of the base.
-  const double* left = d->site_xpos + 3 * ix.foot_site[digit::kLeft];
+  const double* left = d->site_xpos + 3 * ix.foot_site[control::digit::kLeft];
   EXPECT_NEAR(left[0], 1.5 - 0.131, 0.003);
   EXPECT_NEAR(left[1], -2.0, 0.01);
 }
@@ -244,7 +244,7 @@ TEST_F(DigitModelTest, ZeroTorqueFalls) {
 TEST(DigitModel, BadPathThrowsInputErrorNamingTheFile) {
   const std::string path = "/nonexistent/stride/digit.xml";
   try {
-    loadDigitModel(path);
+    control::loadDigitModel(path);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
@@ -263,9 +263,9 @@ TEST(DigitModel, MissingElementNamesTheElement) {
   ASSERT_NE(f, nullptr);
   std::fputs(xml, f);
   std::fclose(f);
-  ASSERT_NE(MjModelPtr(mj_loadXML(path.c_str(), nullptr, err, sizeof err)), nullptr) << err;  // loads in MuJoCo
+  ASSERT_NE(control::MjModelPtr(mj_loadXML(path.c_str(), nullptr, err, sizeof err)), nullptr) << err;  // loads in MuJoCo
   try {
-    loadDigitModel(path);
+    control::loadDigitModel(path);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
@@ -278,8 +278,8 @@ TEST(DigitModel, DefaultPathHonoursStrideAssets) {
   const char* old = std::getenv("STRIDE_ASSETS");
   const std::string saved = old ? old : "";
   ::setenv("STRIDE_ASSETS", "/some/assets", 1);
-  EXPECT_EQ(defaultDigitModelPath(), "/some/assets/digit/digit.xml");
+  EXPECT_EQ(control::defaultDigitModelPath(), "/some/assets/digit/digit.xml");
   ::unsetenv("STRIDE_ASSETS");
-  EXPECT_EQ(defaultDigitModelPath(), std::string(STRIDE_SOURCE_DIR) + "/assets/digit/digit.xml");
+  EXPECT_EQ(control::defaultDigitModelPath(), std::string(STRIDE_SOURCE_DIR) + "/assets/digit/digit.xml");
   if (old) ::setenv("STRIDE_ASSETS", saved.c_str(), 1);
 }

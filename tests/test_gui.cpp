@@ -39,11 +39,11 @@ class Gui : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   /// Runs `actions` from the source tree in a window of `size` (WxH) and returns its screenshot `name`.
-  Image shootWindow(const nlohmann::json& actions, const std::string& size, const std::string& name) {
+  render::Image shootWindow(const nlohmann::json& actions, const std::string& size, const std::string& name) {
     std::string log;
     EXPECT_EQ(runScript(actions, log, "--size " + size + " --screenshot " + path(name), "", STRIDE_SOURCE_DIR), 0)
         << log;
-    return readPng(path(name));
+    return render::readPng(path(name));
   }
 
   /// Runs `stride gui --script` (800 x 500) on `actions` under xvfb-run with a shell beside it that waits for the
@@ -76,20 +76,26 @@ class Gui : public ::testing::Test {
   /// is the working folder (default: the current one).
   int runScript(const nlohmann::json& actions, std::string& out, const std::string& extra = "",
                 const std::string& env = "", const std::string& cwd = "") {
-    const std::string script = path("actions.json"), log = path("log.txt");
+    const std::string script = path("actions.json"), log = path("log.txt"), code = path("exit_code.txt");
     std::ofstream(script) << actions.dump(1);
+    fs::remove(code);
     const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") +
                             (env.empty() ? "XDG_CONFIG_HOME='" + path("cfg") + "'" : env) +
                             // Sanitizer builds only: Mesa's GLX driver under Xvfb, loaded and unloaded by dlopen,
                             // leaves 2 allocations LeakSanitizer cannot attribute (docs/RELIABILITY.md); address
                             // and undefined-behaviour checks stay on.
                             " ASAN_OPTIONS=detect_leaks=0" +
-                            " xvfb-run -a -s '-screen 0 1600x1000x24' " + std::string(STRIDE_EXE) + " gui --script " +
-                            script + " --exit " + extra + " > " + log + " 2>&1";
+                            // The GUI's own exit code, written to a file: xvfb-run's may be its own (it exits 5
+                            // when it cannot clean up its temporary folder after the GUI has ended).
+                            " xvfb-run -a -s '-screen 0 1600x1000x24' sh -c '" + std::string(STRIDE_EXE) +
+                            " gui --script " + script + " --exit " + extra + "; echo $? > " + code + "' > " + log +
+                            " 2>&1";
     const int status = std::system(cmd.c_str());
     std::stringstream ss;
     ss << std::ifstream(log).rdbuf();
     out = ss.str();
+    int exit_code = -1;
+    if (std::ifstream(code) >> exit_code) return exit_code;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
@@ -498,7 +504,7 @@ TEST_F(Gui, ScreenshotHasTheWindowSizeAndShowsPanelAndView) {
   std::string log;
   ASSERT_EQ(runScript(actions, log, "--size 640x400 --screenshot " + shot), 0) << log;
   for (const std::string& file : {shot, mid}) {
-    const Image img = readPng(file);
+    const render::Image img = render::readPng(file);
     EXPECT_EQ(img.width, 640);
     EXPECT_EQ(img.height, 400);
     // The view (right of the 360-pixel panel column) is MuJoCo's: the ground is not the panel's background.
@@ -744,7 +750,7 @@ TEST_F(Gui, PolygonToolAddsTheClickedOutlinesAndUndoes) {
   EXPECT_TRUE(loadScene(redone) == loadScene(edited)) << readText(redone);
   // The draft (outline, vertex handles, the first vertex's close disc) is drawn in the view: around (7, 6.75) the
   // two frames differ; the panel differs too (vertex count).
-  const Image a = readPng(drafting), b = readPng(cancelled);
+  const render::Image a = render::readPng(drafting), b = render::readPng(cancelled);
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   long view_diff = 0;
@@ -916,7 +922,7 @@ TEST_F(Gui, RunPlotsWindowShowsTheTrackingErrorAndTheSolveTimes) {
             std::string::npos)
       << log;
   // The window (first placed at the bottom right of the view) covers part of the view.
-  const Image a = readPng(with), b = readPng(without);
+  const render::Image a = render::readPng(with), b = render::readPng(without);
   long diff = 0;
   for (int y = a.height / 2; y < a.height; ++y)
     for (int x = 360; x < a.width; ++x) {
@@ -1026,7 +1032,7 @@ TEST_F(Gui, RealClicksSetTheGoalAndTheMouseMovesTheCamera) {
   expected.goal = set.goal;
   EXPECT_TRUE(set == expected) << out;  // nothing else changed
   // fraction of the view's pixels that differ by more than 8 (the floor's checker tiles differ by about 20)
-  auto viewChanged = [](const Image& x, const Image& y) {
+  auto viewChanged = [](const render::Image& x, const render::Image& y) {
     long n = 0, all = 0;
     for (int r = 0; r < x.height; ++r)
       for (int c = 370; c < x.width; ++c, ++all) {
@@ -1036,7 +1042,7 @@ TEST_F(Gui, RealClicksSetTheGoalAndTheMouseMovesTheCamera) {
       }
     return static_cast<double>(n) / all;
   };
-  const Image i1 = readPng(s1), i2 = readPng(s2), i3 = readPng(s3);
+  const render::Image i1 = render::readPng(s1), i2 = render::readPng(s2), i3 = render::readPng(s3);
   const double zoomed = viewChanged(i1, i2), orbited = viewChanged(i2, i3);
   std::printf("view pixels changed: %.2f by the wheel, %.2f by the right drag\n", zoomed, orbited);
   EXPECT_GT(zoomed, 0.2);
@@ -1108,7 +1114,7 @@ TEST_F(Gui, FileDialogListsAFolderOpensAndSaves) {
   expected.static_obstacles.push_back(rect(1.5, 6.5, 2.5, 7.5));
   EXPECT_TRUE(loadScene((root / "A.json").string()) == expected);
   // the modal covers the middle of the window
-  const Image a = readPng(before), b = readPng(with);
+  const render::Image a = render::readPng(before), b = render::readPng(with);
   long diff = 0;
   for (int y = 100; y < 400; ++y)
     for (int x = 200; x < 600; ++x) {
@@ -1284,7 +1290,7 @@ using test::kGoldenChannel;
 using test::kGoldenFraction;
 
 /// Pixels of `frame` differing from `golden` by more than kGoldenChannel (printed with `what`).
-double pixelsBeyond(const Image& frame, const Image& golden, const std::string& what) {
+double pixelsBeyond(const render::Image& frame, const render::Image& golden, const std::string& what) {
   const auto d = test::compareImages(frame, golden, kGoldenChannel);
   const double pixels = d.same_size ? d.fraction * golden.width * golden.height : 1e300;
   std::printf("golden vs. %s: %.0f pixels differ by more than %d (limit %.0f), max channel difference %d\n",
@@ -1295,21 +1301,21 @@ double pixelsBeyond(const Image& frame, const Image& golden, const std::string& 
 /// Compares `frame` with tests/golden/NAME.png within the tolerance (on failure writes NAME.actual.png and
 /// NAME.diff.png into the working folder) and returns the golden; with STRIDE_UPDATE_GOLDENS set, rewrites the
 /// golden instead and returns nullopt (the caller skips).
-std::optional<Image> expectMatchesWindowGolden(const Image& frame, const std::string& name) {
+std::optional<render::Image> expectMatchesWindowGolden(const render::Image& frame, const std::string& name) {
   const std::string golden = sourcePath("tests/golden/" + name + ".png");
   if (std::getenv("STRIDE_UPDATE_GOLDENS")) {
-    writePng(frame, golden);
+    render::writePng(frame, golden);
     return std::nullopt;
   }
   EXPECT_TRUE(fs::exists(golden)) << "missing golden " << golden;
-  if (!fs::exists(golden)) return Image{};
-  const Image ref = readPng(golden);
+  if (!fs::exists(golden)) return render::Image{};
+  const render::Image ref = render::readPng(golden);
   const auto d = test::compareImages(frame, ref, kGoldenChannel);
   EXPECT_TRUE(d.same_size) << name << ": " << frame.width << " x " << frame.height << ", the golden " << ref.width
                            << " x " << ref.height;
   if (d.same_size && d.fraction > kGoldenFraction) {
-    writePng(frame, fs::current_path().string() + "/" + name + ".actual.png");
-    writePng(d.diff, fs::current_path().string() + "/" + name + ".diff.png");
+    render::writePng(frame, fs::current_path().string() + "/" + name + ".actual.png");
+    render::writePng(d.diff, fs::current_path().string() + "/" + name + ".diff.png");
   }
   EXPECT_LE(d.fraction, kGoldenFraction) << name << ": " << d.fraction * ref.width * ref.height
                                          << " pixels differ by more than " << kGoldenChannel
@@ -1341,7 +1347,7 @@ TEST_F(Gui, EditFrameMatchesGolden) {
   auto shoot = [&](double dx, double t, const std::string& name) {
     return shootWindow(script(dx, t), "800x500", name);
   };
-  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(0, 5, "frame.png"), "gui_edit_frame");
+  const std::optional<render::Image> ref = expectMatchesWindowGolden(shoot(0, 5, "frame.png"), "gui_edit_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_edit_frame";
   for (const auto& [dx, t] : {std::pair{0.1, 5.0}, std::pair{0.0, 5.1}}) {
     char what[64];
@@ -1361,7 +1367,7 @@ TEST_F(Gui, CorridorFrameMatchesGolden) {
     ])");
     return shootWindow(actions, "800x900", name);
   };
-  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_corridor_frame");
+  const std::optional<render::Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_corridor_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_corridor_frame";
   EXPECT_GT(pixelsBeyond(shoot(3.05, "next.png"), *ref, "the next event's frame"), kGoldenFraction * 800 * 900);
 }
@@ -1379,7 +1385,7 @@ TEST_F(Gui, RunFrameMatchesGolden) {
     ])");
     return shootWindow(actions, "800x500", name);
   };
-  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(20, "frame.png"), "gui_run_frame");
+  const std::optional<render::Image> ref = expectMatchesWindowGolden(shoot(20, "frame.png"), "gui_run_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_run_frame";
   EXPECT_GT(pixelsBeyond(shoot(20.35, "later.png"), *ref, "the frame a step later"), kGoldenFraction * 800 * 500);
 }
@@ -1398,7 +1404,7 @@ TEST_F(Gui, DigitRunReplanFrameMatchesGolden) {
     ])");
     return shootWindow(actions, "800x500", name);
   };
-  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(0, "frame.png"), "gui_digit_replan");
+  const std::optional<render::Image> ref = expectMatchesWindowGolden(shoot(0, "frame.png"), "gui_digit_replan");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_digit_replan";
   EXPECT_GT(pixelsBeyond(shoot(0.1, "moved.png"), *ref, "the obstacle 0.1 m to the right"),
             kGoldenFraction * 800 * 500);
@@ -1417,7 +1423,7 @@ TEST_F(Gui, DigitRunFrameMatchesGolden) {
     ])");
     return shootWindow(actions, "800x500", name);
   };
-  const std::optional<Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_digit_frame");
+  const std::optional<render::Image> ref = expectMatchesWindowGolden(shoot(3, "frame.png"), "gui_digit_frame");
   if (!ref) GTEST_SKIP() << "golden rewritten: gui_digit_frame";
   EXPECT_GT(pixelsBeyond(shoot(3.35, "later.png"), *ref, "the frame a step later"), kGoldenFraction * 800 * 500);
 }

@@ -12,7 +12,7 @@
 namespace stride::control {
 namespace {
 
-Eigen::MatrixXd randomMatrix(int r, int c, std::mt19937_64& rng) { return qp::gaussian(r, c, rng); }
+Eigen::MatrixXd randomMatrix(int r, int c, std::mt19937_64& rng) { return control::qp::gaussian(r, c, rng); }
 
 // A floating-base system: nv = 6 + joints, every joint actuated except `passive` of them, `feet` stance feet with
 // 4 contact points each, nh loop rows, 3 tasks. Gravity-like bias so that the contacts must carry load.
@@ -61,17 +61,17 @@ TEST(ControlOscQp, ReducedFormHasTheFullFormsOptimum) {
   for (int trial = 0; trial < 200; ++trial) {
     const int feet = 1 + trial % 2;
     const OscQpInput in = randomInput(rng, 14, 2, feet, trial % 3 == 0 ? 0 : 3);
-    qp::ActiveSetQpSolver solver;
-    const qp::QpSolution full = solver.solve(buildOscQp(in));
+    control::qp::ActiveSetQpSolver solver;
+    const control::qp::QpSolution full = solver.solve(buildOscQp(in));
     ReducedOscQp reduced;
     ASSERT_TRUE(buildReducedOscQp(in, reduced));
     EXPECT_EQ(reduced.qp.variables(), reduced.layout.size() - reduced.layout.nv);
     EXPECT_EQ(reduced.qp.equalities(), 6 * feet + reduced.layout.nh);
-    const qp::QpSolution red = solver.solve(reduced.qp);
+    const control::qp::QpSolution red = solver.solve(reduced.qp);
     // Both forms meet the same constraints, so they are feasible or not together.
-    ASSERT_EQ(full.status == qp::QpStatus::Optimal, red.status == qp::QpStatus::Optimal)
-        << "trial " << trial << ": " << qp::toString(full.status) << " vs " << qp::toString(red.status);
-    if (full.status != qp::QpStatus::Optimal) continue;
+    ASSERT_EQ(full.status == control::qp::QpStatus::Optimal, red.status == control::qp::QpStatus::Optimal)
+        << "trial " << trial << ": " << control::qp::toString(full.status) << " vs " << control::qp::toString(red.status);
+    if (full.status != control::qp::QpStatus::Optimal) continue;
     ++compared;
     if (!red.active_set.empty()) ++with_active;
     const Eigen::VectorXd x = reduced.full(red.x);

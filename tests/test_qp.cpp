@@ -13,7 +13,7 @@
 #include "control/qp/random_qp.h"
 #include "tests/reference/ipopt_qp.h"
 
-namespace stride::qp {
+namespace stride::control::qp {
 namespace {
 
 double relDiff(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -369,4 +369,4 @@ TEST(ActiveSetQp, SolverReusedAcrossSizes) {
 }
 
 }  // namespace
-}  // namespace stride::qp
+}  // namespace stride::control::qp

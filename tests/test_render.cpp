@@ -27,11 +27,11 @@ std::string sourcePath(const std::string& rel) { return std::string(STRIDE_SOURC
 using test::expectMatchesGolden;
 
 struct Gl {
-  OffscreenContext ctx{kW, kH};
+  render::OffscreenContext ctx{kW, kH};
 };
 
-SceneModelOptions small() {
-  SceneModelOptions o;
+render::SceneModelOptions small() {
+  render::SceneModelOptions o;
   o.offscreen_width = kW, o.offscreen_height = kH;
   return o;
 }
@@ -41,11 +41,11 @@ SceneModelOptions small() {
 TEST(RenderGolden, EmptyMap) {
   Gl gl;
   Scene s = loadScene(sourcePath("scenes/empty.json"));
-  SceneModel model(s, nullptr, small());
-  FrameRenderer r(model, kW, kH);
-  FrameSnapshot snap;
+  render::SceneModel model(s, nullptr, small());
+  render::FrameRenderer r(model, kW, kH);
+  render::FrameSnapshot snap;
   snap.com = s.start;
-  expectMatchesGolden(r.render(snap, ViewOptions{}), "empty_top");
+  expectMatchesGolden(r.render(snap, render::ViewOptions{}), "empty_top");
 }
 
 TEST(RenderGolden, Fig7WithCorridor) {
@@ -53,11 +53,11 @@ TEST(RenderGolden, Fig7WithCorridor) {
   Scene s = loadScene(sourcePath("scenes/fig7.json"));
   auto res = buildCorridorForScene(s, CorridorPipelineOptions{});
   ASSERT_TRUE(res.ok) << res.reason;
-  SceneModel model(s, &res.corridor.corridor, small());
-  FrameRenderer r(model, kW, kH);
-  FrameSnapshot snap;
+  render::SceneModel model(s, &res.corridor.corridor, small());
+  render::FrameRenderer r(model, kW, kH);
+  render::FrameSnapshot snap;
   snap.com = s.start;
-  expectMatchesGolden(r.render(snap, ViewOptions{}), "fig7_corridor_top");
+  expectMatchesGolden(r.render(snap, render::ViewOptions{}), "fig7_corridor_top");
 }
 
 TEST(RenderGolden, LipRunMidFrame) {
@@ -68,12 +68,12 @@ TEST(RenderGolden, LipRunMidFrame) {
   SequentialMpcOptions opt;
   PlanResult plan = runSequentialMpc(s, res.corridor.corridor, opt);
   ASSERT_GT(plan.steps.size(), 20u);
-  SceneModel model(s, &res.corridor.corridor, small());
-  FrameRenderer r(model, kW, kH);
-  const double t = 0.5 * planDuration(plan, opt.lip);
-  ViewOptions view;
-  view.camera = CameraPreset::Follow;
-  FrameSnapshot snap = lipSnapshot(s, res.corridor.corridor, plan, opt, t);
+  render::SceneModel model(s, &res.corridor.corridor, small());
+  render::FrameRenderer r(model, kW, kH);
+  const double t = 0.5 * render::planDuration(plan, opt.lip);
+  render::ViewOptions view;
+  view.camera = render::CameraPreset::Follow;
+  render::FrameSnapshot snap = render::lipSnapshot(s, res.corridor.corridor, plan, opt, t);
   for (size_t i = 0; i < snap.hud_left.size(); ++i)
     if (snap.hud_left[i] == "solve") snap.hud_right[i] = "-";  // wall-clock time: not reproducible
   expectMatchesGolden(r.render(snap, view), "fig7_lip_mid_follow");
@@ -88,12 +88,12 @@ TEST(RenderGolden, AnObstacleMovedByATenthOfAMetreOrAFaceByFiveCentimetresFails)
   ASSERT_TRUE(res.ok) << res.reason;
   const Corridor& corridor = res.corridor.corridor;
   auto render = [&](const Scene& scene, const Corridor& c) {
-    SceneModel model(scene, &c, small());
-    FrameSnapshot snap;
+    render::SceneModel model(scene, &c, small());
+    render::FrameSnapshot snap;
     snap.com = scene.start;
-    return FrameRenderer(model, kW, kH).render(snap, ViewOptions{});
+    return render::FrameRenderer(model, kW, kH).render(snap, render::ViewOptions{});
   };
-  const Image ref = expectMatchesGolden(render(s, corridor), "fig7_corridor_top");
+  const render::Image ref = expectMatchesGolden(render(s, corridor), "fig7_corridor_top");
   if (ref.width == 0) GTEST_SKIP() << "golden rewritten";
   const double limit = test::kGoldenFraction;
   for (size_t k = 0; k < s.static_obstacles.size(); k += 3) {
@@ -116,11 +116,11 @@ TEST(RenderGolden, DetectsAChange) {
   // The comparison itself must be able to fail: a frame with an extra obstacle differs from the empty map.
   Gl gl;
   Scene s = loadScene(sourcePath("scenes/empty.json"));
-  SceneModel empty(s, nullptr, small());
-  Image a = FrameRenderer(empty, kW, kH).render(FrameSnapshot{}, ViewOptions{});
+  render::SceneModel empty(s, nullptr, small());
+  render::Image a = render::FrameRenderer(empty, kW, kH).render(render::FrameSnapshot{}, render::ViewOptions{});
   s.static_obstacles.push_back(ConvexPolygon{{{4, 4}, {6, 4}, {6, 6}, {4, 6}}});
-  SceneModel one(s, nullptr, small());
-  Image b = FrameRenderer(one, kW, kH).render(FrameSnapshot{}, ViewOptions{});
+  render::SceneModel one(s, nullptr, small());
+  render::Image b = render::FrameRenderer(one, kW, kH).render(render::FrameSnapshot{}, render::ViewOptions{});
   auto d = test::compareImages(a, b, 24);
   EXPECT_GT(d.fraction, 0.01);
 }
@@ -128,24 +128,24 @@ TEST(RenderGolden, DetectsAChange) {
 TEST(Video, DecodesToTheRequestedFramesSizeAndDuration) {
   Gl gl;
   Scene s = loadScene(sourcePath("scenes/fig7.json"));
-  SceneModel model(s, nullptr, small());
-  FrameRenderer r(model, kW, kH);
+  render::SceneModel model(s, nullptr, small());
+  render::FrameRenderer r(model, kW, kH);
   const std::string path = std::filesystem::temp_directory_path().string() + "/stride_video_test_" +
                            std::to_string(::getpid()) + ".mp4";
-  VideoOptions vo;
+  render::VideoOptions vo;
   vo.fps = 15;
   {
-    VideoEncoder enc(path, kW, kH, vo);
+    render::VideoEncoder enc(path, kW, kH, vo);
     for (int f = 0; f < 45; ++f) {
-      FrameSnapshot snap;
+      render::FrameSnapshot snap;
       snap.t = f / 15.0;
       snap.com = s.start + Vec2(0.1 * f, 0.1 * f);
-      enc.addFrame(r.render(snap, ViewOptions{}));
+      enc.addFrame(r.render(snap, render::ViewOptions{}));
     }
     EXPECT_FALSE(std::filesystem::exists(path)) << "the target must not exist before finish()";
     enc.finish();
   }
-  VideoInfo info = probeVideo(path);
+  render::VideoInfo info = render::probeVideo(path);
   EXPECT_EQ(info.frames, 45);
   EXPECT_EQ(info.width, kW);
   EXPECT_EQ(info.height, kH);
@@ -159,13 +159,13 @@ TEST(Video, AnUnfinishedVideoLeavesNothingBehind) {
   const auto dir = std::filesystem::temp_directory_path() / ("stride_video_abort_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
-    VideoEncoder enc((dir / "out.mp4").string(), 64, 64);
-    Image img;
+    render::VideoEncoder enc((dir / "out.mp4").string(), 64, 64);
+    render::Image img;
     img.width = img.height = 64;
     img.rgb.assign(64 * 64 * 3, 128);
     enc.addFrame(img);
   }  // destroyed without finish(), as when rendering fails midway
   EXPECT_TRUE(std::filesystem::is_empty(dir));
-  EXPECT_THROW(VideoEncoder((dir / "no/such/folder/out.mp4").string(), 64, 64), std::runtime_error);
+  EXPECT_THROW(render::VideoEncoder((dir / "no/such/folder/out.mp4").string(), 64, 64), std::runtime_error);
   std::filesystem::remove_all(dir);
 }

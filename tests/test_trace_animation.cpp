@@ -56,8 +56,8 @@ TEST(TraceAnimation, ShowsEveryEventAndEndsWithTheWholeCorridor) {
   Fig7 f;
   ASSERT_TRUE(f.result.ok) << f.result.reason;
   const Corridor& c = f.result.corridor.corridor;
-  TraceAnimationOptions opt;
-  TraceAnimation anim(f.scene, f.trace.events(), opt);
+  render::TraceAnimationOptions opt;
+  render::TraceAnimation anim(f.scene, f.trace.events(), opt);
   ASSERT_EQ(anim.events(), static_cast<int>(f.trace.events().size()));
   // Every event gets its frames, in order; the holds add up.
   int expected = 0;
@@ -78,22 +78,22 @@ TEST(TraceAnimation, ShowsEveryEventAndEndsWithTheWholeCorridor) {
   EXPECT_GE(anim.frames() - anim.firstFrameOfEvent(anim.events() - 1), 2 * opt.fps);  // the final state for 2 s
 
   // The last frame: every polytope of the corridor as an accepted outline, every waypoint, nothing in progress.
-  FrameSnapshot last = anim.snapshotAtFrame(anim.frames() - 1);
+  render::FrameSnapshot last = anim.snapshotAtFrame(anim.frames() - 1);
   EXPECT_EQ(f.count("chain"), c.size());
   EXPECT_EQ(f.count("polytope"), f.result.corridor.iris_calls);
-  EXPECT_EQ(tagged(last.polylines, trace_tag::kChain), c.size());
-  EXPECT_EQ(tagged(last.discs, trace_tag::kWaypoint), static_cast<int>(c.waypoints.size()));
-  EXPECT_EQ(tagged(last.polylines, trace_tag::kIris), 0);
-  EXPECT_EQ(tagged(last.polylines, trace_tag::kSeedPath), 1);
+  EXPECT_EQ(tagged(last.polylines, render::trace_tag::kChain), c.size());
+  EXPECT_EQ(tagged(last.discs, render::trace_tag::kWaypoint), static_cast<int>(c.waypoints.size()));
+  EXPECT_EQ(tagged(last.polylines, render::trace_tag::kIris), 0);
+  EXPECT_EQ(tagged(last.polylines, render::trace_tag::kSeedPath), 1);
   std::vector<Vec2> shown;
   for (const auto& d : last.discs)
-    if (d.tag == trace_tag::kWaypoint) shown.push_back(d.center);
+    if (d.tag == render::trace_tag::kWaypoint) shown.push_back(d.center);
   ASSERT_EQ(shown.size(), c.waypoints.size());
   for (size_t i = 0; i < shown.size(); ++i) EXPECT_LT((shown[i] - c.waypoints[i]).norm(), 1e-9) << "waypoint " << i;
   // The accepted outlines are the corridor's polytopes, in corridor order.
   int k = 0;
   for (const auto& p : last.polylines)
-    if (p.tag == trace_tag::kChain) {
+    if (p.tag == render::trace_tag::kChain) {
       const auto v = vertices(c.polytopes[k].polytope);
       ASSERT_EQ(p.points.size(), v.size()) << "polytope " << k;
       for (size_t i = 0; i < v.size(); ++i) EXPECT_LT((p.points[i] - v[i]).norm(), 1e-6);
@@ -102,15 +102,15 @@ TEST(TraceAnimation, ShowsEveryEventAndEndsWithTheWholeCorridor) {
 
   // The chain grows one polytope per chain event; an IRIS iteration shows its polytope, faces and ellipse.
   for (int n = 0; n < c.size(); ++n) {
-    FrameSnapshot s = anim.snapshotAtEvent(f.find("chain", n));
-    EXPECT_EQ(tagged(s.polylines, trace_tag::kChain), n + 1);
+    render::FrameSnapshot s = anim.snapshotAtEvent(f.find("chain", n));
+    EXPECT_EQ(tagged(s.polylines, render::trace_tag::kChain), n + 1);
   }
   const int iris = f.find("iris_iteration", 1);
-  FrameSnapshot s = anim.snapshotAtEvent(iris);
-  EXPECT_EQ(tagged(s.polylines, trace_tag::kIris), 1);
-  EXPECT_EQ(tagged(s.polylines, trace_tag::kEllipse), 1);
-  EXPECT_EQ(tagged(s.discs, trace_tag::kSeed), 1);
-  EXPECT_GE(tagged(s.polylines, trace_tag::kHyperplane), 3);
+  render::FrameSnapshot s = anim.snapshotAtEvent(iris);
+  EXPECT_EQ(tagged(s.polylines, render::trace_tag::kIris), 1);
+  EXPECT_EQ(tagged(s.polylines, render::trace_tag::kEllipse), 1);
+  EXPECT_EQ(tagged(s.discs, render::trace_tag::kSeed), 1);
+  EXPECT_GE(tagged(s.polylines, render::trace_tag::kHyperplane), 3);
   ASSERT_EQ(s.hud_right.size(), 3u);
   EXPECT_EQ(s.hud_right[0], f.trace.events()[iris].at("step").get<std::string>());
 }
@@ -118,23 +118,23 @@ TEST(TraceAnimation, ShowsEveryEventAndEndsWithTheWholeCorridor) {
 TEST(TraceAnimation, RejectsAMalformedEvent) {
   Scene s = loadScene(sourcePath("scenes/fig7.json"));
   std::vector<nlohmann::ordered_json> ev = {{{"type", "seed"}, {"step", "x"}}};
-  EXPECT_THROW(TraceAnimation(s, ev), std::invalid_argument);
+  EXPECT_THROW(render::TraceAnimation(s, ev), std::invalid_argument);
 }
 
 TEST(TraceAnimation, VideoDecodesWithTheExpectedFrameCount) {
   Fig7 f;
   ASSERT_TRUE(f.result.ok);
-  OffscreenContext gl(kW, kH);
-  TraceVideoOptions vo;
+  render::OffscreenContext gl(kW, kH);
+  render::TraceVideoOptions vo;
   vo.width = kW, vo.height = kH;
   vo.animation.fps = 8;  // fewer frames: the test stays quick
   const std::string path = std::filesystem::temp_directory_path().string() + "/stride_trace_video_" +
                            std::to_string(::getpid()) + ".mp4";
   int calls = 0;
-  const int frames = writeTraceVideo(f.scene, f.trace.events(), path, vo, [&](int, int) { ++calls; });
-  EXPECT_EQ(frames, TraceAnimation(f.scene, f.trace.events(), vo.animation).frames());
+  const int frames = render::writeTraceVideo(f.scene, f.trace.events(), path, vo, [&](int, int) { ++calls; });
+  EXPECT_EQ(frames, render::TraceAnimation(f.scene, f.trace.events(), vo.animation).frames());
   EXPECT_EQ(calls, frames);
-  VideoInfo info = probeVideo(path);
+  render::VideoInfo info = render::probeVideo(path);
   EXPECT_EQ(info.frames, frames);
   EXPECT_EQ(info.width, kW);
   EXPECT_EQ(info.height, kH);
@@ -145,14 +145,14 @@ TEST(TraceAnimation, VideoDecodesWithTheExpectedFrameCount) {
 TEST(TraceAnimation, MidConstructionGolden) {
   Fig7 f;
   ASSERT_TRUE(f.result.ok);
-  OffscreenContext gl(kW, kH);
-  SceneModelOptions mo;
+  render::OffscreenContext gl(kW, kH);
+  render::SceneModelOptions mo;
   mo.offscreen_width = kW, mo.offscreen_height = kH;
-  SceneModel model(f.scene, nullptr, mo);
-  FrameRenderer r(model, kW, kH);
-  TraceAnimation anim(f.scene, f.trace.events());
+  render::SceneModel model(f.scene, nullptr, mo);
+  render::FrameRenderer r(model, kW, kH);
+  render::TraceAnimation anim(f.scene, f.trace.events());
   // An IRIS iteration after half of the corridor is in the chain.
   const int e = f.find("iris_iteration", f.count("iris_iteration") / 2 + 1);
   ASSERT_GE(e, 0);
-  expectMatchesGolden(r.render(anim.snapshotAtEvent(e), ViewOptions{}), "fig7_trace_mid_top");
+  expectMatchesGolden(r.render(anim.snapshotAtEvent(e), render::ViewOptions{}), "fig7_trace_mid_top");
 }

@@ -5,13 +5,13 @@
 
 #include "planner/corridor/trace.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 void CorridorStepper::build(const Scene& scene, const CorridorPipelineOptions& options) {
   TraceRecorder trace;
   result_ = buildCorridorForScene(scene, options, &trace);
   events_ = trace.events();
-  animation_ = std::make_unique<TraceAnimation>(scene, events_);
+  animation_ = std::make_unique<render::TraceAnimation>(scene, events_);
   show(0);
   playing_ = false;
 }
@@ -50,8 +50,8 @@ std::string CorridorStepper::eventStep() const {
   return events_.empty() ? std::string() : events_[current_].value("step", std::string());
 }
 
-FrameSnapshot CorridorStepper::snapshot() const {
-  return animation_ && !events_.empty() ? animation_->snapshotAtEvent(current_) : FrameSnapshot{};
+render::FrameSnapshot CorridorStepper::snapshot() const {
+  return animation_ && !events_.empty() ? animation_->snapshotAtEvent(current_) : render::FrameSnapshot{};
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

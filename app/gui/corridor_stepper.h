@@ -10,7 +10,7 @@
 #include "planner/corridor/pipeline.h"
 #include "render/trace_animation.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 class CorridorStepper {
  public:
@@ -35,7 +35,7 @@ class CorridorStepper {
   std::string eventType() const;
   std::string eventStep() const;
   /// The animation frame of the current event (the state after events 0..current()).
-  FrameSnapshot snapshot() const;
+  render::FrameSnapshot snapshot() const;
 
   /// Playback: from the current event (from the first one when at the last), `rate` events per second.
   void play();
@@ -48,10 +48,10 @@ class CorridorStepper {
  private:
   CorridorPipelineResult result_;
   std::vector<nlohmann::ordered_json> events_;
-  std::unique_ptr<TraceAnimation> animation_;
+  std::unique_ptr<render::TraceAnimation> animation_;
   int current_ = 0;
   double position_ = 0;  ///< events, current_ plus the fraction played towards the next one
   bool playing_ = false;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

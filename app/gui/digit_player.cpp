@@ -4,7 +4,7 @@
 
 #include "render/digit_snapshot.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -23,7 +23,7 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 DigitPlayer::~DigitPlayer() { stop(); }
 
-void DigitPlayer::start(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+void DigitPlayer::start(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                         const loop::CorridorRunOptions& options, bool paused) {
   stop();
   latest_ = {};
@@ -57,7 +57,7 @@ void DigitPlayer::stop() {
   outcome_.reset();
 }
 
-void DigitPlayer::work(const DigitModel& model, Scene scene, Corridor corridor, loop::CorridorRunOptions options) {
+void DigitPlayer::work(const control::DigitModel& model, Scene scene, Corridor corridor, loop::CorridorRunOptions options) {
   DigitOutcome o;
   try {
     const loop::CorridorRunResult r =
@@ -107,7 +107,7 @@ DigitFrame DigitPlayer::take(const control::DigitSimulation& sim, const Replanni
   DigitFrame f;
   f.corridor = corridor_;
   f.replans = mpc.events();
-  f.frame = digitSnapshot(sim, title_);
+  f.frame = render::digitSnapshot(sim, title_);
   f.frame.active_polytope = mpc.index();
   f.frame.predicted_path = mpc.prediction();
   f.t = sim.time();
@@ -231,4 +231,4 @@ bool DigitPlayer::maxSpeed() const {
   return max_;
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

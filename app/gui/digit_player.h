@@ -19,13 +19,13 @@
 #include "loop/corridor_run.h"
 #include "render/snapshot.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 /// One frame of a Digit run, copied from the simulation by the worker.
 struct DigitFrame {
   /// digitSnapshot (render/digit_snapshot.h): the robot's qpos, the COM path, the feet and the swing target, the
   /// chart's last 10 s, the HUD; active_polytope is i of the running MPC(i).
-  FrameSnapshot frame;
+  render::FrameSnapshot frame;
   double t = 0;               ///< s, simulated (the frame's time)
   int steps = 0;              ///< touchdowns so far
   int mpc_index = 0;          ///< i of MPC(i)
@@ -57,7 +57,7 @@ class DigitPlayer {
   /// Starts the run of `scene` through `corridor` (planned on loop::planningScene(scene,
   /// options.safety_margin); both copied) on a worker thread, playing, or paused after its first physics step.
   /// `model` must outlive the run. Stops any earlier run.
-  void start(const DigitModel& model, const Scene& scene, const Corridor& corridor,
+  void start(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
              const loop::CorridorRunOptions& options, bool paused);
   /// Aborts the worker (wakes it if paused), joins it and forgets the run.
   void stop();
@@ -89,7 +89,7 @@ class DigitPlayer {
 
  private:
   struct Aborted {};  ///< thrown by the observer on stop(), caught by the worker
-  void work(const DigitModel& model, Scene scene, Corridor corridor, loop::CorridorRunOptions options);
+  void work(const control::DigitModel& model, Scene scene, Corridor corridor, loop::CorridorRunOptions options);
   /// The run's observer: publishes frames, pauses, paces; throws Aborted on stop().
   void observe(const control::DigitSimulation& sim, const ReplanningMpc& mpc);
   /// runCorridor's SceneEdits: the pending edit, taken.
@@ -120,4 +120,4 @@ class DigitPlayer {
   std::string title_;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -4,7 +4,7 @@
 
 #include "planner/scene/scene_io.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 Document::Document() { scene_.name = "untitled"; }
 
@@ -51,4 +51,4 @@ void Document::redo() {
   changed();
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -6,7 +6,7 @@
 #include "app/gui/edit_history.h"
 #include "app/gui/scene_edits.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 class Document {
  public:
@@ -44,4 +44,4 @@ class Document {
   EditHistory history_;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

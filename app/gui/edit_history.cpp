@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 void EditHistory::push(const Scene& before) {
   undo_.push_back(before);
@@ -30,4 +30,4 @@ void EditHistory::clear() {
   redo_.clear();
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -5,7 +5,7 @@
 
 #include "planner/scene/scene.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 class EditHistory {
  public:
@@ -24,4 +24,4 @@ class EditHistory {
   std::vector<Scene> undo_, redo_;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 namespace fs = std::filesystem;
 
@@ -116,4 +116,4 @@ void FileDialog::draw() {
   ImGui::EndPopup();
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

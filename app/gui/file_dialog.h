@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 struct FolderEntry {
   std::string name;
@@ -58,4 +58,4 @@ class FileDialog {
   std::optional<std::string> chosen_;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -14,7 +14,7 @@
 #include "app/gui/view_camera.h"
 #include "render/image.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 /// Frames drawn before a screenshot may be taken (ImGui lays its windows out over the first frames).
@@ -31,8 +31,8 @@ const std::array<float, 4> kHandleRgba{1.0f, 0.55f, 0.1f, 1.0f};
 const std::array<float, 4> kCloseRgba{1.0f, 0.55f, 0.1f, 0.35f};  // the first vertex of a polygon being drawn
 const std::array<float, 4> kHullRgba{0.95f, 0.25f, 0.2f, 0.9f};   // the hull a non-convex polygon will become
 
-OverlayPolyline outline(const std::vector<Vec2>& pts, const std::array<float, 4>& rgba, const std::string& tag) {
-  OverlayPolyline pl;
+render::OverlayPolyline outline(const std::vector<Vec2>& pts, const std::array<float, 4>& rgba, const std::string& tag) {
+  render::OverlayPolyline pl;
   pl.points = pts;
   pl.closed = true;
   pl.rgba = rgba;
@@ -265,19 +265,19 @@ void GuiApp::ensureModel() {
 void GuiApp::rebuildModel(const Corridor* corridor, long run_revision) {
   renderer_.reset();
   model_.reset();
-  SceneModelOptions mopt;
+  render::SceneModelOptions mopt;
   mopt.offscreen_width = kOffscreenW, mopt.offscreen_height = kOffscreenH;
   mopt.com_height = mpc_options_.lip.H;
-  model_ = std::make_unique<SceneModel>(doc_.scene(), corridor, mopt);
-  renderer_ = std::make_unique<FrameRenderer>(*model_, kOffscreenW, kOffscreenH);
+  model_ = std::make_unique<render::SceneModel>(doc_.scene(), corridor, mopt);
+  renderer_ = std::make_unique<render::FrameRenderer>(*model_, kOffscreenW, kOffscreenH);
   renderer_robot_ = nullptr;
   model_revision_ = doc_.revision();
   model_corridor_ = corridor;
   model_run_revision_ = run_revision;
 }
 
-FrameSnapshot GuiApp::currentSnapshot() {
-  FrameSnapshot snap;
+render::FrameSnapshot GuiApp::currentSnapshot() {
+  render::FrameSnapshot snap;
   const Scene& s = doc_.scene();
   if (mode_ == ViewMode::Corridor && stepper_.built()) {
     snap = stepper_.snapshot();
@@ -319,7 +319,7 @@ FrameSnapshot GuiApp::currentSnapshot() {
     for (const PathPoint& pp : s.moving_obstacles[i].path) pts.push_back(pp.p);
     if (i == selected_moving_ && moved && drag_kind_ == DragKind::PathPoint) pts[drag_index_] = drag_to_;
     const bool sel = i == selected_moving_;
-    OverlayPolyline pl = outline(pts, sel ? kSelectedRgba : kPathRgba, "moving_path");
+    render::OverlayPolyline pl = outline(pts, sel ? kSelectedRgba : kPathRgba, "moving_path");
     pl.closed = false;
     pl.width = sel ? 0.025 : 0.015;
     pl.z = 0.02;
@@ -352,7 +352,7 @@ std::optional<Vec2> GuiApp::hoverGround() const {
   return mouseGround();
 }
 
-void GuiApp::draftOverlay(FrameSnapshot& snap) const {
+void GuiApp::draftOverlay(render::FrameSnapshot& snap) const {
   if (tool_ != Tool::DrawPolygon || draft_.empty()) return;
   const std::vector<Vec2>& v = draft_.vertices();
   const std::optional<Vec2> hover = hoverGround();
@@ -360,11 +360,11 @@ void GuiApp::draftOverlay(FrameSnapshot& snap) const {
   std::vector<Vec2> next = v;  // the outline with the hovered point as the next vertex (as clicked when it closes)
   if (hover && !closes) next.push_back(*hover);
   if (next.size() >= 2) snap.polylines.push_back(outline(next, kDragRgba, "draft_outline"));
-  OverlayPolyline clicked = outline(v, kSelectedRgba, "draft");
+  render::OverlayPolyline clicked = outline(v, kSelectedRgba, "draft");
   clicked.closed = false;
   if (v.size() >= 2) snap.polylines.push_back(std::move(clicked));
   if (v.size() >= 3 && !draft_.convex()) {
-    OverlayPolyline hull = outline(convexHull(v), kHullRgba, "draft_hull");
+    render::OverlayPolyline hull = outline(convexHull(v), kHullRgba, "draft_hull");
     hull.width = 0.02;
     snap.polylines.push_back(std::move(hull));
   }
@@ -491,7 +491,7 @@ void GuiApp::handleMouse() {
 void GuiApp::takeScreenshot(const std::string& path) {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
-  writePng(renderer_->readWindow(mjrRect{0, 0, w, h}), path);
+  render::writePng(renderer_->readWindow(mjrRect{0, 0, w, h}), path);
 }
 
 void GuiApp::frame() {
@@ -517,7 +517,7 @@ void GuiApp::frame() {
   }
   if (mode_ != ViewMode::Corridor) stepper_.pause();
   ensureModel();
-  view_.camera = follow_camera_ ? CameraPreset::Follow : CameraPreset::Top;
+  view_.camera = follow_camera_ ? render::CameraPreset::Follow : render::CameraPreset::Top;
   view_.hud = show_hud_;
   view_.chart = show_chart_ && mode_ == ViewMode::Run;
   renderer_->renderToWindow(currentSnapshot(), view_, viewport());
@@ -535,4 +535,4 @@ void GuiApp::frame() {
   glfwSwapBuffers(window_);
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -31,7 +31,7 @@
 
 struct GLFWwindow;
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 struct GuiOptions {
   std::string scene;        ///< opened at start (empty: a new scene)
@@ -73,14 +73,14 @@ class GuiApp {
   /// Digit's model in the Digit run.
   void ensureModel();
   void rebuildModel(const Corridor* corridor, long run_revision);
-  FrameSnapshot currentSnapshot();
+  render::FrameSnapshot currentSnapshot();
   mjrRect viewport() const;
   void handleMouse();
   std::optional<Vec2> mouseGround() const;
   /// mouseGround() while the mouse is over the view (not over a panel, nor outside the window).
   std::optional<Vec2> hoverGround() const;
   /// The polygon being drawn, its outline if the hovered point were the next vertex, its hull if not convex.
-  void draftOverlay(FrameSnapshot& snap) const;
+  void draftOverlay(render::FrameSnapshot& snap) const;
   void edit(const EditResult& result, const std::string& what);
   void tryEdit(const std::function<EditResult()>& make, const std::string& what);
   void undo();
@@ -116,7 +116,7 @@ class GuiApp {
   /// The Digit run's part of the run panel: Play / Pause, Step, Reset, speed, its outcome and numbers.
   void digitRunPanel();
   /// The view's frame of the Digit run: its latest frame with the robot's disc.
-  FrameSnapshot digitRunSnapshot() const;
+  render::FrameSnapshot digitRunSnapshot() const;
   /// The Digit run in one line: time, steps, MPC(i), tracking error, real-time factor, and how it ended.
   std::string digitLine() const;
   /// An edit during a Digit run (run_edit.h): obstacles and the goal re-plan the run from Digit's COM
@@ -208,7 +208,7 @@ class GuiApp {
   CorridorStepper stepper_;
   LipPlayer player_;
   Robot robot_ = Robot::Lip;
-  std::unique_ptr<DigitModel> digit_model_;  ///< loaded at the first Digit run (before digit_: it outlives the run)
+  std::unique_ptr<control::DigitModel> digit_model_;  ///< loaded at the first Digit run (before digit_: it outlives the run)
   DigitPlayer digit_;
   DigitFrame digit_frame_;                   ///< the worker's latest frame, copied once per frame (pollPlayer)
   bool digit_outcome_shown_ = false;         ///< the outcome went to the status line
@@ -218,13 +218,13 @@ class GuiApp {
   Tool tool_ = Tool::Select;
 
   // the view: rebuilt when the scene or what it includes changes
-  std::unique_ptr<SceneModel> model_;
-  std::unique_ptr<FrameRenderer> renderer_;
+  std::unique_ptr<render::SceneModel> model_;
+  std::unique_ptr<render::FrameRenderer> renderer_;
   long model_revision_ = -1;
   const Corridor* model_corridor_ = nullptr;
   long model_run_revision_ = -1;  ///< LipPlayer::revision() when the model holds the player's corridor
   const mjModel* renderer_robot_ = nullptr;  ///< the robot model the renderer draws (Digit's, in its run)
-  ViewOptions view_;
+  render::ViewOptions view_;
   bool follow_camera_ = false;
   bool show_polytopes_ = true, show_paths_ = true, show_footsteps_ = true, show_predictions_ = true, show_hud_ = true,
        show_chart_ = false, show_plots_ = false;
@@ -281,4 +281,4 @@ class GuiApp {
   std::chrono::steady_clock::time_point last_frame_;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

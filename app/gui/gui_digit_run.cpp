@@ -8,7 +8,7 @@
 #include "app/gui/gui_app.h"
 #include "app/gui/run_edit.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 const char* outcomeName(const DigitOutcome& o) { return o.failed ? "failed" : loop::toString(o.outcome); }
@@ -40,7 +40,7 @@ void GuiApp::startDigitRun(bool paused) {
   }
   if (!digit_model_) {
     try {
-      digit_model_ = std::make_unique<DigitModel>(loadDigitModel(defaultDigitModelPath()));
+      digit_model_ = std::make_unique<control::DigitModel>(control::loadDigitModel(control::defaultDigitModelPath()));
     } catch (const std::exception& e) {
       status_ = std::string("cannot run Digit: ") + e.what();
       return;
@@ -127,15 +127,15 @@ std::string GuiApp::digitLine() const {
   return line;
 }
 
-FrameSnapshot GuiApp::digitRunSnapshot() const {
-  FrameSnapshot snap = digit_frame_.frame;
+render::FrameSnapshot GuiApp::digitRunSnapshot() const {
+  render::FrameSnapshot snap = digit_frame_.frame;
   if (snap.robot_qpos.empty()) {  // before the worker's first frame
     snap.com = doc_.scene().start;
     snap.hud_left = {"Digit"};
     snap.hud_right = {"starting ..."};
     return snap;
   }
-  OverlayDisc disc;  // the robot's disc around the COM, as `stride run` draws it
+  render::OverlayDisc disc;  // the robot's disc around the COM, as `stride run` draws it
   disc.center = snap.com, disc.radius = doc_.scene().robot_radius, disc.flat = true, disc.z = 0.015;
   disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};
   disc.tag = "robot-disc";
@@ -174,4 +174,4 @@ void GuiApp::digitRunPanel() {
   if (!f.solve_ms.empty()) ImGui::Text("MPC solves: %zu, the last %.2f ms", f.solve_ms.size(), f.solve_ms.back());
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -5,7 +5,7 @@
 #include "app/gui/gui_app.h"
 #include "planner/core/input_error.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 namespace fs = std::filesystem;
 
@@ -197,4 +197,4 @@ void GuiApp::filePanel() {
   }
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -5,7 +5,7 @@
 
 #include "app/gui/gui_app.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 ImVec4 statusColor(PlanStatus s) {
@@ -272,4 +272,4 @@ void GuiApp::drawPanels() {
   plotWindow();
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -10,7 +10,7 @@
 
 #include "app/gui/gui_app.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 namespace {
 
@@ -98,4 +98,4 @@ void GuiApp::polygonPanel() {
   ImGui::EndDisabled();
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -15,7 +15,7 @@
 #include "planner/core/input_error.h"
 #include "planner/mpc/plan_io.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 /// Wall time (s) of one frame of a script's play or play_corridor: 30 frames per second.
@@ -461,4 +461,4 @@ bool GuiApp::runViewAction(const Action& a) {
   return true;
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -6,7 +6,7 @@
 
 #include "render/lip_snapshot.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 LipPlayer::~LipPlayer() {
   if (future_.valid()) future_.wait();
@@ -115,7 +115,7 @@ std::optional<ReplanEvent> LipPlayer::takeReplan() {
   return e;
 }
 
-double LipPlayer::duration() const { return plan_ ? planDuration(*plan_, options_.lip) : 0.0; }
+double LipPlayer::duration() const { return plan_ ? render::planDuration(*plan_, options_.lip) : 0.0; }
 
 void LipPlayer::advance(double dt) {
   if (replanning()) return;
@@ -130,6 +130,6 @@ void LipPlayer::tick(double dt) {
   if (t_ >= duration()) playing_ = false;
 }
 
-FrameSnapshot LipPlayer::snapshot() const { return lipSnapshot(scene_, corridor(), *plan_, options_, t_); }
+render::FrameSnapshot LipPlayer::snapshot() const { return render::lipSnapshot(scene_, corridor(), *plan_, options_, t_); }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

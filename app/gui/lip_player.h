@@ -14,7 +14,7 @@
 #include "planner/mpc/sequential_mpc.h"
 #include "render/snapshot.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 class LipPlayer {
  public:
@@ -66,7 +66,7 @@ class LipPlayer {
   double speed = 1.0;  ///< run seconds per wall second
 
   /// The frame at the clock's time (requires ready()).
-  FrameSnapshot snapshot() const;
+  render::FrameSnapshot snapshot() const;
   /// The corridor in force: the plan's final corridor once ready (a re-plan's), else the one given to start().
   const Corridor& corridor() const { return plan_ ? plan_->final_corridor : corridor_; }
   /// The corridor given to start() (the run's first one).
@@ -98,4 +98,4 @@ class LipPlayer {
   long revision_ = 0;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

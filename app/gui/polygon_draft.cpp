@@ -4,7 +4,7 @@
 
 #include "planner/geometry/polygon.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 PolygonDraft::Click PolygonDraft::click(const Vec2& p, double close_radius) {
   if (!vertices_.empty() && (vertices_.back() - p).norm() <= kSamePoint) return Click::Duplicate;  // a double click
@@ -36,4 +36,4 @@ EditResult PolygonDraft::finish(const Scene& s) const {
   return addPolygon(s, v);
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -7,7 +7,7 @@
 
 #include "app/gui/scene_edits.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 class PolygonDraft {
  public:
@@ -38,4 +38,4 @@ class PolygonDraft {
   std::vector<Vec2> vertices_;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -7,7 +7,7 @@
 
 #include "planner/core/atomic_file.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace fs = std::filesystem;
 
 namespace {
@@ -70,4 +70,4 @@ std::string RecentFiles::save() {
   return {};
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 class RecentFiles {
  public:
@@ -36,4 +36,4 @@ class RecentFiles {
   std::vector<std::string> files_;
 };
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

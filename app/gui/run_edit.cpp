@@ -4,7 +4,7 @@
 
 #include "planner/scene/scene_io.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 RunEdit runEditOf(const Scene& before, const Scene& after) {
   auto changed = [&](auto field) {  // after differs from before in this field
@@ -34,4 +34,4 @@ RunEdit runEditOf(const Scene& before, const Scene& after) {
   return {RunEditEffect::Replan, replans.empty() ? "nothing changed" : join(replans)};
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -8,7 +8,7 @@
 
 #include "planner/scene/scene.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 enum class RunEditEffect { Replan, Restart, Stop };
 
@@ -21,4 +21,4 @@ struct RunEdit {
 /// fields) take the strongest effect: Stop over Restart over Replan.
 RunEdit runEditOf(const Scene& before, const Scene& after);
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 int argMax(const std::vector<float>& v) {
@@ -26,7 +26,7 @@ void markIndex(int i, int n) {
 
 }  // namespace
 
-RunPlots runPlots(const PlanResult& plan, const FrameSnapshot& frame, int step) {
+RunPlots runPlots(const PlanResult& plan, const render::FrameSnapshot& frame, int step) {
   RunPlots p;
   p.tracking_error = frame.tracking_error;
   if (!frame.tracking_error_t.empty()) {
@@ -102,4 +102,4 @@ void drawRunPlots(const std::optional<RunPlots>& plots, bool* open, float view_x
   ImGui::End();
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -11,7 +11,7 @@
 #include "planner/mpc/sequential_mpc.h"
 #include "render/snapshot.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 struct RunPlots {
   std::vector<float> tracking_error;  ///< m, FrameSnapshot::tracking_error (samples up to the clock's time)
@@ -23,7 +23,7 @@ struct RunPlots {
 };
 
 /// The plots of `plan` at the frame `frame` of its step `step`.
-RunPlots runPlots(const PlanResult& plan, const FrameSnapshot& frame, int step);
+RunPlots runPlots(const PlanResult& plan, const render::FrameSnapshot& frame, int step);
 /// The plots of a Digit run at its latest frame (the last solve marked).
 RunPlots runPlots(const DigitFrame& frame);
 /// What the plots show, in one line (script output): sample counts, time range, maxima, the marked step.
@@ -34,4 +34,4 @@ std::string describe(const RunPlots& plots);
 void drawRunPlots(const std::optional<RunPlots>& plots, bool* open, float view_x, float view_y, float view_w,
                   float view_h);
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

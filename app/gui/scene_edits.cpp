@@ -6,7 +6,7 @@
 #include "planner/core/input_error.h"
 #include "planner/scene/scene_io.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 /// Validates the edited scene; the validation message (which names the field) becomes the refusal.
@@ -342,4 +342,4 @@ int obstacleAt(const Scene& s, const Vec2& p) {
   return -1;
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

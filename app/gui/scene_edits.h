@@ -8,7 +8,7 @@
 
 #include "planner/scene/scene.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 /// An edit that was not applied; what() says why, in words for the status line.
 class EditRefused : public std::runtime_error {
@@ -79,4 +79,4 @@ int obstacleAt(const Scene& s, const Vec2& p);
 /// Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points.
 std::vector<Vec2> convexHull(std::vector<Vec2> points);
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -10,7 +10,7 @@
 #include "planner/core/input_error.h"
 #include "planner/scene/json_reader.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 const std::map<std::string, Shown>& shownNames() {
@@ -328,4 +328,4 @@ std::vector<Action> loadScript(const std::string& path) {
   return parseScript(ss.str(), path);
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -8,7 +8,7 @@
 
 #include "planner/geometry/vec2.h"
 
-namespace stride::gui {
+namespace stride::app::gui {
 
 enum class ActionKind {
   Open, Save, SaveAs, AddObstacle, MoveObstacle, DeleteObstacle, DuplicateObstacle, SetStart, SetGoal,
@@ -50,4 +50,4 @@ std::vector<Action> loadScript(const std::string& path);
 /// The same from text (`file` names it in errors).
 std::vector<Action> parseScript(const std::string& text, const std::string& file);
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

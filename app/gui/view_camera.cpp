@@ -5,13 +5,13 @@
 
 #include <Eigen/Geometry>
 
-namespace stride::gui {
+namespace stride::app::gui {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
 /// MuJoCo's free camera frame: forward, up and right unit vectors.
-void cameraFrame(const OrbitCamera& c, Eigen::Vector3d& fwd, Eigen::Vector3d& up, Eigen::Vector3d& right) {
+void cameraFrame(const render::OrbitCamera& c, Eigen::Vector3d& fwd, Eigen::Vector3d& up, Eigen::Vector3d& right) {
   const double az = c.azimuth * kDeg, el = c.elevation * kDeg;
   fwd = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
   up = {-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el)};
@@ -20,12 +20,12 @@ void cameraFrame(const OrbitCamera& c, Eigen::Vector3d& fwd, Eigen::Vector3d& up
 
 }  // namespace
 
-void orbit(OrbitCamera& cam, double dx, double dy) {
+void orbit(render::OrbitCamera& cam, double dx, double dy) {
   cam.azimuth -= 0.3 * dx;
   cam.elevation = std::clamp(cam.elevation - 0.3 * dy, -90.0, -5.0);
 }
 
-void pan(OrbitCamera& cam, double dx, double dy, int height, double fovy) {
+void pan(render::OrbitCamera& cam, double dx, double dy, int height, double fovy) {
   // Metres per pixel at the look-at distance; the ground moves with the mouse.
   const double m = 2 * cam.distance * std::tan(0.5 * fovy * kDeg) / std::max(1, height);
   const double az = cam.azimuth * kDeg;
@@ -35,9 +35,9 @@ void pan(OrbitCamera& cam, double dx, double dy, int height, double fovy) {
   cam.lookat[1] += d.y();
 }
 
-void zoom(OrbitCamera& cam, double clicks) { cam.distance = std::clamp(cam.distance * std::pow(0.9, clicks), 0.5, 500.0); }
+void zoom(render::OrbitCamera& cam, double clicks) { cam.distance = std::clamp(cam.distance * std::pow(0.9, clicks), 0.5, 500.0); }
 
-std::optional<Vec2> groundPoint(const OrbitCamera& cam, double fovy, int width, int height, double px, double py) {
+std::optional<Vec2> groundPoint(const render::OrbitCamera& cam, double fovy, int width, int height, double px, double py) {
   Eigen::Vector3d fwd, up, right;
   cameraFrame(cam, fwd, up, right);
   const Eigen::Vector3d lookat(cam.lookat[0], cam.lookat[1], cam.lookat[2]);
@@ -51,4 +51,4 @@ std::optional<Vec2> groundPoint(const OrbitCamera& cam, double fovy, int width, 
   return Vec2(hit.x(), hit.y());
 }
 
-}  // namespace stride::gui
+}  // namespace stride::app::gui

@@ -5,7 +5,7 @@
 
 #include "planner/core/input_error.h"
 
-namespace stride {
+namespace stride::control {
 namespace digit {
 
 namespace {
@@ -182,4 +182,4 @@ double loopResidual(const mjModel& m, const DigitIndex& index, const mjData& d) 
   return worst;
 }
 
-}  // namespace stride
+}  // namespace stride::control

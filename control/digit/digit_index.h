@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace stride {
+namespace stride::control {
 namespace digit {
 
 /// Robot sides; arrays indexed by side hold the left entry first.
@@ -121,4 +121,4 @@ void setStandingPose(const mjModel& m, const DigitIndex& index, mjData* d, doubl
 /// in d (so mj_kinematics or mj_forward must have run). 0 when all loops are closed exactly.
 double loopResidual(const mjModel& m, const DigitIndex& index, const mjData& d);
 
-}  // namespace stride
+}  // namespace stride::control

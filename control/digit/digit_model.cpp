@@ -11,7 +11,7 @@
 #error "STRIDE_ASSETS_DIR must be defined (control/digit/CMakeLists.txt)"
 #endif
 
-namespace stride {
+namespace stride::control {
 
 DigitModel::DigitModel(MjModelPtr model, std::string source)
     : model_(std::move(model)), source_(std::move(source)) {
@@ -51,4 +51,4 @@ std::string defaultAssetsDir() {
 
 std::string defaultDigitModelPath() { return defaultAssetsDir() + "/digit/digit.xml"; }
 
-}  // namespace stride
+}  // namespace stride::control

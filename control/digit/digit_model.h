@@ -8,7 +8,7 @@
 
 #include "control/digit/digit_index.h"
 
-namespace stride {
+namespace stride::control {
 
 struct MjModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -54,4 +54,4 @@ std::string defaultAssetsDir();
 /// defaultAssetsDir() + "/digit/digit.xml".
 std::string defaultDigitModelPath();
 
-}  // namespace stride
+}  // namespace stride::control

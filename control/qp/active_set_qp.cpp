@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace stride::qp {
+namespace stride::control::qp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -402,4 +402,4 @@ void ActiveSetQpSolver::solve(const DenseQpProblem& p, QpSolution& out, const st
   }
 }
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

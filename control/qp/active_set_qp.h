@@ -27,7 +27,7 @@
 #include "control/qp/dense_qp_problem.h"
 #include "control/qp/qp_solution.h"
 
-namespace stride::qp {
+namespace stride::control::qp {
 
 struct ActiveSetQpOptions {
   /// Cap on active-set changes (adds + drops) of the dual method per solve; then status MaxIterations.
@@ -90,4 +90,4 @@ class ActiveSetQpSolver {
   int q_ = 0, nr_ = 0, rank_ = 0;
 };
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

@@ -10,7 +10,7 @@
 // definite on the null space of A_eq (the OSC adds a small Tikhonov term, so in practice H is positive definite). Any of me, mi may be 0 (empty matrices with n columns).
 #include <Eigen/Core>
 
-namespace stride::qp {
+namespace stride::control::qp {
 
 struct DenseQpProblem {
   Eigen::MatrixXd H;     ///< n x n Hessian, symmetric positive definite (on the equality null space)
@@ -35,4 +35,4 @@ struct DenseQpProblem {
   }
 };
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

@@ -1,6 +1,6 @@
 #include "control/qp/qp_kkt.h"
 
-namespace stride::qp {
+namespace stride::control::qp {
 
 KktResiduals kktResiduals(const DenseQpProblem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda_eq,
                           const Eigen::VectorXd& lambda_in) {
@@ -19,4 +19,4 @@ KktResiduals kktResiduals(const DenseQpProblem& p, const Eigen::VectorXd& x, con
   return r;
 }
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

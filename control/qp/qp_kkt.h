@@ -10,7 +10,7 @@
 #include "control/qp/dense_qp_problem.h"
 #include "control/qp/qp_solution.h"
 
-namespace stride::qp {
+namespace stride::control::qp {
 
 struct KktResiduals {
   double stationarity = 0, equality = 0, inequality = 0, dual = 0, complementarity = 0;
@@ -24,4 +24,4 @@ inline KktResiduals kktResiduals(const DenseQpProblem& p, const QpSolution& s) {
   return kktResiduals(p, s.x, s.lambda_eq, s.lambda_in);
 }
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

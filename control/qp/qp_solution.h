@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace stride::qp {
+namespace stride::control::qp {
 
 enum class QpStatus {
   Optimal,                 ///< x, the multipliers and the active set are the (KKT) solution
@@ -49,4 +49,4 @@ struct QpSolution {
   int inconsistent_equality = -1;  ///< InconsistentEqualities: the equality row with the largest residual
 };
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace stride::qp {
+namespace stride::control::qp {
 
 Eigen::MatrixXd gaussian(int rows, int cols, std::mt19937_64& rng) {
   std::normal_distribution<double> N(0, 1);
@@ -91,4 +91,4 @@ void drift(RandomQp& qp, double sigma, std::mt19937_64& rng) {
   p.b_in += sigma * gaussian(p.inequalities(), 1, rng);
 }
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

@@ -15,7 +15,7 @@
 
 #include "control/qp/dense_qp_problem.h"
 
-namespace stride::qp {
+namespace stride::control::qp {
 
 struct RandomQpSpec {
   int n = 110;          ///< variables
@@ -47,4 +47,4 @@ RandomQp randomQp(const RandomQpSpec& spec, std::mt19937_64& rng);
 /// Random-walks H, g, A_eq, b_eq, A_in, b_in by relative `sigma`, keeping redundant rows redundant and consistent.
 void drift(RandomQp& qp, double sigma, std::mt19937_64& rng);
 
-}  // namespace stride::qp
+}  // namespace stride::control::qp

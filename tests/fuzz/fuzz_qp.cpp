@@ -33,7 +33,7 @@ struct Bytes {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace stride::qp;
+  using namespace stride::control::qp;
   Bytes in{data, size};
   const bool feasible = (in.byte() & 1) == 0;
   const int n = 1 + in.byte() % 12, me = in.byte() % (n + 3), mi = in.byte() % 17;

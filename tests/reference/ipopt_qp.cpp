@@ -16,7 +16,7 @@ constexpr Number kInf = 1e20;  // beyond Ipopt's nlp_{lower,upper}_bound_inf (1e
 
 class QpNlp : public Ipopt::TNLP {
  public:
-  explicit QpNlp(const qp::DenseQpProblem& p) : p_(p) {}
+  explicit QpNlp(const control::qp::DenseQpProblem& p) : p_(p) {}
   Eigen::VectorXd x, lambda;
   bool finished = false;
 
@@ -87,7 +87,7 @@ class QpNlp : public Ipopt::TNLP {
   }
 
  private:
-  const qp::DenseQpProblem& p_;
+  const control::qp::DenseQpProblem& p_;
 };
 
 Ipopt::IpoptApplication& app(double tol) {
@@ -112,7 +112,7 @@ Ipopt::IpoptApplication& app(double tol) {
 
 }  // namespace
 
-std::optional<IpoptQp> ipoptQp(const qp::DenseQpProblem& p, double tol) {
+std::optional<IpoptQp> ipoptQp(const control::qp::DenseQpProblem& p, double tol) {
   if (!p.consistentSizes() || p.variables() == 0) return std::nullopt;
   Ipopt::IpoptApplication& solver = app(tol);
   Ipopt::SmartPtr<QpNlp> nlp = new QpNlp(p);

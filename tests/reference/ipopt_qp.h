@@ -15,7 +15,7 @@ namespace stride::reference {
 
 struct IpoptQp {
   Eigen::VectorXd x;
-  Eigen::VectorXd lambda_eq;  ///< H x + g + A_eq^T lambda_eq + A_in^T lambda_in = 0 (the stride::qp convention)
+  Eigen::VectorXd lambda_eq;  ///< H x + g + A_eq^T lambda_eq + A_in^T lambda_in = 0 (the stride::control::qp convention)
   Eigen::VectorXd lambda_in;  ///< >= 0
   double objective = 0;
   int status = 0;             ///< Ipopt's ApplicationReturnStatus (0 = Solve_Succeeded, 1 = acceptable level)
@@ -23,6 +23,6 @@ struct IpoptQp {
 };
 
 /// The QP by Ipopt; nullopt if Ipopt does not converge (status other than Solve_Succeeded / acceptable level).
-std::optional<IpoptQp> ipoptQp(const qp::DenseQpProblem& p, double tol = 1e-11);
+std::optional<IpoptQp> ipoptQp(const control::qp::DenseQpProblem& p, double tol = 1e-11);
 
 }  // namespace stride::reference
