@@ -50,7 +50,8 @@ class Gui : public ::testing::Test {
   /// window ($w) and defines `after N` (1.5 s after the GUI's log shows action N done), then runs `events`
   /// (xdotool commands); returns the exit code, the GUI's log in `out`.
   int runWithXEvents(const nlohmann::json& actions, const std::string& events, std::string& out) {
-    const std::string script = path("actions.json"), log = path("log.txt"), shell = path("events.sh");
+    const std::string script = path("actions.json"), log = path("log.txt"), shell = path("events.sh"),
+                      code = path("exit_code.txt");
     std::ofstream(script) << actions.dump(1);
     std::ofstream(shell) << "set -e\n"
                          << "XDG_CONFIG_HOME='" << path("cfg") << "' " << STRIDE_EXE << " gui --script " << script
@@ -61,13 +62,16 @@ class Gui : public ::testing::Test {
                             "2>/dev/null | head -1); done\n"
                          << "after() { until grep -q \"^\\[$1\\] \" " << log
                          << " || ! kill -0 $gui; do sleep 0.1; done; sleep 1.5; }\n"
-                         << events << "wait $gui\n";
+                         << events << "code=0; wait $gui || code=$?; echo $code > " << code << "\n";
+    fs::remove(code);
     const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1600x1000x24' sh " + shell;
     const int status = std::system(cmd.c_str());
     std::stringstream ss;
     ss << std::ifstream(log).rdbuf();
     out = ss.str();
-    return status;
+    int exit_code = -1;  // the GUI's own, as in runScript; else the shell's (a failed xdotool step)
+    if (std::ifstream(code) >> exit_code) return exit_code;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
   /// Writes the script, runs `stride gui --script ... --exit EXTRA` under xvfb-run; returns the exit code and
