@@ -22,16 +22,85 @@
 
 namespace stride::app {
 
+namespace {
+
+struct Args {
+  std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot;
+  std::string report, plots, model, corridor_method = "iris", plan;
+  int fps = 30;
+  double png_at = -1, safety_margin = loop::CorridorRunOptions{}.safety_margin;
+  unsigned seed = 1;
+  bool quiet = false, replan = false, fixed_step_timing = false;
+  SafetyArgs safety;
+};
+
+/// --robot: digit, or lip (the default with --plan); the option combinations each robot allows.
+bool digitRobot(const Args& a) {
+  const std::string robot = !a.robot.empty() ? a.robot : a.plan.empty() ? "digit" : "lip";
+  if (robot != "lip" && robot != "digit") throw InputError("", "--robot", "'" + a.robot + "': expected lip or digit");
+  if (a.corridor_method != "iris" && a.corridor_method != "liu")
+    throw InputError("", "--corridor-method", "'" + a.corridor_method + "': expected iris or liu");
+  const bool digit = robot == "digit";
+  if (digit && !a.png.empty())
+    throw InputError("", "--png", "Digit runs write --video, -o and --plots; --png is for --robot lip");
+  if (!digit && a.video.empty() && a.png.empty())
+    throw InputError("", "--video", "nothing to write: give --video and/or --png");
+  parseSafetyMarginOption(a.safety_margin);
+  if (!a.plan.empty() && digit) throw InputError("", "--plan", "replays LIP plans: leave out --robot digit");
+  if (a.replan && !digit) throw InputError("", "--replan", "re-plans Digit runs; LIP plans: stride plan --replan");
+  return digit;
+}
+
+/// The LIP run: plan (or the replayed plan), rendered to --png and --video; a summary line.
+int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt,
+           const std::optional<PlanFile>& replay, const render::ViewOptions& view, const Args& a) {
+  const auto [w, h] = parseSize(a.size);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const PlanResult plan = replay ? replay->plan : runSequentialMpc(scene, corridor, opt);
+
+  render::OffscreenContext gl(w, h);
+  render::SceneModelOptions mopt;
+  mopt.offscreen_width = w, mopt.offscreen_height = h;
+  mopt.com_height = opt.lip.H;
+  render::SceneModel model(scene, &corridor, mopt);
+  render::FrameRenderer renderer(model, w, h);
+  if (!a.png.empty()) {
+    const double t = a.png_at >= 0 ? a.png_at : render::planDuration(plan, opt.lip);
+    render::writePng(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, t), view), a.png);
+  }
+  double frame_ms_total = 0;
+  int frames = 0;
+  if (!a.video.empty()) {
+    render::VideoOptions vopt;
+    vopt.fps = a.fps;
+    render::VideoEncoder enc(a.video, w, h, vopt);
+    const double duration = render::planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
+    frames = static_cast<int>(std::ceil(duration * a.fps));
+    Progress progress("run: frames", frames, a.quiet);
+    for (int f = 0; f < frames; ++f) {
+      const auto t0 = std::chrono::steady_clock::now();
+      enc.addFrame(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, f / double(a.fps)), view));
+      frame_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      progress.advance();
+    }
+    enc.finish();
+    progress.finish();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::vector<double> ms;
+  for (const PlanStep& s : plan.steps) ms.push_back(s.solve_ms);
+  if (!a.quiet)
+    std::printf("%s: %s, %zu steps, %.2f m, solve p50 %.3f ms p99 %.3f ms; %d frames at %.1f ms/frame (render + "
+                "read-back + encode), wall %.1f s%s%s\n",
+                scene.name.c_str(), toString(plan.status), plan.steps.size(), plan.distance, quantile(ms, 0.5),
+                quantile(ms, 0.99), frames, frames ? frame_ms_total / frames : 0.0, wall,
+                plan.reason.empty() ? "" : "; ", plan.reason.c_str());
+  return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
+}
+
+}  // namespace
+
 Runner addRun(CLI::App& cmd) {
-  struct Args {
-    std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot;
-    std::string report, plots, model, corridor_method = "iris", plan;
-    int fps = 30;
-    double png_at = -1, safety_margin = loop::CorridorRunOptions{}.safety_margin;
-    unsigned seed = 1;
-    bool quiet = false, replan = false, fixed_step_timing = false;
-    SafetyArgs safety;
-  };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
   cmd.add_option("--video", args->video, "output MP4 (H.264, yuv420p)")->check(writableOutput());
@@ -64,20 +133,8 @@ Runner addRun(CLI::App& cmd) {
     view.chart = true;  // tracking-error strip chart
     SequentialMpcOptions opt;
     opt.solver = parseSolverOption(args->solver);
-    const std::string robot = !args->robot.empty() ? args->robot : args->plan.empty() ? "digit" : "lip";
-    if (robot != "lip" && robot != "digit")
-      throw InputError("", "--robot", "'" + args->robot + "': expected lip or digit");
-    if (args->corridor_method != "iris" && args->corridor_method != "liu")
-      throw InputError("", "--corridor-method", "'" + args->corridor_method + "': expected iris or liu");
-    const bool digit = robot == "digit";
-    if (digit && !args->png.empty())
-      throw InputError("", "--png", "Digit runs write --video, -o and --plots; --png is for --robot lip");
-    if (!digit && args->video.empty() && args->png.empty())
-      throw InputError("", "--video", "nothing to write: give --video and/or --png");
-    parseSafetyMarginOption(args->safety_margin);
-    if (!args->plan.empty() && digit) throw InputError("", "--plan", "replays LIP plans: leave out --robot digit");
+    const bool digit = digitRobot(*args);
     const CorridorMethod method = args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris;
-    if (args->replan && !digit) throw InputError("", "--replan", "re-plans Digit runs; LIP plans: stride plan --replan");
     std::optional<PlanFile> replay;
     std::optional<CorridorPipelineResult> cres;
     if (!args->plan.empty()) {
@@ -90,57 +147,15 @@ Runner addRun(CLI::App& cmd) {
       if (!cres) return static_cast<int>(kNoResult);
     }
     const Corridor& corridor = replay ? replay->corridor : cres->corridor.corridor;
-    if (digit) {
-      DigitRunArgs d;
-      d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
-      d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
-      d.safety_margin = args->safety_margin;
-      d.fixed_step_timing = args->fixed_step_timing;
-      d.safety = args->safety;
-      d.replan = args->replan, d.pipeline = corridorPipelineOptions(args->seed, method);
-      return runDigitScene(scene, corridor, d);
-    }
-    const auto wall0 = std::chrono::steady_clock::now();
-    const PlanResult plan = replay ? replay->plan : runSequentialMpc(scene, corridor, opt);
-
-    render::OffscreenContext gl(w, h);
-    render::SceneModelOptions mopt;
-    mopt.offscreen_width = w, mopt.offscreen_height = h;
-    mopt.com_height = opt.lip.H;
-    render::SceneModel model(scene, &corridor, mopt);
-    render::FrameRenderer renderer(model, w, h);
-    if (!args->png.empty()) {
-      const double t = args->png_at >= 0 ? args->png_at : render::planDuration(plan, opt.lip);
-      render::writePng(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, t), view), args->png);
-    }
-    double frame_ms_total = 0;
-    int frames = 0;
-    if (!args->video.empty()) {
-      render::VideoOptions vopt;
-      vopt.fps = args->fps;
-      render::VideoEncoder enc(args->video, w, h, vopt);
-      const double duration = render::planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
-      frames = static_cast<int>(std::ceil(duration * args->fps));
-      Progress progress("run: frames", frames, args->quiet);
-      for (int f = 0; f < frames; ++f) {
-        const auto t0 = std::chrono::steady_clock::now();
-        enc.addFrame(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, f / double(args->fps)), view));
-        frame_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        progress.advance();
-      }
-      enc.finish();
-      progress.finish();
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::vector<double> ms;
-    for (const PlanStep& s : plan.steps) ms.push_back(s.solve_ms);
-    if (!args->quiet)
-      std::printf("%s: %s, %zu steps, %.2f m, solve p50 %.3f ms p99 %.3f ms; %d frames at %.1f ms/frame (render + "
-                  "read-back + encode), wall %.1f s%s%s\n",
-                  scene.name.c_str(), toString(plan.status), plan.steps.size(), plan.distance, quantile(ms, 0.5),
-                  quantile(ms, 0.99), frames, frames ? frame_ms_total / frames : 0.0, wall,
-                  plan.reason.empty() ? "" : "; ", plan.reason.c_str());
-    return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
+    if (!digit) return runLip(scene, corridor, opt, replay, view, *args);
+    DigitRunArgs d;
+    d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
+    d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
+    d.safety_margin = args->safety_margin;
+    d.fixed_step_timing = args->fixed_step_timing;
+    d.safety = args->safety;
+    d.replan = args->replan, d.pipeline = corridorPipelineOptions(args->seed, method);
+    return runDigitScene(scene, corridor, d);
   };
 }
 
