@@ -20,8 +20,9 @@
 #include "render/video_encoder.h"
 
 namespace stride::app {
-int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunArgs& args) {
-  const control::DigitModel model = control::loadDigitModel(args.model.empty() ? control::defaultDigitModelPath() : args.model);
+namespace {
+
+loop::CorridorRunOptions runOptions(const DigitRunArgs& args) {
   loop::CorridorRunOptions opt;
   opt.mpc = loop::digitCorridorMpcOptions();
   opt.sim.qp_rate = args.qp_rate;
@@ -31,56 +32,75 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   opt.mpc.replan.pipeline = args.pipeline;
   opt.step_timing.enabled = !args.fixed_step_timing;
   applySafetyOptions(args.safety, opt.mpc);
+  return opt;
+}
 
-  std::unique_ptr<render::OffscreenContext> gl;
-  std::unique_ptr<render::SceneModel> scene_model;
-  std::unique_ptr<render::FrameRenderer> renderer;
-  std::unique_ptr<render::VideoEncoder> encoder;
-  // The scene model holds the corridor's polytopes: it is rebuilt when a re-plan replaces the corridor.
-  size_t shown_replans = 0;
-  auto showCorridor = [&](const Corridor& c) {
-    renderer.reset();
-    render::SceneModelOptions mopt;
-    mopt.offscreen_width = args.width, mopt.offscreen_height = args.height;
-    scene_model = std::make_unique<render::SceneModel>(scene, &c, mopt);
-    renderer = std::make_unique<render::FrameRenderer>(*scene_model, args.width, args.height);
-    renderer->setRobotModel(model.model());
-  };
-  if (!args.video.empty()) {
-    gl = std::make_unique<render::OffscreenContext>(args.width, args.height);
+/// --video: a frame every 1 / fps s of simulated time, with the corridor in force (the scene model holds the
+/// corridor's polytopes, so it is rebuilt when a re-plan replaces the corridor), the active polytope, the MPC's
+/// prediction and the robot's safety disc.
+class RunVideo {
+ public:
+  RunVideo(const Scene& scene, const Corridor& corridor, const control::DigitModel& model, const DigitRunArgs& args)
+      : scene_(scene), model_(model), args_(args) {
+    if (args.video.empty()) return;
+    gl_ = std::make_unique<render::OffscreenContext>(args.width, args.height);
     showCorridor(corridor);
     render::VideoOptions vopt;
     vopt.fps = args.fps;
-    encoder = std::make_unique<render::VideoEncoder>(args.video, args.width, args.height, vopt);
+    encoder_ = std::make_unique<render::VideoEncoder>(args.video, args.width, args.height, vopt);
   }
-  // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
-  const double limit = loop::runTimeLimit(corridor, opt);
-  Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
-  double next_frame = 0, next_tick = 1, render_s = 0;
-  const auto wall0 = std::chrono::steady_clock::now();
-  const loop::CorridorRunResult r =
-      loop::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
-        if (sim.time() >= next_tick) progress.advance(), next_tick += 1;
-        if (!encoder || sim.time() < next_frame) return;
-        const auto r0 = std::chrono::steady_clock::now();
-        if (mpc.events().size() != shown_replans) showCorridor(mpc.corridor()), shown_replans = mpc.events().size();
-        render::FrameSnapshot snap = render::digitSnapshot(sim, scene.name);
-        snap.active_polytope = mpc.index();
-        snap.predicted_path = mpc.prediction();
-        render::OverlayDisc disc;  // the robot's safety disc around the COM
-        disc.center = snap.com, disc.radius = scene.robot_radius, disc.flat = true, disc.z = 0.015;
-        disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};
-        disc.tag = "robot-disc";
-        snap.discs.push_back(disc);
-        encoder->addFrame(renderer->render(snap, args.view));
-        render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-        next_frame += 1.0 / args.fps;
-      });
-  progress.finish();
-  if (encoder) encoder->finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - render_s;
-  const control::DigitRunMetrics& m = r.metrics;
+  void add(const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
+    if (!encoder_ || sim.time() < next_frame_) return;
+    const auto r0 = std::chrono::steady_clock::now();
+    if (mpc.events().size() != shown_replans_) showCorridor(mpc.corridor()), shown_replans_ = mpc.events().size();
+    render::FrameSnapshot snap = render::digitSnapshot(sim, scene_.name);
+    snap.active_polytope = mpc.index();
+    snap.predicted_path = mpc.prediction();
+    render::OverlayDisc disc;  // the robot's safety disc around the COM
+    disc.center = snap.com, disc.radius = scene_.robot_radius, disc.flat = true, disc.z = 0.015;
+    disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};
+    disc.tag = "robot-disc";
+    snap.discs.push_back(disc);
+    encoder_->addFrame(renderer_->render(snap, args_.view));
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+    next_frame_ += 1.0 / args_.fps;
+  }
+  void finish() {
+    if (encoder_) encoder_->finish();
+  }
+  double seconds() const { return seconds_; }  ///< wall time spent on frames
 
+ private:
+  void showCorridor(const Corridor& c) {
+    renderer_.reset();
+    render::SceneModelOptions mopt;
+    mopt.offscreen_width = args_.width, mopt.offscreen_height = args_.height;
+    scene_model_ = std::make_unique<render::SceneModel>(scene_, &c, mopt);
+    renderer_ = std::make_unique<render::FrameRenderer>(*scene_model_, args_.width, args_.height);
+    renderer_->setRobotModel(model_.model());
+  }
+
+  const Scene& scene_;
+  const control::DigitModel& model_;
+  const DigitRunArgs& args_;
+  std::unique_ptr<render::OffscreenContext> gl_;
+  std::unique_ptr<render::SceneModel> scene_model_;
+  std::unique_ptr<render::FrameRenderer> renderer_;
+  std::unique_ptr<render::VideoEncoder> encoder_;
+  size_t shown_replans_ = 0;
+  double next_frame_ = 0, seconds_ = 0;
+};
+
+long failedSolves(const loop::CorridorRunResult& r) {
+  long failed = 0;
+  for (int v : r.recovery) failed += v == static_cast<int>(Recovery::Failed);
+  return failed;
+}
+
+/// The report (sc-run-report/1) without its plots.
+nlohmann::json runReport(const loop::CorridorRunResult& r, const loop::CorridorRunOptions& opt,
+                         const DigitRunArgs& args, double wall) {
+  const control::DigitRunMetrics& m = r.metrics;
   nlohmann::json rep;
   rep["format"] = "sc-run-report/1";
   rep["scene"] = args.scene_path;
@@ -94,9 +114,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   clearanceToJson(r.clearance, clearance);
   for (const auto& [key, value] : clearance.items()) rep[key] = value;
   rep["mpc_solves"] = r.recovery.size();
-  long failed = 0;
-  for (int v : r.recovery) failed += v == static_cast<int>(Recovery::Failed);
-  rep["mpc_failed_solves"] = failed;
+  rep["mpc_failed_solves"] = failedSolves(r);
   rep["safest_steps"] = r.safest_steps;
   rep["capture_steps"] = r.capture_steps;
   rep["step_timing"] = opt.step_timing.enabled;
@@ -107,43 +125,76 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   rep["stalls"] = r.stalls;
   rep["replans"] = nlohmann::json(replansToJson(r.replans));
   rep["real_time_factor"] = wall > 0 ? r.time / wall : 0;
-  if (!args.plots.empty()) {
-    ErrorSeries e;
-    std::ostringstream csv;
-    csv << "t,com_x,com_y,com_z,ref_x,ref_y,ref_z,phase\n";
-    std::vector<Vec2> com_path;
-    for (size_t i = 0; i < r.trace.t.size(); ++i) {
-      const Eigen::Vector3d c = r.trace.com[i], f = r.trace.com_reference[i], d = c - f;
-      csv << r.trace.t[i] << ',' << c.x() << ',' << c.y() << ',' << c.z() << ',' << f.x() << ',' << f.y() << ','
-          << f.z() << ',' << r.trace.phase[i] << '\n';
-      if (r.trace.phase[i] == 0) continue;  // standing before the walk: no LIP reference yet
-      e.t.push_back(r.trace.t[i]), e.ex.push_back(d.x()), e.ey.push_back(d.y()), e.ez.push_back(d.z());
-      com_path.push_back(Vec2(c.x(), c.y()));
-    }
-    e.mpc_times = m.mpc_times;
-    writeFileAtomic(args.plots + "_trace.csv", csv.str());
-    writeTrackingErrorPng(args.plots + "_tracking.png", e);
-    writeComPathsPng(args.plots + "_paths.png", scene, &corridor, {com_path});
-    rep["plots"] = {args.plots + "_tracking.png", args.plots + "_paths.png", args.plots + "_trace.csv"};
+  return rep;
+}
+
+/// --plots PREFIX: the trace CSV, the tracking-error chart and the COM path over the map.
+void writePlots(const Scene& scene, const Corridor& corridor, const loop::CorridorRunResult& r,
+                const DigitRunArgs& args, nlohmann::json& rep) {
+  ErrorSeries e;
+  std::ostringstream csv;
+  csv << "t,com_x,com_y,com_z,ref_x,ref_y,ref_z,phase\n";
+  std::vector<Vec2> com_path;
+  for (size_t i = 0; i < r.trace.t.size(); ++i) {
+    const Eigen::Vector3d c = r.trace.com[i], f = r.trace.com_reference[i], d = c - f;
+    csv << r.trace.t[i] << ',' << c.x() << ',' << c.y() << ',' << c.z() << ',' << f.x() << ',' << f.y() << ','
+        << f.z() << ',' << r.trace.phase[i] << '\n';
+    if (r.trace.phase[i] == 0) continue;  // standing before the walk: no LIP reference yet
+    e.t.push_back(r.trace.t[i]), e.ex.push_back(d.x()), e.ey.push_back(d.y()), e.ez.push_back(d.z());
+    com_path.push_back(Vec2(c.x(), c.y()));
   }
-  if (!args.report.empty()) writeFileAtomic(args.report, rep.dump(2) + "\n");
-  if (!args.quiet)
-    std::printf("%s (digit): %s after %.1f s, %d steps%s%s; tracking error after the first step max %.1f mm rms %.1f "
-                "mm (start-up %.1f mm); MPC p50 %.2f ms p99 %.2f ms (%ld failed: %d safest, %d capture steps); %d steps "
-                "shortened, %d stalls; QP p50 %.0f us p99 %.0f us; %.2fx real time\n  %s\n",
-                scene.name.c_str(), loop::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
-                r.reason.c_str(), 1000 * m.max_error_after_first_step, 1000 * m.rmsErrorAfterFirstStep(),
-                1000 * m.max_error_startup, quantile(m.mpc_ms, 0.5), quantile(m.mpc_ms, 0.99), failed,
-                r.safest_steps, r.capture_steps, r.shortened_steps, r.stalls,
-                quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
-                rep["real_time_factor"].get<double>(),
-                clearanceSummary(r.clearance, opt.mpc.mpc.moving_inclusion_distance).c_str());
-  if (!args.quiet && !r.replans.empty()) {
+  e.mpc_times = r.metrics.mpc_times;
+  writeFileAtomic(args.plots + "_trace.csv", csv.str());
+  writeTrackingErrorPng(args.plots + "_tracking.png", e);
+  writeComPathsPng(args.plots + "_paths.png", scene, &corridor, {com_path});
+  rep["plots"] = {args.plots + "_tracking.png", args.plots + "_paths.png", args.plots + "_trace.csv"};
+}
+
+void printSummary(const Scene& scene, const loop::CorridorRunResult& r, const loop::CorridorRunOptions& opt,
+                  double real_time) {
+  const control::DigitRunMetrics& m = r.metrics;
+  std::printf("%s (digit): %s after %.1f s, %d steps%s%s; tracking error after the first step max %.1f mm rms %.1f "
+              "mm (start-up %.1f mm); MPC p50 %.2f ms p99 %.2f ms (%ld failed: %d safest, %d capture steps); %d steps "
+              "shortened, %d stalls; QP p50 %.0f us p99 %.0f us; %.2fx real time\n  %s\n",
+              scene.name.c_str(), loop::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
+              r.reason.c_str(), 1000 * m.max_error_after_first_step, 1000 * m.rmsErrorAfterFirstStep(),
+              1000 * m.max_error_startup, quantile(m.mpc_ms, 0.5), quantile(m.mpc_ms, 0.99), failedSolves(r),
+              r.safest_steps, r.capture_steps, r.shortened_steps, r.stalls,
+              quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
+              real_time,
+              clearanceSummary(r.clearance, opt.mpc.mpc.moving_inclusion_distance).c_str());
+  if (!r.replans.empty()) {
     int failed_replans = 0;
     for (const ReplanEvent& e : r.replans) failed_replans += e.kind == ReplanKind::Failed;
     std::printf("%zu re-plans (%d failed); the last at t = %.1f s: %s, %s\n", r.replans.size(), failed_replans,
                 r.replans.back().t, r.replans.back().cause.c_str(), toString(r.replans.back().kind));
   }
+}
+
+}  // namespace
+
+int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunArgs& args) {
+  const control::DigitModel model =
+      control::loadDigitModel(args.model.empty() ? control::defaultDigitModelPath() : args.model);
+  const loop::CorridorRunOptions opt = runOptions(args);
+  RunVideo video(scene, corridor, model, args);
+  // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
+  const double limit = loop::runTimeLimit(corridor, opt);
+  Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
+  double next_tick = 1;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const loop::CorridorRunResult r =
+      loop::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
+        if (sim.time() >= next_tick) progress.advance(), next_tick += 1;
+        video.add(sim, mpc);
+      });
+  progress.finish();
+  video.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - video.seconds();
+  nlohmann::json rep = runReport(r, opt, args, wall);
+  if (!args.plots.empty()) writePlots(scene, corridor, r, args, rep);
+  if (!args.report.empty()) writeFileAtomic(args.report, rep.dump(2) + "\n");
+  if (!args.quiet) printSummary(scene, r, opt, rep["real_time_factor"].get<double>());
   return r.outcome == loop::RunOutcome::Reached ? 0 : 3;
 }
 
