@@ -27,16 +27,158 @@
 
 namespace stride::app {
 
+namespace {
+
+struct Args {
+  std::string maps, solver = "fast", failures;
+  std::vector<int> horizons{2, 3, 4};
+  int moving = 0, limit = 0;
+  unsigned seed = 1;
+  bool quiet = false, replan = false, baseline = false;
+  SafetyArgs safety;
+  double push = 0;
+};
+
+/// The runs of one table row: one barrier kind, horizon and obstacle count (or all).
+struct Cell {
+  std::vector<double> ms;
+  int runs = 0, reached = 0, collided = 0, stuck = 0, infeasible = 0, pushes = 0, rewired = 0, rebuilt = 0,
+      replan_failed = 0, entered = 0;
+  double deepest = 0;  // m, the most negative clearance of the runs with an entry
+};
+using CellKey = std::tuple<int, int, int>;  // (kind, N, obstacles); obstacles -1 = all
+
+/// --maps (sorted by name, the first --limit); --failures created and checked writable.
+std::vector<std::string> benchMaps(const Args& a) {
+  std::vector<std::string> files;
+  if (!std::filesystem::is_directory(a.maps)) throw InputError(a.maps, "", "not a folder");
+  for (const auto& e : std::filesystem::directory_iterator(a.maps))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (a.limit > 0 && static_cast<int>(files.size()) > a.limit) files.resize(a.limit);
+  if (files.empty()) throw InputError(a.maps, "", "no .json maps");
+  if (!a.failures.empty()) {
+    std::filesystem::create_directories(a.failures);
+    checkWritable(a.failures + "/probe.json");
+  }
+  return files;
+}
+
+/// --solver and --horizons checked together (the MPC's parameter check), the other option rules.
+SolverKind checkArgs(const Args& a) {
+  SolverKind solver;
+  try {
+    solver = solverKindFromString(a.solver);
+    for (int N : a.horizons) {
+      MpcParams p;
+      p.N = N;
+      validate(p);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", "--solver/--horizons", e.what());
+  }
+  if (a.baseline && a.safety.discrete_moving_barriers)
+    throw InputError("", "--with-discrete-baseline",
+                     "already runs the discrete barriers; leave out --discrete-moving-barriers");
+  if (a.moving < 0) throw InputError("", "--moving", "must be >= 0");
+  return solver;
+}
+
+void count(Cell& c, const std::optional<PlanResult>& plan, int pushes) {
+  ++c.runs;
+  if (!plan) return;
+  c.reached += plan->status == PlanStatus::Reached;
+  c.collided += plan->status == PlanStatus::Collided;
+  c.stuck += plan->status == PlanStatus::Stuck;
+  c.infeasible += plan->status == PlanStatus::Infeasible;
+  for (const PlanStep& s : plan->steps) c.ms.push_back(s.solve_ms);
+  const double depth = std::min(plan->clearance.statics.value, plan->clearance.moving.value);
+  if (depth < 0) ++c.entered, c.deepest = std::min(c.deepest, depth);
+  c.pushes += pushes;
+  for (const ReplanEvent& e : plan->replans) {
+    c.rewired += e.kind == ReplanKind::Rewired;
+    c.rebuilt += e.kind == ReplanKind::Rebuilt;
+    c.replan_failed += e.kind == ReplanKind::Failed;
+  }
+}
+
+/// One map: its corridor, the moving obstacles added, and the sequential MPC for every horizon and barrier kind.
+void runMap(const std::string& file, const Args& a, SolverKind solver, const std::vector<MovingBarriers>& kinds,
+            const std::optional<LipPushOptions>& push, std::map<CellKey, Cell>& cells, Progress& progress) {
+  Scene scene = loadScene(file);
+  CorridorPipelineOptions copt;
+  copt.seed_path.seed = a.seed;
+  auto cres = buildCorridorForScene(scene, copt);
+  const int obstacles = static_cast<int>(scene.static_obstacles.size());
+  std::mt19937 rng(a.seed);
+  if (cres.ok) addCrossingObstacles(scene, cres.corridor.corridor.seed_path, a.moving, rng);
+  for (int N : a.horizons)
+    for (MovingBarriers kind : kinds) {
+      SequentialMpcOptions opt;
+      opt.mpc.N = N;
+      opt.solver = solver;
+      applySafetyOptions(a.safety, opt);
+      opt.mpc.moving_barriers = kind;
+      opt.replan.enabled = a.replan;
+      opt.replan.pipeline = copt;
+      int pushes = 0;
+      if (push) {
+        LipPushOptions po = *push;
+        po.seed += static_cast<unsigned>(N);
+        opt.disturb = randomLipPushes(po, &pushes);
+      }
+      std::optional<PlanResult> plan;
+      if (cres.ok) plan = runSequentialMpc(scene, cres.corridor.corridor, opt);
+      if (plan && plan->status != PlanStatus::Reached && !a.failures.empty())
+        saveScene(scene, a.failures + "/" + scene.name + "-N" + std::to_string(N) + "-" + toString(kind) + ".json");
+      for (int key : {obstacles, -1}) count(cells[{static_cast<int>(kind), N, key}], plan, pushes);
+      progress.advance();
+    }
+}
+
+void printRow(MovingBarriers kind, const std::string& obst, int N, const Cell& c) {
+  char deepest[32] = "-";  // no entry: no depth
+  if (c.entered > 0) std::snprintf(deepest, sizeof deepest, "%.1f", -1000 * c.deepest);
+  std::printf("| %s | %d | %s | %d | %d | %.1f | %d | %d | %d | %d | %.1f | %s | %zu | %.3f | %.3f | %.3f | %d | "
+              "%d / %d / %d |\n",
+              toString(kind), N, obst.c_str(), c.runs, c.reached, 100.0 * c.reached / c.runs, c.collided, c.stuck,
+              c.infeasible, c.entered, 100.0 * c.entered / c.runs, deepest, c.ms.size(),
+              quantile(c.ms, 0.5), quantile(c.ms, 0.9), quantile(c.ms, 0.99), c.pushes, c.rewired, c.rebuilt,
+              c.replan_failed);
+}
+
+/// The options line, the table (per obstacle count, then all), and with --with-discrete-baseline the solve-time
+/// ratios measured in this run.
+void printTable(std::map<CellKey, Cell>& cells, const Args& a, SolverKind solver, size_t maps) {
+  SequentialMpcOptions shown_options;
+  applySafetyOptions(a.safety, shown_options);
+  const MpcParams& shown = shown_options.mpc;
+  std::printf("solver %s, %d moving obstacle(s) added, %zu maps, path rows %s, DCM rows %s, capture look-ahead %g s, "
+              "swept look-ahead %g s, pushes up to %.2f m/s, re-planning %s\n",
+              toString(solver), a.moving, maps, shown.path_safety ? "on" : "off", shown.dcm_safety ? "on" : "off",
+              shown.capture_lookahead, shown.swept_lookahead, a.push, a.replan ? "on" : "off");
+  std::printf("| moving barriers | N | obstacles | runs | reached | success %% | collided | stuck | infeasible | "
+              "runs entering an obstacle | %% | deepest entry mm | solves | solve ms median | p90 | p99 | pushes | "
+              "re-plans: rewired / rebuilt / failed |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  for (bool all : {false, true})
+    for (const auto& [key, c] : cells)
+      if ((std::get<2>(key) < 0) == all)
+        printRow(static_cast<MovingBarriers>(std::get<0>(key)), all ? "all" : std::to_string(std::get<2>(key)),
+                 std::get<1>(key), c);
+  if (!a.baseline) return;
+  for (int N : a.horizons) {
+    const Cell& sw = cells[{static_cast<int>(MovingBarriers::Swept), N, -1}];
+    const Cell& di = cells[{static_cast<int>(MovingBarriers::Discrete), N, -1}];
+    std::printf("N = %d: median solve swept / discrete = %.3f / %.3f ms = %.2fx; p90 %.2fx\n", N, quantile(sw.ms, 0.5),
+                quantile(di.ms, 0.5), quantile(sw.ms, 0.5) / quantile(di.ms, 0.5),
+                quantile(sw.ms, 0.9) / quantile(di.ms, 0.9));
+  }
+}
+
+}  // namespace
+
 Runner addBenchMpc(CLI::App& cmd) {
-  struct Args {
-    std::string maps, solver = "fast", failures;
-    std::vector<int> horizons{2, 3, 4};
-    int moving = 0, limit = 0;
-    unsigned seed = 1;
-    bool quiet = false, replan = false, baseline = false;
-    SafetyArgs safety;
-    double push = 0;
-  };
   auto args = std::make_shared<Args>();
   cmd.add_option("--maps", args->maps, "folder of sc-scene/1 maps")->required();
   cmd.add_option("--horizons", args->horizons, "comma-separated horizons N")->delimiter(',');
@@ -54,127 +196,17 @@ Runner addBenchMpc(CLI::App& cmd) {
                  "to replay it with stride plan");
   addQuietFlag(cmd, args->quiet, "no progress line");
   return [args]() {
-    SolverKind solver;
-    try {
-      solver = solverKindFromString(args->solver);
-      for (int N : args->horizons) {
-        MpcParams p;
-        p.N = N;
-        validate(p);
-      }
-    } catch (const std::invalid_argument& e) {
-      throw InputError("", "--solver/--horizons", e.what());
-    }
-    if (args->baseline && args->safety.discrete_moving_barriers)
-      throw InputError("", "--with-discrete-baseline", "already runs the discrete barriers; leave out --discrete-moving-barriers");
-    if (args->moving < 0) throw InputError("", "--moving", "must be >= 0");
+    const SolverKind solver = checkArgs(*args);
     const std::optional<LipPushOptions> push = parsePushOption(args->push, args->seed);
-    std::vector<std::string> files;
-    if (!std::filesystem::is_directory(args->maps)) throw InputError(args->maps, "", "not a folder");
-    for (const auto& e : std::filesystem::directory_iterator(args->maps))
-      if (e.path().extension() == ".json") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    if (args->limit > 0 && static_cast<int>(files.size()) > args->limit) files.resize(args->limit);
-    if (files.empty()) throw InputError(args->maps, "", "no .json maps");
-    if (!args->failures.empty()) {
-      std::filesystem::create_directories(args->failures);
-      checkWritable(args->failures + "/probe.json");
-    }
-    struct Cell {
-      std::vector<double> ms;
-      int runs = 0, reached = 0, collided = 0, stuck = 0, infeasible = 0, pushes = 0, rewired = 0, rebuilt = 0,
-          replan_failed = 0, entered = 0;
-      double deepest = 0;  // m, the most negative clearance of the runs with an entry
-    };
+    const std::vector<std::string> files = benchMaps(*args);
     std::vector<MovingBarriers> kinds{args->safety.discrete_moving_barriers ? MovingBarriers::Discrete
                                                                              : MovingBarriers::Swept};
     if (args->baseline) kinds.push_back(MovingBarriers::Discrete);
-    std::map<std::tuple<int, int, int>, Cell> cells;  // (kind, N, obstacles); obstacles -1 = all
+    std::map<CellKey, Cell> cells;
     Progress progress("bench mpc", files.size() * args->horizons.size() * kinds.size(), args->quiet);
-    for (const std::string& f : files) {
-      Scene scene = loadScene(f);
-      CorridorPipelineOptions copt;
-      copt.seed_path.seed = args->seed;
-      auto cres = buildCorridorForScene(scene, copt);
-      int obstacles = static_cast<int>(scene.static_obstacles.size());
-      std::mt19937 rng(args->seed);
-      if (cres.ok) addCrossingObstacles(scene, cres.corridor.corridor.seed_path, args->moving, rng);
-      for (int N : args->horizons)
-        for (MovingBarriers kind : kinds) {
-          SequentialMpcOptions opt;
-          opt.mpc.N = N;
-          opt.solver = solver;
-          applySafetyOptions(args->safety, opt);
-          opt.mpc.moving_barriers = kind;
-          opt.replan.enabled = args->replan;
-          opt.replan.pipeline = copt;
-          int pushes = 0;
-          if (push) {
-            LipPushOptions po = *push;
-            po.seed += static_cast<unsigned>(N);
-            opt.disturb = randomLipPushes(po, &pushes);
-          }
-          std::optional<PlanResult> plan;
-          if (cres.ok) plan = runSequentialMpc(scene, cres.corridor.corridor, opt);
-          if (plan && plan->status != PlanStatus::Reached && !args->failures.empty())
-            saveScene(scene, args->failures + "/" + scene.name + "-N" + std::to_string(N) + "-" + toString(kind) + ".json");
-          for (int key : {obstacles, -1}) {
-            Cell& c = cells[{static_cast<int>(kind), N, key}];
-            ++c.runs;
-            if (!plan) continue;
-            c.reached += plan->status == PlanStatus::Reached;
-            c.collided += plan->status == PlanStatus::Collided;
-            c.stuck += plan->status == PlanStatus::Stuck;
-            c.infeasible += plan->status == PlanStatus::Infeasible;
-            for (const PlanStep& s : plan->steps) c.ms.push_back(s.solve_ms);
-            const double depth = std::min(plan->clearance.statics.value, plan->clearance.moving.value);
-            if (depth < 0) ++c.entered, c.deepest = std::min(c.deepest, depth);
-            c.pushes += pushes;
-            for (const ReplanEvent& e : plan->replans) {
-              c.rewired += e.kind == ReplanKind::Rewired;
-              c.rebuilt += e.kind == ReplanKind::Rebuilt;
-              c.replan_failed += e.kind == ReplanKind::Failed;
-            }
-          }
-          progress.advance();
-        }
-    }
+    for (const std::string& f : files) runMap(f, *args, solver, kinds, push, cells, progress);
     progress.finish();
-    SequentialMpcOptions shown_options;
-    applySafetyOptions(args->safety, shown_options);
-    const MpcParams& shown = shown_options.mpc;
-    std::printf("solver %s, %d moving obstacle(s) added, %zu maps, path rows %s, DCM rows %s, capture look-ahead %g s, "
-                "swept look-ahead %g s, pushes up to %.2f m/s, re-planning %s\n",
-                toString(solver), args->moving, files.size(), shown.path_safety ? "on" : "off",
-                shown.dcm_safety ? "on" : "off", shown.capture_lookahead, shown.swept_lookahead, args->push,
-                args->replan ? "on" : "off");
-    std::printf("| moving barriers | N | obstacles | runs | reached | success %% | collided | stuck | infeasible | "
-                "runs entering an obstacle | %% | deepest entry mm | solves | solve ms median | p90 | p99 | pushes | "
-                "re-plans: rewired / rebuilt / failed |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
-    auto row = [](MovingBarriers kind, const std::string& obst, int N, const Cell& c) {
-      char deepest[32] = "-";  // no entry: no depth
-      if (c.entered > 0) std::snprintf(deepest, sizeof deepest, "%.1f", -1000 * c.deepest);
-      std::printf("| %s | %d | %s | %d | %d | %.1f | %d | %d | %d | %d | %.1f | %s | %zu | %.3f | %.3f | %.3f | %d | "
-                  "%d / %d / %d |\n",
-                  toString(kind), N, obst.c_str(), c.runs, c.reached, 100.0 * c.reached / c.runs, c.collided, c.stuck,
-                  c.infeasible, c.entered, 100.0 * c.entered / c.runs, deepest, c.ms.size(),
-                  quantile(c.ms, 0.5), quantile(c.ms, 0.9), quantile(c.ms, 0.99), c.pushes, c.rewired, c.rebuilt,
-                  c.replan_failed);
-    };
-    for (bool all : {false, true})
-      for (const auto& [key, c] : cells)
-        if ((std::get<2>(key) < 0) == all)
-          row(static_cast<MovingBarriers>(std::get<0>(key)), all ? "all" : std::to_string(std::get<2>(key)),
-              std::get<1>(key), c);
-    if (args->baseline)
-      for (int N : args->horizons) {
-        const Cell& sw = cells[{static_cast<int>(MovingBarriers::Swept), N, -1}];
-        const Cell& di = cells[{static_cast<int>(MovingBarriers::Discrete), N, -1}];
-        std::printf("N = %d: median solve swept / discrete = %.3f / %.3f ms = %.2fx; p90 %.2fx\n", N,
-                    quantile(sw.ms, 0.5), quantile(di.ms, 0.5), quantile(sw.ms, 0.5) / quantile(di.ms, 0.5),
-                    quantile(sw.ms, 0.9) / quantile(di.ms, 0.9));
-      }
+    printTable(cells, *args, solver, files.size());
     return static_cast<int>(kOk);
   };
 }
