@@ -1,0 +1,152 @@
+// The view's mouse (GuiApp): the ground point under the cursor; the tools' clicks (select, add a rectangle or a
+// polygon, draw a polygon, set the start or the goal, add a moving obstacle and its path points); dragging an
+// obstacle, a vertex or a path point; the camera's orbit, pan and zoom.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "app/gui/gui_app.h"
+#include "app/gui/run_edit.h"
+#include "app/gui/view_camera.h"
+
+namespace stride::app::gui {
+
+std::optional<Vec2> GuiApp::mouseGround() const {
+  if (!renderer_) return std::nullopt;
+  int ww = 1, wh = 1, fw = 1, fh = 1;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  double mx = 0, my = 0;
+  glfwGetCursorPos(window_, &mx, &my);
+  const double sx = static_cast<double>(fw) / std::max(1, ww), sy = static_cast<double>(fh) / std::max(1, wh);
+  const mjrRect vp = viewport();
+  return groundPoint(renderer_->lastCamera(), model_->model()->vis.global.fovy, vp.width, vp.height,
+                     mx * sx - vp.left, my * sy - (fh - vp.bottom - vp.height));
+}
+
+std::optional<Vec2> GuiApp::hoverGround() const {
+  if (ImGui::GetIO().WantCaptureMouse || !glfwGetWindowAttrib(window_, GLFW_HOVERED)) return std::nullopt;
+  double mx = 0, my = 0;
+  glfwGetCursorPos(window_, &mx, &my);
+  int ww = 1, wh = 1;
+  glfwGetWindowSize(window_, &ww, &wh);
+  if (mx < kPanelWidth || mx >= ww || my < 0 || my >= wh) return std::nullopt;
+  return mouseGround();
+}
+
+void GuiApp::handleMouse() {
+  ImGuiIO& io = ImGui::GetIO();
+  double mx = 0, my = 0;
+  glfwGetCursorPos(window_, &mx, &my);
+  const double dx = mx - last_mouse_x_, dy = my - last_mouse_y_;
+  last_mouse_x_ = mx, last_mouse_y_ = my;
+  if (dragging_) {
+    if (auto p = mouseGround()) drag_to_ = *p;
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      dragging_ = false;
+      const Vec2 delta = drag_to_ - drag_from_, to = drag_to_;
+      if (delta.norm() > 1e-6) {
+        const int i = drag_kind_ == DragKind::PathPoint ? selected_moving_ : selected_, k = drag_index_;
+        const std::string n = std::to_string(i);
+        if (drag_kind_ == DragKind::Obstacle)
+          tryEdit([&] { return moveObstacle(doc_.scene(), i, delta); }, "move obstacle " + n);
+        else if (drag_kind_ == DragKind::Vertex)
+          tryEdit([&] { return dragVertex(doc_.scene(), i, k, to); }, "drag vertex " + std::to_string(k) + " of obstacle " + n);
+        else if (drag_kind_ == DragKind::PathPoint)
+          tryEdit([&] { return moveMovingPoint(doc_.scene(), i, k, to); },
+                  "move path point " + std::to_string(k) + " of moving obstacle " + n);
+      }
+      drag_kind_ = DragKind::None;
+    }
+    return;
+  }
+  if (io.WantCaptureMouse || !renderer_) return;
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    const auto p = mouseGround();
+    if (!p) return;
+    const Scene& s = doc_.scene();
+    auto startDrag = [&](DragKind kind, int index) {
+      dragging_ = true, drag_kind_ = kind, drag_index_ = index, drag_from_ = drag_to_ = *p;
+    };
+    auto nearest = [&](const std::vector<Vec2>& pts) {
+      int best = -1;
+      double bd = kHandleRadius;
+      for (int k = 0; k < static_cast<int>(pts.size()); ++k)
+        if ((pts[k] - *p).norm() <= bd) bd = (pts[k] - *p).norm(), best = k;
+      return best;
+    };
+    switch (tool_) {
+      case Tool::Select: {
+        // In the run view only static obstacles are picked and dragged (their edits re-plan the run).
+        const bool run_view = mode_ == ViewMode::Run;
+        if (!run_view) mode_ = ViewMode::Edit;
+        // a handle of the selection first: a vertex of the static obstacle, a path point of the moving one
+        if (selected_ >= 0) {
+          const int k = nearest(s.static_obstacles[selected_].vertices);
+          if (k >= 0) {
+            startDrag(DragKind::Vertex, k);
+            break;
+          }
+        }
+        if (selected_moving_ >= 0 && !run_view) {
+          std::vector<Vec2> pts;
+          for (const PathPoint& pp : s.moving_obstacles[selected_moving_].path) pts.push_back(pp.p);
+          const int k = nearest(pts);
+          if (k >= 0) {
+            startDrag(DragKind::PathPoint, k);
+            break;
+          }
+        }
+        selected_ = obstacleAt(s, *p);
+        selected_moving_ = selected_ >= 0 || run_view ? -1 : movingAt(s, *p, preview_t_);
+        if (selected_ >= 0) startDrag(DragKind::Obstacle, selected_);
+        break;
+      }
+      case Tool::AddRectangle:
+        tryEdit([&] { return addRectangle(s, *p, rect_size_); }, "add rectangle");
+        break;
+      case Tool::AddPolygon:
+        tryEdit([&] { return addRegularPolygon(s, *p, poly_radius_, poly_sides_); }, "add polygon");
+        break;
+      case Tool::DrawPolygon:
+        polygonClick(*p);
+        break;
+      case Tool::SetStart:
+        tryEdit([&] { return setStart(s, *p); }, "set start");
+        break;
+      case Tool::SetGoal:
+        tryEdit([&] { return setGoal(s, *p); }, "set goal");
+        break;
+      case Tool::AddMoving: {
+        const size_t before = s.moving_obstacles.size();
+        tryEdit([&] { return addMoving(s, moving_axes_, {*p}, moving_speed_); }, "add moving obstacle");
+        if (doc_.scene().moving_obstacles.size() > before) {
+          selected_moving_ = static_cast<int>(before), selected_ = -1;
+          tool_ = Tool::AddPathPoint;  // the next clicks add its path
+        }
+        break;
+      }
+      case Tool::AddPathPoint:
+        if (selected_moving_ < 0) {
+          status_ = "select a moving obstacle first (or add one)";
+          break;
+        }
+        {
+          const int i = selected_moving_;
+          tryEdit([&] { return addMovingPoint(s, i, *p); }, "add path point to moving obstacle " + std::to_string(i));
+        }
+        break;
+    }
+  }
+  const bool orbiting = ImGui::IsMouseDown(ImGuiMouseButton_Right) && !io.KeyShift;
+  const bool panning = ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
+                       (ImGui::IsMouseDown(ImGuiMouseButton_Right) && io.KeyShift);
+  if ((orbiting || panning || io.MouseWheel != 0) && !view_.orbit) view_.orbit = renderer_->lastCamera();
+  if (orbiting) orbit(*view_.orbit, dx, dy);
+  if (panning) pan(*view_.orbit, dx, dy, viewport().height, model_->model()->vis.global.fovy);
+  if (io.MouseWheel != 0) zoom(*view_.orbit, io.MouseWheel);
+}
+
+}  // namespace stride::app::gui
