@@ -2,7 +2,9 @@
 // Option parsing and steps shared by several subcommands.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +35,18 @@ inline std::optional<LipPushOptions> parsePushOption(double dv, unsigned seed) {
   o.max_speed_change = dv;
   o.seed = seed;
   return o;
+}
+
+/// The .json files of the folder `dir` (given with `option`), sorted by name; throws InputError when it is not a
+/// folder or holds none.
+inline std::vector<std::string> jsonFilesIn(const std::string& dir, const std::string& option) {
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir, option, "not a folder");
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(dir, option, "no .json files in the folder");
+  return files;
 }
 
 /// The items i with i % N == K - 1 (K = 1..N) of `items` for `--shard K/N` (addShardOption); all of them for an

@@ -182,13 +182,8 @@ Methods parseMethods(const std::string& list) {
 
 /// The .json maps of --maps, sorted by name, this shard's share of them.
 std::vector<std::string> mapFiles(const Args& a) {
-  std::vector<std::string> files;
-  if (!std::filesystem::is_directory(a.maps)) throw InputError(a.maps, "--maps", "not a folder");
-  for (const auto& e : std::filesystem::directory_iterator(a.maps))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  files = shardOf(files, a.shard);
-  if (files.empty()) throw InputError(a.maps, "--maps", "no .json maps found");
+  const std::vector<std::string> files = shardOf(jsonFilesIn(a.maps, "--maps"), a.shard);
+  if (files.empty()) throw InputError(a.maps, "--shard", "no maps in this shard");
   return files;
 }
 

@@ -108,11 +108,9 @@ SceneResult runScene(const control::DigitModel& model, const std::string& file, 
 std::vector<std::string> sceneFiles(const BenchArgs& a) {
   std::vector<std::string> files = a.scenes;
   if (!a.maps.empty()) {
-    if (!std::filesystem::is_directory(a.maps)) throw InputError(a.maps, "--maps", "not a folder");
-    for (const auto& e : std::filesystem::directory_iterator(a.maps))
-      if (e.path().extension() == ".json") files.push_back(e.path().string());
+    const std::vector<std::string> maps = jsonFilesIn(a.maps, "--maps");
+    files.insert(files.end(), maps.begin(), maps.end());
     std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError(a.maps, "--maps", "no .json scenes");
   }
   if (files.empty()) throw InputError("", "--maps", "give a folder (--maps) or scene files");
   if (a.limit > 0 && static_cast<int>(files.size()) > a.limit) files.resize(a.limit);

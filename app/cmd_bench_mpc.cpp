@@ -50,13 +50,8 @@ using CellKey = std::tuple<int, int, int>;  // (kind, N, obstacles); obstacles -
 
 /// --maps (sorted by name, the first --limit); --failures created and checked writable.
 std::vector<std::string> benchMaps(const Args& a) {
-  std::vector<std::string> files;
-  if (!std::filesystem::is_directory(a.maps)) throw InputError(a.maps, "", "not a folder");
-  for (const auto& e : std::filesystem::directory_iterator(a.maps))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  std::vector<std::string> files = jsonFilesIn(a.maps, "--maps");
   if (a.limit > 0 && static_cast<int>(files.size()) > a.limit) files.resize(a.limit);
-  if (files.empty()) throw InputError(a.maps, "", "no .json maps");
   if (!a.failures.empty()) {
     std::filesystem::create_directories(a.failures);
     checkWritable(a.failures + "/probe.json");
