@@ -1,6 +1,7 @@
 #pragma once
-// The options that several subcommands share, each defined once here: its name, its check, its default shown in
-// --help and the first words of its help; a command adds only what the option means for it.
+// The options that several subcommands share, each defined once here: its name, its check and the first words of
+// its help (every default shows in --help: app/main.cpp captures them all); a command adds what the option means
+// for it.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -19,12 +20,12 @@ inline CLI::Option* addQuietFlag(CLI::App& cmd, bool& quiet, const std::string& 
 
 /// --seed S: the random seed of `what` (RRT*, pushes, moving obstacles, ...).
 inline CLI::Option* addSeedOption(CLI::App& cmd, unsigned& seed, const std::string& what = "RRT*") {
-  return cmd.add_option("--seed", seed, "random seed: " + what)->capture_default_str();
+  return cmd.add_option("--seed", seed, "random seed: " + what);
 }
 
 /// --jobs N (1..64): worker threads; `what` says what runs in parallel and whether the results depend on it.
 inline CLI::Option* addJobsOption(CLI::App& cmd, int& jobs, const std::string& what) {
-  return cmd.add_option("--jobs", jobs, "worker threads: " + what)->check(CLI::Range(1, 64))->capture_default_str();
+  return cmd.add_option("--jobs", jobs, "worker threads: " + what)->check(CLI::Range(1, 64));
 }
 
 /// --model FILE: the Digit MJCF; empty means assets/digit/digit.xml (defaultDigitModelPath()).
@@ -35,8 +36,7 @@ inline CLI::Option* addDigitModelOption(CLI::App& cmd, std::string& model) {
 /// --solver fast|ipopt: the MPC solver, our SQP or Ipopt (the reference); parsed by parseSolverOption.
 inline CLI::Option* addSolverOption(CLI::App& cmd, std::string& solver) {
   return cmd.add_option("--solver", solver, "MPC solver: fast (our SQP) or ipopt (the reference)")
-      ->check(CLI::IsMember({"fast", "ipopt"}))
-      ->capture_default_str();
+      ->check(CLI::IsMember({"fast", "ipopt"}));
 }
 
 /// --replan: online re-planning of the corridor (Remark 1 rewiring, else Algorithm 1; beyond the paper) when
@@ -47,7 +47,7 @@ inline CLI::Option* addReplanFlag(CLI::App& cmd, bool& replan, const std::string
 
 /// --size WxH of an image, frame or window (`what`); parsed by parseSize.
 inline CLI::Option* addSizeOption(CLI::App& cmd, std::string& size, const std::string& what) {
-  return cmd.add_option("--size", size, what + " size WxH (even W, H in 16..8192)")->capture_default_str();
+  return cmd.add_option("--size", size, what + " size WxH (even W, H in 16..8192)");
 }
 
 /// The check of every output option: the file `suffix` appended to the option's value can be created (checkWritable:

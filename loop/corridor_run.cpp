@@ -98,8 +98,8 @@ Eigen::Vector2d captureStep(const LipState& x, Foot placed, double th, double om
 /// One Digit run through a scene: what runCorridor's loop carries from one physics step to the next.
 class CorridorRun {
  public:
-  CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor, const CorridorRunOptions& options,
-              const RunObserver& observer, const SceneEdits& edits);
+  CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
+              const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits);
   CorridorRunResult run();
 
  private:

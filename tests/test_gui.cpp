@@ -65,13 +65,7 @@ class Gui : public ::testing::Test {
                          << events << "code=0; wait $gui || code=$?; echo $code > " << code << "\n";
     fs::remove(code);
     const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1600x1000x24' sh " + shell;
-    const int status = std::system(cmd.c_str());
-    std::stringstream ss;
-    ss << std::ifstream(log).rdbuf();
-    out = ss.str();
-    int exit_code = -1;  // the GUI's own, as in runScript; else the shell's (a failed xdotool step)
-    if (std::ifstream(code) >> exit_code) return exit_code;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return exitCode(std::system(cmd.c_str()), log, code, out);  // else the shell's (a failed xdotool step)
   }
 
   /// Writes the script, runs `stride gui --script ... --exit EXTRA` under xvfb-run; returns the exit code and
@@ -89,17 +83,22 @@ class Gui : public ::testing::Test {
                             // leaves 2 allocations LeakSanitizer cannot attribute (docs/RELIABILITY.md); address
                             // and undefined-behaviour checks stay on.
                             " ASAN_OPTIONS=detect_leaks=0" +
-                            // The GUI's own exit code, written to a file: xvfb-run's may be its own (it exits 5
-                            // when it cannot clean up its temporary folder after the GUI has ended).
+                            // The GUI's own exit code, written to a file (exitCode).
                             " xvfb-run -a -s '-screen 0 1600x1000x24' sh -c '" + std::string(STRIDE_EXE) +
                             " gui --script " + script + " --exit " + extra + "; echo $? > " + code + "' > " + log +
                             " 2>&1";
-    const int status = std::system(cmd.c_str());
+    return exitCode(std::system(cmd.c_str()), log, code, out);
+  }
+
+  /// After a run under xvfb-run (std::system's `status`): `out` is the log; the exit code is the GUI's own from
+  /// `code_file` when it wrote one (xvfb-run's may be its own: it exits 5 when it cannot clean up its temporary
+  /// folder after the GUI has ended), else the command's.
+  static int exitCode(int status, const std::string& log, const std::string& code_file, std::string& out) {
     std::stringstream ss;
     ss << std::ifstream(log).rdbuf();
     out = ss.str();
-    int exit_code = -1;
-    if (std::ifstream(code) >> exit_code) return exit_code;
+    int code = -1;
+    if (std::ifstream(code_file) >> code) return code;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 

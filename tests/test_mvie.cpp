@@ -32,7 +32,6 @@ Eigen::Matrix2d rotation(double a) {
   return R;
 }
 
-using test::convexHull;
 using test::fromCcw;
 
 // Random unit normals around a random interior point (bounded: the normals leave no angular gap >= pi - 0.05),

@@ -147,7 +147,9 @@ TEST(ParkedObstacles, TheEnclosingPolygonContainsTheEllipseAndOnlyRestingDiscsCo
       worst = std::max(worst, polygonSignedDistance(p, y));
     }
     EXPECT_LE(worst, 1e-12) << sides << " sides";
-    if (sides == 16) EXPECT_GT(worst, -0.02);  // and hugs it: 16 sides overshoot a 0.7 m axis by 1.4 %
+    if (sides == 16) {
+      EXPECT_GT(worst, -0.02);  // and hugs it: 16 sides overshoot a 0.7 m axis by 1.4 %
+    }
   }
   EXPECT_FALSE(parkedFrom(o, 5.9));
   EXPECT_TRUE(parkedFrom(o, 6));

@@ -99,7 +99,6 @@ double worstViolation(const MatX3& A, const Eigen::VectorXd& b, const Eigen::Vec
 
 // ---- random polygons ----
 
-using test::convexHull;
 using test::fromCcw;
 
 // A random convex polygon (CCW hull), of size ~scale around c, aspect ratio down to `min_aspect`.

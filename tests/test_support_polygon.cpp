@@ -1,11 +1,13 @@
-// The support polygon of the stop (control/gait/support_polygon.h): the hull against a brute-force check on random
-// point sets, and the kept-inside point against bisection on the distance to the hull's boundary.
+// The support polygon of the stop: the hull (planner/geometry/polygon.h) against a brute-force check on random
+// point sets, and the kept-inside point (control/gait/support_polygon.h) against bisection on the distance to the
+// hull's boundary.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
 #include "control/gait/support_polygon.h"
+#include "planner/geometry/polygon.h"
 
 namespace stride::control {
 namespace {

@@ -76,7 +76,5 @@ EditResult setWorkspace(const Scene& s, const Box2& workspace);
 /// The static obstacle containing p (the last one drawn, i.e. the highest index, if several), or -1.
 int obstacleAt(const Scene& s, const Vec2& p);
 
-/// Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points.
-std::vector<Vec2> convexHull(std::vector<Vec2> points);
 
 }  // namespace stride::app::gui

@@ -1,13 +1,11 @@
 #pragma once
-// The support polygon of double support: the convex hull of the feet's sole corners on the floor, and a point
-// kept a margin inside it. Used by the stop (WalkingController's settle) to choose where the COM comes to rest.
+// A point kept a margin inside the support polygon of double support (the convex hull of the feet's sole corners,
+// planner/geometry/polygon.h convexHull). Used by the stop (WalkingController's settle) to choose where the COM
+// comes to rest.
 #include <Eigen/Core>
 #include <vector>
 
 namespace stride::control {
-
-/// Counter-clockwise convex hull of points in the plane (Andrew's monotone chain); collinear points dropped.
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
 
 /// `p` moved toward `centre` (which must lie inside the counter-clockwise convex `hull`) along the segment between
 /// them, just enough to be `margin` inside every edge of the hull; `centre` itself when no point of the segment

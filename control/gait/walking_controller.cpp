@@ -1,6 +1,7 @@
 #include "control/gait/walking_controller.h"
 
 #include "control/gait/support_polygon.h"
+#include "planner/geometry/polygon.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -188,7 +189,8 @@ void WalkingController::beginSettle(double t, bool capture) {
   hint_.clear();
   ComSample from{com_, com_vel_, Eigen::Vector3d::Zero()};
   ComSample to;
-  to.position << supportCentre(), stand_com_height_;
+  const Eigen::Vector2d centre = supportCentre();
+  to.position << centre, stand_com_height_;
   to.velocity.setZero();
   to.acceleration.setZero();
   centre_after_settle_ = capture && p_.settle_at_capture_point;
@@ -200,7 +202,7 @@ void WalkingController::beginSettle(double t, bool capture) {
         corners.push_back((wb_.rotation(body) * c + wb_.position(body)).head<2>());
     }
     const Eigen::Vector2d capture_point = com_.head<2>() + com_vel_.head<2>() / p_.lip.omega();
-    to.position.head<2>() = keptInside(convexHull(corners), supportCentre(), capture_point, p_.settle_margin);
+    to.position.head<2>() = keptInside(convexHull(corners), centre, capture_point, p_.settle_margin);
   }
   ds_path_ = QuinticComPath(t, p_.settle_duration, from, to);
 }

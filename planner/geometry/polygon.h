@@ -23,6 +23,9 @@ double signedArea(const std::vector<Vec2>& vertices);
 /// The polygon without repeated and collinear vertices (relative tolerance 1e-12).
 ConvexPolygon simplified(const ConvexPolygon& poly);
 
+/// Convex hull (Andrew's monotone chain), counter-clockwise, without repeated or collinear points.
+std::vector<Vec2> convexHull(std::vector<Vec2> points);
+
 /// Axis-aligned bounding box.
 Box2 boundingBox(const std::vector<Vec2>& points);
 
