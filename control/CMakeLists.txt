@@ -1,6 +1,7 @@
 # control/: the Digit side. The dense QP solver (qp), the Digit model access (digit), the whole-body quantities
 # and the OSC-QP (osc), the walking controller (gait) and the simulation loop that owns time (sim). Uses only the
-# LIP types of planner/ (planner/lip) and MuJoCo; never loop/, render/ or app/.
+# LIP types and the plane geometry of planner/ (planner/lip, planner/geometry) and MuJoCo; never loop/, render/ or
+# app/.
 add_subdirectory(qp)
 add_subdirectory(digit)
 add_library(stride_control osc/whole_body.cpp osc/osc_qp.cpp gait/swing_trajectory.cpp gait/lip_reference.cpp
