@@ -63,12 +63,6 @@ inline std::vector<std::string> shardOf(const std::vector<std::string>& items, c
   return mine;
 }
 
-/// `--safety-margin M` (m, in [0, 1)); throws InputError otherwise.
-inline double parseSafetyMarginOption(double m) {
-  if (!(m >= 0 && m < 1)) throw InputError("", "--safety-margin", "must be in [0, 1) m");
-  return m;
-}
-
 inline SolverKind parseSolverOption(const std::string& s) {
   try {
     return solverKindFromString(s);
@@ -93,12 +87,11 @@ inline CorridorPipelineOptions corridorPipelineOptions(unsigned seed, CorridorMe
   return opt;
 }
 
-/// Seed path and corridor for the scene read from `scene_path` (corridorPipelineOptions(seed, method)); on failure
-/// prints the reason and returns nullopt (the caller exits with code 3).
+/// Seed path and corridor for the scene read from `scene_path`; on failure prints the reason and returns nullopt
+/// (the caller exits with code 3).
 inline std::optional<CorridorPipelineResult> corridorOrReport(const Scene& scene, const std::string& scene_path,
-                                                              unsigned seed,
-                                                              CorridorMethod method = CorridorMethod::Iris) {
-  auto res = buildCorridorForScene(scene, corridorPipelineOptions(seed, method));
+                                                              const CorridorPipelineOptions& options) {
+  auto res = buildCorridorForScene(scene, options);
   if (!res.ok) {
     std::fprintf(stderr, "%s: %s\n", scene_path.c_str(), res.reason.c_str());
     return std::nullopt;

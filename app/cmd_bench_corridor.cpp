@@ -111,9 +111,9 @@ Row runOne(const std::string& path, const CorridorPipelineOptions& opt, int repe
     res = buildCorridorForScene(scene, opt);
   } else {  // the seed path and obstacles exactly as buildCorridorForScene makes them
     auto t0 = std::chrono::steady_clock::now();
-    res.seed_path = planSeedPath(scene, opt.seed_path);
+    res.seed_path = planSeedPath(scene, opt.seed_path, opt.safety_margin);
     res.timing.seed_path_ms = msSince(t0);
-    res.obstacles = inflateObstacles(scene, 0.0, opt.inflate);
+    res.obstacles = inflateObstacles(scene, opt.safety_margin, opt.inflate);
     if (!res.seed_path.found) res.reason = "no seed path: " + res.seed_path.reason;
   }
   r.seed_ms = res.timing.seed_path_ms;

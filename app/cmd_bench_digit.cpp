@@ -83,7 +83,7 @@ SceneResult runScene(const control::DigitModel& model, const std::string& file, 
   loop::CorridorRunOptions opt;
   opt.mpc = loop::digitCorridorMpcOptions();
   applySafetyOptions(a.safety, opt.mpc);
-  opt.mpc.replan.pipeline = corridorPipelineOptions(a.seed);
+  opt.mpc.pipeline = corridorPipelineOptions(a.seed);
   if (a.pushes) {
     loop::PushScheduleOptions po;
     po.first_after = opt.sim.stand_time + 1.0;
@@ -91,12 +91,13 @@ SceneResult runScene(const control::DigitModel& model, const std::string& file, 
     r.scene.moving_obstacles.clear();  // as bench push: the paper's push trials have none
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cres = buildCorridorForScene(loop::planningScene(r.scene, opt.safety_margin), opt.mpc.replan.pipeline);
+  const auto cres = buildCorridorForScene(r.scene, opt.mpc.pipeline);
   r.corridor = cres.ok;
   r.corridor_reason = cres.reason;
   if (cres.ok) {
     SequentialMpcOptions lip;
     applySafetyOptions(a.safety, lip);
+    lip.pipeline = opt.mpc.pipeline;
     r.plan = runSequentialMpc(r.scene, cres.corridor.corridor, lip);
     r.digit = loop::runCorridor(model, r.scene, cres.corridor.corridor, opt);
     for (const loop::Push& p : opt.pushes) r.pushes += p.t < r.digit.time;

@@ -115,7 +115,7 @@ void runMap(const std::string& file, const Args& a, SolverKind solver, const std
       applySafetyOptions(a.safety, opt);
       opt.mpc.moving_barriers = kind;
       opt.replan.enabled = a.replan;
-      opt.replan.pipeline = copt;
+      opt.pipeline = copt;
       int pushes = 0;
       if (push) {
         LipPushOptions po = *push;

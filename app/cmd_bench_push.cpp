@@ -27,7 +27,7 @@ Runner addBenchPush(CLI::App& cmd) {
     std::string scene, png, out, model;
     int trials = 30, jobs = 2;
     unsigned seed = 1;
-    double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = loop::CorridorRunOptions{}.safety_margin;
+    double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = CorridorPipelineOptions{}.safety_margin;
     bool keep_moving = false, replan = false, quiet = false, fixed_step_timing = false;
     SafetyArgs safety;
   };
@@ -40,7 +40,7 @@ Runner addBenchPush(CLI::App& cmd) {
   cmd.add_option("-o,--out", args->out, "results JSON (sc-push-results/1)")->check(writableOutput());
   addDigitModelOption(cmd, args->model);
   cmd.add_option("--max-force", args->max_force, "N, each force component is uniform in [-F, F]");
-  cmd.add_option("--safety-margin", args->safety_margin, "m added to the robot radius for planning");
+  addSafetyMarginOption(cmd, args->safety_margin, "");
   addReplanFlag(cmd, args->replan, "the COM leaves the current polytope");
   cmd.add_flag("--fixed-step-timing", args->fixed_step_timing, "every step lasts T, as in the paper");
   cmd.add_flag("--keep-moving", args->keep_moving, "keep the scene's moving obstacles (the paper removes them)");
@@ -49,18 +49,18 @@ Runner addBenchPush(CLI::App& cmd) {
   return [args]() {
     Scene scene = loadScene(args->scene);
     if (!args->keep_moving) scene.moving_obstacles.clear();
-    parseSafetyMarginOption(args->safety_margin);
-    auto cres = corridorOrReport(loop::planningScene(scene, args->safety_margin), args->scene, 1);
+    CorridorPipelineOptions pipeline = corridorPipelineOptions(1);
+    pipeline.safety_margin = args->safety_margin;
+    auto cres = corridorOrReport(scene, args->scene, pipeline);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
     const control::DigitModel model = control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
     loop::CorridorRunOptions base;
     base.mpc = loop::digitCorridorMpcOptions();
     applySafetyOptions(args->safety, base.mpc);
-    base.safety_margin = args->safety_margin;
     base.mpc.replan.enabled = args->replan;
     base.step_timing.enabled = !args->fixed_step_timing;
-    base.mpc.replan.pipeline = corridorPipelineOptions(1);
+    base.mpc.pipeline = pipeline;
 
     // The push schedules, drawn up front so that the results do not depend on --jobs.
     loop::PushScheduleOptions po;

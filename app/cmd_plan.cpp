@@ -57,7 +57,7 @@ Runner addPlan(CLI::App& cmd) {
     }
     const Corridor& corridor = cres.corridor.corridor;
     opt.replan.enabled = args->replan;
-    opt.replan.pipeline = copt;
+    opt.pipeline = copt;
     PlanResult plan = runSequentialMpc(scene, corridor, opt);
     if (!args->out.empty())
       writeFileAtomic(args->out,

@@ -43,7 +43,7 @@ Runner addRender(CLI::App& cmd) {
       plan = loadPlanFor(scene, args->plan);
       corridor = plan->corridor;
     } else if (args->corridor) {
-      auto res = corridorOrReport(scene, args->scene, args->seed);
+      auto res = corridorOrReport(scene, args->scene, corridorPipelineOptions(args->seed));
       if (!res) return static_cast<int>(kNoResult);
       corridor = res->corridor.corridor;
     }

@@ -28,7 +28,7 @@ struct Args {
   std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot;
   std::string report, plots, model, corridor_method = "iris", plan;
   int fps = 30;
-  double png_at = -1, safety_margin = loop::CorridorRunOptions{}.safety_margin;
+  double png_at = -1, safety_margin = CorridorPipelineOptions{}.safety_margin;
   unsigned seed = 1;
   bool quiet = false, replan = false, fixed_step_timing = false;
   SafetyArgs safety;
@@ -45,7 +45,6 @@ bool digitRobot(const Args& a) {
     throw InputError("", "--png", "Digit runs write --video, -o and --plots; --png is for --robot lip");
   if (!digit && a.video.empty() && a.png.empty())
     throw InputError("", "--video", "nothing to write: give --video and/or --png");
-  parseSafetyMarginOption(a.safety_margin);
   if (!a.plan.empty() && digit) throw InputError("", "--plan", "replays LIP plans: leave out --robot digit");
   if (a.replan && !digit) throw InputError("", "--replan", "re-plans Digit runs; LIP plans: stride plan --replan");
   return digit;
@@ -117,8 +116,7 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("-o,--report", args->report, "digit: report JSON (sc-run-report/1)")->check(writableOutput());
   cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv")->check(writableOutput("_trace.csv"));
   addDigitModelOption(cmd, args->model);
-  cmd.add_option("--safety-margin", args->safety_margin,
-                 "Digit: m added to the robot radius for the corridor and the MPC");
+  addSafetyMarginOption(cmd, args->safety_margin, "Digit: ");
   addReplanFlag(cmd, args->replan, "the COM leaves the current polytope (Digit)");
   cmd.add_flag("--fixed-step-timing", args->fixed_step_timing,
                "Digit: every step lasts T, as in the paper (no step-timing adaptation)");
@@ -135,6 +133,8 @@ Runner addRun(CLI::App& cmd) {
     opt.solver = parseSolverOption(args->solver);
     const bool digit = digitRobot(*args);
     const CorridorMethod method = args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris;
+    CorridorPipelineOptions pipeline = corridorPipelineOptions(args->seed, method);
+    if (digit) pipeline.safety_margin = args->safety_margin;
     std::optional<PlanFile> replay;
     std::optional<CorridorPipelineResult> cres;
     if (!args->plan.empty()) {
@@ -142,8 +142,8 @@ Runner addRun(CLI::App& cmd) {
       opt = replay->options;
     } else {
       applySafetyOptions(args->safety, opt);
-      cres = corridorOrReport(digit ? loop::planningScene(scene, args->safety_margin) : scene, args->scene,
-                              args->seed, method);
+      opt.pipeline = pipeline;
+      cres = corridorOrReport(scene, args->scene, pipeline);
       if (!cres) return static_cast<int>(kNoResult);
     }
     const Corridor& corridor = replay ? replay->corridor : cres->corridor.corridor;
@@ -151,10 +151,9 @@ Runner addRun(CLI::App& cmd) {
     DigitRunArgs d;
     d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
     d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
-    d.safety_margin = args->safety_margin;
     d.fixed_step_timing = args->fixed_step_timing;
     d.safety = args->safety;
-    d.replan = args->replan, d.pipeline = corridorPipelineOptions(args->seed, method);
+    d.replan = args->replan, d.pipeline = pipeline;
     return runDigitScene(scene, corridor, d);
   };
 }

@@ -27,9 +27,8 @@ loop::CorridorRunOptions runOptions(const DigitRunArgs& args) {
   opt.mpc = loop::digitCorridorMpcOptions();
   opt.sim.qp_rate = args.qp_rate;
   opt.sim.mpc_rate = args.mpc_rate;
-  opt.safety_margin = args.safety_margin;
   opt.mpc.replan.enabled = args.replan;
-  opt.mpc.replan.pipeline = args.pipeline;
+  opt.mpc.pipeline = args.pipeline;
   opt.step_timing.enabled = !args.fixed_step_timing;
   applySafetyOptions(args.safety, opt.mpc);
   return opt;

@@ -17,10 +17,9 @@ struct DigitRunArgs {
   int width = 1280, height = 720, fps = 30;
   render::ViewOptions view;
   double qp_rate = 400, mpc_rate = 15;
-  double safety_margin = 0;  ///< m, loop::CorridorRunOptions::safety_margin
-  /// Online re-planning when the COM leaves H_i (--replan; ReplanOptions::enabled), with Algorithm 1's options of
-  /// the first corridor.
+  /// Online re-planning when the COM leaves H_i (--replan; ReplanOptions::enabled).
   bool replan = false;
+  /// The options the corridor was built with, its safety margin (--safety-margin) included.
   CorridorPipelineOptions pipeline;
   /// Every step lasts T, as in the paper (--fixed-step-timing): loop::CorridorRunOptions::step_timing off.
   bool fixed_step_timing = false;

@@ -45,6 +45,13 @@ inline CLI::Option* addReplanFlag(CLI::App& cmd, bool& replan, const std::string
   return cmd.add_flag("--replan", replan, "re-plan the corridor online (beyond the paper) when " + when);
 }
 
+/// --safety-margin M (m, in [0, 1)): CorridorPipelineOptions::safety_margin, added to the robot radius for the
+/// corridor and the MPC's moving barriers (`who`: the robot it applies to).
+inline CLI::Option* addSafetyMarginOption(CLI::App& cmd, double& margin, const std::string& who) {
+  return cmd.add_option("--safety-margin", margin, who + "m added to the robot radius for the corridor and the MPC")
+      ->check(CLI::Range(0.0, 0.999));
+}
+
 /// --size WxH of an image, frame or window (`what`); parsed by parseSize.
 inline CLI::Option* addSizeOption(CLI::App& cmd, std::string& size, const std::string& what) {
   return cmd.add_option("--size", size, what + " size WxH (even W, H in 16..8192)");

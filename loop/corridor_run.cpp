@@ -41,12 +41,6 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   return o;
 }
 
-Scene planningScene(const Scene& scene, double safety_margin) {
-  Scene s = scene;
-  s.robot_radius += safety_margin;
-  return s;
-}
-
 double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options) {
   if (options.time_limit > 0) return options.time_limit;
   double path = 0;
@@ -117,7 +111,6 @@ class CorridorRun {
   const SequentialMpcOptions mpc_opt_;
   const LipDiscrete lip_;
   Scene scene_;     // what the outcome is checked against; edits replace it
-  Scene planning_;  // the scene the MPC plans in (mpc_ holds a reference to it)
   ReplanningMpc mpc_;
   control::DigitSimulation sim_;
   CorridorRunResult out_;
@@ -129,7 +122,7 @@ class CorridorRun {
 };
 
 SequentialMpcOptions CorridorRun::mpcOptions(const CorridorRunOptions& o) {
-  if (!(o.safety_margin >= 0)) throw std::invalid_argument("safety_margin must be >= 0");
+  if (!(o.mpc.pipeline.safety_margin >= 0)) throw std::invalid_argument("safety_margin must be >= 0");
   SequentialMpcOptions m = o.mpc;
   m.lip = o.walking.lip;
   return m;
@@ -143,8 +136,7 @@ CorridorRun::CorridorRun(const control::DigitModel& model, const Scene& scene, c
       mpc_opt_(mpcOptions(options)),
       lip_(discretize(mpc_opt_.lip)),
       scene_(scene),
-      planning_(planningScene(scene, options.safety_margin)),
-      mpc_(planning_, corridor, mpc_opt_, mpc_opt_.replan),
+      mpc_(scene_, corridor, mpc_opt_, mpc_opt_.replan),
       sim_(model, options.walking, options.sim,
            [this](const LipState& x, Foot placed, int step, double t_init, double* ms) {
              return footstep(x, placed, step, t_init, ms);
@@ -202,7 +194,6 @@ void CorridorRun::applyEdits() {
   if (!edited) return;
   edited->start = scene_.start;
   scene_ = std::move(*edited);
-  planning_ = planningScene(scene_, options_.safety_margin);
   const Vec2 com = sim_.time() > 0 ? Vec2(sim_.lastTick().com.x(), sim_.lastTick().com.y()) : scene_.start;
   if (mpc_.sceneChanged(com, sim_.time()).kind != ReplanKind::Failed && options_.time_limit <= 0)
     limit_ = std::max(limit_, sim_.time() + runTimeLimit(mpc_.corridor(), options_));  // e.g. a goal farther away

@@ -34,8 +34,11 @@ struct CorridorRunOptions {
   control::DigitSimOptions sim;
   /// The MPC: the paper's parameters with the Digit changes of digitCorridorMpcOptions(). Its `replan` options
   /// also drive the Digit run: with replan.enabled, a COM more than replan.outside_tolerance outside H_i at a step
-  /// start re-plans (Remark 1 rewiring, else Algorithm 1 from there); replan.pipeline is what Algorithm 1 runs
-  /// with then and after scene edits (give the first plan's options).
+  /// start re-plans (Remark 1 rewiring, else Algorithm 1 from there). Its `pipeline` holds the options the corridor
+  /// was built with (Algorithm 1 runs with them after re-plans, stalls and scene edits) and the planner's safety
+  /// margin (CorridorPipelineOptions::safety_margin: the corridor and the moving barriers keep the robot radius
+  /// plus it; the outcome checks the true radius): a buffer for what the LIP plan does not contain, Digit's COM
+  /// tracking error, its sway between step instants and pushes. 0 by default (docs/control.md).
   SequentialMpcOptions mpc;
   /// s after the goal is reached (stop request) during which the robot must settle without falling.
   double settle = 2.0;
@@ -56,12 +59,6 @@ struct CorridorRunOptions {
   double safest_step_depth = 0.0;  ///< m
   /// m, the capture step's lateral offset from the COM is at least this, on the placed foot's side (no crossing).
   double capture_min_lateral = 0.1;
-  /// m. The corridor (built by the caller on planningScene()) and the MPC's moving-obstacle barriers use the robot
-  /// radius plus this (the barriers also add SequentialMpcOptions::moving_margin); the outcome checks the true radius.
-  /// A buffer for what the LIP plan does not contain: Digit's COM tracking error (up to ~25 mm measured), its sway
-  /// between step instants and pushes. Beyond the paper. 0 by default: on scenes/fig7.json 0.05 and 0.1 m made the MPC
-  /// fail more often in the narrow passage and the run ended earlier (docs/control.md).
-  double safety_margin = 0;
   /// Step-timing adaptation (loop/step_timing.h; beyond the paper): a step ends early (at the earliest
   /// WalkingController::earliestStepEnd) when the LIP's DCM would otherwise leave H_i (of the MPC(i) that plans
   /// its landing) before the step's nominal end. On for Digit.
@@ -93,9 +90,6 @@ struct CorridorRunOptions {
 /// x_des moving toward the waypoint at 0.3 m/s (MpcParams::desired_speed), so that Digit walks at its plan's speed,
 /// and a capture look-ahead of 4.2 s (MpcParams::capture_lookahead; the LIP's 1.4 s).
 SequentialMpcOptions digitCorridorMpcOptions();
-
-/// The scene the corridor and the MPC plan in: robot_radius + safety_margin.
-Scene planningScene(const Scene& scene, double safety_margin);
 
 /// s: options.time_limit, or when 0, 30 s + 4 x (seed path length) / (0.3 m/s).
 double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options);
@@ -133,8 +127,8 @@ using RunObserver = std::function<void(const control::DigitSimulation&, const Re
 /// keeps the corridor in force, as its ReplanEvent says). The start is ignored (the robot has left it).
 using SceneEdits = std::function<std::optional<Scene>()>;
 
-/// Runs Digit from the scene's start (heading toward w_1) until an outcome. `corridor` should be planned on
-/// planningScene(scene, options.safety_margin). Throws std::invalid_argument for an empty corridor.
+/// Runs Digit from the scene's start (heading toward w_1) until an outcome. `corridor` should be built with
+/// options.mpc.pipeline. Throws std::invalid_argument for an empty corridor.
 CorridorRunResult runCorridor(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                               const CorridorRunOptions& options, const RunObserver& observer = {},
                               const SceneEdits& edits = {});

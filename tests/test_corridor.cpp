@@ -80,6 +80,39 @@ TEST(Corridor, ExactlyValidOnSampleAndGeneratedMaps) {
   EXPECT_GE(maps, 30);
 }
 
+TEST(Corridor, TheSafetyMarginKeepsEveryPolytopeThatFarFromTheObstacles) {
+  // CorridorPipelineOptions::safety_margin: the seed path and every polytope keep robot_radius + margin from the
+  // static obstacles (checked exactly against the obstacles inflated by that much), and the result is the corridor
+  // of a scene whose robot radius is that much larger. Without the margin the same check fails on some map.
+  constexpr double kMargin = 0.15;
+  int violated_without = 0, maps = 0;
+  for (size_t m = 0; m < testScenes().size(); m += 3) {
+    const Scene& s = testScenes()[m];
+    CorridorPipelineOptions opt;
+    opt.safety_margin = kMargin;
+    const CorridorPipelineResult res = buildCorridorForScene(s, opt);
+    if (!res.ok) continue;  // a passage narrower than the margin: reported, not a defect
+    ++maps;
+    const std::vector<ConvexPolygon> grown = inflateObstacles(s, kMargin).polygons;
+    const CorridorCheck chk = checkCorridorExact(res.corridor.corridor, grown, s.start);
+    EXPECT_TRUE(chk.ok()) << s.name << ": " << chk.first_problem;
+    const ObstacleSet grown_set = inflateObstacles(s, kMargin);
+    for (size_t j = 1; j < res.seed_path.path.size(); ++j)
+      EXPECT_TRUE(grown_set.segmentFree(res.seed_path.path[j - 1], res.seed_path.path[j])) << s.name << " " << j;
+    Scene wider = s;
+    wider.robot_radius += kMargin;
+    const CorridorPipelineResult same = buildCorridorForScene(wider, CorridorPipelineOptions{});
+    ASSERT_TRUE(same.ok) << s.name;
+    ASSERT_EQ(same.corridor.corridor.size(), res.corridor.corridor.size()) << s.name;
+    for (int i = 0; i < res.corridor.corridor.size(); ++i)
+      EXPECT_EQ(same.corridor.corridor.polytopes[i].polytope.b, res.corridor.corridor.polytopes[i].polytope.b);
+    const CorridorPipelineResult plain = buildCorridorForScene(s, CorridorPipelineOptions{});
+    violated_without += plain.ok && !checkCorridorExact(plain.corridor.corridor, grown, s.start).ok();
+  }
+  EXPECT_GE(maps, 8);
+  EXPECT_GE(violated_without, 1);
+}
+
 TEST(Corridor, ThinOverlapsAreWidenedOrReported) {
   // Every overlap below min_overlap_radius is listed in thin_overlaps and every listed one is below it; the extra
   // region at a thin overlap leaves no more maps with one than the paper's Algorithm 1, and the corridor stays

@@ -347,9 +347,10 @@ TEST(Mpc, SwitchDepthDelaysMpcOfTheNextPolytopeAndIsCapped) {
   }
 }
 
-TEST(Mpc, MovingMarginInflatesOnlyTheMovingBarriers) {
-  // SequentialMpcOptions::moving_margin: the moving obstacles of MPC(i) are grown by radius + margin (the swept
-  // pieces and the paper's inflated ellipses alike); the polytope (the static obstacles' corridor) is the same.
+TEST(Mpc, TheMarginsInflateTheMovingBarriers) {
+  // SequentialMpcOptions::moving_margin and the planner's safety margin (pipeline.safety_margin): the moving
+  // obstacles of MPC(i) are grown by radius + both (the swept pieces and the paper's inflated ellipses alike); the
+  // polytope (the static obstacles' corridor, built by the caller) is the same.
   Corridor c;
   c.polytopes.resize(1);
   c.polytopes[0].polytope.addFace(Vec2(1, 0), 4), c.polytopes[0].polytope.addFace(Vec2(-1, 0), 0);
@@ -365,9 +366,11 @@ TEST(Mpc, MovingMarginInflatesOnlyTheMovingBarriers) {
   LipState x;
   x << 1, 0, 1, 0, 0;
   const Vec2 probe(2.5 - 0.85, 1);  // 0.85 m from the centre: outside 0.3 + 0.5, inside 0.3 + 0.5 + 0.1
-  for (double margin : {0.0, 0.1}) {
+  for (const auto& [moving, safety] : {std::pair{0.0, 0.0}, std::pair{0.1, 0.0}, std::pair{0.0, 0.1}}) {
+    const double margin = moving + safety;
     SequentialMpcOptions opt;
-    opt.moving_margin = margin;
+    opt.moving_margin = moving;
+    opt.pipeline.safety_margin = safety;
     CorridorMpc swept(s, c, opt);
     const CorridorMpc::Solve grown = swept.solve(x, Foot::Left, 0, true);
     ASSERT_FALSE(grown.instance.swept.empty());

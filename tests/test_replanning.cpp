@@ -200,7 +200,7 @@ TEST(Replanning, AStallRebuildsWithTheLargerMinimumOverlap) {
     ASSERT_EQ(e.kind, ReplanKind::Rebuilt) << e.reason;
     EXPECT_EQ(e.cause, "stalled");
     EXPECT_EQ(mpc.events().size(), 1u);
-    CorridorPipelineOptions wide = ro.pipeline;
+    CorridorPipelineOptions wide = opt.pipeline;
     wide.corridor.min_overlap_radius = 0.15;
     const CorridorPipelineResult direct = buildCorridorForScene(p.scene, wide);
     ASSERT_TRUE(direct.ok);

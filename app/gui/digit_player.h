@@ -54,8 +54,8 @@ struct DigitOutcome {
 class DigitPlayer {
  public:
   ~DigitPlayer();
-  /// Starts the run of `scene` through `corridor` (planned on loop::planningScene(scene,
-  /// options.safety_margin); both copied) on a worker thread, playing, or paused after its first physics step.
+  /// Starts the run of `scene` through `corridor` (built with
+  /// options.mpc.pipeline; both copied) on a worker thread, playing, or paused after its first physics step.
   /// `model` must outlive the run. Stops any earlier run.
   void start(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
              const loop::CorridorRunOptions& options, bool paused);

@@ -148,7 +148,7 @@ void GuiApp::sceneEdited(const Scene& before, const std::string& what) {
 }
 
 void GuiApp::replanRun() {
-  const int k = player_.replan(doc_.scene(), corridor_options_);
+  const int k = player_.replan(doc_.scene(), corridorOptions());
   const Vec2 y = outputOf(player_.plan().steps[k].x);
   stepper_.clear();  // its corridor and trace are of the scene before the edit, from the start
   mode_ = ViewMode::Run;
@@ -214,13 +214,19 @@ void GuiApp::redo() {
   sceneEdited(before, "redo");
 }
 
-Scene GuiApp::corridorScene() const {
-  return robot_ == Robot::Digit ? loop::planningScene(doc_.scene(), digit_options_.safety_margin) : doc_.scene();
+CorridorPipelineOptions GuiApp::corridorOptions() const {
+  CorridorPipelineOptions o = corridor_options_;
+  o.safety_margin = robot_ == Robot::Digit ? digit_safety_margin_ : 0.0;
+  return o;
+}
+
+bool GuiApp::corridorCurrent() const {
+  return stepper_.built() && built_margin_ == corridorOptions().safety_margin;
 }
 
 void GuiApp::buildCorridor() {
-  stepper_.build(corridorScene(), corridor_options_);
-  built_margin_ = corridorMargin();
+  stepper_.build(doc_.scene(), corridorOptions());
+  built_margin_ = corridorOptions().safety_margin;
   player_.clear();
   digit_.stop();
   mode_ = ViewMode::Corridor;
@@ -232,7 +238,7 @@ void GuiApp::buildCorridor() {
 
 void GuiApp::startRun() {
   if (robot_ == Robot::Digit) return startDigitRun(false);
-  if (!stepper_.built() || built_margin_ != corridorMargin()) buildCorridor();
+  if (!corridorCurrent()) buildCorridor();
   if (!stepper_.ok()) {
     status_ = "cannot run: no corridor (" + stepper_.reason() + ")";
     return;

@@ -101,10 +101,10 @@ class GuiApp {
   /// The corridor the 3-D view includes (nullptr: none): the built one, or a re-planned run's.
   const Corridor* shownCorridor() const;
   void buildCorridor();
-  /// The scene the corridor is planned on: the Digit run's loop::planningScene (robot radius + safety margin),
-  /// the document's scene for the LIP.
-  Scene corridorScene() const;
-  double corridorMargin() const { return robot_ == Robot::Digit ? digit_options_.safety_margin : 0.0; }
+  /// The options the corridor is built with: the panel's, with the Digit run's safety margin (0 for the LIP).
+  CorridorPipelineOptions corridorOptions() const;
+  /// The stepper holds a corridor built with corridorOptions()' safety margin.
+  bool corridorCurrent() const;
   /// Starts the run of the chosen robot (building the corridor if needed); the LIP's is planned, Digit's plays.
   void startRun();
   // gui_digit_run.cpp: the Digit run
@@ -253,7 +253,8 @@ class GuiApp {
   CorridorPipelineOptions corridor_options_;
   SequentialMpcOptions mpc_options_;
   CorridorTiming run_corridor_timing_;  ///< of the run's first corridor (save_plan)
-  double built_margin_ = 0;             ///< the corridorMargin() the stepper's corridor was built with
+  double built_margin_ = 0;             ///< the safety margin the stepper's corridor was built with
+  double digit_safety_margin_ = 0;      ///< m, the Digit run's CorridorPipelineOptions::safety_margin
   int solver_index_ = 0;  ///< 0 fast, 1 ipopt
 
   // files

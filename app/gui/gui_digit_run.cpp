@@ -1,4 +1,4 @@
-// The Digit run of `stride gui`: started on the corridor (planned on loop::planningScene), simulated by
+// The Digit run of `stride gui`: started on the corridor (built with the safety margin), simulated by
 // DigitPlayer on its worker thread, drawn from its latest frame through the same FrameRenderer (the Digit model
 // posed by the frame's qpos), controlled from the run panel.
 #include <imgui.h>
@@ -33,7 +33,7 @@ void GuiApp::startDigitRun(bool paused) {
   player_.clear();
   digit_.stop();
   digit_outcome_shown_ = false;
-  if (!stepper_.built() || built_margin_ != corridorMargin()) buildCorridor();
+  if (!corridorCurrent()) buildCorridor();
   if (!stepper_.ok()) {
     status_ = "cannot run Digit: no corridor (" + stepper_.reason() + ")";
     return;
@@ -49,7 +49,7 @@ void GuiApp::startDigitRun(bool paused) {
   loop::CorridorRunOptions options = digit_options_;
   options.mpc = loop::digitCorridorMpcOptions();
   options.mpc.solver = solver_index_ == 0 ? SolverKind::Fast : SolverKind::Ipopt;
-  options.mpc.replan.pipeline = corridor_options_;  // edits re-plan with the options of the first corridor
+  options.mpc.pipeline = corridorOptions();  // edits re-plan with the options of the first corridor
   digit_.start(*digit_model_, doc_.scene(), stepper_.corridor(), options, paused);
   digit_frame_ = {};
   digit_replans_awaited_ = 0;
@@ -144,8 +144,8 @@ render::FrameSnapshot GuiApp::digitRunSnapshot() const {
 }
 
 void GuiApp::digitRunPanel() {
-  if (ImGui::InputDouble("safety margin (m)", &digit_options_.safety_margin, 0.01, 0.05, "%.3f"))
-    digit_options_.safety_margin = std::max(0.0, digit_options_.safety_margin);
+  if (ImGui::InputDouble("safety margin (m)", &digit_safety_margin_, 0.01, 0.05, "%.3f"))
+    digit_safety_margin_ = std::clamp(digit_safety_margin_, 0.0, 0.999);
   if (!digit_.active()) return;
   const bool playing = digit_.playing();
   if (ImGui::Button(playing ? "Pause##digit" : "Play##digit")) {

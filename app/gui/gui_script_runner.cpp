@@ -303,11 +303,11 @@ bool GuiApp::runRunAction(const Action& a) {
   switch (a.kind) {
     case ActionKind::Robot:
       setRobot(a.mode == "digit" ? Robot::Digit : Robot::Lip);
-      if (a.margin >= 0) digit_options_.safety_margin = a.margin;
+      if (a.margin >= 0) digit_safety_margin_ = a.margin;
       status_ = "robot " + a.mode;
       if (robot_ == Robot::Digit) {
         char buf[64];
-        std::snprintf(buf, sizeof buf, ", safety margin %.3f m", digit_options_.safety_margin);
+        std::snprintf(buf, sizeof buf, ", safety margin %.3f m", digit_safety_margin_);
         status_ += buf;
       }
       break;

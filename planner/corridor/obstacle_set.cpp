@@ -2,11 +2,11 @@
 
 namespace stride {
 
-ObstacleSet inflateObstacles(const Scene& scene, double clearance, const InflateOptions& options) {
+ObstacleSet inflateObstacles(const Scene& scene, double margin, const InflateOptions& options, double clearance) {
   ObstacleSet set;
-  set.bounds = scene.freeBox();
+  set.bounds = scene.freeBox(margin);
   for (const auto& o : scene.static_obstacles) {
-    set.polygons.push_back(inflate(o, scene.robot_radius + clearance, options));
+    set.polygons.push_back(inflate(o, scene.robot_radius + margin + clearance, options));
     set.boxes.push_back(boundingBox(set.polygons.back().vertices));
     const Vec2 c = 0.5 * (set.boxes.back().min + set.boxes.back().max);
     double r = 0;

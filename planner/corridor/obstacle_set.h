@@ -21,7 +21,10 @@ struct ObstacleSet {
   bool segmentFree(const Vec2& p, const Vec2& q) const;
 };
 
-/// Inflates the scene's static obstacles by robot_radius + clearance (paper Sec. III-A).
-ObstacleSet inflateObstacles(const Scene& scene, double clearance = 0.0, const InflateOptions& options = {});
+/// The scene's static obstacles inflated by robot_radius + margin + clearance (paper Sec. III-A), in the workspace
+/// shrunk by robot_radius + margin. `margin`: the planner's safety margin (CorridorPipelineOptions::safety_margin);
+/// `clearance`: a further clearance from the obstacles alone (the seed path's, SeedPathOptions::clearance).
+ObstacleSet inflateObstacles(const Scene& scene, double margin = 0.0, const InflateOptions& options = {},
+                             double clearance = 0.0);
 
 }  // namespace stride

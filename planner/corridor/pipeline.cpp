@@ -9,10 +9,10 @@ CorridorPipelineResult buildCorridorForScene(const Scene& scene, const CorridorP
   using clock = std::chrono::steady_clock;
   CorridorPipelineResult res;
   auto t0 = clock::now();
-  res.seed_path = planSeedPath(scene, options.seed_path);
+  res.seed_path = planSeedPath(scene, options.seed_path, options.safety_margin);
   auto t1 = clock::now();
   res.timing.seed_path_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  res.obstacles = inflateObstacles(scene, 0.0, options.inflate);
+  res.obstacles = inflateObstacles(scene, options.safety_margin, options.inflate);
   if (!res.seed_path.found) {
     res.reason = "no seed path: " + res.seed_path.reason;
     return res;

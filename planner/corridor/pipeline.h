@@ -19,6 +19,11 @@ struct CorridorPipelineOptions {
   CorridorOptions corridor;  ///< Iris
   LiuOptions liu;            ///< Liu
   InflateOptions inflate;
+  /// m added to Scene::robot_radius wherever the planner inflates obstacles: the static ones for the seed path and
+  /// the corridor (Sec. III-A), and, through SequentialMpcOptions::pipeline, the moving ellipses of (10)-(11). The
+  /// planner's one buffer beyond the robot's disc; every outcome is still checked with the true radius. 0 (the
+  /// paper) by default; the Digit run's `--safety-margin` (docs/control.md).
+  double safety_margin = 0;
 };
 
 struct CorridorPipelineResult {
@@ -27,7 +32,7 @@ struct CorridorPipelineResult {
   SeedPathResult seed_path;
   CorridorResult corridor;
   CorridorTiming timing;        ///< ms
-  ObstacleSet obstacles;        ///< the inflated obstacles the corridor avoids
+  ObstacleSet obstacles;        ///< the obstacles the corridor avoids, inflated by robot_radius + safety_margin
 };
 
 CorridorPipelineResult buildCorridorForScene(const Scene& scene, const CorridorPipelineOptions& options,

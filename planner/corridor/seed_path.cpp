@@ -94,10 +94,10 @@ std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleSet& obs
   return out;
 }
 
-SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double clearance) {
+SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margin, double clearance) {
   SeedPathResult res;
   res.clearance_used = clearance;
-  ObstacleSet obstacles = inflateObstacles(scene, clearance);
+  ObstacleSet obstacles = inflateObstacles(scene, margin, {}, clearance);
   if (!obstacles.pointFree(scene.start)) {
     res.reason = "start is inside an inflated obstacle";
     return res;
@@ -182,11 +182,11 @@ double SeedPathResult::length() const {
   return l;
 }
 
-SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options) {
+SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options, double safety_margin) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  SeedPathResult res = plan(scene, options, options.clearance);
+  SeedPathResult res = plan(scene, options, safety_margin, options.clearance);
   if (!res.found && options.clearance > 0 && res.reason.find("inside") != std::string::npos)
-    res = plan(scene, options, 0.0);
+    res = plan(scene, options, safety_margin, 0.0);
   return res;
 }
 

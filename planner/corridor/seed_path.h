@@ -40,7 +40,8 @@ struct SeedPathResult {
   double length() const;
 };
 
-/// Plans the seed path in `scene` (obstacles inflated here by radius + options.clearance).
-SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options = {});
+/// Plans the seed path in `scene`, its obstacles inflated here by robot_radius + safety_margin + options.clearance
+/// (options.clearance is dropped when start or goal is closer than that, safety_margin never).
+SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options = {}, double safety_margin = 0);
 
 }  // namespace stride

@@ -72,7 +72,7 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   if (opt_.waypoint_lead > 0 && to_w.norm() > opt_.waypoint_lead)
     inst.waypoint = y + to_w * (opt_.waypoint_lead / to_w.norm());
   inst.moving_margin = opt_.moving_margin;
-  const double r = scene_.robot_radius + opt_.moving_margin;
+  const double r = scene_.robot_radius + opt_.pipeline.safety_margin + opt_.moving_margin;  // (10)-(11)
   const bool swept = opt_.mpc.moving_barriers == MovingBarriers::Swept;
   for (size_t j = 0; j < scene_.moving_obstacles.size(); ++j) {
     const MovingObstacle& o = scene_.moving_obstacles[j];

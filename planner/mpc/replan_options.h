@@ -3,7 +3,7 @@
 // options can hold them.
 #include <string>
 
-#include "planner/corridor/pipeline.h"
+#include "planner/geometry/vec2.h"
 
 namespace stride {
 
@@ -13,8 +13,6 @@ struct ReplanOptions {
   /// m. Re-plan when the output is farther than this outside H_i. Small offsets are what the CBF (9) is for
   /// (h < 0 must grow back at rate gamma); 0.02 m is 1/5 of delta_max, the LIP's largest step-to-step travel.
   double outside_tolerance = 0.02;
-  /// Algorithm 1's options when it runs again (seed path, IRIS, inflation): those of the first plan.
-  CorridorPipelineOptions pipeline;
   /// Bound on the re-plans of one run (each rebuild costs an RRT* and an IRIS chain: tens of ms); beyond it the
   /// corridor in force stays.
   int max_replans = 100;

@@ -48,17 +48,17 @@ std::optional<ReplanEvent> ReplanningMpc::check(const LipState& x, double t) {
     events_.push_back(e);
     return e;
   }
-  return rebuild(y, goal(), t, "left the corridor", replan_.pipeline);
+  return rebuild(y, goal(), t, "left the corridor", opt_.pipeline);
 }
 
 ReplanEvent ReplanningMpc::sceneChanged(const Vec2& y, double t) {
   ++attempts_;
-  return rebuild(y, scene_.goal, t, "scene changed", replan_.pipeline);
+  return rebuild(y, scene_.goal, t, "scene changed", opt_.pipeline);
 }
 
 ReplanEvent ReplanningMpc::stalled(const Vec2& y, double t, double min_overlap) {
   ++attempts_;
-  CorridorPipelineOptions pipeline = replan_.pipeline;
+  CorridorPipelineOptions pipeline = opt_.pipeline;
   pipeline.corridor.min_overlap_radius = std::max(pipeline.corridor.min_overlap_radius, min_overlap);
   return rebuild(y, goal(), t, "stalled", pipeline);
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/corridor/corridor.h"
+#include "planner/corridor/pipeline.h"
 #include "planner/mpc/path_clearance.h"
 #include "planner/mpc/recovery.h"
 #include "planner/mpc/replan_options.h"
@@ -39,6 +40,10 @@ struct SequentialMpcOptions {
   /// radius. 0: the paper. Digit (digitCorridorMpcOptions): the discrete barrier lets the output creep up to a
   /// stopped obstacle, and Digit's sway between the step instants closed the last centimetres (docs/control.md).
   double moving_margin = 0;
+  /// The options the corridor was built with (Algorithm 1, the seed path, the inflation): the moving barriers use
+  /// robot_radius + pipeline.safety_margin + moving_margin, and re-plans (replanning.h) run Algorithm 1 with them.
+  /// The caller builds the first corridor with these.
+  CorridorPipelineOptions pipeline;
   /// Online re-planning when the output leaves H_i (replanning.h); off by default, as in the paper.
   ReplanOptions replan;
   /// Called after every step with the step instant k + 1 and the state there; may change the state (pushes in

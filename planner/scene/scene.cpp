@@ -17,8 +17,9 @@ const char* toString(LoopMode m) {
   return "once";
 }
 
-Box2 Scene::freeBox() const {
-  return Box2{workspace.min + Vec2::Constant(robot_radius), workspace.max - Vec2::Constant(robot_radius)};
+Box2 Scene::freeBox(double margin) const {
+  const double r = robot_radius + margin;
+  return Box2{workspace.min + Vec2::Constant(r), workspace.max - Vec2::Constant(r)};
 }
 
 ObstaclePose MovingObstacle::poseAt(double t) const {

@@ -41,8 +41,8 @@ struct Scene {
   std::vector<ConvexPolygon> static_obstacles;  ///< convex, counter-clockwise, NOT inflated
   std::vector<MovingObstacle> moving_obstacles;
 
-  /// The free box for the robot's centre: the workspace shrunk by the robot radius.
-  Box2 freeBox() const;
+  /// The free box for the robot's centre: the workspace shrunk by the robot radius plus `margin`.
+  Box2 freeBox(double margin = 0) const;
 };
 
 const char* toString(LoopMode m);
