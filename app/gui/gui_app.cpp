@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/gui/overlay_style.h"
 #include "app/gui/run_edit.h"
 #include "app/gui/view_camera.h"
 #include "render/image.h"
@@ -24,33 +25,13 @@ constexpr std::chrono::milliseconds kDigitFramePeriod{33};
 /// The MuJoCo offscreen buffer is unused by the window view; keep it small.
 constexpr int kOffscreenW = 320, kOffscreenH = 180;
 
-const std::array<float, 4> kSelectedRgba{1.0f, 0.85f, 0.1f, 1.0f};
-const std::array<float, 4> kDragRgba{1.0f, 0.85f, 0.1f, 0.5f};
-const std::array<float, 4> kPathRgba{0.2f, 0.6f, 1.0f, 0.8f};
-const std::array<float, 4> kHandleRgba{1.0f, 0.55f, 0.1f, 1.0f};
-const std::array<float, 4> kCloseRgba{1.0f, 0.55f, 0.1f, 0.35f};  // the first vertex of a polygon being drawn
-const std::array<float, 4> kHullRgba{0.95f, 0.25f, 0.2f, 0.9f};   // the hull a non-convex polygon will become
-
-render::OverlayPolyline outline(const std::vector<Vec2>& pts, const std::array<float, 4>& rgba, const std::string& tag) {
-  render::OverlayPolyline pl;
-  pl.points = pts;
-  pl.closed = true;
-  pl.rgba = rgba;
-  pl.width = 0.03;
-  pl.z = 0.82;  // just above the 0.8 m obstacle prisms
-  pl.tag = tag;
-  return pl;
-}
-
 }  // namespace
 
 GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
   if (!options.script.empty()) script_ = loadScript(options.script);  // errors before any window opens
-  status_ = recent_.load();  // a corrupt list is ignored, with a message
-  if (!status_.empty()) std::fprintf(stderr, "warning: %s\n", status_.c_str());
   if (!options.scene.empty()) {
     doc_.open(options.scene);
-    rememberFile(options.scene);
+    files_.remember(options.scene);
   }
   if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (is there a display? try xvfb-run)");
   glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
@@ -86,19 +67,18 @@ GuiApp::~GuiApp() {
 }
 
 int GuiApp::run() {
-  while (!quit_) {
+  while (!quit_ && !files_.quitAnswered()) {
     if (glfwWindowShouldClose(window_)) {
-      if (doc_.dirty() && script_.empty() && !pending_quit_) {
+      if (doc_.dirty() && script_.empty() && !files_.quitAsked()) {
         glfwSetWindowShouldClose(window_, GLFW_FALSE);
-        pending_quit_ = true;
-        open_discard_popup_ = true;
+        files_.askBeforeQuit();
       } else {
         break;
       }
     }
     const auto start = std::chrono::steady_clock::now();
     frame();
-    if (digit_.active() && !digit_.settled()) std::this_thread::sleep_until(start + kDigitFramePeriod);
+    if (digit_.active() && !digit_.player().settled()) std::this_thread::sleep_until(start + kDigitFramePeriod);
   }
   return 0;
 }
@@ -112,6 +92,14 @@ mjrRect GuiApp::viewport() const {
 void GuiApp::clampSelection() {
   if (selected_ >= static_cast<int>(doc_.scene().static_obstacles.size())) selected_ = -1;
   if (selected_moving_ >= static_cast<int>(doc_.scene().moving_obstacles.size())) selected_moving_ = -1;
+}
+
+void GuiApp::documentReplaced(bool opened) {
+  sceneChanged();
+  if (!opened) return;
+  selected_ = selected_moving_ = -1;
+  preview_t_ = 0;
+  view_.orbit.reset();
 }
 
 void GuiApp::sceneChanged() {
@@ -128,7 +116,7 @@ void GuiApp::sceneEdited(const Scene& before, const std::string& what) {
     pollPlayer();
   }
   status_ = what;
-  if (digit_.active() && !digit_.outcome()) return digitSceneEdited(before, what);
+  if (digit_.active() && !digit_.player().outcome()) return digitSceneEdited(before, what);
   if (!player_.midRun()) return sceneChanged();
   const RunEdit effect = runEditOf(before, doc_.scene());
   switch (effect.effect) {
@@ -160,15 +148,7 @@ void GuiApp::replanRun() {
 }
 
 void GuiApp::pollPlayer() {
-  if (digit_.active()) {
-    const size_t replans = digit_frame_.replans.size();
-    digit_frame_ = digit_.frame();
-    if (digit_frame_.replans.size() > replans) digitReplanned();
-    if (!digit_outcome_shown_ && digit_.outcome()) {
-      status_ = "Digit run: " + digitLine();
-      digit_outcome_shown_ = true;
-    }
-  }
+  digit_.poll();
   player_.poll();
   if (const std::optional<ReplanEvent> e = player_.takeReplan()) {
     char at[96];
@@ -216,7 +196,7 @@ void GuiApp::redo() {
 
 CorridorPipelineOptions GuiApp::corridorOptions() const {
   CorridorPipelineOptions o = corridor_options_;
-  o.safety_margin = robot_ == Robot::Digit ? digit_safety_margin_ : 0.0;
+  o.safety_margin = robot_ == Robot::Digit ? digit_.safetyMargin() : 0.0;
   return o;
 }
 
@@ -250,9 +230,51 @@ void GuiApp::startRun() {
   status_ = "planning the LIP run ...";
 }
 
+void GuiApp::setRobot(Robot robot) {
+  if (robot == robot_) return;
+  robot_ = robot;
+  player_.clear();
+  digit_.stop();
+  if (mode_ == ViewMode::Run) mode_ = ViewMode::Edit;
+}
+
+void GuiApp::startDigitRun(bool paused) {
+  player_.clear();
+  digit_.stop();
+  if (!corridorCurrent()) buildCorridor();
+  if (!stepper_.ok()) {
+    status_ = "cannot run Digit: no corridor (" + stepper_.reason() + ")";
+    return;
+  }
+  const SolverKind solver = solver_index_ == 0 ? SolverKind::Fast : SolverKind::Ipopt;
+  if (digit_.start(doc_.scene(), stepper_.corridor(), corridorOptions(), solver, paused)) mode_ = ViewMode::Run;
+}
+
+void GuiApp::digitSceneEdited(const Scene& before, const std::string& what) {
+  const RunEdit effect = runEditOf(before, doc_.scene());
+  switch (effect.effect) {
+    case RunEditEffect::Replan:
+      digit_.replan(doc_.scene(), what);
+      stepper_.clear();  // its corridor is of the scene before the edit; the run's frames carry the new one
+      mode_ = ViewMode::Run;
+      clampSelection();
+      break;
+    case RunEditEffect::Restart:
+      sceneChanged();
+      startDigitRun(false);
+      status_ = what + "; the start moved: the Digit run restarts from the new start at t = 0";
+      break;
+    case RunEditEffect::Stop:
+      sceneChanged();
+      status_ = what + "; the Digit run stopped: " + effect.what +
+                " (a run re-plans for edits of the obstacles and the goal)";
+      break;
+  }
+}
+
 const Corridor* GuiApp::shownCorridor() const {
   if (!show_polytopes_ || mode_ == ViewMode::Corridor) return nullptr;
-  if (mode_ == ViewMode::Run && digit_.active() && digit_frame_.corridor) return digit_frame_.corridor.get();
+  if (mode_ == ViewMode::Run && digit_.active() && digit_.frame().corridor) return digit_.frame().corridor.get();
   if (stepper_.built()) return stepper_.ok() ? &stepper_.corridor() : nullptr;
   // a re-planned run (the stepper was cleared); none while it re-plans: the corridor in force is of the old scene
   return player_.ready() && !player_.replanning() ? &player_.corridor() : nullptr;
@@ -264,7 +286,7 @@ void GuiApp::ensureModel() {
   if (!model_ || model_revision_ != doc_.revision() || model_corridor_ != corridor ||
       model_run_revision_ != run_revision)
     rebuildModel(corridor, run_revision);
-  const mjModel* robot = mode_ == ViewMode::Run && digit_.active() ? digit_model_->model() : nullptr;
+  const mjModel* robot = mode_ == ViewMode::Run ? digit_.robotModel() : nullptr;
   if (robot != renderer_robot_) renderer_->setRobotModel(robot), renderer_robot_ = robot;
 }
 
@@ -288,7 +310,7 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
   if (mode_ == ViewMode::Corridor && stepper_.built()) {
     snap = stepper_.snapshot();
   } else if (mode_ == ViewMode::Run && (player_.ready() || digit_.active())) {
-    snap = digit_.active() ? digitRunSnapshot() : player_.snapshot();
+    snap = digit_.active() ? digit_.snapshot(doc_.scene()) : player_.snapshot();
     if (!show_paths_) snap.executed_path.clear();
     if (!show_footsteps_) snap.footsteps.clear();
     if (!show_predictions_) {
@@ -318,7 +340,7 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
       snap.polylines.push_back(outline(m, kDragRgba, "drag"));
     }
   }
-  draftOverlay(snap);
+  polygons_.overlay(snap, hoverGround());
   if (mode_ == ViewMode::Run) return snap;
   for (int i = 0; i < static_cast<int>(s.moving_obstacles.size()); ++i) {
     std::vector<Vec2> pts;
@@ -333,29 +355,6 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
     for (const Vec2& p : pts) snap.discs.push_back({p, sel ? 0.1 : 0.06, true, sel ? kHandleRgba : kPathRgba, 0.03, "path_point"});
   }
   return snap;
-}
-
-void GuiApp::draftOverlay(render::FrameSnapshot& snap) const {
-  if (tool_ != Tool::DrawPolygon || draft_.empty()) return;
-  const std::vector<Vec2>& v = draft_.vertices();
-  const std::optional<Vec2> hover = hoverGround();
-  const bool closes = hover && (*hover - v.front()).norm() <= kHandleRadius;
-  std::vector<Vec2> next = v;  // the outline with the hovered point as the next vertex (as clicked when it closes)
-  if (hover && !closes) next.push_back(*hover);
-  if (next.size() >= 2) snap.polylines.push_back(outline(next, kDragRgba, "draft_outline"));
-  render::OverlayPolyline clicked = outline(v, kSelectedRgba, "draft");
-  clicked.closed = false;
-  if (v.size() >= 2) snap.polylines.push_back(std::move(clicked));
-  if (v.size() >= 3 && !draft_.convex()) {
-    render::OverlayPolyline hull = outline(convexHull(v), kHullRgba, "draft_hull");
-    hull.width = 0.02;
-    snap.polylines.push_back(std::move(hull));
-  }
-  // the first vertex shows where a click closes the outline; brighter when the mouse is there
-  std::array<float, 4> close_rgba = kCloseRgba;
-  if (closes) close_rgba[3] = 0.8f;
-  snap.discs.push_back({v.front(), kHandleRadius, true, close_rgba, 0.825, "draft_close"});
-  for (const Vec2& p : v) snap.discs.push_back({p, 0.08, true, kHandleRgba, 0.83, "draft_vertex"});
 }
 
 void GuiApp::takeScreenshot(const std::string& path) {

@@ -16,12 +16,11 @@
 #include <vector>
 
 #include "app/gui/corridor_stepper.h"
-#include "app/gui/digit_player.h"
+#include "app/gui/digit_run.h"
 #include "app/gui/document.h"
-#include "app/gui/file_dialog.h"
+#include "app/gui/file_controller.h"
 #include "app/gui/lip_player.h"
-#include "app/gui/polygon_draft.h"
-#include "app/gui/recent_files.h"
+#include "app/gui/polygon_tool.h"
 #include "app/gui/run_plots.h"
 #include "app/gui/script.h"
 #include "render/scene_model.h"
@@ -53,8 +52,6 @@ enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal, AddMoving
 enum class Robot { Lip, Digit };
 /// What a left drag in the view moves.
 enum class DragKind { None, Obstacle, Vertex, PathPoint };
-/// Grab radius (m) of vertex and path-point handles in the view.
-inline constexpr double kHandleRadius = 0.2;
 
 class GuiApp {
  public:
@@ -79,8 +76,6 @@ class GuiApp {
   std::optional<Vec2> mouseGround() const;
   /// mouseGround() while the mouse is over the view (not over a panel, nor outside the window).
   std::optional<Vec2> hoverGround() const;
-  /// The polygon being drawn, its outline if the hovered point were the next vertex, its hull if not convex.
-  void draftOverlay(render::FrameSnapshot& snap) const;
   void edit(const EditResult& result, const std::string& what);
   void tryEdit(const std::function<EditResult()>& make, const std::string& what);
   void undo();
@@ -107,82 +102,31 @@ class GuiApp {
   bool corridorCurrent() const;
   /// Starts the run of the chosen robot (building the corridor if needed); the LIP's is planned, Digit's plays.
   void startRun();
-  // gui_digit_run.cpp: the Digit run
-  /// Starts the Digit run on the corridor (built on corridorScene() if needed), playing or paused; a failure (no
-  /// corridor, the model cannot be loaded) is in the status line and no run starts.
+  /// Starts the Digit run on the corridor (built with corridorOptions() if needed), playing or paused; a failure
+  /// (no corridor, the model cannot be loaded) is in the status line and no run starts.
   void startDigitRun(bool paused);
   /// Chooses the run's robot; another robot drops the current run.
   void setRobot(Robot robot);
-  /// The Digit run's part of the run panel: Play / Pause, Step, Reset, speed, its outcome and numbers.
-  void digitRunPanel();
-  /// The view's frame of the Digit run: its latest frame with the robot's disc.
-  render::FrameSnapshot digitRunSnapshot() const;
-  /// The Digit run in one line: time, steps, MPC(i), tracking error, real-time factor, and how it ended.
-  std::string digitLine() const;
   /// An edit during a Digit run (run_edit.h): obstacles and the goal re-plan the run from Digit's COM
-  /// (DigitPlayer::edit; the view shows the new corridor with the worker's next frame), a moved start restarts
-  /// it, the robot radius or the workspace stop it.
+  /// (DigitRunController::replan), a moved start restarts it, the robot radius or the workspace stop it.
   void digitSceneEdited(const Scene& before, const std::string& what);
-  /// The latest frame brought re-plans: their outcome in the status line.
-  void digitReplanned();
-  /// An edit was sent to the Digit run and its re-plan is not in the frames yet (the run goes on).
-  bool digitReplanPending() const;
   void takeScreenshot(const std::string& path);
-  // gui_polygon_tool.cpp: the click-to-place polygon tool
-  /// A click of the tool at p (selects the tool): the next vertex, or on the first vertex finishPolygon(). False
-  /// when that finish was refused (the message in the status line).
+  /// A click of the polygon tool at p (selects drawing by clicks; the corridor view goes back to the edit view).
   bool polygonClick(const Vec2& p);
-  /// Adds the polygon drawn so far (one undoable edit; its convex hull, with a message, if not convex) and clears
-  /// the draft. False when refused (fewer than 3 points, an invalid scene): the message is in the status line and
-  /// the draft is kept.
-  bool finishPolygon();
-  void cancelPolygon();
-  /// Enter finishes, Escape cancels, Backspace removes the last vertex (when no text field has the keyboard).
-  void polygonKeys();
-  /// The polygon tool's fields: regular (radius, sides) or by clicks (Finish, Cancel, Remove last).
-  void polygonPanel();
-  std::string draftStatus() const;
   // gui_panels.cpp: ImGui panels
   void drawPanels();
   void editPanel();
   void corridorPanel();
   void runPanel();
   void viewPanel();
-  void requestOpen(const std::string& path);
   void movingPanel();
   /// The run's plot window, when shown.
   void plotWindow();
   /// What the plot window shows: the run's plots at the clock's time; nullopt without a run.
   std::optional<RunPlots> currentRunPlots() const;
-  // gui_files.cpp: the File menu and panel, the file dialog, the unsaved-changes prompt
-  void menuBar();
-  void filePanel();
-  /// Save (to the scene's file; without one, as Save As) or Save As (the file dialog).
-  void saveDocument(bool save_as);
-  /// Puts `path` first in the recent-files list (a write failure goes to the status line).
-  void rememberFile(const std::string& path);
-  /// Opens `path` now (no unsaved-changes prompt); the error goes to the status line; true if opened.
-  bool openNow(const std::string& path);
-  /// Saves atomically to `path` (it becomes the scene's file); the error goes to the status line; true if saved.
-  bool saveAs(const std::string& path);
-  /// The folder the file dialog starts in: the scene's file's, else the working folder.
-  std::filesystem::path dialogFolder() const;
-  /// File > Open ... / Save As ...: the file dialog on `folder` (empty: dialogFolder()). For Open with unsaved
-  /// changes the unsaved-changes prompt comes first (Discard then shows the dialog).
-  void openDialog(FileDialogMode mode, const std::filesystem::path& folder = {});
-  void showDialog(FileDialogMode mode, const std::filesystem::path& folder);
-  /// Opens or saves the file chosen in the dialog, if one was (call after drawing it); false if that failed (the
-  /// message in the status line).
-  bool dialogChosen();
-  /// True while the unsaved-changes prompt waits for an answer (to quit, open a file or show the Open dialog).
-  bool discardPending() const;
-  /// The prompt's Discard (true) or Cancel (false).
-  void answerDiscard(bool discard);
-  void confirmDiscardPopup();
-  /// Save As chose an existing file other than the document's own: "Replace it?" Replace saves over it (the
-  /// atomic save), Cancel keeps it.
-  void answerOverwrite(bool replace);
-  void confirmOverwritePopup();
+  /// After the document was replaced (FileController: a file opened, or New): drops the corridor and the run; an
+  /// opened file also clears the selection, the preview time and the camera's orbit.
+  void documentReplaced(bool opened);
   // gui_script_runner.cpp: one action per frame, dispatched through a table of handlers, one per job; each returns
   // false while the action needs more frames (a run being planned, a play under way).
   /// Runs the current action.
@@ -208,12 +152,6 @@ class GuiApp {
   CorridorStepper stepper_;
   LipPlayer player_;
   Robot robot_ = Robot::Lip;
-  std::unique_ptr<control::DigitModel> digit_model_;  ///< loaded at the first Digit run (before digit_: it outlives the run)
-  DigitPlayer digit_;
-  DigitFrame digit_frame_;                   ///< the worker's latest frame, copied once per frame (pollPlayer)
-  bool digit_outcome_shown_ = false;         ///< the outcome went to the status line
-  size_t digit_replans_awaited_ = 0;         ///< the frames' re-plan count that an edit's re-plan will reach
-  loop::CorridorRunOptions digit_options_;
   ViewMode mode_ = ViewMode::Edit;
   Tool tool_ = Tool::Select;
 
@@ -242,30 +180,19 @@ class GuiApp {
   Vec2 drag_from_{0, 0}, drag_to_{0, 0};
   double last_mouse_x_ = 0, last_mouse_y_ = 0;
   Vec2 rect_size_{1, 1};
-  double poly_radius_ = 0.6;
-  int poly_sides_ = 6;
-  bool polygon_by_clicks_ = false;  ///< the polygon tool's mode: DrawPolygon rather than AddPolygon
-  PolygonDraft draft_;              ///< the vertices of the polygon being drawn
   std::string status_;  ///< the last message for the user (edits refused, files saved, ...)
   std::string replan_edit_;  ///< the status of the edit whose re-plan runs (its outcome is appended)
+  DigitRunController digit_{status_};
+  PolygonTool polygons_{doc_, status_, [this](const EditResult& r, const std::string& what) { edit(r, what); }};
 
   // planner parameters
   CorridorPipelineOptions corridor_options_;
   SequentialMpcOptions mpc_options_;
   CorridorTiming run_corridor_timing_;  ///< of the run's first corridor (save_plan)
   double built_margin_ = 0;             ///< the safety margin the stepper's corridor was built with
-  double digit_safety_margin_ = 0;      ///< m, the Digit run's CorridorPipelineOptions::safety_margin
   int solver_index_ = 0;  ///< 0 fast, 1 ipopt
 
-  // files
-  RecentFiles recent_;
-  FileDialog file_dialog_;
-  std::string pending_open_;  ///< asked to open while dirty: waits for the discard prompt
-  std::optional<std::filesystem::path> pending_open_dialog_;  ///< Open asked while dirty: the dialog's folder
-  bool pending_quit_ = false;
-  std::string pending_overwrite_;  ///< Save As onto this existing file: waits for the replace prompt
-  bool open_overwrite_popup_ = false;
-  bool open_discard_popup_ = false;
+  FileController files_{doc_, status_, [this](bool opened) { documentReplaced(opened); }};
 
   // script
   std::vector<Action> script_;

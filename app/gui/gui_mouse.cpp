@@ -108,7 +108,7 @@ void GuiApp::handleMouse() {
         tryEdit([&] { return addRectangle(s, *p, rect_size_); }, "add rectangle");
         break;
       case Tool::AddPolygon:
-        tryEdit([&] { return addRegularPolygon(s, *p, poly_radius_, poly_sides_); }, "add polygon");
+        tryEdit([&] { return addRegularPolygon(s, *p, polygons_.radius(), polygons_.sides()); }, "add polygon");
         break;
       case Tool::DrawPolygon:
         polygonClick(*p);
@@ -147,6 +147,12 @@ void GuiApp::handleMouse() {
   if (orbiting) orbit(*view_.orbit, dx, dy);
   if (panning) pan(*view_.orbit, dx, dy, viewport().height, model_->model()->vis.global.fovy);
   if (io.MouseWheel != 0) zoom(*view_.orbit, io.MouseWheel);
+}
+
+bool GuiApp::polygonClick(const Vec2& p) {
+  tool_ = Tool::DrawPolygon;
+  if (mode_ == ViewMode::Corridor) mode_ = ViewMode::Edit;  // the draft is drawn in the edit and run views
+  return polygons_.click(p);
 }
 
 }  // namespace stride::app::gui

@@ -25,7 +25,7 @@ void GuiApp::editPanel() {
   if (ImGui::Button("Redo")) redo();
   ImGui::EndDisabled();
   ImGui::Text("Left click in the view:");
-  // one button for both polygon tools (regular at the click, or by clicking its vertices: polygonPanel)
+  // one button for both polygon tools (regular at the click, or by clicking its vertices: PolygonTool::panel)
   int tool = static_cast<int>(tool_ == Tool::DrawPolygon ? Tool::AddPolygon : tool_);
   ImGui::RadioButton("select / drag", &tool, 0);
   ImGui::SameLine();
@@ -41,8 +41,11 @@ void GuiApp::editPanel() {
   tool_ = static_cast<Tool>(tool);
   if (tool_ == Tool::Select) ImGui::TextDisabled("drag the orange handles: vertices / path points");
   if (tool_ == Tool::AddRectangle) ImGui::InputDouble("width", &rect_size_.x()), ImGui::InputDouble("depth", &rect_size_.y());
-  if (tool_ == Tool::AddPolygon) polygonPanel();
-  if (tool_ != Tool::DrawPolygon) cancelPolygon();  // another tool drops the polygon being drawn
+  if (tool_ == Tool::AddPolygon) {
+    polygons_.panel();
+    tool_ = polygons_.drawing() ? Tool::DrawPolygon : Tool::AddPolygon;
+  }
+  if (tool_ != Tool::DrawPolygon) polygons_.cancel();  // another tool drops the polygon being drawn
   ImGui::Text("%zu static obstacles; selected: %s", s.static_obstacles.size(),
               selected_ >= 0 ? std::to_string(selected_).c_str() : "none");
   ImGui::BeginDisabled(selected_ < 0);
@@ -172,7 +175,12 @@ void GuiApp::runPanel() {
   if (ImGui::Button(robot_ == Robot::Digit ? "Start run" : "Plan run")) startRun();
   ImGui::SameLine();
   ImGui::Checkbox("plots window", &show_plots_);
-  if (robot_ == Robot::Digit) return digitRunPanel();
+  if (robot_ == Robot::Digit) {
+    bool shown = false;
+    if (digit_.panel(shown)) startDigitRun(true);
+    if (shown) mode_ = ViewMode::Run;
+    return;
+  }
   if (player_.planning()) {
     ImGui::SameLine();
     ImGui::TextUnformatted(player_.replanning() ? "re-planning ..." : "planning ...");
@@ -231,7 +239,7 @@ void GuiApp::viewPanel() {
 }
 
 std::optional<RunPlots> GuiApp::currentRunPlots() const {
-  if (digit_.active()) return runPlots(digit_frame_);
+  if (digit_.active()) return runPlots(digit_.frame());
   if (!player_.ready()) return std::nullopt;
   return runPlots(player_.plan(), player_.snapshot(), player_.plan().steps.empty() ? 0 : player_.currentStep());
 }
@@ -250,13 +258,13 @@ void GuiApp::drawPanels() {
     if (ImGui::IsKeyPressed(GLFW_KEY_Z, false) && doc_.canUndo()) undo();
     if (ImGui::IsKeyPressed(GLFW_KEY_Y, false) && doc_.canRedo()) redo();
   }
-  polygonKeys();
+  polygons_.keys();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), io.DisplaySize.y));
   ImGui::Begin("stride", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_MenuBar);
-  menuBar();
-  filePanel();
+  files_.menuBar();
+  files_.panel();
   editPanel();
   movingPanel();
   corridorPanel();
@@ -264,10 +272,7 @@ void GuiApp::drawPanels() {
   viewPanel();
   ImGui::Separator();
   ImGui::TextWrapped("%s", status_.c_str());
-  confirmDiscardPopup();
-  confirmOverwritePopup();
-  file_dialog_.draw();
-  dialogChosen();
+  files_.popups();
   ImGui::End();
   plotWindow();
 }

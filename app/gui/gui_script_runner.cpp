@@ -111,7 +111,7 @@ bool GuiApp::runAction(const Action& a) {
     return true;
   };
   if (awaiting_replan_) {  // the action's edit re-plans the run (pollPlayer reports the outcome in status_)
-    if (player_.replanning() || digitReplanPending()) return false;
+    if (player_.replanning() || digit_.replanPending()) return false;
     awaiting_replan_ = false;
     return done();
   }
@@ -151,7 +151,7 @@ bool GuiApp::runAction(const Action& a) {
   } else if (!(this->*handlers.at(a.kind))(a)) {
     return false;
   }
-  if (player_.replanning() || digitReplanPending()) {  // an edit mid-run: end the action when its re-plan is done
+  if (player_.replanning() || digit_.replanPending()) {  // an edit mid-run: end the action when its re-plan is done
     awaiting_replan_ = true;
     return false;
   }
@@ -170,13 +170,13 @@ bool GuiApp::runFileAction(const Action& a) {
       selected_ = selected_moving_ = -1;
       preview_t_ = 0;
       status_ = "opened " + a.path;
-      rememberFile(a.path);
+      files_.remember(a.path);
       break;
     case ActionKind::Save:
       if (doc_.path().empty()) failAction(a, "the scene has no file yet (use save_as)");
       doc_.save();
       status_ = "saved " + doc_.path();
-      rememberFile(doc_.path());
+      files_.remember(doc_.path());
       break;
     case ActionKind::SaveAs:
       try {
@@ -185,15 +185,15 @@ bool GuiApp::runFileAction(const Action& a) {
         failAction(a, e.what());
       }
       status_ = "saved " + a.path;
-      rememberFile(a.path);
+      files_.remember(a.path);
       break;
     case ActionKind::OpenRecent: {
-      const auto& files = recent_.files();
+      const auto& files = files_.recent().files();
       if (a.index >= static_cast<int>(files.size()))
         failAction(a, "no recent file " + std::to_string(a.index) + " (the list has " + std::to_string(files.size()) +
                           ")");
       const std::string file = files[a.index];
-      if (!openNow(file)) failAction(a, status_);
+      if (!files_.openNow(file)) failAction(a, status_);
       break;
     }
     case ActionKind::SavePlan: {
@@ -213,21 +213,21 @@ bool GuiApp::runFileAction(const Action& a) {
       break;
     }
     case ActionKind::OpenDialog:
-      openDialog(a.mode == "open" ? FileDialogMode::Open : FileDialogMode::SaveAs, a.path);
+      files_.openDialog(a.mode == "open" ? FileDialogMode::Open : FileDialogMode::SaveAs, a.path);
       break;
     case ActionKind::DialogPick:
-      if (!file_dialog_.isOpen()) failAction(a, "no file dialog open (use open_dialog first)");
-      file_dialog_.pick(a.path);
-      if (!dialogChosen()) failAction(a, status_);
-      if (file_dialog_.isOpen()) status_ = file_dialog_.describe();
+      if (!files_.dialog().isOpen()) failAction(a, "no file dialog open (use open_dialog first)");
+      files_.dialog().pick(a.path);
+      if (!files_.dialogChosen()) failAction(a, status_);
+      if (files_.dialog().isOpen()) status_ = files_.dialog().describe();
       break;
     case ActionKind::ConfirmDiscard:
-      if (!discardPending()) failAction(a, "no unsaved-changes prompt (open_dialog on a changed scene asks)");
-      answerDiscard(a.discard);
+      if (!files_.discardPending()) failAction(a, "no unsaved-changes prompt (open_dialog on a changed scene asks)");
+      files_.answerDiscard(a.discard);
       break;
     case ActionKind::ConfirmOverwrite:
-      if (pending_overwrite_.empty()) failAction(a, "no replace-file prompt (Save As onto an existing file asks)");
-      answerOverwrite(a.discard);
+      if (!files_.overwritePending()) failAction(a, "no replace-file prompt (Save As onto an existing file asks)");
+      files_.answerOverwrite(a.discard);
       break;
     default: break;
   }
@@ -285,16 +285,16 @@ bool GuiApp::scriptDigitRun(const Action& a, double seconds, double speed) {
       if (!digit_.active()) failAction(a, status_);
     }
     mode_ = ViewMode::Run;
-    play_speed_before_ = {digit_.speed(), digit_.maxSpeed()};
-    if (speed >= 0) digit_.setSpeed(speed > 0 ? speed : digit_.speed(), speed == 0);
-    digit_.runFor(seconds);
+    play_speed_before_ = {digit_.player().speed(), digit_.player().maxSpeed()};
+    if (speed >= 0) digit_.player().setSpeed(speed > 0 ? speed : digit_.player().speed(), speed == 0);
+    digit_.player().runFor(seconds);
     play_left_ = seconds, play_frames_ = 0, play_wall0_ = std::chrono::steady_clock::now();
   }
   ++play_frames_;
-  if (!digit_.settled()) return false;
+  if (!digit_.player().settled()) return false;
   play_left_.reset();
-  digit_.setSpeed(play_speed_before_.first, play_speed_before_.second);
-  digit_frame_ = digit_.frame();  // the frame of the pause, exact
+  digit_.player().setSpeed(play_speed_before_.first, play_speed_before_.second);
+  digit_.refresh();  // the frame of the pause, exact
   return true;
 }
 
@@ -303,18 +303,18 @@ bool GuiApp::runRunAction(const Action& a) {
   switch (a.kind) {
     case ActionKind::Robot:
       setRobot(a.mode == "digit" ? Robot::Digit : Robot::Lip);
-      if (a.margin >= 0) digit_safety_margin_ = a.margin;
+      if (a.margin >= 0) digit_.setSafetyMargin(a.margin);
       status_ = "robot " + a.mode;
       if (robot_ == Robot::Digit) {
         char buf[64];
-        std::snprintf(buf, sizeof buf, ", safety margin %.3f m", digit_safety_margin_);
+        std::snprintf(buf, sizeof buf, ", safety margin %.3f m", digit_.safetyMargin());
         status_ += buf;
       }
       break;
     case ActionKind::Run:
       if (digit) {
         if (!scriptDigitRun(a, a.value, 0)) return false;
-        status_ = "run (digit): " + digitLine();
+        status_ = "run (digit): " + digit_.line();
         break;
       }
       if (!scriptRunPlanned(a)) return false;
@@ -324,8 +324,8 @@ bool GuiApp::runRunAction(const Action& a) {
       break;
     case ActionKind::StepRun:
       if (digit) {
-        if (!scriptDigitRun(a, a.count * digit_options_.walking.lip.T, -1)) return false;
-        status_ = "step_run (digit): " + digitLine();
+        if (!scriptDigitRun(a, a.count * digit_.stepDuration(), -1)) return false;
+        status_ = "step_run (digit): " + digit_.line();
         break;
       }
       if (!scriptRunPlanned(a)) return false;
@@ -339,10 +339,10 @@ bool GuiApp::runRunAction(const Action& a) {
           startDigitRun(true);
           play_left_ = 0.0;
         }
-        if (!digit_.settled()) return false;
+        if (!digit_.player().settled()) return false;
         play_left_.reset();
-        digit_frame_ = digit_.frame();
-        status_ = "reset_run (digit): " + digitLine();
+        digit_.refresh();
+        status_ = "reset_run (digit): " + digit_.line();
         break;
       }
       if (!player_.ready()) failAction(a, "no run to reset (use run first)");
@@ -359,8 +359,8 @@ bool GuiApp::runRunAction(const Action& a) {
       std::snprintf(buf, sizeof buf, "waited %.1f s (%d frames)", a.value, play_frames_);
       status_ = buf;
       if (digit_.active()) {
-        digit_frame_ = digit_.frame();
-        status_ += "; the Digit run: " + digitLine();
+        digit_.refresh();
+        status_ += "; the Digit run: " + digit_.line();
       } else if (player_.ready()) {
         status_ += "; the run at t = " + std::to_string(player_.time()) + " s";
       }
@@ -373,13 +373,13 @@ bool GuiApp::runRunAction(const Action& a) {
 
 bool GuiApp::runPlayAction(const Action& a) {
   if (robot_ == Robot::Digit) {
-    const double speed = a.rate > 0 ? a.rate : digit_.speed();
+    const double speed = a.rate > 0 ? a.rate : digit_.player().speed();
     if (!scriptDigitRun(a, a.value, speed)) return false;
     char buf[160];
     std::snprintf(buf, sizeof buf, "play (digit): %.2f s of wall time (%d frames at %.1fx); ",
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - play_wall0_).count(), play_frames_,
                   speed);
-    status_ = buf + digitLine();
+    status_ = buf + digit_.line();
     return true;
   }
   if (!scriptRunPlanned(a)) return false;
@@ -449,12 +449,12 @@ bool GuiApp::runViewAction(const Action& a) {
       if (!polygonClick(a.point)) failAction(a, status_);
       break;
     case ActionKind::PolygonFinish:
-      if (draft_.empty()) failAction(a, "no polygon being drawn (use polygon_click first)");
-      if (!finishPolygon()) failAction(a, status_);
+      if (polygons_.draft().empty()) failAction(a, "no polygon being drawn (use polygon_click first)");
+      if (!polygons_.finish()) failAction(a, status_);
       break;
     case ActionKind::PolygonCancel:
-      if (draft_.empty()) failAction(a, "no polygon being drawn (use polygon_click first)");
-      cancelPolygon();
+      if (polygons_.draft().empty()) failAction(a, "no polygon being drawn (use polygon_click first)");
+      polygons_.cancel();
       break;
     default: break;
   }

@@ -1,36 +1,41 @@
-// Files in `stride gui`: the File menu and panel, the Open / Save As dialog (file_dialog.h), the unsaved-changes
-// prompt (it comes before the Open dialog, before opening a recent file and before quitting), the recent-files list.
+// Files in `stride gui` (file_controller.h).
+#include "app/gui/file_controller.h"
+
 #include <imgui.h>
 
-#include "app/gui/gui_app.h"
+#include <cstdio>
+
 #include "planner/core/input_error.h"
 
 namespace stride::app::gui {
 
 namespace fs = std::filesystem;
 
-void GuiApp::rememberFile(const std::string& path) {
+FileController::FileController(Document& doc, std::string& status, Replaced replaced)
+    : doc_(doc), status_(status), replaced_(std::move(replaced)) {
+  const std::string problem = recent_.load();
+  if (!problem.empty()) status_ = problem, std::fprintf(stderr, "warning: %s\n", problem.c_str());
+}
+
+void FileController::remember(const std::string& path) {
   const std::string problem = recent_.add(path);
   if (!problem.empty()) status_ = problem;
 }
 
-bool GuiApp::openNow(const std::string& path) {
+bool FileController::openNow(const std::string& path) {
   try {
     doc_.open(path);
   } catch (const InputError& e) {
     status_ = e.what();
     return false;
   }
-  sceneChanged();
-  selected_ = selected_moving_ = -1;
-  preview_t_ = 0;
-  view_.orbit.reset();
+  replaced_(true);
   status_ = "opened " + path;
-  rememberFile(path);
+  remember(path);
   return true;
 }
 
-bool GuiApp::saveAs(const std::string& path) {
+bool FileController::saveAs(const std::string& path) {
   try {
     doc_.saveAs(path);
   } catch (const std::exception& e) {
@@ -38,11 +43,11 @@ bool GuiApp::saveAs(const std::string& path) {
     return false;
   }
   status_ = "saved " + path;
-  rememberFile(path);
+  remember(path);
   return true;
 }
 
-void GuiApp::requestOpen(const std::string& path) {
+void FileController::requestOpen(const std::string& path) {
   if (doc_.dirty()) {
     pending_open_ = path;
     open_discard_popup_ = true;
@@ -51,12 +56,12 @@ void GuiApp::requestOpen(const std::string& path) {
   openNow(path);
 }
 
-fs::path GuiApp::dialogFolder() const {
+fs::path FileController::dialogFolder() const {
   std::error_code ec;
   return doc_.path().empty() ? fs::current_path(ec) : fs::absolute(doc_.path(), ec).parent_path();
 }
 
-void GuiApp::openDialog(FileDialogMode mode, const fs::path& folder) {
+void FileController::openDialog(FileDialogMode mode, const fs::path& folder) {
   if (mode == FileDialogMode::Open && doc_.dirty()) {  // the prompt first; Discard then opens the dialog
     pending_open_dialog_ = folder.empty() ? dialogFolder() : folder;
     open_discard_popup_ = true;
@@ -66,16 +71,16 @@ void GuiApp::openDialog(FileDialogMode mode, const fs::path& folder) {
   showDialog(mode, folder);
 }
 
-void GuiApp::showDialog(FileDialogMode mode, const fs::path& folder) {
+void FileController::showDialog(FileDialogMode mode, const fs::path& folder) {
   const std::string name = doc_.path().empty() ? "scene.json" : fs::path(doc_.path()).filename().string();
-  file_dialog_.open(mode, folder.empty() ? dialogFolder() : folder, mode == FileDialogMode::SaveAs ? name : "");
-  status_ = std::string(mode == FileDialogMode::Open ? "open" : "save as") + ": " + file_dialog_.describe();
+  dialog_.open(mode, folder.empty() ? dialogFolder() : folder, mode == FileDialogMode::SaveAs ? name : "");
+  status_ = std::string(mode == FileDialogMode::Open ? "open" : "save as") + ": " + dialog_.describe();
 }
 
-bool GuiApp::dialogChosen() {
-  const std::optional<std::string> file = file_dialog_.takeChosen();
+bool FileController::dialogChosen() {
+  const std::optional<std::string> file = dialog_.takeChosen();
   if (!file) return true;
-  if (file_dialog_.mode() == FileDialogMode::Open) return openNow(*file);
+  if (dialog_.mode() == FileDialogMode::Open) return openNow(*file);
   std::error_code ec;
   const bool own = !doc_.path().empty() && fs::equivalent(*file, doc_.path(), ec);
   if (fs::exists(*file, ec) && !own) {  // the prompt first; Replace then saves
@@ -87,14 +92,14 @@ bool GuiApp::dialogChosen() {
   return saveAs(*file);
 }
 
-void GuiApp::answerOverwrite(bool replace) {
+void FileController::answerOverwrite(bool replace) {
   const std::string file = pending_overwrite_;
   pending_overwrite_.clear();
   if (replace) saveAs(file);
   else status_ = "not saved: kept " + file;
 }
 
-void GuiApp::confirmOverwritePopup() {
+void FileController::overwritePopup() {
   if (open_overwrite_popup_) {
     ImGui::OpenPopup("Replace file");
     open_overwrite_popup_ = false;
@@ -109,20 +114,32 @@ void GuiApp::confirmOverwritePopup() {
   }
 }
 
-void GuiApp::saveDocument(bool save_as) {
+void FileController::save(bool save_as) {
   if (save_as || doc_.path().empty()) return openDialog(FileDialogMode::SaveAs);
   try {
     doc_.save();
     status_ = "saved " + doc_.path();
-    rememberFile(doc_.path());
+    remember(doc_.path());
   } catch (const std::exception& e) {
     status_ = std::string("save failed: ") + e.what();
   }
 }
 
-bool GuiApp::discardPending() const { return pending_quit_ || !pending_open_.empty() || pending_open_dialog_; }
+void FileController::askBeforeQuit() {
+  pending_quit_ = true;
+  open_discard_popup_ = true;
+}
 
-void GuiApp::answerDiscard(bool discard) {
+void FileController::popups() {
+  discardPopup();
+  overwritePopup();
+  dialog_.draw();
+  dialogChosen();
+}
+
+bool FileController::discardPending() const { return pending_quit_ || !pending_open_.empty() || pending_open_dialog_; }
+
+void FileController::answerDiscard(bool discard) {
   if (!discard) {
     pending_quit_ = false;
     pending_open_.clear();
@@ -142,12 +159,12 @@ void GuiApp::answerDiscard(bool discard) {
   }
 }
 
-void GuiApp::menuBar() {
+void FileController::menuBar() {
   if (!ImGui::BeginMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open ...")) openDialog(FileDialogMode::Open);
-    if (ImGui::MenuItem("Save")) saveDocument(false);
-    if (ImGui::MenuItem("Save As ...")) saveDocument(true);
+    if (ImGui::MenuItem("Save")) save(false);
+    if (ImGui::MenuItem("Save As ...")) save(true);
     ImGui::Separator();
     if (ImGui::BeginMenu("Open Recent", !recent_.files().empty())) {
       for (const std::string& f : recent_.files())
@@ -164,7 +181,7 @@ void GuiApp::menuBar() {
   ImGui::EndMenuBar();
 }
 
-void GuiApp::confirmDiscardPopup() {
+void FileController::discardPopup() {
   if (open_discard_popup_) {
     ImGui::OpenPopup("Unsaved changes");
     open_discard_popup_ = false;
@@ -179,20 +196,20 @@ void GuiApp::confirmDiscardPopup() {
   }
 }
 
-void GuiApp::filePanel() {
+void FileController::panel() {
   if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::Text("%s%s", doc_.path().empty() ? "(new scene)" : doc_.path().c_str(), doc_.dirty() ? "  *unsaved*" : "");
   if (ImGui::Button("Open ...")) openDialog(FileDialogMode::Open);
   ImGui::SameLine();
-  if (ImGui::Button("Save")) saveDocument(false);
+  if (ImGui::Button("Save")) save(false);
   ImGui::SameLine();
-  if (ImGui::Button("Save As ...")) saveDocument(true);
+  if (ImGui::Button("Save As ...")) save(true);
   ImGui::SameLine();
   if (ImGui::Button("New")) {
     if (doc_.dirty()) status_ = "save or undo the changes first (New discards nothing)";
     else {
       doc_ = Document();
-      sceneChanged();
+      replaced_(false);
     }
   }
 }

@@ -1,0 +1,73 @@
+#pragma once
+// The Digit run of `stride gui`: the model (loaded at the first run), the DigitPlayer that simulates it on a worker
+// thread, the frame the window draws (copied once per window frame), the run's options (loop::runCorridor's, as
+// `stride run` has them, with the panel's solver and safety margin) and its part of the run panel. Messages go to
+// the window's status line. The window decides what an edit does to a run (run_edit.h); this class carries out a
+// re-plan.
+#include <memory>
+#include <string>
+
+#include "app/gui/digit_player.h"
+#include "planner/corridor/pipeline.h"
+
+namespace stride::app::gui {
+
+class DigitRunController {
+ public:
+  /// `status` (the window's status line) must outlive the controller.
+  explicit DigitRunController(std::string& status) : status_(status) {}
+
+  /// Starts the run of `scene` through `corridor`, built with `pipeline` (whose options re-plans reuse), playing or
+  /// paused after its first physics step. False when the model cannot be loaded (the message in the status line).
+  bool start(const Scene& scene, const Corridor& corridor, const CorridorPipelineOptions& pipeline, SolverKind solver,
+             bool paused);
+  void stop() { player_.stop(); }
+  /// A run was started and not stopped (it may have ended).
+  bool active() const { return player_.active(); }
+  /// Copies the worker's latest frame (call once per window frame): its re-plans and the run's outcome go to the
+  /// status line as they arrive.
+  void poll();
+  /// Copies the worker's frame now (after a pause: the exact frame of the pause).
+  void refresh() { frame_ = player_.frame(); }
+  /// An edit of the obstacles or the goal mid-run (`what`: the edit's status): the run re-plans on `scene` from
+  /// Digit's COM (DigitPlayer::edit); the view shows the new corridor with the worker's next frame.
+  void replan(const Scene& scene, const std::string& what);
+  /// An edit was sent to the run and its re-plan is not in the frames yet (the run goes on).
+  bool replanPending() const;
+  /// The run in one line: time, steps, MPC(i), tracking error, real-time factor, and how it ended.
+  std::string line() const;
+  /// The view's frame: the latest one with the robot's disc (of `scene`'s radius) around the COM.
+  render::FrameSnapshot snapshot(const Scene& scene) const;
+  /// The run panel's Digit part: the safety margin; with a run, Play / Pause, Step, Reset, speed, its outcome and
+  /// numbers. Returns true when Reset was pressed (the caller restarts the run, paused); `shown` becomes true when
+  /// Play, Pause or Step was (the view should show the run).
+  bool panel(bool& shown);
+
+  /// m, the run's CorridorPipelineOptions::safety_margin (the panel's field, the `robot` action's).
+  double safetyMargin() const { return safety_margin_; }
+  void setSafetyMargin(double m) { safety_margin_ = m; }
+  /// s, T of the run's LIP (a Step plays one).
+  double stepDuration() const { return options_.walking.lip.T; }
+  const DigitFrame& frame() const { return frame_; }
+  /// Play, pause, runFor, speed: the scripts' access to the worker.
+  DigitPlayer& player() { return player_; }
+  const DigitPlayer& player() const { return player_; }
+  /// The model the view draws while the run is active (nullptr otherwise).
+  const mjModel* robotModel() const { return active() && model_ ? model_->model() : nullptr; }
+
+ private:
+  /// The status of the frame's newest re-plan.
+  void replanned();
+
+  std::string& status_;
+  std::unique_ptr<control::DigitModel> model_;  ///< loaded at the first run (before player_: it outlives the run)
+  DigitPlayer player_;
+  DigitFrame frame_;                    ///< the worker's latest frame, copied once per window frame (poll)
+  loop::CorridorRunOptions options_;    ///< the defaults of runCorridor; start() sets the MPC's
+  double safety_margin_ = 0;
+  bool outcome_shown_ = false;          ///< the outcome went to the status line
+  size_t replans_awaited_ = 0;          ///< the frames' re-plan count that an edit's re-plan will reach
+  std::string replan_edit_;             ///< the status of the edit whose re-plan runs (its outcome is appended)
+};
+
+}  // namespace stride::app::gui
