@@ -27,8 +27,7 @@ constexpr int kOffscreenW = 320, kOffscreenH = 180;
 
 }  // namespace
 
-GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
-  if (!options.script.empty()) script_ = loadScript(options.script);  // errors before any window opens
+GuiApp::GuiApp(const GuiOptions& options) : options_(options), script_(*this, options.script) {
   if (!options.scene.empty()) {
     doc_.open(options.scene);
     files_.remember(options.scene);
@@ -371,9 +370,8 @@ void GuiApp::frame() {
 
   glfwPollEvents();
   pollPlayer();
-  bool script_done = next_action_ >= script_.size();
-  if (!script_done && runAction(script_[next_action_])) ++next_action_;
-  script_done = next_action_ >= script_.size();
+  script_.step();
+  const bool script_done = script_.done();
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -392,10 +390,7 @@ void GuiApp::frame() {
   renderer_->renderToWindow(currentSnapshot(), view_, viewport());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (!pending_screenshot_.empty()) {
-    takeScreenshot(pending_screenshot_);
-    pending_screenshot_.clear();
-  }
+  if (const std::string shot = script_.takeScreenshot(); !shot.empty()) takeScreenshot(shot);
   if (script_done && frames_ > kWarmupFrames && !screenshot_done_) {
     if (!options_.screenshot.empty()) takeScreenshot(options_.screenshot);
     screenshot_done_ = true;

@@ -22,7 +22,7 @@
 #include "app/gui/lip_player.h"
 #include "app/gui/polygon_tool.h"
 #include "app/gui/run_plots.h"
-#include "app/gui/script.h"
+#include "app/gui/script_runner.h"
 #include "render/scene_model.h"
 #include "render/view.h"
 
@@ -127,22 +127,6 @@ class GuiApp {
   /// After the document was replaced (FileController: a file opened, or New): drops the corridor and the run; an
   /// opened file also clears the selection, the preview time and the camera's orbit.
   void documentReplaced(bool opened);
-  // gui_script_runner.cpp: one action per frame, dispatched through a table of handlers, one per job; each returns
-  // false while the action needs more frames (a run being planned, a play under way).
-  /// Runs the current action.
-  bool runAction(const Action& a);
-  bool runFileAction(const Action& a);      ///< open, save, save_as, open_recent, save_plan, the file dialog
-  bool runCorridorAction(const Action& a);  ///< build_corridor, step, play_corridor
-  bool runRunAction(const Action& a);       ///< robot, run, step_run, reset_run, wait
-  bool runPlayAction(const Action& a);      ///< play, the LIP run or the Digit run
-  bool runViewAction(const Action& a);      ///< preview_time, show, camera, screenshot, undo, redo, the polygon tool
-  /// Throws InputError naming the script, the action's index and `problem`.
-  [[noreturn]] void failAction(const Action& a, const std::string& problem) const;
-  /// The LIP run of run / play / step_run: planned first if there is none; false while it plans.
-  bool scriptRunPlanned(const Action& a);
-  /// The Digit run of run / play / step_run: `seconds` of simulated time (speed > 0: paced at speed x real time,
-  /// 0: as fast as it goes, < 0: the panel's setting), started paused if there is none; false while it simulates.
-  bool scriptDigitRun(const Action& a, double seconds, double speed);
   /// The show_... flag that `show` sets.
   bool& shownFlag(Shown s);
 
@@ -194,19 +178,12 @@ class GuiApp {
 
   FileController files_{doc_, status_, [this](bool opened) { documentReplaced(opened); }};
 
-  // script
-  std::vector<Action> script_;
-  size_t next_action_ = 0;
-  bool screenshot_done_ = false;
-  bool awaiting_replan_ = false;  ///< the current action's edit re-plans the run: it ends when that is done
-  std::string pending_screenshot_;  ///< a screenshot action's file, written at the end of the frame
-  std::optional<double> play_left_;  ///< play / play_corridor under way: seconds of playback still to go
-  int play_frames_ = 0;              ///< frames it has drawn
-  std::chrono::steady_clock::time_point play_wall0_;  ///< when it began (wall clock: Digit runs, wait)
-  std::pair<double, bool> play_speed_before_{1.0, false};  ///< the Digit run's speed and max before the action
+  bool screenshot_done_ = false;  ///< the options' screenshot was taken
   bool quit_ = false;
   long frames_ = 0;
   std::chrono::steady_clock::time_point last_frame_;
+  ScriptRunner script_;  ///< last: it drives the members above
+  friend class ScriptRunner;
 };
 
 }  // namespace stride::app::gui

@@ -277,4 +277,17 @@ void GuiApp::drawPanels() {
   plotWindow();
 }
 
+bool& GuiApp::shownFlag(Shown s) {
+  switch (s) {
+    case Shown::Polytopes: return show_polytopes_;
+    case Shown::Paths: return show_paths_;
+    case Shown::Footsteps: return show_footsteps_;
+    case Shown::Predictions: return show_predictions_;
+    case Shown::Hud: return show_hud_;
+    case Shown::Chart: return show_chart_;
+    case Shown::Plots: return show_plots_;
+  }
+  return show_plots_;
+}
+
 }  // namespace stride::app::gui
