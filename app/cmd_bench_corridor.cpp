@@ -301,14 +301,16 @@ Fig4Group printLiuLine(const std::string& label, const std::vector<const Row*>& 
       return std::string(b);
     };
     const bool ex = !no_exact;
-    std::printf("| %s | %zu | %d | %s | %d | %s | %s | %s | %s | %.3f | %.3f | %.3f | %s / %.0f | %s | %s | %s | %s | %s |\n",
-                label.c_str(), rs.size(), seeds, iris ? std::to_string(ok).c_str() : "-", lok,
-                num(mean(pct), "%.1f", ex && iris).c_str(), num(quantile(pct, 0.5), "%.1f", ex && iris).c_str(),
-                num(mean(it), "%.3f", iris).c_str(), num(quantile(it, 0.5), "%.3f", iris).c_str(), mean(lt),
-                quantile(lt, 0.5), mean(cl), num(quantile(ip, 0.5), "%.0f", iris).c_str(), quantile(lp, 0.5),
-                ex ? (std::to_string(leak_maps) + " / " + std::to_string(lok)).c_str() : "-",
-                num(quantile(depth, 0.5), "%.3f", ex).c_str(), num(depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end()), "%.3f", ex).c_str(),
-                num(quantile(pairs, 0.5), "%.3f", ex).c_str(), num(leak_area, "%.4f", ex).c_str());
+    std::printf(
+        "| %s | %zu | %d | %s | %d | %s | %s | %s | %s | %.3f | %.3f | %.3f | %s / %.0f | %s | %s | %s | %s | %s |\n",
+        label.c_str(), rs.size(), seeds, iris ? std::to_string(ok).c_str() : "-", lok,
+        num(mean(pct), "%.1f", ex && iris).c_str(), num(quantile(pct, 0.5), "%.1f", ex && iris).c_str(),
+        num(mean(it), "%.3f", iris).c_str(), num(quantile(it, 0.5), "%.3f", iris).c_str(), mean(lt), quantile(lt, 0.5),
+        mean(cl), num(quantile(ip, 0.5), "%.0f", iris).c_str(), quantile(lp, 0.5),
+        ex ? (std::to_string(leak_maps) + " / " + std::to_string(lok)).c_str() : "-",
+        num(quantile(depth, 0.5), "%.3f", ex).c_str(),
+        num(depth.empty() ? 0 : *std::max_element(depth.begin(), depth.end()), "%.3f", ex).c_str(),
+        num(quantile(pairs, 0.5), "%.3f", ex).c_str(), num(leak_area, "%.4f", ex).c_str());
     return Fig4Group{label, mean(pct), mean(it), mean(lt)};
 }
 
@@ -320,9 +322,10 @@ void report(const std::vector<Row>& rows, const Args& a, const Methods& m) {
   std::vector<const Row*> all;
   for (auto& [count, rs] : by_count) all.insert(all.end(), rs.begin(), rs.end());
   if (m.iris) {
-    std::printf("| obstacles | maps | corridor ok | exactly valid | corridor ms median | p90 | p99 | seed path ms median "
-                "| polytopes median | union area m^2 median | min overlap radius m (min) | maps with a thin "
-                "overlap |\n");
+    std::printf(
+        "| obstacles | maps | corridor ok | exactly valid | corridor ms median | p90 | p99 | seed path ms median "
+        "| polytopes median | union area m^2 median | min overlap radius m (min) | maps with a thin "
+        "overlap |\n");
     std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (auto& [count, rs] : by_count) printIrisLine(std::to_string(count), rs, a.no_exact);
     printIrisLine("all", all, a.no_exact);
@@ -357,7 +360,8 @@ Runner addBenchCorridor(CLI::App& cmd) {
   addSeedOption(cmd, args->seed);
   cmd.add_option("--methods", args->methods, "comma-separated corridor methods: iris (Algorithm 1), liu (Liu et al. "
                  "2017); both run on the same seed paths");
-  cmd.add_option("--png", args->png, "with --methods iris,liu: bar chart like the paper's Fig. 4 (PNG)")->check(writableOutput());
+  cmd.add_option("--png", args->png, "with --methods iris,liu: bar chart like the paper's Fig. 4 (PNG)")
+      ->check(writableOutput());
   cmd.add_option("--liu-bbox", args->liu_bbox, "Liu et al.: local box margin (m) beyond the segment's ends and sides");
   cmd.add_flag("--liu-boundary-only", args->liu_boundary_only,
                "Liu et al.: sample only the obstacle outlines into the cloud (default: outlines and interior grid)");

@@ -167,13 +167,15 @@ Runner addBenchDigit(CLI::App& cmd) {
                "apart; a schedule per scene), without the moving obstacles")->excludes("--moving");
   addSeedOption(cmd, args->seed, "RRT*, --moving and --pushes");
   cmd.add_option("-o,--out", args->out, "results JSON (sc-digit-bench/1)")->check(writableOutput());
-  cmd.add_option("--png", args->png, "the COM paths of every scene as small multiples (PNG), failures in red")->check(writableOutput());
+  cmd.add_option("--png", args->png, "the COM paths of every scene as small multiples (PNG), failures in red")
+      ->check(writableOutput());
   addDigitModelOption(cmd, args->model);
   addSafetyOptions(cmd, args->safety);
   addQuietFlag(cmd, args->quiet, "no progress or table");
   return [args]() {
     const std::vector<std::string> files = sceneFiles(*args);
-    const control::DigitModel model = control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
+    const control::DigitModel model =
+        control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
 
     std::vector<SceneResult> results(files.size());
     Progress progress("bench digit: scenes", files.size(), args->quiet);
@@ -189,9 +191,10 @@ Runner addBenchDigit(CLI::App& cmd) {
     nlohmann::ordered_json runs = nlohmann::ordered_json::array();
     std::vector<ScenePanel> panels;
     if (!args->quiet)
-      std::printf("| scene | LIP plan | LIP s | Digit | Digit s | Digit / LIP time | mean speed m/s | clearance static / "
-                  "moving m | max tracking error mm | stalls | reason |\n"
-                  "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|\n");
+      std::printf(
+          "| scene | LIP plan | LIP s | Digit | Digit s | Digit / LIP time | mean speed m/s | clearance static / "
+          "moving m | max tracking error mm | stalls | reason |\n"
+          "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|\n");
     for (const SceneResult& r : results) {
       nlohmann::ordered_json j = {{"scene", r.name}, {"file", r.file}};
       if (args->moving > 0) j["discs_added"] = r.discs_added;
@@ -207,8 +210,10 @@ Runner addBenchDigit(CLI::App& cmd) {
       const bool lip_ok = r.plan.status == PlanStatus::Reached, digit_ok = r.digit.outcome == loop::RunOutcome::Reached;
       lip_reached += lip_ok, digit_reached += digit_ok;
       falls += r.digit.outcome == loop::RunOutcome::Fell;
-      if (r.plan.clearance.smallest() < 0) ++lip_entered, lip_deepest = std::min(lip_deepest, r.plan.clearance.smallest());
-      if (r.digit.clearance.smallest() < 0) ++digit_entered, digit_deepest = std::min(digit_deepest, r.digit.clearance.smallest());
+      if (r.plan.clearance.smallest() < 0)
+        ++lip_entered, lip_deepest = std::min(lip_deepest, r.plan.clearance.smallest());
+      if (r.digit.clearance.smallest() < 0)
+        ++digit_entered, digit_deepest = std::min(digit_deepest, r.digit.clearance.smallest());
       if (lip_ok && digit_ok) ratio.push_back(r.digit.time / lip_time);
       if (digit_ok) speed.push_back((r.scene.goal - r.scene.start).norm() / r.digit.time);
       err.push_back(r.digit.metrics.max_error_after_first_step);
@@ -236,14 +241,15 @@ Runner addBenchDigit(CLI::App& cmd) {
     if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
     if (!args->png.empty()) writeScenePanelsPng(args->png, panels);
     if (!args->quiet)
-      std::printf("%d scenes: LIP plan reached %d (%.1f %%), %d entered an obstacle (deepest %.1f mm); Digit reached %d "
-                  "(%.1f %%), fell %d, %d entered (deepest %.1f mm); mean speed of the reached: median %.3f m/s, p10 "
-                  "%.3f; Digit's time over its plan's: median %.2f, p90 %.2f (%zu scenes both reached); max tracking "
-                  "error after the first step: median %.1f mm, max %.1f; %d without a corridor, %d bad scenes\n",
-                  n, lip_reached, 100.0 * lip_reached / n, lip_entered, -1000 * lip_deepest, digit_reached,
-                  100.0 * digit_reached / n, falls, digit_entered, -1000 * digit_deepest, quantile(speed, 0.5),
-                  quantile(speed, 0.1), quantile(ratio, 0.5), quantile(ratio, 0.9), ratio.size(),
-                  1000 * quantile(err, 0.5), 1000 * quantile(err, 1.0), no_corridor, bad);
+      std::printf(
+          "%d scenes: LIP plan reached %d (%.1f %%), %d entered an obstacle (deepest %.1f mm); Digit reached %d "
+          "(%.1f %%), fell %d, %d entered (deepest %.1f mm); mean speed of the reached: median %.3f m/s, p10 "
+          "%.3f; Digit's time over its plan's: median %.2f, p90 %.2f (%zu scenes both reached); max tracking "
+          "error after the first step: median %.1f mm, max %.1f; %d without a corridor, %d bad scenes\n",
+          n, lip_reached, 100.0 * lip_reached / n, lip_entered, -1000 * lip_deepest, digit_reached,
+          100.0 * digit_reached / n, falls, digit_entered, -1000 * digit_deepest, quantile(speed, 0.5),
+          quantile(speed, 0.1), quantile(ratio, 0.5), quantile(ratio, 0.9), ratio.size(), 1000 * quantile(err, 0.5),
+          1000 * quantile(err, 1.0), no_corridor, bad);
     return static_cast<int>(bad > 0 ? kBadInput : kOk);
   };
 }

@@ -3,9 +3,9 @@
 // Per barrier kind, horizon and static-obstacle count: median / p90 / p99 time per MPC solve (all solver calls of a
 // step, recovery included), the success rate (goal reached without collision), the paper's Fig. 5, and the runs
 // whose continuous LIP path entered an obstacle anywhere (path_clearance.h) with the deepest entry.
-// --failures DIR keeps the scenes of the runs that did not reach the goal. --with-discrete-baseline also runs every map with the paper's (10) and prints the ratio of the median solve
-// times, measured in the same run. --push kicks the LIP's velocity by up to DV m/s every 3-6 steps
-// (lip_pushes.h); --replan turns on online re-planning (replanning.h).
+// --failures DIR keeps the scenes of the runs that did not reach the goal. --with-discrete-baseline also runs every map
+// with the paper's (10) and prints the ratio of the median solve times, measured in the same run. --push kicks the
+// LIP's velocity by up to DV m/s every 3-6 steps (lip_pushes.h); --replan turns on online re-planning (replanning.h).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>

@@ -54,7 +54,8 @@ Runner addBenchPush(CLI::App& cmd) {
     auto cres = corridorOrReport(scene, args->scene, pipeline);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
-    const control::DigitModel model = control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
+    const control::DigitModel model =
+        control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
     loop::CorridorRunOptions base;
     base.mpc = loop::digitCorridorMpcOptions();
     applySafetyOptions(args->safety, base.mpc);

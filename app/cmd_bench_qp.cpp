@@ -58,7 +58,8 @@ Runner addBenchQp(CLI::App& cmd) {
     std::vector<double> active_sizes;
     double max_disagreement = 0;  // |x_warm - x_cold|_inf / max(1, |x_cold|_inf)
     using Clock = std::chrono::steady_clock;
-    auto timed = [&](const control::qp::DenseQpProblem& p, control::qp::QpSolution& s, const std::vector<int>& hint, Sample& out) {
+    auto timed = [&](const control::qp::DenseQpProblem& p, control::qp::QpSolution& s, const std::vector<int>& hint,
+                     Sample& out) {
       const auto t0 = Clock::now();
       solver.solve(p, s, hint);
       const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();

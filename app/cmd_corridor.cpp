@@ -36,7 +36,8 @@ Runner addCorridor(CLI::App& cmd) {
   cmd.add_option("-o,--output", args->out, "write the corridor (sc-corridor/1) here")->check(writableOutput());
   addSeedOption(cmd, args->seed);
   cmd.add_option("--trace", args->trace, "write the construction trace (sc-trace/1) here")->check(writableOutput());
-  cmd.add_option("--video", args->video, "write an MP4 animation of the construction (from the trace) here")->check(writableOutput());
+  cmd.add_option("--video", args->video, "write an MP4 animation of the construction (from the trace) here")
+      ->check(writableOutput());
   cmd.add_option("--fps", args->fps, "video frames per second")->check(CLI::Range(1, 120));
   addSizeOption(cmd, args->size, "video frame");
   cmd.add_option("--png-at", args->png_at, "also write the animation's frame at this time (s; default: the last) ...");
@@ -68,7 +69,8 @@ Runner addCorridor(CLI::App& cmd) {
       if (!args->video.empty()) {
         Progress progress("corridor video: frames", render::TraceAnimation(scene, events, vopt.animation).frames(),
                           args->quiet);
-        const int frames = render::writeTraceVideo(scene, events, args->video, vopt, [&](int, int) { progress.advance(); });
+        const int frames =
+            render::writeTraceVideo(scene, events, args->video, vopt, [&](int, int) { progress.advance(); });
         progress.finish();
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!args->quiet)

@@ -35,7 +35,9 @@ std::vector<MapType> mapTypes(const std::vector<std::string>& names) {
     if (t == "rect") types.push_back(MapType::Rect);
     else if (t == "rotrect") types.push_back(MapType::RotRect);
     else if (t == "poly") types.push_back(MapType::Poly);
-    else throw InputError("", "--types", "unknown map type \"" + t + "\" (expected rect, rotrect, poly; crossing also random)");
+    else
+      throw InputError("", "--types",
+                       "unknown map type \"" + t + "\" (expected rect, rotrect, poly; crossing also random)");
   }
   return types;
 }
@@ -122,7 +124,8 @@ Runner addGenMaps(CLI::App& cmd) {
       if (t != "random" || paper) named.push_back(t);
     const std::vector<MapType> types = mapTypes(named);
     std::filesystem::create_directories(args->out);
-    const size_t total = args->types.size() * args->per_type * (paper ? (args->count > 0 ? 1 : args->counts.size()) : 1);
+    const size_t total =
+        args->types.size() * args->per_type * (paper ? (args->count > 0 ? 1 : args->counts.size()) : 1);
     Progress progress(std::string("gen-maps (") + args->family + ")", total, args->quiet);
     if (paper) paperMaps(*args, types, progress);
     else crossingScenes(*args, progress);

@@ -14,7 +14,8 @@ Runner addGui(CLI::App& cmd) {
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file to open (sc-scene/1); default: a new 10 m x 10 m scene");
   cmd.add_option("--script", args->script, "run these actions (JSON array, docs/gui.md), one per frame");
-  cmd.add_option("--screenshot", args->screenshot, "write a PNG of the window after the script (or the first frames)")->check(writableOutput());
+  cmd.add_option("--screenshot", args->screenshot, "write a PNG of the window after the script (or the first frames)")
+      ->check(writableOutput());
   cmd.add_flag("--exit", args->exit_after, "quit after the script and the screenshot");
   addSizeOption(cmd, args->size, "window");
   return [args]() {

@@ -75,7 +75,8 @@ Runner addPlan(CLI::App& cmd) {
         (e.kind == ReplanKind::Rewired ? rewired : e.kind == ReplanKind::Rebuilt ? rebuilt : failed)++;
       std::printf("  %d pushes; re-plans: %d rewired, %d rebuilt, %d failed\n", pushes, rewired, rebuilt, failed);
     }
-    if (!args->quiet) std::printf("  %s\n", clearanceSummary(plan.clearance, opt.mpc.moving_inclusion_distance).c_str());
+    if (!args->quiet)
+      std::printf("  %s\n", clearanceSummary(plan.clearance, opt.mpc.moving_inclusion_distance).c_str());
     return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
   };
 }

@@ -56,7 +56,8 @@ Runner addRender(CLI::App& cmd) {
     render::FrameSnapshot snap;
     if (plan) {
       const double end = render::planDuration(plan->plan, plan->options.lip);
-      snap = render::lipSnapshot(scene, corridor, plan->plan, plan->options, args->at >= 0 ? std::min(args->at, end) : end);
+      snap = render::lipSnapshot(scene, corridor, plan->plan, plan->options,
+                                 args->at >= 0 ? std::min(args->at, end) : end);
     } else {
       snap.com = scene.start;
       snap.hud_left = {"scene", "polytopes"};

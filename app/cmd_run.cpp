@@ -1,4 +1,5 @@
-// stride run SCENE.json [--robot digit|lip | --plan plan.json] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera top|follow]
+// stride run SCENE.json [--robot digit|lip | --plan plan.json] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera
+// top|follow]
 //                       [--png-at T --png out.png] [-o report.json] [--plots PREFIX] [--corridor-method iris|liu]
 // Digit in MuJoCo walking the safe corridor (run_digit.h; the default), or the closed loop of `stride plan` with the
 // LIP as the robot (--robot lip; --plan replays a saved LIP plan), rendered headless and encoded to H.264 MP4.
@@ -114,7 +115,8 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--robot", args->robot,
                  "digit (Digit in MuJoCo, OSC-QP; the default) | lip (the LIP plan; the default with --plan)");
   cmd.add_option("-o,--report", args->report, "digit: report JSON (sc-run-report/1)")->check(writableOutput());
-  cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv")->check(writableOutput("_trace.csv"));
+  cmd.add_option("--plots", args->plots, "digit: PREFIX_tracking.png, PREFIX_paths.png, PREFIX_trace.csv")
+      ->check(writableOutput("_trace.csv"));
   addDigitModelOption(cmd, args->model);
   addSafetyMarginOption(cmd, args->safety_margin, "Digit: ");
   addReplanFlag(cmd, args->replan, "the COM leaves the current polytope (Digit)");

@@ -13,7 +13,8 @@ enum ExitCode {
   kOk = 0,        ///< done; for runs and benches: the outcome is in the report
   kFailure = 1,   ///< an internal error (a bug or an exhausted resource), printed as "error: ..."
   kBadInput = 2,  ///< bad input: a malformed or unreadable file or option (named with the field), an unwritable output
-  kNoResult = 3,  ///< no result: no seed path or corridor, an unreachable goal, a run or plan that did not reach the goal
+  kNoResult =
+      3,  ///< no result: no seed path or corridor, an unreachable goal, a run or plan that did not reach the goal
 };
 
 using Runner = std::function<int()>;

@@ -57,7 +57,8 @@ void writeTrackingErrorPng(const std::string& path, const ErrorSeries& e, int wi
     pls.schr(0, 0.9);
     pls.adv(0);
     double ymax = 0.01;
-    for (size_t i = 0; i < e.t.size(); ++i) ymax = std::max({ymax, std::abs(e.ex[i]), std::abs(e.ey[i]), std::abs(e.ez[i])});
+    for (size_t i = 0; i < e.t.size(); ++i)
+      ymax = std::max({ymax, std::abs(e.ex[i]), std::abs(e.ey[i]), std::abs(e.ez[i])});
     ymax *= 1.15;
     const double t0 = e.t.empty() ? 0 : e.t.front(), t1 = e.t.empty() ? 1 : std::max(e.t.back(), t0 + 1e-3);
     pls.vpor(0.08, 0.97, 0.14, 0.88);

@@ -182,8 +182,8 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
   double next_tick = 1;
   const auto wall0 = std::chrono::steady_clock::now();
-  const loop::CorridorRunResult r =
-      loop::runCorridor(model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
+  const loop::CorridorRunResult r = loop::runCorridor(
+      model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
         if (sim.time() >= next_tick) progress.advance(), next_tick += 1;
         video.add(sim, mpc);
       });

@@ -36,13 +36,15 @@ inline void addSafetyOptions(CLI::App& cmd, SafetyArgs& a) {
   cmd.add_option("--swept-lookahead", a.swept_lookahead,
                  "s of a moving obstacle's motion the separating lines are chosen to clear (0: the present only) [2]")
       ->check(CLI::Range(0.0, 60.0));
-  cmd.add_option("--moving-lead", a.moving_lead,
-                 "s of a moving obstacle's motion ahead of it that the barriers also keep the robot off (0: off) [LIP 0, "
-                 "Digit 0]")
+  cmd.add_option(
+         "--moving-lead", a.moving_lead,
+         "s of a moving obstacle's motion ahead of it that the barriers also keep the robot off (0: off) [LIP 0, "
+         "Digit 0]")
       ->check(CLI::Range(0.0, 60.0));
-  cmd.add_option("--moving-margin", a.moving_margin,
-                 "m by which the moving-obstacle barriers grow the obstacles beyond the robot radius (the outcome checks "
-                 "the true radius) [LIP 0, Digit 0.2]")
+  cmd.add_option(
+         "--moving-margin", a.moving_margin,
+         "m by which the moving-obstacle barriers grow the obstacles beyond the robot radius (the outcome checks "
+         "the true radius) [LIP 0, Digit 0.2]")
       ->check(CLI::Range(0.0, 2.0));
   cmd.add_option("--solve-budget-ms", a.solve_budget_ms,
                  "wall-clock cap per MPC solve, ms, for real-time use; 0 (default): none, so that the outcome does not "

@@ -44,7 +44,8 @@ SequentialMpcOptions digitCorridorMpcOptions() {
 double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options) {
   if (options.time_limit > 0) return options.time_limit;
   double path = 0;
-  for (size_t j = 1; j < corridor.seed_path.size(); ++j) path += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
+  for (size_t j = 1; j < corridor.seed_path.size(); ++j)
+    path += (corridor.seed_path[j] - corridor.seed_path[j - 1]).norm();
   return 30 + 4 * path / 0.3;
 }
 

@@ -52,8 +52,8 @@ struct CorridorRunOptions {
   /// puts C x_1 and its capture point deepest inside H_i) just enough that both are `safest_step_depth` inside H_i
   /// (or as deep as the safest step gets) if `safest_step_fallback`. Counted in CorridorRunResult::safest_steps
   /// (the safest step was used) and ::capture_steps (a plain capture step: the LP failed or is off). Off by
-  /// default: on fig7 (docs/control.md) the safest step made runs fall that the plain capture step brings home
-  /// (RRT* seed 7: fell at 130 s with it, reached without; pure safest steps also seed 3).
+  /// default: on fig7 the safest step makes runs fall that the plain capture step brings home (docs/control.md,
+  /// "The fallback step").
   bool safest_step_fallback = false;
   bool capture_step_fallback = true;
   double safest_step_depth = 0.0;  ///< m

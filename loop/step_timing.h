@@ -4,7 +4,7 @@
 //
 // A push that cancels the lateral sway just before a foot lands leaves the COM beside the new stance foot with
 // nothing to stop it: reachability (5) puts that foot at least reach_y_inner to the side, so the whole next step
-// drifts toward the other side, whatever foot the MPC picks for the step after (docs/control.md, trial 14). The
+// drifts toward the other side, whatever foot the MPC picks for the step after (docs/control.md, "The DCM margin"). The
 // remedy a fixed T lacks is to land that next foot sooner.
 //
 // About the stance foot p the DCM moves on a ray away from p, xi(t) = p + (xi(t0) - p) e^{omega (t - t0)} (from

@@ -47,7 +47,8 @@ SceneModel::SceneModel(const Scene& scene, const Corridor* corridor, const Scene
   x.precision(9);
   x << "<mujoco model=\"stride\">\n"
     << "<visual><global offwidth=\"" << opt.offscreen_width << "\" offheight=\"" << opt.offscreen_height
-    << "\"/><quality offsamples=\"" << opt.offscreen_samples << "\" shadowsize=\"" << opt.shadow_size << "\"/><headlight ambient=\".45 .45 .45\" diffuse=\".5 .5 .5\"/>"
+    << "\"/><quality offsamples=\"" << opt.offscreen_samples << "\" shadowsize=\"" << opt.shadow_size
+    << "\"/><headlight ambient=\".45 .45 .45\" diffuse=\".5 .5 .5\"/>"
     << "<map znear=\"0.01\" zfar=\"500\"/></visual>\n<asset>\n"
     << "<texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".93 .93 .91\" rgb2=\".87 .87 .85\" "
        "width=\"256\" height=\"256\"/>\n"
@@ -78,9 +79,11 @@ SceneModel::SceneModel(const Scene& scene, const Corridor* corridor, const Scene
     << " 0.05\" rgba=\".3 .3 .3 1\"/>\n"
     << "<geom type=\"box\" pos=\"" << c.x() << " " << hi.y() + w << " 0.05\" size=\"" << half.x() + 2 * w << " " << w
     << " 0.05\" rgba=\".3 .3 .3 1\"/>\n"
-    << "<geom type=\"box\" pos=\"" << lo.x() - w << " " << c.y() << " 0.05\" size=\"" << w << " " << half.y() << " 0.05\" "
+    << "<geom type=\"box\" pos=\"" << lo.x() - w << " " << c.y() << " 0.05\" size=\"" << w << " " << half.y()
+    << " 0.05\" "
     << "rgba=\".3 .3 .3 1\"/>\n"
-    << "<geom type=\"box\" pos=\"" << hi.x() + w << " " << c.y() << " 0.05\" size=\"" << w << " " << half.y() << " 0.05\" "
+    << "<geom type=\"box\" pos=\"" << hi.x() + w << " " << c.y() << " 0.05\" size=\"" << w << " " << half.y()
+    << " 0.05\" "
     << "rgba=\".3 .3 .3 1\"/>\n";
   for (size_t i = 0; i < scene.static_obstacles.size(); ++i)
     x << "<geom name=\"obstacle" << i << "\" type=\"mesh\" mesh=\"obstacle" << i << "\" rgba=\".42 .45 .52 1\"/>\n";

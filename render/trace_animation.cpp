@@ -264,13 +264,15 @@ FrameSnapshot TraceAnimation::snapshotAtEvent(int k) const {
 
   // The seed path.
   if (!seed_path.empty())
-    snap.polylines.push_back(line(seed_path, false, rgba(0.15f, 0.15f, 0.15f, 0.7f), 0.018, 0.03, trace_tag::kSeedPath));
+    snap.polylines.push_back(
+        line(seed_path, false, rgba(0.15f, 0.15f, 0.15f, 0.7f), 0.018, 0.03, trace_tag::kSeedPath));
   // Generated polytopes not (yet) in the chain: grey outlines.
   for (const auto& [id, p] : generated) {
     const int pid = id;  // a structured binding cannot be captured in C++17
     const bool chained = std::any_of(chain.begin(), chain.end(), [&](const auto& c) { return c.second == pid; });
     if (!chained)
-      snap.polylines.push_back(line(p.vertices, true, rgba(0.45f, 0.45f, 0.45f, 0.9f), 0.02, 0.035, trace_tag::kCandidate));
+      snap.polylines.push_back(
+          line(p.vertices, true, rgba(0.45f, 0.45f, 0.45f, 0.9f), 0.02, 0.035, trace_tag::kCandidate));
   }
   // The chain: closed outlines in the corridor's colours (each at its own height, as the model does).
   for (const auto& [index, id] : chain) {
@@ -290,9 +292,9 @@ FrameSnapshot TraceAnimation::snapshotAtEvent(int k) const {
       if (auto seg = clipLine(p.normals[f], p.offsets[f], box))
         snap.polylines.push_back(line({seg->first, seg->second}, false, rgba(0.95f, 0.45f, 0.05f, 0.75f), 0.012,
                                       0.06, trace_tag::kHyperplane));
-    snap.polylines.push_back(line(p.vertices, true,
-                                  current->contains_seed ? rgba(0.85f, 0.1f, 0.55f, 1.0f) : rgba(0.9f, 0.1f, 0.1f, 1.0f),
-                                  0.04, 0.08, trace_tag::kIris));
+    snap.polylines.push_back(
+        line(p.vertices, true, current->contains_seed ? rgba(0.85f, 0.1f, 0.55f, 1.0f) : rgba(0.9f, 0.1f, 0.1f, 1.0f),
+             0.04, 0.08, trace_tag::kIris));
     snap.polylines.push_back(line(ellipsePoints(current->ellipse), true, rgba(0.1f, 0.35f, 0.95f, 1.0f), 0.03, 0.09,
                                   trace_tag::kEllipse));
     if (current->mvie)

@@ -7,7 +7,8 @@
 namespace stride::render {
 namespace {
 
-void addGeom(mjvScene& scn, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4]) {
+void addGeom(mjvScene& scn, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
+             const float rgba[4]) {
   if (scn.ngeom >= scn.maxgeom) return;
   mjvGeom* g = scn.geoms + scn.ngeom++;
   mjv_initGeom(g, type, size, pos, mat, rgba);

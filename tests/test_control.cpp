@@ -58,7 +58,8 @@ double orientationDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond
 }
 
 const control::DigitModel& digitModel() {
-  static const control::DigitModel* model = new control::DigitModel(control::loadDigitModel(control::defaultDigitModelPath()));
+  static const control::DigitModel* model =
+      new control::DigitModel(control::loadDigitModel(control::defaultDigitModelPath()));
   return *model;
 }
 
@@ -381,9 +382,24 @@ TEST_F(ControlWholeBody, CentroidalAngularMomentumMatchesBodySum) {
   mj_subtreeVel(m_, d.get());
   const Eigen::Vector3d Lmj(d->subtree_angmom + 3 * root);
   std::printf("[ angmom ] A v = %s, sum = %s, mj_subtreeVel = %s\n",
-              ([&] { char s[96]; std::snprintf(s, 96, "(%.5g %.5g %.5g)", LA.x(), LA.y(), LA.z()); return std::string(s); })().c_str(),
-              ([&] { char s[96]; std::snprintf(s, 96, "(%.5g %.5g %.5g)", L.x(), L.y(), L.z()); return std::string(s); })().c_str(),
-              ([&] { char s[96]; std::snprintf(s, 96, "(%.5g %.5g %.5g)", Lmj.x(), Lmj.y(), Lmj.z()); return std::string(s); })().c_str());
+              ([&] {
+                char s[96];
+                std::snprintf(s, 96, "(%.5g %.5g %.5g)", LA.x(), LA.y(), LA.z());
+                return std::string(s);
+              })()
+                  .c_str(),
+              ([&] {
+                char s[96];
+                std::snprintf(s, 96, "(%.5g %.5g %.5g)", L.x(), L.y(), L.z());
+                return std::string(s);
+              })()
+                  .c_str(),
+              ([&] {
+                char s[96];
+                std::snprintf(s, 96, "(%.5g %.5g %.5g)", Lmj.x(), Lmj.y(), Lmj.z());
+                return std::string(s);
+              })()
+                  .c_str());
   EXPECT_GT(L.norm(), 0.1);
   EXPECT_LT((LA - L).norm(), 1e-9 * std::max(1.0, L.norm()));
   EXPECT_LT((LA - Lmj).norm(), 1e-9 * std::max(1.0, L.norm()));
@@ -471,7 +487,8 @@ TEST(ControlOscQp, StandingTickIsConsistentWithMuJoCo) {
               "floating base %.3g (m/s^2 or rad/s^2)\n", worst_joint, worst_base);
   // MuJoCo's contacts and loop constraints are soft (solref 5 ms) and its leaf springs are stiff joints, while the
   // QP imposes rigid feet, rigid loops and rigid springs: the two accelerations differ by O(1) even for a correct
-  // QP (measured 1.6 rad/s^2 at the joints, 1.0 at the base). 3 rad/s^2 is small against the free-fall accelerations of an unsupported robot
+  // QP (measured 1.6 rad/s^2 at the joints, 1.0 at the base). 3 rad/s^2 is small against the free-fall accelerations of
+  // an unsupported robot
   // (~500 rad/s^2 at the knees, 9.8 m/s^2 at the base at t = 0) and catches sign, frame or layout errors.
   EXPECT_LT(worst_joint, 3.0);
   EXPECT_LT(worst_base, 3.0);
@@ -541,7 +558,8 @@ TEST(ControlWalking, WalksForwardSixSeconds) {
   const VelocityCommand cmd = parseVelocityCommand("forward:0.2");
   control::MjDataPtr d0 = dm.makeStandingData();
   const Eigen::Vector3d com0 = mjCom(dm.model(), dm.index().torso_body, d0->qpos);
-  auto mpc = std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions(cmd));
+  auto mpc =
+      std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions(cmd));
   long mpc_calls = 0;
   FootstepSource source = [mpc, &mpc_calls](const LipState& x, Foot placed, int step, double t_init,
                                             double* ms) -> std::optional<Eigen::Vector3d> {
@@ -606,7 +624,8 @@ StopResult walkAndStop(bool at_capture_point) {
   const VelocityCommand cmd = parseVelocityCommand("forward:0.3");
   control::MjDataPtr d0 = dm.makeStandingData();
   const Eigen::Vector3d com0 = mjCom(dm.model(), dm.index().torso_body, d0->qpos);
-  auto mpc = std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions(cmd));
+  auto mpc =
+      std::make_shared<VelocityCommandMpc>(cmd, Eigen::Vector3d(com0.x(), com0.y(), 0), walkFootstepOptions(cmd));
   FootstepSource source = [mpc](const LipState& x, Foot placed, int step, double t_init,
                                 double* ms) -> std::optional<Eigen::Vector3d> {
     const auto f = mpc->plan(x, placed, step, t_init);
@@ -835,10 +854,10 @@ TEST(ControlCorridorRun, AnObstacleDroppedOnTheCorridorMidRunIsWalkedAround) {
 }
 
 TEST(ControlCorridorRun, StepTimingCatchesThePushesThatMadeFixedStepsCollide) {
-  // Trial 1 of `stride bench push scenes/fig7.json --seed 1`: with every step lasting T (`--fixed-step-timing`) a push cancels
-  // the sway before a foot lands, the next step drifts toward the first passage's wall and the disc touches it at
-  // 26.1 s. With the step timing (loop/step_timing.h) the steps after such pushes end early and the robot
-  // is still walking, clear of the walls, at 28 s. Each run takes about 25 s of wall clock.
+  // Trial 1 of `stride bench push scenes/fig7.json --seed 1`: with every step lasting T (`--fixed-step-timing`) a push
+  // cancels the sway before a foot lands, the next step drifts toward the first passage's wall and the disc touches it
+  // at 26.1 s. With the step timing (loop/step_timing.h) the steps after such pushes end early and the robot is still
+  // walking, clear of the walls, at 28 s. Each run takes about 25 s of wall clock.
   Scene scene = loadScene(std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json");
   scene.moving_obstacles.clear();  // as the bench (and the paper's Fig. 7(c))
   const auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
@@ -945,7 +964,9 @@ TEST(ControlVelocityCommand, RejectsGarbage) {
 Eigen::Vector3d integrateUnicycle(const VelocityCommand& c, Eigen::Vector3d s, double t) {
   const int n = 20000;
   const double h = t / n;
-  auto f = [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(c.speed * std::cos(x.z()), c.speed * std::sin(x.z()), c.yaw_rate); };
+  auto f = [&](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(c.speed * std::cos(x.z()), c.speed * std::sin(x.z()), c.yaw_rate);
+  };
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d k1 = f(s), k2 = f(s + 0.5 * h * k1), k3 = f(s + 0.5 * h * k2), k4 = f(s + h * k3);
     s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);

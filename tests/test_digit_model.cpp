@@ -263,7 +263,8 @@ TEST(DigitModel, MissingElementNamesTheElement) {
   ASSERT_NE(f, nullptr);
   std::fputs(xml, f);
   std::fclose(f);
-  ASSERT_NE(control::MjModelPtr(mj_loadXML(path.c_str(), nullptr, err, sizeof err)), nullptr) << err;  // loads in MuJoCo
+  ASSERT_NE(control::MjModelPtr(mj_loadXML(path.c_str(), nullptr, err, sizeof err)), nullptr)
+      << err;  // loads in MuJoCo
   try {
     control::loadDigitModel(path);
     FAIL() << "expected InputError";

@@ -82,8 +82,8 @@ TEST(Escape, AFastRobotGetsAStepWithinTheCaptureStepsTravel) {
 
 TEST(Escape, EveryEscapeStepStaysInACorridorPolytopeAndClearOfTheObstacle) {
   // Three overlapping boxes H_{i-1}, H_i, H_{i+1}, the robot in one of them, and a disc near it at random times:
-  // an escape step, when one is found, keeps its whole continuous path inside one of them and the robot's true radius clear of the
-  // disc (certified clearance along the closed-form path); some escapes leave H_i for a neighbour.
+  // an escape step, when one is found, keeps its whole continuous path inside one of them and the robot's true radius
+  // clear of the disc (certified clearance along the closed-form path); some escapes leave H_i for a neighbour.
   Scene scene;
   scene.workspace = Box2{{-5, -5}, {15, 15}};
   scene.robot_radius = 0.5;

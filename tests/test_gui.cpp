@@ -29,8 +29,8 @@ class Gui : public ::testing::Test {
  protected:
   void SetUp() override {
     if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
-    dir_ = fs::temp_directory_path() /
-           ("stride_gui_" + std::to_string(getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("stride_gui_" + std::to_string(getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override {
@@ -117,8 +117,9 @@ void expectSceneNear(const Scene& got, const Scene& expected, double tol = 1e-9)
     const auto &g = got.static_obstacles[i].vertices, &e = expected.static_obstacles[i].vertices;
     ASSERT_EQ(g.size(), e.size()) << "static_obstacles[" << i << "]: " << sceneToJson(got).dump(1);
     for (size_t k = 0; k < g.size(); ++k)
-      EXPECT_LT((g[k] - e[k]).norm(), tol) << "static_obstacles[" << i << "].vertices[" << k << "] = (" << g[k].x()
-                                           << ", " << g[k].y() << "), expected (" << e[k].x() << ", " << e[k].y() << ")";
+      EXPECT_LT((g[k] - e[k]).norm(), tol)
+          << "static_obstacles[" << i << "].vertices[" << k << "] = (" << g[k].x() << ", " << g[k].y()
+          << "), expected (" << e[k].x() << ", " << e[k].y() << ")";
     same.static_obstacles[i] = got.static_obstacles[i];
   }
   for (size_t i = 0; i < got.moving_obstacles.size(); ++i) {
@@ -213,7 +214,8 @@ TEST_F(Gui, ScriptErrorsNameTheFileTheActionAndTheProblem) {
 TEST_F(Gui, StepThroughShowsTheEventsOfCorridorTrace) {
   const std::string trace = path("trace.json");
   const std::string scene = sourcePath("scenes/fig7.json");
-  ASSERT_EQ(std::system((std::string(STRIDE_EXE) + " corridor " + scene + " --seed 3 --trace " + trace + " -q").c_str()), 0);
+  ASSERT_EQ(
+      std::system((std::string(STRIDE_EXE) + " corridor " + scene + " --seed 3 --trace " + trace + " -q").c_str()), 0);
   std::ifstream in(trace);
   const auto doc = nlohmann::json::parse(in);
   const size_t events = doc["events"].size();
@@ -948,7 +950,8 @@ TEST_F(Gui, RunPlotsWindowShowsTheTrackingErrorAndTheSolveTimes) {
 // (the waits are 6-10 s); the pauses within each event (0.3-0.5 s) let the GUI draw frames in between (Dear ImGui
 // 1.86 samples the button and key state once per frame).
 TEST_F(Gui, RealMouseAndKeysEditTheScene) {
-  if (std::system("command -v xdotool > /dev/null") != 0) GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
+  if (std::system("command -v xdotool > /dev/null") != 0)
+    GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
   const std::string a = path("a.json"), b = path("b.json"), c = path("c.json"), d = path("d.json");
   const nlohmann::json actions = nlohmann::json::parse(R"([
     {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
@@ -965,19 +968,20 @@ TEST_F(Gui, RealMouseAndKeysEditTheScene) {
   ])");
   // the window's view: the 10 m map around (580, 250) px in an 800 x 500 window with the 360 px panel
   std::string out;
-  const int status = runWithXEvents(actions,
-                        "after 2\n"  // 1.5 s into the first wait
-                        "xdotool mousemove --window $w 580 250 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 630 "
-                           "250 sleep 0.5 mousemove --window $w 680 250 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
-                           "700 450\n"
-                        "after 4\n"  // the second
-                        "xdotool keydown ctrl sleep 0.3 keydown z sleep 0.3 keyup z sleep 0.3 keyup ctrl\n"
-                        "after 6\n"  // the third
-                        "xdotool keydown ctrl sleep 0.3 keydown y sleep 0.3 keyup y sleep 0.3 keyup ctrl\n"
-                        "after 8\n"  // the fourth
-                        "xdotool mousemove --window $w 680 250 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
-                           "mousemove --window $w 700 450 sleep 0.5 key --delay 300 Delete\n"
-                        , out);
+  const int status =
+      runWithXEvents(actions,
+                     "after 2\n"  // 1.5 s into the first wait
+                     "xdotool mousemove --window $w 580 250 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 630 "
+                     "250 sleep 0.5 mousemove --window $w 680 250 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
+                     "700 450\n"
+                     "after 4\n"  // the second
+                     "xdotool keydown ctrl sleep 0.3 keydown z sleep 0.3 keyup z sleep 0.3 keyup ctrl\n"
+                     "after 6\n"  // the third
+                     "xdotool keydown ctrl sleep 0.3 keydown y sleep 0.3 keyup y sleep 0.3 keyup ctrl\n"
+                     "after 8\n"  // the fourth
+                     "xdotool mousemove --window $w 680 250 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
+                     "mousemove --window $w 700 450 sleep 0.5 key --delay 300 Delete\n",
+                     out);
   ASSERT_EQ(status, 0) << out;
   const Scene empty = loadScene(sourcePath("scenes/empty.json"));
   const Scene moved = loadScene(a), undone = loadScene(b), redone = loadScene(c), deleted = loadScene(d);
@@ -1000,7 +1004,8 @@ TEST_F(Gui, RealMouseAndKeysEditTheScene) {
 // (680, 150) px set the goal there, about (7.4, 7.4) m; three wheel clicks zoom the view and a right drag orbits it
 // (each changes most of the view's pixels).
 TEST_F(Gui, RealClicksSetTheGoalAndTheMouseMovesTheCamera) {
-  if (std::system("command -v xdotool > /dev/null") != 0) GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
+  if (std::system("command -v xdotool > /dev/null") != 0)
+    GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
   const std::string a = path("a.json"), s1 = path("s1.png"), s2 = path("s2.png"), s3 = path("s3.png");
   const nlohmann::json actions = nlohmann::json::parse(R"([
     {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
@@ -1268,14 +1273,16 @@ TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditReplansIt) {
   int polytopes = 0;
   const size_t rebuilt = line.find("): rebuilt, corridor of ");
   ASSERT_NE(rebuilt, std::string::npos) << line;
-  ASSERT_EQ(std::sscanf(line.c_str() + rebuilt, "): rebuilt, corridor of %d polytopes; the run continues", &polytopes), 1);
+  ASSERT_EQ(std::sscanf(line.c_str() + rebuilt, "): rebuilt, corridor of %d polytopes; the run continues", &polytopes),
+            1);
   EXPECT_GE(polytopes, 2) << line;  // around the box
   const DigitLine continued = digitLine(log, 7, "run (digit): ");
   EXPECT_NEAR(continued.t, 1.5, 1e-3) << log;  // the same run, 0.5 s on
   EXPECT_NE(continued.rest.find(", 1 re-plans; paused"), std::string::npos) << continued.rest;
-  EXPECT_EQ(runScript(nlohmann::json::parse(R"([{"action": "robot", "robot": "digit"}, {"action": "run", "seconds": 1}])"),
-                      log, "", "XDG_CONFIG_HOME='" + path("cfg") + "' STRIDE_ASSETS='" + path("no_assets") + "'"),
-            2)
+  EXPECT_EQ(
+      runScript(nlohmann::json::parse(R"([{"action": "robot", "robot": "digit"}, {"action": "run", "seconds": 1}])"),
+                log, "", "XDG_CONFIG_HOME='" + path("cfg") + "' STRIDE_ASSETS='" + path("no_assets") + "'"),
+      2)
       << log;
   EXPECT_NE(log.find("actions[1]: run: cannot run Digit: " + path("no_assets") + "/digit/digit.xml: MuJoCo could not "
                      "load the model"),
@@ -1340,11 +1347,14 @@ TEST_F(Gui, EditFrameMatchesGolden) {
   auto script = [](double dx, double t) {
     return nlohmann::json::parse(R"([
       {"action": "open", "path": "scenes/empty.json"},
-      {"action": "add_obstacle", "shape": "rectangle", "center": [)" + std::to_string(4 + dx) + R"(, 5], "size": [2, 1]},
-      {"action": "drag_vertex", "obstacle": 0, "vertex": 2, "to": [)" + std::to_string(5.5 + dx) + R"(, 6]},
+      {"action": "add_obstacle", "shape": "rectangle", "center": [)" +
+                                 std::to_string(4 + dx) + R"(, 5], "size": [2, 1]},
+      {"action": "drag_vertex", "obstacle": 0, "vertex": 2, "to": [)" +
+                                 std::to_string(5.5 + dx) + R"(, 6]},
       {"action": "add_moving", "semi_axes": [0.5, 0.35], "points": [[2, 8], [8, 8], [8, 2]], "speed": 1},
       {"action": "set_moving_loop", "index": 0, "mode": "repeat"},
-      {"action": "preview_time", "t": )" + std::to_string(t) + R"(}
+      {"action": "preview_time", "t": )" +
+                                 std::to_string(t) + R"(}
     ])");
   };
   auto shoot = [&](double dx, double t, const std::string& name) {

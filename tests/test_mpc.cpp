@@ -99,7 +99,8 @@ namespace {
 
 /// Realistic random instances: the closed loop (fast solver) on sample maps with random moving obstacles, every
 /// 7th MPC instance, with its warm start; plus a random perturbation of the initial velocity.
-std::vector<std::pair<MpcInstance, Eigen::VectorXd>> agreementInstances(size_t count, const SequentialMpcOptions& base) {
+std::vector<std::pair<MpcInstance, Eigen::VectorXd>> agreementInstances(size_t count,
+                                                                        const SequentialMpcOptions& base) {
   std::vector<std::pair<MpcInstance, Eigen::VectorXd>> out;
   std::mt19937 rng(11);
   std::normal_distribution<double> G(0, 0.05);
@@ -251,10 +252,13 @@ void checkAgreement(size_t count, const MpcParams& params, double unexplained_sh
   }
   std::sort(t_sqp.begin(), t_sqp.end());
   std::sort(t_ipopt.begin(), t_ipopt.end());
-  std::printf("agreement over %zu instances: both optimal %d (same cost %d, different stationary points %d, unexplained %d), only sqp %d, "
-              "only ipopt %d, neither %d; sqp optimal but not a verified local minimum %d; median solve sqp %.3f ms ipopt %.3f ms\n",
-              instances.size(), both, agree, local_minima, unexplained, only_sqp, only_ipopt, neither, sqp_not_minimum,
-              t_sqp.empty() ? 0 : t_sqp[t_sqp.size() / 2], t_ipopt.empty() ? 0 : t_ipopt[t_ipopt.size() / 2]);
+  std::printf(
+      "agreement over %zu instances: both optimal %d (same cost %d, different stationary points %d, unexplained %d), "
+      "only sqp %d, "
+      "only ipopt %d, neither %d; sqp optimal but not a verified local minimum %d; median solve sqp %.3f ms ipopt %.3f "
+      "ms\n",
+      instances.size(), both, agree, local_minima, unexplained, only_sqp, only_ipopt, neither, sqp_not_minimum,
+      t_sqp.empty() ? 0 : t_sqp[t_sqp.size() / 2], t_ipopt.empty() ? 0 : t_ipopt[t_ipopt.size() / 2]);
   EXPECT_GE(both, static_cast<int>(0.95 * instances.size()));
   EXPECT_LE(unexplained, static_cast<int>(unexplained_share * instances.size()));
   EXPECT_LE(sqp_not_minimum, static_cast<int>(std::ceil(not_minimum_share * instances.size())));

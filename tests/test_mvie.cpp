@@ -293,12 +293,14 @@ TEST(MvieKnown, WarmStartGivesSameAnswer) {
     auto warm = maximumVolumeInscribedEllipse(h, start);
     ASSERT_TRUE(warm.has_value());
     EXPECT_TRUE(warm->converged);
-    EXPECT_NEAR(logDet(warm->ellipse.C), logDet(cold->ellipse.C), 1e-8 * std::max(1.0, std::abs(logDet(cold->ellipse.C))));
+    EXPECT_NEAR(logDet(warm->ellipse.C), logDet(cold->ellipse.C),
+                1e-8 * std::max(1.0, std::abs(logDet(cold->ellipse.C))));
     EXPECT_GE(worstSlack(h, warm->ellipse), -1e-9);
     // Warm start from the optimum itself (on the boundary: not strictly inside, so it must fall back or cope).
     auto again = maximumVolumeInscribedEllipse(h, cold->ellipse);
     ASSERT_TRUE(again.has_value());
-    EXPECT_NEAR(logDet(again->ellipse.C), logDet(cold->ellipse.C), 1e-8 * std::max(1.0, std::abs(logDet(cold->ellipse.C))));
+    EXPECT_NEAR(logDet(again->ellipse.C), logDet(cold->ellipse.C),
+                1e-8 * std::max(1.0, std::abs(logDet(cold->ellipse.C))));
     EXPECT_GE(worstSlack(h, again->ellipse), -1e-9);
     // An invalid start far outside: falls back to the Chebyshev disc.
     Ellipse outside;
@@ -306,7 +308,8 @@ TEST(MvieKnown, WarmStartGivesSameAnswer) {
     outside.d = Vec2(1e4, 1e4);
     auto fallback = maximumVolumeInscribedEllipse(h, outside);
     ASSERT_TRUE(fallback.has_value());
-    EXPECT_NEAR(logDet(fallback->ellipse.C), logDet(cold->ellipse.C), 1e-8 * std::max(1.0, std::abs(logDet(cold->ellipse.C))));
+    EXPECT_NEAR(logDet(fallback->ellipse.C), logDet(cold->ellipse.C),
+                1e-8 * std::max(1.0, std::abs(logDet(cold->ellipse.C))));
   }
 }
 

@@ -70,7 +70,8 @@ TEST(ControlOscQp, ReducedFormHasTheFullFormsOptimum) {
     const control::qp::QpSolution red = solver.solve(reduced.qp);
     // Both forms meet the same constraints, so they are feasible or not together.
     ASSERT_EQ(full.status == control::qp::QpStatus::Optimal, red.status == control::qp::QpStatus::Optimal)
-        << "trial " << trial << ": " << control::qp::toString(full.status) << " vs " << control::qp::toString(red.status);
+        << "trial " << trial << ": " << control::qp::toString(full.status) << " vs "
+        << control::qp::toString(red.status);
     if (full.status != control::qp::QpStatus::Optimal) continue;
     ++compared;
     if (!red.active_set.empty()) ++with_active;

@@ -101,7 +101,8 @@ TEST(PathSafety, PlansStayInsideTheirPolytopeBetweenStepInstants) {
         // Step 0's rows hold in H_i or in H_{i-1} (whichever fits the linearization better): either is obstacle-free.
         auto outside = [&](const HPolytope& P) {
           long n = 0;
-          for (int q = 1; q < 40; ++q) n += P.margin(outputOf(lipStateAt(opt.lip, st.x, st.u, opt.lip.T * q / 40))) < -1e-9;
+          for (int q = 1; q < 40; ++q)
+            n += P.margin(outputOf(lipStateAt(opt.lip, st.x, st.u, opt.lip.T * q / 40))) < -1e-9;
           return n;
         };
         long out = outside(H);

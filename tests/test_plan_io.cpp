@@ -154,7 +154,8 @@ TEST(PlanFile, WritingAReadPlanIsStableWithNonUnitFaceRows) {
   // fuzz_plan_file's first finding (tests/corpus/fuzz_plan_file/regression-renormalized-face.json): a face row of
   // norm != 1 is normalized on reading; reading and writing that result again used to move coefficients by an
   // ulp (P[1][1] -0.76797693... -> ...2806736), so the document changed on every round trip.
-  const std::string file = std::string(STRIDE_SOURCE_DIR) + "/tests/corpus/fuzz_plan_file/regression-renormalized-face.json";
+  const std::string file =
+      std::string(STRIDE_SOURCE_DIR) + "/tests/corpus/fuzz_plan_file/regression-renormalized-face.json";
   const PlanFile p = loadPlan(file);
   auto written = [](const PlanFile& f) {
     return planToJson(f.plan, f.options, f.scene, corridorToJson(f.corridor, f.scene, {})).dump(1);

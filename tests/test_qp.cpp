@@ -235,7 +235,8 @@ TEST(ActiveSetQp, DuplicateActiveInequalities) {
   const int mi = p.inequalities(), k = static_cast<int>(qp.active.size());
   p.A_in.conservativeResize(mi + k, Eigen::NoChange);
   p.b_in.conservativeResize(mi + k);
-  for (int j = 0; j < k; ++j) p.A_in.row(mi + j) = 2 * p.A_in.row(qp.active[j]), p.b_in(mi + j) = 2 * p.b_in(qp.active[j]);
+  for (int j = 0; j < k; ++j)
+    p.A_in.row(mi + j) = 2 * p.A_in.row(qp.active[j]), p.b_in(mi + j) = 2 * p.b_in(qp.active[j]);
   const QpSolution s = ActiveSetQpSolver().solve(p);
   ASSERT_EQ(s.status, QpStatus::Optimal);
   EXPECT_LT(relDiff(s.x, qp.x_star), 1e-9);
@@ -350,7 +351,9 @@ TEST(ActiveSetQp, BadlyScaledDataIsANumericalFailureNotAnInfeasibleOptimum) {
   p.A_in = Eigen::MatrixXd::Constant(1, 1, -937088);
   p.b_in = Eigen::VectorXd::Constant(1, -213199);
   const QpSolution s = ActiveSetQpSolver().solve(p);
-  if (s.status == QpStatus::Optimal) EXPECT_GE(s.x(0), 213199.0 / 937088.0 * (1 - 1e-9));  // then it must hold
+  if (s.status == QpStatus::Optimal) {
+    EXPECT_GE(s.x(0), 213199.0 / 937088.0 * (1 - 1e-9));  // then it must hold
+  }
   EXPECT_NE(s.status, QpStatus::Infeasible);  // x = 1 is feasible
 }
 

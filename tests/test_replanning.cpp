@@ -78,8 +78,8 @@ TEST(Replanning, RebuildsWhenThrownOutOfTheCorridor) {
 }
 
 TEST(Replanning, RewiresWhenThrownBackInsideTheUnion) {
-  // Once the output is in H_2 and out of H_0, the LIP is put back at a point of H_0 that is clearly outside every later polytope:
-  // Remark 1 rewiring, no new Algorithm 1 run.
+  // Once the output is in H_2 and out of H_0, the LIP is put back at a point of H_0 that is clearly outside every later
+  // polytope: Remark 1 rewiring, no new Algorithm 1 run.
   int tried = 0;
   for (const std::string& f : sampleMaps()) {
     Planned p = planned(f);
@@ -106,7 +106,8 @@ TEST(Replanning, RewiresWhenThrownBackInsideTheUnion) {
     PlanResult plan = runSequentialMpc(p.scene, p.corridor, opt);
     if (!moved) continue;
     ++tried;
-    ASSERT_FALSE(plan.replans.empty()) << f << ": " << toString(plan.status) << " " << plan.reason << " steps " << plan.steps.size() << " back " << back->transpose();
+    ASSERT_FALSE(plan.replans.empty()) << f << ": " << toString(plan.status) << " " << plan.reason << " steps "
+                                       << plan.steps.size() << " back " << back->transpose();
     EXPECT_EQ(plan.replans.front().kind, ReplanKind::Rewired) << f;
     EXPECT_EQ(plan.status, PlanStatus::Reached) << f << ": " << plan.reason;
     expectClear(p.scene, plan);
@@ -121,7 +122,8 @@ TEST(Replanning, SceneEditRebuildsOnTheNewScene) {
   const Vec2 w = p.corridor.waypoints[p.corridor.size() / 2];
   SequentialMpcOptions opt;
   ReplanningMpc mpc(p.scene, p.corridor, opt, {});
-  p.scene.static_obstacles.push_back({{w + Vec2(-0.3, -0.3), w + Vec2(0.3, -0.3), w + Vec2(0.3, 0.3), w + Vec2(-0.3, 0.3)}});
+  p.scene.static_obstacles.push_back(
+      {{w + Vec2(-0.3, -0.3), w + Vec2(0.3, -0.3), w + Vec2(0.3, 0.3), w + Vec2(-0.3, 0.3)}});
   ReplanEvent e = mpc.sceneChanged(p.scene.start, 0);
   ASSERT_EQ(e.kind, ReplanKind::Rebuilt) << e.reason;
   const Corridor& c = mpc.corridor();
@@ -153,7 +155,9 @@ TEST(Replanning, PushedLipNeverTouchesAnObstacle) {
 
 TEST(Replanning, CliRejectsBadPushAndMargin) {
   const std::string map = sampleMaps().front(), exe = STRIDE_EXE;
-  auto rc = [&](const std::string& args) { return WEXITSTATUS(std::system((exe + " " + args + " 2>/dev/null").c_str())); };
+  auto rc = [&](const std::string& args) {
+    return WEXITSTATUS(std::system((exe + " " + args + " 2>/dev/null").c_str()));
+  };
   EXPECT_EQ(rc("plan " + map + " --push -1 -q"), 2);
   EXPECT_EQ(rc("plan " + map + " --push nan -q"), 2);
   EXPECT_EQ(rc("bench mpc --maps " + std::string(STRIDE_SAMPLE_MAPS) + " --push 9 -q"), 2);

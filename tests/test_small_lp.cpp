@@ -252,7 +252,8 @@ TEST(ChebyshevReference, SinglePolytopesAgreeWithCgal) {
   Rng rng(99);
   double max_diff = 0;
   for (int i = 0; i < 300; ++i) {
-    const HPolytope h = randomPolytope(rng, Vec2(uniform(rng, -50, 50), uniform(rng, -50, 50)), logUniform(rng, 0.01, 30));
+    const HPolytope h =
+        randomPolytope(rng, Vec2(uniform(rng, -50, 50), uniform(rng, -50, 50)), logUniform(rng, 0.01, 30));
     SCOPED_TRACE(testing::Message() << "polytope #" << i);
     double r = 0;
     max_diff = std::max(max_diff, compareChebyshev({&h}, &r));

@@ -124,7 +124,8 @@ TEST(SweptSafety, SweptSupportBoundsTheGrownObstacleOverThePiece) {
     for (int i = 0; i <= 40; ++i) {
       const double u = i / 40.0, yaw = s.yaw0 + u * (s.yaw1 - s.yaw0);
       const Vec2 c = s.c0 + u * (s.c1 - s.c0);
-      for (int k = 0; k < 720; ++k) sampled = std::max(sampled, n.dot(ellipsePoint(s.semi_axes, c, yaw, 2 * M_PI * k / 720)));
+      for (int k = 0; k < 720; ++k)
+        sampled = std::max(sampled, n.dot(ellipsePoint(s.semi_axes, c, yaw, 2 * M_PI * k / 720)));
     }
     sampled += s.radius;  // the disc's support
     const double bound = sweptSupport(s, n);

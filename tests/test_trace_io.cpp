@@ -50,7 +50,8 @@ TEST(TraceFile, RecordedTracesReloadEventForEvent) {
     const TraceFile back = parseTrace(doc.dump(1), map);
     EXPECT_EQ(back.scene, doc["scene"]);
     ASSERT_EQ(back.events.size(), doc["events"].size()) << map;
-    for (size_t i = 0; i < back.events.size(); ++i) EXPECT_EQ(back.events[i], doc["events"][i]) << map << " event " << i;
+    for (size_t i = 0; i < back.events.size(); ++i)
+      EXPECT_EQ(back.events[i], doc["events"][i]) << map << " event " << i;
     EXPECT_EQ(back.events.back()["type"], "finished");
   }
 }
@@ -76,9 +77,11 @@ TEST(TraceFile, BadEventsNameTheFileAndThePath) {
       {[](ordered_json& j) { j["events"][0]["type"] = "teleport"; }, "events[0].type", "unknown event type 'teleport'"},
       {[](ordered_json& j) { j["events"][0].erase("step"); }, "events[0].step", "missing field"},
       {[&](ordered_json& j) { j["events"][iris]["contains_seed"] = 1; }, at(iris) + ".contains_seed", "true or false"},
-      {[&](ordered_json& j) { j["events"][iris]["polytope"]["b"].erase(0); }, at(iris) + ".polytope.b", "one entry per row"},
+      {[&](ordered_json& j) { j["events"][iris]["polytope"]["b"].erase(0); }, at(iris) + ".polytope.b",
+       "one entry per row"},
       {[&](ordered_json& j) { j["events"][poly]["id"] = -1; }, at(poly) + ".id", "whole number"},
-      {[&](ordered_json& j) { j["events"][poly]["ellipse"]["C"][1] = {1}; }, at(poly) + ".ellipse.C[1]", "expected [x, y]"},
+      {[&](ordered_json& j) { j["events"][poly]["ellipse"]["C"][1] = {1}; }, at(poly) + ".ellipse.C[1]",
+       "expected [x, y]"},
       {[&](ordered_json& j) { j["events"][cheb]["ids"] = {1}; }, at(cheb) + ".ids", "2 polytope ids"},
       {[&](ordered_json& j) { j["events"][chain]["waypoint"] = "here"; }, at(chain) + ".waypoint", "expected an array"},
   };

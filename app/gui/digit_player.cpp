@@ -57,7 +57,8 @@ void DigitPlayer::stop() {
   outcome_.reset();
 }
 
-void DigitPlayer::work(const control::DigitModel& model, Scene scene, Corridor corridor, loop::CorridorRunOptions options) {
+void DigitPlayer::work(const control::DigitModel& model, Scene scene, Corridor corridor,
+                       loop::CorridorRunOptions options) {
   DigitOutcome o;
   try {
     const loop::CorridorRunResult r =
@@ -159,8 +160,8 @@ void DigitPlayer::observe(const control::DigitSimulation& sim, const ReplanningM
     reanchor_ = true;
   }
   if (max_) return;
-  const Clock::time_point scheduled =
-      anchor_wall_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((t - anchor_sim_) / speed_));
+  const Clock::time_point scheduled = anchor_wall_ + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>((t - anchor_sim_) / speed_));
   if (reanchor_ || now - scheduled > kMaxLag) {
     anchor_wall_ = now, anchor_sim_ = t, reanchor_ = false;
     return;

@@ -72,7 +72,8 @@ void DigitRunController::replanned() {
   char buf[160];
   std::snprintf(buf, sizeof buf, " from (%.2f, %.2f) at t = %.2f s (%s, %.0f ms): ", e.from.x(), e.from.y(), e.t,
                 e.cause.c_str(), e.ms);
-  const std::string head = e.cause == "scene changed" ? replan_edit_ + "; Digit run re-planned" : "Digit run re-planned";
+  const std::string head =
+      e.cause == "scene changed" ? replan_edit_ + "; Digit run re-planned" : "Digit run re-planned";
   if (e.kind == ReplanKind::Failed)
     status_ = head + buf + "failed (" + e.reason + "); the corridor in force stays";
   else

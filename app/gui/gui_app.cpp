@@ -129,7 +129,8 @@ void GuiApp::sceneEdited(const Scene& before, const std::string& what) {
       break;
     case RunEditEffect::Stop:
       sceneChanged();
-      status_ = what + "; the run stopped: " + effect.what + " (a run re-plans for edits of the obstacles and the goal)";
+      status_ =
+          what + "; the run stopped: " + effect.what + " (a run re-plans for edits of the obstacles and the goal)";
       break;
   }
 }
@@ -351,7 +352,8 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
     pl.width = sel ? 0.025 : 0.015;
     pl.z = 0.02;
     if (pts.size() > 1) snap.polylines.push_back(std::move(pl));
-    for (const Vec2& p : pts) snap.discs.push_back({p, sel ? 0.1 : 0.06, true, sel ? kHandleRgba : kPathRgba, 0.03, "path_point"});
+    for (const Vec2& p : pts)
+      snap.discs.push_back({p, sel ? 0.1 : 0.06, true, sel ? kHandleRgba : kPathRgba, 0.03, "path_point"});
   }
   return snap;
 }

@@ -53,7 +53,8 @@ void GuiApp::handleMouse() {
         if (drag_kind_ == DragKind::Obstacle)
           tryEdit([&] { return moveObstacle(doc_.scene(), i, delta); }, "move obstacle " + n);
         else if (drag_kind_ == DragKind::Vertex)
-          tryEdit([&] { return dragVertex(doc_.scene(), i, k, to); }, "drag vertex " + std::to_string(k) + " of obstacle " + n);
+          tryEdit([&] { return dragVertex(doc_.scene(), i, k, to); },
+                  "drag vertex " + std::to_string(k) + " of obstacle " + n);
         else if (drag_kind_ == DragKind::PathPoint)
           tryEdit([&] { return moveMovingPoint(doc_.scene(), i, k, to); },
                   "move path point " + std::to_string(k) + " of moving obstacle " + n);

@@ -40,7 +40,8 @@ void GuiApp::editPanel() {
   ImGui::RadioButton("add path point", &tool, 6);
   tool_ = static_cast<Tool>(tool);
   if (tool_ == Tool::Select) ImGui::TextDisabled("drag the orange handles: vertices / path points");
-  if (tool_ == Tool::AddRectangle) ImGui::InputDouble("width", &rect_size_.x()), ImGui::InputDouble("depth", &rect_size_.y());
+  if (tool_ == Tool::AddRectangle)
+    ImGui::InputDouble("width", &rect_size_.x()), ImGui::InputDouble("depth", &rect_size_.y());
   if (tool_ == Tool::AddPolygon) {
     polygons_.panel();
     tool_ = polygons_.drawing() ? Tool::DrawPolygon : Tool::AddPolygon;
@@ -58,7 +59,8 @@ void GuiApp::editPanel() {
   ImGui::SameLine();
   if (ImGui::Button("Duplicate")) {
     const int i = selected_;
-    tryEdit([&] { return duplicateObstacle(doc_.scene(), i, Vec2(0.5, 0.5)); }, "duplicate obstacle " + std::to_string(i));
+    tryEdit([&] { return duplicateObstacle(doc_.scene(), i, Vec2(0.5, 0.5)); },
+            "duplicate obstacle " + std::to_string(i));
     if (status_.rfind("duplicate", 0) == 0 && status_.find("refused") == std::string::npos)
       selected_ = static_cast<int>(doc_.scene().static_obstacles.size()) - 1;
   }
@@ -157,7 +159,8 @@ void GuiApp::corridorPanel() {
   float rate = static_cast<float>(stepper_.rate);
   if (ImGui::SliderFloat("events/s", &rate, 1.0f, 100.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) stepper_.rate = rate;
   int ev = stepper_.current();
-  if (ImGui::SliderInt("event", &ev, 0, std::max(0, stepper_.events() - 1))) stepper_.show(ev), mode_ = ViewMode::Corridor;
+  if (ImGui::SliderInt("event", &ev, 0, std::max(0, stepper_.events() - 1)))
+    stepper_.show(ev), mode_ = ViewMode::Corridor;
   ImGui::Text("event %d of %d: %s", stepper_.current() + 1, stepper_.events(), stepper_.eventType().c_str());
   ImGui::TextWrapped("%s", stepper_.eventStep().c_str());
   if (stepper_.ok())
@@ -261,8 +264,9 @@ void GuiApp::drawPanels() {
   polygons_.keys();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kPanelWidth), io.DisplaySize.y));
-  ImGui::Begin("stride", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_MenuBar);
+  ImGui::Begin(
+      "stride", nullptr,
+      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_MenuBar);
   files_.menuBar();
   files_.panel();
   editPanel();

@@ -130,6 +130,8 @@ void LipPlayer::tick(double dt) {
   if (t_ >= duration()) playing_ = false;
 }
 
-render::FrameSnapshot LipPlayer::snapshot() const { return render::lipSnapshot(scene_, corridor(), *plan_, options_, t_); }
+render::FrameSnapshot LipPlayer::snapshot() const {
+  return render::lipSnapshot(scene_, corridor(), *plan_, options_, t_);
+}
 
 }  // namespace stride::app::gui

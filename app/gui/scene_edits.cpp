@@ -99,8 +99,8 @@ EditResult dragVertex(const Scene& s, int obstacle, int vertex, const Vec2& to) 
   checkIndex(s, obstacle);
   const auto& v = s.static_obstacles[obstacle].vertices;
   if (vertex < 0 || vertex >= static_cast<int>(v.size()))
-    throw EditRefused("obstacle " + std::to_string(obstacle) + " has no vertex " + std::to_string(vertex) + " (it has " +
-                      std::to_string(v.size()) + ")");
+    throw EditRefused("obstacle " + std::to_string(obstacle) + " has no vertex " + std::to_string(vertex) +
+                      " (it has " + std::to_string(v.size()) + ")");
   std::vector<Vec2> moved = v;
   moved[vertex] = to;
   std::string note;

@@ -47,8 +47,7 @@ struct SceneEditAction {
 const std::map<ActionKind, SceneEditAction>& sceneEditActions() {
   using K = ActionKind;
   static const std::map<ActionKind, SceneEditAction> table = {
-      {K::AddObstacle,
-       {[](const Scene& s, const Action& a) {
+      {K::AddObstacle, {[](const Scene& s, const Action& a) {
          if (a.shape == "rectangle") return addRectangle(s, a.point, a.point2);
          if (a.shape == "polygon") return addRegularPolygon(s, a.point, a.value, a.count, a.rotation);
          return addPolygon(s, a.vertices);
@@ -59,9 +58,12 @@ const std::map<ActionKind, SceneEditAction>& sceneEditActions() {
       {K::SetStart, {[](const Scene& s, const Action& a) { return setStart(s, a.point); }}},
       {K::SetGoal, {[](const Scene& s, const Action& a) { return setGoal(s, a.point); }}},
       {K::SetRobotRadius, {[](const Scene& s, const Action& a) { return setRobotRadius(s, a.value); }}},
-      {K::SetWorkspace, {[](const Scene& s, const Action& a) { return setWorkspace(s, Box2{a.point, a.point2}); }}},
+      {K::SetWorkspace, {[](const Scene& s, const Action& a) {
+         return setWorkspace(s, Box2{a.point, a.point2});
+       }}},
       {K::DragVertex,
-       {[](const Scene& s, const Action& a) { return dragVertex(s, a.index, a.count, a.point); }, Selects::TheObstacle}},
+       {[](const Scene& s, const Action& a) { return dragVertex(s, a.index, a.count, a.point); },
+        Selects::TheObstacle}},
       {K::RotateObstacle,
        {[](const Scene& s, const Action& a) { return rotateObstacle(s, a.index, a.value); }, Selects::TheObstacle}},
       {K::AddMoving,
@@ -76,8 +78,7 @@ const std::map<ActionKind, SceneEditAction>& sceneEditActions() {
       {K::AddMovingPoint, {[](const Scene& s, const Action& a) { return addMovingPoint(s, a.index, a.point); }}},
       {K::MoveMovingPoint,
        {[](const Scene& s, const Action& a) { return moveMovingPoint(s, a.index, a.count, a.point); }}},
-      {K::DeleteMovingPoint,
-       {[](const Scene& s, const Action& a) { return deleteMovingPoint(s, a.index, a.count); }}},
+      {K::DeleteMovingPoint, {[](const Scene& s, const Action& a) { return deleteMovingPoint(s, a.index, a.count); }}},
   };
   return table;
 }
@@ -145,7 +146,8 @@ bool ScriptRunner::runAction(const Action& a) {
   } else if (!(this->*handlers.at(a.kind))(a)) {
     return false;
   }
-  if (app_.player_.replanning() || app_.digit_.replanPending()) {  // an edit mid-run: end the action when its re-plan is done
+  if (app_.player_.replanning() ||
+      app_.digit_.replanPending()) {  // an edit mid-run: end the action when its re-plan is done
     awaiting_replan_ = true;
     return false;
   }
@@ -216,7 +218,8 @@ bool ScriptRunner::runFileAction(const Action& a) {
       if (app_.files_.dialog().isOpen()) app_.status_ = app_.files_.dialog().describe();
       break;
     case ActionKind::ConfirmDiscard:
-      if (!app_.files_.discardPending()) failAction(a, "no unsaved-changes prompt (open_dialog on a changed scene asks)");
+      if (!app_.files_.discardPending())
+        failAction(a, "no unsaved-changes prompt (open_dialog on a changed scene asks)");
       app_.files_.answerDiscard(a.discard);
       break;
     case ActionKind::ConfirmOverwrite:
@@ -260,7 +263,8 @@ bool ScriptRunner::runCorridorAction(const Action& a) {
 }
 
 bool ScriptRunner::scriptRunPlanned(const Action& a) {
-  if (app_.mode_ != ViewMode::Run || (!app_.player_.planning() && !app_.player_.ready() && app_.player_.error().empty())) {
+  if (app_.mode_ != ViewMode::Run ||
+      (!app_.player_.planning() && !app_.player_.ready() && app_.player_.error().empty())) {
     app_.startRun();
     if (!app_.stepper_.ok()) failAction(a, app_.status_);
   }
@@ -313,8 +317,8 @@ bool ScriptRunner::runRunAction(const Action& a) {
       }
       if (!scriptRunPlanned(a)) return false;
       app_.player_.advance(a.value);
-      app_.status_ = "run: t = " + std::to_string(app_.player_.time()) + " s of " + std::to_string(app_.player_.duration()) +
-                " s, status " + toString(app_.player_.plan().status);
+      app_.status_ = "run: t = " + std::to_string(app_.player_.time()) + " s of " +
+                     std::to_string(app_.player_.duration()) + " s, status " + toString(app_.player_.plan().status);
       break;
     case ActionKind::StepRun:
       if (digit) {
@@ -324,7 +328,8 @@ bool ScriptRunner::runRunAction(const Action& a) {
       }
       if (!scriptRunPlanned(a)) return false;
       for (int i = 0; i < a.count; ++i) app_.player_.step();
-      app_.status_ = "step_run: t = " + std::to_string(app_.player_.time()) + " s, step " + std::to_string(app_.player_.currentStep());
+      app_.status_ = "step_run: t = " + std::to_string(app_.player_.time()) + " s, step " +
+                     std::to_string(app_.player_.currentStep());
       break;
     case ActionKind::ResetRun:
       if (digit) {
@@ -417,7 +422,8 @@ bool ScriptRunner::runViewAction(const Action& a) {
       app_.status_.clear();
       for (Shown what : {Shown::Polytopes, Shown::Paths, Shown::Footsteps, Shown::Predictions, Shown::Hud,
                          Shown::Chart, Shown::Plots})
-        app_.status_ += std::string(app_.status_.empty() ? "" : ", ") + shownName(what) + (app_.shownFlag(what) ? " on" : " off");
+        app_.status_ +=
+            std::string(app_.status_.empty() ? "" : ", ") + shownName(what) + (app_.shownFlag(what) ? " on" : " off");
       if (const std::optional<RunPlots> plots = app_.currentRunPlots(); app_.show_plots_ && plots)
         app_.status_ += "; plots: " + describe(*plots);
       break;

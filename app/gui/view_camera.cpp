@@ -35,9 +35,12 @@ void pan(render::OrbitCamera& cam, double dx, double dy, int height, double fovy
   cam.lookat[1] += d.y();
 }
 
-void zoom(render::OrbitCamera& cam, double clicks) { cam.distance = std::clamp(cam.distance * std::pow(0.9, clicks), 0.5, 500.0); }
+void zoom(render::OrbitCamera& cam, double clicks) {
+  cam.distance = std::clamp(cam.distance * std::pow(0.9, clicks), 0.5, 500.0);
+}
 
-std::optional<Vec2> groundPoint(const render::OrbitCamera& cam, double fovy, int width, int height, double px, double py) {
+std::optional<Vec2> groundPoint(const render::OrbitCamera& cam, double fovy, int width, int height, double px,
+                                double py) {
   Eigen::Vector3d fwd, up, right;
   cameraFrame(cam, fwd, up, right);
   const Eigen::Vector3d lookat(cam.lookat[0], cam.lookat[1], cam.lookat[2]);

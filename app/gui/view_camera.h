@@ -18,6 +18,7 @@ void zoom(render::OrbitCamera& cam, double clicks);
 
 /// The point of the ground plane z = 0 seen at pixel (px, py) (from the view's top left) of a width x height view,
 /// or nullopt if that pixel looks above the horizon.
-std::optional<Vec2> groundPoint(const render::OrbitCamera& cam, double fovy, int width, int height, double px, double py);
+std::optional<Vec2> groundPoint(const render::OrbitCamera& cam, double fovy, int width, int height, double px,
+                                double py);
 
 }  // namespace stride::app::gui

@@ -28,7 +28,8 @@ enum Motor : int {
   kRightShoulderRoll, kRightShoulderPitch, kRightShoulderYaw, kRightElbow,
 };
 inline constexpr int kNumMotors = 20;
-inline constexpr int kMotorsPerLeg = 6;  ///< motor k of the left leg is kLeftHipRoll + k, of the right kRightHipRoll + k
+inline constexpr int kMotorsPerLeg =
+    6;  ///< motor k of the left leg is kLeftHipRoll + k, of the right kRightHipRoll + k
 inline constexpr int kMotorsPerArm = 4;
 
 /// Leaf springs (stiff hinges): left shin, left heel, right shin, right heel.

@@ -245,8 +245,9 @@ void ActiveSetQpSolver::solve(const DenseQpProblem& p, QpSolution& out, const st
   const int n = p.variables(), me = p.equalities(), mi = p.inequalities();
   // A non-symmetric H is invalid input (found by fuzz_qp: the reduced Cholesky and the KKT multipliers then
   // disagree and an "optimal" answer was not stationary).
-  const bool symmetric = !p.consistentSizes() || !p.H.allFinite() || p.H.size() == 0 ||
-                         (p.H - p.H.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, p.H.cwiseAbs().maxCoeff());
+  const bool symmetric =
+      !p.consistentSizes() || !p.H.allFinite() || p.H.size() == 0 ||
+      (p.H - p.H.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, p.H.cwiseAbs().maxCoeff());
   if (!p.consistentSizes() || !p.H.allFinite() || !symmetric || !p.g.allFinite() || !p.A_eq.allFinite() ||
       !p.b_eq.allFinite() || !p.A_in.allFinite() || !p.b_in.allFinite()) {
     xp_.setZero(std::max(n, 0));

@@ -7,7 +7,8 @@
 //          A_in x <= b_in      (mi rows; one-sided: write a two-sided row lo <= c^T x <= hi as two rows)
 //
 // x has n entries. H must be symmetric (to 1e-12 relative; otherwise the solve reports InvalidInput) and positive
-// definite on the null space of A_eq (the OSC adds a small Tikhonov term, so in practice H is positive definite). Any of me, mi may be 0 (empty matrices with n columns).
+// definite on the null space of A_eq (the OSC adds a small Tikhonov term, so in practice H is positive definite). Any
+// of me, mi may be 0 (empty matrices with n columns).
 #include <Eigen/Core>
 
 namespace stride::control::qp {

@@ -13,9 +13,9 @@ enum class QpStatus {
   MaxIterations,           ///< the iteration cap was hit; x is the last iterate (dual feasible, maybe not primal)
   NonConvex,               ///< H is not (numerically) positive definite on the null space of A_eq
   InvalidInput,            ///< sizes do not match, a non-finite entry, or H not symmetric
-  /// The dual method stopped at a point that violates a constraint, leaves an active one slack, has a negative multiplier or is not stationary,
-  /// by more than 1e-6 (relative): the data is too badly scaled for double precision (found by fuzz_qp: H ~ 1e-277 against
-  /// g ~ 1e5). x is that point.
+  /// The dual method stopped at a point that violates a constraint, leaves an active one slack, has a negative
+  /// multiplier or is not stationary, by more than 1e-6 (relative): the data is too badly scaled for double precision
+  /// (found by fuzz_qp: H ~ 1e-277 against g ~ 1e5). x is that point.
   NumericalFailure,
 };
 

@@ -68,7 +68,8 @@ std::optional<std::string> polygonProblem(const std::vector<Vec2>& vertices) {
   bool noncollinear = false;
   for (size_t i = 2; i < distinct.size() && !noncollinear; ++i)
     noncollinear = std::abs(cross(distinct[1] - distinct[0], distinct[i] - distinct[0])) > eps;
-  if (distinct.size() < 3 || !noncollinear) return std::string("degenerate polygon: fewer than 3 distinct non-collinear points");
+  if (distinct.size() < 3 || !noncollinear)
+    return std::string("degenerate polygon: fewer than 3 distinct non-collinear points");
 
   // Consecutive repeats removed for the edge tests.
   std::vector<Vec2> v;
@@ -81,7 +82,8 @@ std::optional<std::string> polygonProblem(const std::vector<Vec2>& vertices) {
       bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
       if (adjacent) continue;
       if (segmentsIntersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps))
-        return std::string("self-intersecting polygon: edge ") + std::to_string(i) + " crosses edge " + std::to_string(j);
+        return std::string("self-intersecting polygon: edge ") + std::to_string(i) + " crosses edge " +
+               std::to_string(j);
     }
   // Adjacent edges folding back onto each other also self-intersect.
   for (size_t i = 0; i < n; ++i) {
@@ -98,7 +100,8 @@ std::optional<std::string> polygonProblem(const std::vector<Vec2>& vertices) {
 }
 
 std::vector<Vec2> convexHull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   p.erase(std::unique(p.begin(), p.end()), p.end());
   if (p.size() < 3) return p;
   std::vector<Vec2> h(2 * p.size());

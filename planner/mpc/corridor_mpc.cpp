@@ -28,7 +28,8 @@ CorridorMpc::CorridorMpc(const Scene& scene, const Corridor& corridor, const Seq
     throw std::invalid_argument("sequential MPC: the corridor needs one waypoint per polytope");
   for (int i = 0; i + 1 < corridor.size(); ++i) {
     const bool known = static_cast<int>(corridor.overlap_radius.size()) == corridor.size() - 1;
-    const auto ball = known ? std::nullopt : chebyshevBall(corridor.polytopes[i].polytope, corridor.polytopes[i + 1].polytope);
+    const auto ball =
+        known ? std::nullopt : chebyshevBall(corridor.polytopes[i].polytope, corridor.polytopes[i + 1].polytope);
     overlap_.push_back(known ? corridor.overlap_radius[i] : ball ? ball->radius : 0.0);
   }
 }
@@ -76,8 +77,8 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   const bool swept = opt_.mpc.moving_barriers == MovingBarriers::Swept;
   for (size_t j = 0; j < scene_.moving_obstacles.size(); ++j) {
     const MovingObstacle& o = scene_.moving_obstacles[j];
-    const std::vector<SweptObstacle> pieces = sweptObstacles(o, static_cast<int>(j), r, t, T, opt_.mpc.N, opt_.mpc.capture_lookahead,
-                                                                 opt_.mpc.moving_lead);
+    const std::vector<SweptObstacle> pieces =
+        sweptObstacles(o, static_cast<int>(j), r, t, T, opt_.mpc.N, opt_.mpc.capture_lookahead, opt_.mpc.moving_lead);
     if (!withinInclusionDistance(pieces, y, opt_.mpc.moving_inclusion_distance)) continue;
     if (swept) {
       inst.swept.insert(inst.swept.end(), pieces.begin(), pieces.end());
@@ -92,7 +93,8 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   inst.linearization = warm;
   if (opt_.on_instance) opt_.on_instance(inst, warm);
   MpcParams params = opt_.mpc;
-  if (params.dcm_safety && i_ + 1 < corridor_.size() && overlap_[i_] < params.dcm_min_overlap) params.dcm_safety = false;
+  if (params.dcm_safety && i_ + 1 < corridor_.size() && overlap_[i_] < params.dcm_min_overlap)
+    params.dcm_safety = false;
   out.step = solveWithRecovery(inst, lip_, params, opt_.solver, opt_.solve, warm);
   if (out.step.recovery != Recovery::Failed) {
     previous_ = out.step.plan, previous_theta_ = x(4);

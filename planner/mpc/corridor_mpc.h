@@ -1,8 +1,9 @@
 #pragma once
 // The sequential MPC of Sec. III-B-3 as a stepping object: MPC(i) on polytope H_i with waypoint w_{i+1}, switching
-// to MPC(i+1) once the output C x has entered H_{i+1} (optionally by a depth, SequentialMpcOptions::switch_depth); moving obstacles within the inclusion distance enter as
-// ellipses at the step instants of the horizon. Any robot drives it: the LIP itself (runSequentialMpc) or Digit,
-// whose x_init is predicted from its measured state and which may re-solve several times within one step.
+// to MPC(i+1) once the output C x has entered H_{i+1} (optionally by a depth, SequentialMpcOptions::switch_depth);
+// moving obstacles within the inclusion distance enter as ellipses at the step instants of the horizon. Any robot
+// drives it: the LIP itself (runSequentialMpc) or Digit, whose x_init is predicted from its measured state and which
+// may re-solve several times within one step.
 #include "planner/corridor/corridor.h"
 #include "planner/mpc/sequential_mpc.h"
 

@@ -20,7 +20,8 @@ constexpr double kEnough = 0.1;
 /// The certified clearance of the step from x0 with input u against the step-0 pieces, over their times.
 double stepClearance(const MpcInstance& inst, const LipParams& lp, const LipInput& u, double floor) {
   const double w = lp.omega(), T = lp.T;
-  const double speed = w * u.head<2>().norm() * std::sinh(w * T) + std::hypot(inst.x0(1), inst.x0(3)) * std::cosh(w * T);
+  const double speed =
+      w * u.head<2>().norm() * std::sinh(w * T) + std::hypot(inst.x0(1), inst.x0(3)) * std::cosh(w * T);
   double best = std::numeric_limits<double>::infinity();
   for (const SweptObstacle& s : inst.swept) {
     if (s.step != 0 || !(s.t1 > s.t0)) continue;

@@ -72,16 +72,16 @@ struct MpcParams {
   /// s, >= 0 (Swept only): the state at the end of the horizon must also be safe to stop in: the segment C x_N,
   /// xi_N that a capture step (the foot at xi_N) keeps the COM on, clear of every obstacle's sweep over
   /// [t + N T, t + N T + capture_lookahead]. It looks past the 1.05 s horizon for obstacles on their way in. A
-  /// look-ahead, not a condition of the planned steps' safety: Remark 3's retries drop it. 1.4 s = 4 T: on 200
-  /// generated crossing scenes 0.7, 1.4 and 2.1 s reached 95.5, 93.5 and 93.5 %, within the scatter between scene
-  /// sets, and 0 (off) 91.5 % (docs/RESULTS.md).
+  /// look-ahead, not a condition of the planned steps' safety: Remark 3's retries drop it. 1.4 s = 4 T: 0.7-2.1 s
+  /// differ within the scatter between scene sets, and 0 (off) reaches fewer crossing scenes (docs/RESULTS.md,
+  /// "Ablations on the crossing development set").
   double capture_lookahead = 1.4;
   /// s, >= 0 (Swept only): the separating lines are chosen to clear the obstacle's next swept_lookahead seconds at
   /// its velocity too, where a line that clears the present allows it (swept_barrier.h separatingNormal): the
   /// robot then passes behind a crossing obstacle instead of racing it to the gap, a velocity-aware choice in the
   /// sense of Wang & Hubicki 2025 (arXiv 2505.13715). Only which line is chosen depends on it, not what the rows
-  /// guarantee. 2 s: on 200 generated crossing scenes 0, 2 and 4 s reached 93.0, 93.5 and 93.0 % (docs/RESULTS.md);
-  /// 0 picks the line of the widest margin now.
+  /// guarantee. 2 s; 0 to 4 s differ within the scatter between scene sets (docs/RESULTS.md, "Ablations"); 0 picks
+  /// the line of the widest margin now.
   double swept_lookahead = 2.0;
   /// s, >= 0 (Swept only; beyond the paper): each piece's rows also keep the robot off the place the obstacle
   /// reaches moving on at its velocity for moving_lead seconds (SweptObstacle::ahead), a velocity-aware keep-out
@@ -105,8 +105,8 @@ struct MpcParams {
   /// (N l rows). Within step k the LIP has xi' = omega (xi - p) and x' = omega (xi - x), so xi(t) runs along the
   /// segment [xi_k, xi_{k+1}] and x(t) lies in conv{x_k, xi_k, xi_{k+1}}: with (9) on x the later steps' paths stay
   /// in H_i, and the robot can always stop inside H_i (a foot at xi brings it to rest there). MPC(i+1) takes over
-  /// only once xi is inside H_{i+1} too (CorridorMpc::advance). They cost the LIP 3 of 200 crossing scenes (93.5 %
-  /// reached with them, 95.0 % without, docs/RESULTS.md) and buy a state the robot can always stop from inside H_i,
+  /// only once xi is inside H_{i+1} too (CorridorMpc::advance). They cost the LIP a few crossing scenes (docs/RESULTS.md,
+  /// "Ablations": 94.0 % reached with them, 96.0 % without) and buy a state the robot can always stop from inside H_i,
   /// which Digit's capture-step fallback relies on. Remark 3's retries keep them only while xi_0 is inside H_i
   /// (after a push it can be outside, where no foot brings it back in one step).
   bool dcm_safety = true;

@@ -89,7 +89,8 @@ class MpcProblem {
   /// (the foot at xi_N) keeps the COM on.
   std::vector<Affine> pathVertices(int k) const;
   /// The polytope step 0's path rows use: H_i, or H_{i-1} if the polygon v fits it better at u_lin.
-  const HPolytope& step0Polytope(const MpcInstance& inst, const std::vector<Affine>& v, const Eigen::VectorXd& u_lin) const;
+  const HPolytope& step0Polytope(const MpcInstance& inst, const std::vector<Affine>& v,
+                                 const Eigen::VectorXd& u_lin) const;
   /// The swept rows of one piece: n.v - sweptSupport(n) >= 0 for the vertices v of the step's path polygon, and
   /// the rate of (10) on the COM against the same line.
   void addSweptRows(const SweptObstacle& s, const Eigen::VectorXd& u_lin, int* r);

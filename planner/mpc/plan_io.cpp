@@ -76,7 +76,9 @@ void clearanceToJson(const PathClearance& c, nlohmann::ordered_json& j) {
   clearanceToJson(c.moving, "moving", j);
 }
 
-PathClearance parseClearance(const JsonField& root) { return {parseClearance(root, "static"), parseClearance(root, "moving")}; }
+PathClearance parseClearance(const JsonField& root) {
+  return {parseClearance(root, "static"), parseClearance(root, "moving")};
+}
 
 nlohmann::ordered_json planToJson(const PlanResult& plan, const SequentialMpcOptions& o, const std::string& scene_name,
                                   const nlohmann::ordered_json& corridor) {
@@ -220,8 +222,8 @@ PlanFile parsePlan(const std::string& text, const std::string& file) {
                                                       SolveStatus::IterationLimit, SolveStatus::TimeLimit,
                                                       SolveStatus::Failed});
     s.recovery = enumValue(sj["recovery"], {Recovery::None, Recovery::RaisedGamma, Recovery::RaisedGammaNoDeltaMin,
-                                            Recovery::LooserTravelBound, Recovery::FirstStepOnly, Recovery::PreviousPlan,
-                                            Recovery::EscapeStep, Recovery::Failed});
+                                            Recovery::LooserTravelBound, Recovery::FirstStepOnly,
+                                            Recovery::PreviousPlan, Recovery::EscapeStep, Recovery::Failed});
     s.iterations = sj["iterations"].integer(0, 1000000000);
     JsonField pred = sj["predicted"];
     for (size_t q = 0, nq = pred.arraySize(); q < nq; ++q) s.predicted.push_back(pred[q].point());

@@ -60,7 +60,8 @@ bool stillSafe(const MpcInstance& inst, const LipDiscrete& lip, MpcParams params
 }
 
 StepSolve solveWithRecoveryUntimed(const MpcInstance& inst, const LipDiscrete& lip, const MpcParams& params,
-                                   SolverKind kind, const SolveOptions& options, const Eigen::VectorXd& previous_shifted);
+                                   SolverKind kind, const SolveOptions& options,
+                                   const Eigen::VectorXd& previous_shifted);
 
 }  // namespace
 
@@ -75,7 +76,8 @@ StepSolve solveWithRecovery(const MpcInstance& inst, const LipDiscrete& lip, con
 namespace {
 
 StepSolve solveWithRecoveryUntimed(const MpcInstance& own, const LipDiscrete& lip, const MpcParams& params,
-                                   SolverKind kind, const SolveOptions& options, const Eigen::VectorXd& previous_shifted) {
+                                   SolverKind kind, const SolveOptions& options,
+                                   const Eigen::VectorXd& previous_shifted) {
   StepSolve out;
   // The retries keep what the step's safety needs: the keep-out ahead of the moving obstacles (MpcParams::
   // moving_lead) is dropped with the capture look-ahead. Copied only when there is one (every solve passes here).
@@ -146,7 +148,8 @@ StepSolve solveWithRecoveryUntimed(const MpcInstance& own, const LipDiscrete& li
   }
   if (const std::optional<EscapeStep> escape = escapeStep(inst, lip, params)) {
     out.recovery = Recovery::EscapeStep;
-    out.plan = previous_shifted.size() == 3 * params.N ? previous_shifted : MpcProblem(inst, lip, params).nominalInputs();
+    out.plan =
+        previous_shifted.size() == 3 * params.N ? previous_shifted : MpcProblem(inst, lip, params).nominalInputs();
     out.plan.head(3) = escape->u;
     return out;
   }

@@ -26,8 +26,8 @@ constexpr double kInfeasibleElastic = 1e-8;
 constexpr double kAcceptableStep = 1e-7;
 constexpr double kAcceptableViolation = 1e-8;
 /// KKT test of a point with the QP's multipliers: stationarity |grad f + J^T lambda| relative to max(1, |grad f|)
-/// and complementarity max_i lambda_i (|c_i| - 1e-6)+ relative to max(1, |f|), the first-order cost of the gap between a row
-/// the QP treats as active and the point: 1e-6, the agreement target with Ipopt (relative cost). The QP's own
+/// and complementarity max_i lambda_i (|c_i| - 1e-6)+ relative to max(1, |f|), the first-order cost of the gap between
+/// a row the QP treats as active and the point: 1e-6, the agreement target with Ipopt (relative cost). The QP's own
 /// complementarity tolerance is relative to its objective scale, so a tighter test here can fail forever at a
 /// converged point (measured on Digit's MPC instances).
 constexpr double kStationarityTolerance = 1e-6;
@@ -58,7 +58,9 @@ namespace {
 
 SolveResult sqpFrom(const MpcProblem& p, const Eigen::VectorXd& u0, const SolveOptions& opt) {
   auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
   const int n = p.numVars(), m = p.numConstraints();
   SolveResult res;
   Eigen::VectorXd u = u0, lambda = Eigen::VectorXd::Zero(m), c;

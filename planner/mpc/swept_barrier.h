@@ -47,7 +47,9 @@ std::vector<SweptObstacle> sweptObstacles(const MovingObstacle& o, int index, do
 double sweptSupport(const SweptObstacle& s, const Vec2& n);
 
 /// The barrier of the line with unit normal n at point y: n.y - sweptSupport(s, n) (>= 0: y on the safe side).
-inline double sweptBarrier(const SweptObstacle& s, const Vec2& n, const Vec2& y) { return n.dot(y) - sweptSupport(s, n); }
+inline double sweptBarrier(const SweptObstacle& s, const Vec2& n, const Vec2& y) {
+  return n.dot(y) - sweptSupport(s, n);
+}
 
 /// A unit normal for the points `v` (the step's path polygon at the linearization point): the n maximizing
 /// min over v and the piece's ends c of n.(v - c), measured where the grown obstacle at its middle yaw is a unit

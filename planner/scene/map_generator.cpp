@@ -64,7 +64,8 @@ std::vector<Vec2> unitShape(MapType type, std::mt19937_64& rng) {
     v = {{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}};
     if (type == MapType::RotRect) {
       double rot = U(rng) * M_PI;
-      for (auto& p : v) p = Vec2(std::cos(rot) * p.x() - std::sin(rot) * p.y(), std::sin(rot) * p.x() + std::cos(rot) * p.y());
+      for (auto& p : v)
+        p = Vec2(std::cos(rot) * p.x() - std::sin(rot) * p.y(), std::sin(rot) * p.x() + std::cos(rot) * p.y());
     }
   }
   double a = std::abs(signedArea(v));

@@ -60,7 +60,8 @@ double movingClearance(const Scene& scene, int j, const Vec2& y, double t) {
 
 double staticClearance(const Scene& scene, const Vec2& y) {
   double d = std::numeric_limits<double>::infinity();
-  for (size_t j = 0; j < scene.static_obstacles.size(); ++j) d = std::min(d, staticClearance(scene, static_cast<int>(j), y));
+  for (size_t j = 0; j < scene.static_obstacles.size(); ++j)
+    d = std::min(d, staticClearance(scene, static_cast<int>(j), y));
   return d;
 }
 

@@ -24,7 +24,8 @@ LoopMode parseLoop(const JsonField& f) {
 }
 
 void checkPlacement(const Scene& s, const Vec2& p, const char* what, const std::string& file) {
-  if (!s.workspace.contains(p)) throw InputError(file, what, std::string(what) + " " + fmt(p) + " is outside the workspace");
+  if (!s.workspace.contains(p))
+    throw InputError(file, what, std::string(what) + " " + fmt(p) + " is outside the workspace");
   if (!s.freeBox().contains(p))
     throw InputError(file, what,
                      std::string(what) + " " + fmt(p) + " is closer than the robot radius to the workspace boundary");

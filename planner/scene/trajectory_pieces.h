@@ -11,7 +11,7 @@ namespace stride {
 
 struct TrajectoryPiece {
   double t0 = 0, t1 = 0;  ///< s, t0 < t1 (a piece of zero length is not listed)
-  ObstaclePose a, b;      ///< poses at t0 and t1 (limits from inside the piece); yaw unwrapped: b.yaw - a.yaw is the turn
+  ObstaclePose a, b;  ///< poses at t0 and t1 (limits from inside the piece); yaw unwrapped: b.yaw - a.yaw is the turn
   /// The pose at t in [t0, t1] (affine between a and b).
   ObstaclePose at(double t) const;
   double speed() const;     ///< m/s of the centre

@@ -15,7 +15,8 @@ namespace stride::reference {
 
 struct IpoptQp {
   Eigen::VectorXd x;
-  Eigen::VectorXd lambda_eq;  ///< H x + g + A_eq^T lambda_eq + A_in^T lambda_in = 0 (the stride::control::qp convention)
+  Eigen::VectorXd
+      lambda_eq;  ///< H x + g + A_eq^T lambda_eq + A_in^T lambda_in = 0 (the stride::control::qp convention)
   Eigen::VectorXd lambda_in;  ///< >= 0
   double objective = 0;
   int status = 0;             ///< Ipopt's ApplicationReturnStatus (0 = Solve_Succeeded, 1 = acceptable level)
