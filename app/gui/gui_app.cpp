@@ -88,15 +88,10 @@ mjrRect GuiApp::viewport() const {
   return mjrRect{kPanelWidth, 0, std::max(1, w - kPanelWidth), std::max(1, h)};
 }
 
-void GuiApp::clampSelection() {
-  if (selected_ >= static_cast<int>(doc_.scene().static_obstacles.size())) selected_ = -1;
-  if (selected_moving_ >= static_cast<int>(doc_.scene().moving_obstacles.size())) selected_moving_ = -1;
-}
-
 void GuiApp::documentReplaced(bool opened) {
   sceneChanged();
   if (!opened) return;
-  selected_ = selected_moving_ = -1;
+  sel_.obstacle = sel_.moving = -1;
   preview_t_ = 0;
   view_.orbit.reset();
 }
@@ -106,7 +101,7 @@ void GuiApp::sceneChanged() {
   player_.clear();
   digit_.stop();
   mode_ = ViewMode::Edit;
-  clampSelection();
+  sel_.clamp(doc_.scene());
 }
 
 void GuiApp::sceneEdited(const Scene& before, const std::string& what) {
@@ -140,7 +135,7 @@ void GuiApp::replanRun() {
   const Vec2 y = outputOf(player_.plan().steps[k].x);
   stepper_.clear();  // its corridor and trace are of the scene before the edit, from the start
   mode_ = ViewMode::Run;
-  clampSelection();
+  sel_.clamp(doc_.scene());
   replan_edit_ = status_;
   char buf[128];
   std::snprintf(buf, sizeof buf, "; re-planning the run from (%.2f, %.2f) at step %d ...", y.x(), y.y(), k);
@@ -257,7 +252,7 @@ void GuiApp::digitSceneEdited(const Scene& before, const std::string& what) {
       digit_.replan(doc_.scene(), what);
       stepper_.clear();  // its corridor is of the scene before the edit; the run's frames carry the new one
       mode_ = ViewMode::Run;
-      clampSelection();
+      sel_.clamp(doc_.scene());
       break;
     case RunEditEffect::Restart:
       sceneChanged();
@@ -327,16 +322,16 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
   if (mode_ == ViewMode::Corridor) return snap;
   if (mode_ == ViewMode::Edit) snap.t = preview_t_;
   // the selected static obstacle and its drag, in the run view too (an edit there re-plans the run)
-  const bool moved = dragging_ && (drag_to_ - drag_from_).norm() > 1e-9;
-  if (selected_ >= 0 && selected_ < static_cast<int>(s.static_obstacles.size())) {
-    const auto& v = s.static_obstacles[selected_].vertices;
+  const bool moved = drag_.moved();
+  if (sel_.obstacle >= 0 && sel_.obstacle < static_cast<int>(s.static_obstacles.size())) {
+    const auto& v = s.static_obstacles[sel_.obstacle].vertices;
     snap.polylines.push_back(outline(v, kSelectedRgba, "selected"));
     for (const Vec2& p : v) snap.discs.push_back({p, 0.08, true, kHandleRgba, 0.83, "vertex"});
     if (moved) {
       std::vector<Vec2> m = v;
-      if (drag_kind_ == DragKind::Vertex) m[drag_index_] = drag_to_;
+      if (drag_.kind == DragKind::Vertex) m[drag_.index] = drag_.to;
       else
-        for (Vec2& p : m) p += drag_to_ - drag_from_;
+        for (Vec2& p : m) p += drag_.to - drag_.from;
       snap.polylines.push_back(outline(m, kDragRgba, "drag"));
     }
   }
@@ -345,8 +340,8 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
   for (int i = 0; i < static_cast<int>(s.moving_obstacles.size()); ++i) {
     std::vector<Vec2> pts;
     for (const PathPoint& pp : s.moving_obstacles[i].path) pts.push_back(pp.p);
-    if (i == selected_moving_ && moved && drag_kind_ == DragKind::PathPoint) pts[drag_index_] = drag_to_;
-    const bool sel = i == selected_moving_;
+    if (i == sel_.moving && moved && drag_.kind == DragKind::PathPoint) pts[drag_.index] = drag_.to;
+    const bool sel = i == sel_.moving;
     render::OverlayPolyline pl = outline(pts, sel ? kSelectedRgba : kPathRgba, "moving_path");
     pl.closed = false;
     pl.width = sel ? 0.025 : 0.015;

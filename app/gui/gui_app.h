@@ -18,6 +18,7 @@
 #include "app/gui/corridor_stepper.h"
 #include "app/gui/digit_run.h"
 #include "app/gui/document.h"
+#include "app/gui/editor_state.h"
 #include "app/gui/file_controller.h"
 #include "app/gui/lip_player.h"
 #include "app/gui/polygon_tool.h"
@@ -45,13 +46,8 @@ inline constexpr int kPanelWidth = 360;
 
 /// What the view shows.
 enum class ViewMode { Edit, Corridor, Run };
-/// What a left click in the view does (AddPolygon: a regular polygon at the click; DrawPolygon: the next vertex of
-/// a polygon, gui_polygon_tool.cpp).
-enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal, AddMoving, AddPathPoint, DrawPolygon };
 /// The robot of the run: the LIP plan played back, or Digit simulated in MuJoCo.
 enum class Robot { Lip, Digit };
-/// What a left drag in the view moves.
-enum class DragKind { None, Obstacle, Vertex, PathPoint };
 
 class GuiApp {
  public:
@@ -91,8 +87,6 @@ class GuiApp {
   /// Collects the worker's results (call once per frame): the plan's status, a re-plan's outcome (a failed one
   /// stops the run) in the status line.
   void pollPlayer();
-  /// Drops selections of obstacles that no longer exist.
-  void clampSelection();
   /// The corridor the 3-D view includes (nullptr: none): the built one, or a re-planned run's.
   const Corridor* shownCorridor() const;
   void buildCorridor();
@@ -137,7 +131,6 @@ class GuiApp {
   LipPlayer player_;
   Robot robot_ = Robot::Lip;
   ViewMode mode_ = ViewMode::Edit;
-  Tool tool_ = Tool::Select;
 
   // the view: rebuilt when the scene or what it includes changes
   std::unique_ptr<render::SceneModel> model_;
@@ -151,19 +144,13 @@ class GuiApp {
   bool show_polytopes_ = true, show_paths_ = true, show_footsteps_ = true, show_predictions_ = true, show_hud_ = true,
        show_chart_ = false, show_plots_ = false;
 
-  // editing state
-  int selected_ = -1;         ///< static obstacle
-  int selected_moving_ = -1;  ///< moving obstacle (only one of the two is >= 0)
-  DragKind drag_kind_ = DragKind::None;
-  int drag_index_ = -1;       ///< the dragged vertex / path point
-  double rotate_degrees_ = 15;
-  Vec2 moving_axes_{0.4, 0.3};
-  double moving_speed_ = 0.5;
+  // editing state (editor_state.h)
+  Tool tool_ = Tool::Select;
+  Selection sel_;
+  Drag drag_;
+  ToolFields fields_;
   double preview_t_ = 0;      ///< s: the edit view shows moving obstacles at this time
-  bool dragging_ = false;
-  Vec2 drag_from_{0, 0}, drag_to_{0, 0};
   double last_mouse_x_ = 0, last_mouse_y_ = 0;
-  Vec2 rect_size_{1, 1};
   std::string status_;  ///< the last message for the user (edits refused, files saved, ...)
   std::string replan_edit_;  ///< the status of the edit whose re-plan runs (its outcome is appended)
   DigitRunController digit_{status_};

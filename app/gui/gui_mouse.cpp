@@ -42,24 +42,24 @@ void GuiApp::handleMouse() {
   glfwGetCursorPos(window_, &mx, &my);
   const double dx = mx - last_mouse_x_, dy = my - last_mouse_y_;
   last_mouse_x_ = mx, last_mouse_y_ = my;
-  if (dragging_) {
-    if (auto p = mouseGround()) drag_to_ = *p;
+  if (drag_.active) {
+    if (auto p = mouseGround()) drag_.to = *p;
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-      dragging_ = false;
-      const Vec2 delta = drag_to_ - drag_from_, to = drag_to_;
+      drag_.active = false;
+      const Vec2 delta = drag_.to - drag_.from, to = drag_.to;
       if (delta.norm() > 1e-6) {
-        const int i = drag_kind_ == DragKind::PathPoint ? selected_moving_ : selected_, k = drag_index_;
+        const int i = drag_.kind == DragKind::PathPoint ? sel_.moving : sel_.obstacle, k = drag_.index;
         const std::string n = std::to_string(i);
-        if (drag_kind_ == DragKind::Obstacle)
+        if (drag_.kind == DragKind::Obstacle)
           tryEdit([&] { return moveObstacle(doc_.scene(), i, delta); }, "move obstacle " + n);
-        else if (drag_kind_ == DragKind::Vertex)
+        else if (drag_.kind == DragKind::Vertex)
           tryEdit([&] { return dragVertex(doc_.scene(), i, k, to); },
                   "drag vertex " + std::to_string(k) + " of obstacle " + n);
-        else if (drag_kind_ == DragKind::PathPoint)
+        else if (drag_.kind == DragKind::PathPoint)
           tryEdit([&] { return moveMovingPoint(doc_.scene(), i, k, to); },
                   "move path point " + std::to_string(k) + " of moving obstacle " + n);
       }
-      drag_kind_ = DragKind::None;
+      drag_.kind = DragKind::None;
     }
     return;
   }
@@ -69,7 +69,7 @@ void GuiApp::handleMouse() {
     if (!p) return;
     const Scene& s = doc_.scene();
     auto startDrag = [&](DragKind kind, int index) {
-      dragging_ = true, drag_kind_ = kind, drag_index_ = index, drag_from_ = drag_to_ = *p;
+      drag_.active = true, drag_.kind = kind, drag_.index = index, drag_.from = drag_.to = *p;
     };
     auto nearest = [&](const std::vector<Vec2>& pts) {
       int best = -1;
@@ -84,29 +84,29 @@ void GuiApp::handleMouse() {
         const bool run_view = mode_ == ViewMode::Run;
         if (!run_view) mode_ = ViewMode::Edit;
         // a handle of the selection first: a vertex of the static obstacle, a path point of the moving one
-        if (selected_ >= 0) {
-          const int k = nearest(s.static_obstacles[selected_].vertices);
+        if (sel_.obstacle >= 0) {
+          const int k = nearest(s.static_obstacles[sel_.obstacle].vertices);
           if (k >= 0) {
             startDrag(DragKind::Vertex, k);
             break;
           }
         }
-        if (selected_moving_ >= 0 && !run_view) {
+        if (sel_.moving >= 0 && !run_view) {
           std::vector<Vec2> pts;
-          for (const PathPoint& pp : s.moving_obstacles[selected_moving_].path) pts.push_back(pp.p);
+          for (const PathPoint& pp : s.moving_obstacles[sel_.moving].path) pts.push_back(pp.p);
           const int k = nearest(pts);
           if (k >= 0) {
             startDrag(DragKind::PathPoint, k);
             break;
           }
         }
-        selected_ = obstacleAt(s, *p);
-        selected_moving_ = selected_ >= 0 || run_view ? -1 : movingAt(s, *p, preview_t_);
-        if (selected_ >= 0) startDrag(DragKind::Obstacle, selected_);
+        sel_.obstacle = obstacleAt(s, *p);
+        sel_.moving = sel_.obstacle >= 0 || run_view ? -1 : movingAt(s, *p, preview_t_);
+        if (sel_.obstacle >= 0) startDrag(DragKind::Obstacle, sel_.obstacle);
         break;
       }
       case Tool::AddRectangle:
-        tryEdit([&] { return addRectangle(s, *p, rect_size_); }, "add rectangle");
+        tryEdit([&] { return addRectangle(s, *p, fields_.rect_size); }, "add rectangle");
         break;
       case Tool::AddPolygon:
         tryEdit([&] { return addRegularPolygon(s, *p, polygons_.radius(), polygons_.sides()); }, "add polygon");
@@ -122,20 +122,20 @@ void GuiApp::handleMouse() {
         break;
       case Tool::AddMoving: {
         const size_t before = s.moving_obstacles.size();
-        tryEdit([&] { return addMoving(s, moving_axes_, {*p}, moving_speed_); }, "add moving obstacle");
+        tryEdit([&] { return addMoving(s, fields_.moving_axes, {*p}, fields_.moving_speed); }, "add moving obstacle");
         if (doc_.scene().moving_obstacles.size() > before) {
-          selected_moving_ = static_cast<int>(before), selected_ = -1;
+          sel_.moving = static_cast<int>(before), sel_.obstacle = -1;
           tool_ = Tool::AddPathPoint;  // the next clicks add its path
         }
         break;
       }
       case Tool::AddPathPoint:
-        if (selected_moving_ < 0) {
+        if (sel_.moving < 0) {
           status_ = "select a moving obstacle first (or add one)";
           break;
         }
         {
-          const int i = selected_moving_;
+          const int i = sel_.moving;
           tryEdit([&] { return addMovingPoint(s, i, *p); }, "add path point to moving obstacle " + std::to_string(i));
         }
         break;

@@ -41,35 +41,35 @@ void GuiApp::editPanel() {
   tool_ = static_cast<Tool>(tool);
   if (tool_ == Tool::Select) ImGui::TextDisabled("drag the orange handles: vertices / path points");
   if (tool_ == Tool::AddRectangle)
-    ImGui::InputDouble("width", &rect_size_.x()), ImGui::InputDouble("depth", &rect_size_.y());
+    ImGui::InputDouble("width", &fields_.rect_size.x()), ImGui::InputDouble("depth", &fields_.rect_size.y());
   if (tool_ == Tool::AddPolygon) {
     polygons_.panel();
     tool_ = polygons_.drawing() ? Tool::DrawPolygon : Tool::AddPolygon;
   }
   if (tool_ != Tool::DrawPolygon) polygons_.cancel();  // another tool drops the polygon being drawn
   ImGui::Text("%zu static obstacles; selected: %s", s.static_obstacles.size(),
-              selected_ >= 0 ? std::to_string(selected_).c_str() : "none");
-  ImGui::BeginDisabled(selected_ < 0);
-  if (ImGui::Button("Delete") || (selected_ >= 0 && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) &&
+              sel_.obstacle >= 0 ? std::to_string(sel_.obstacle).c_str() : "none");
+  ImGui::BeginDisabled(sel_.obstacle < 0);
+  if (ImGui::Button("Delete") || (sel_.obstacle >= 0 && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) &&
                                   !ImGui::GetIO().WantCaptureKeyboard)) {
-    const int i = selected_;
-    selected_ = -1;
+    const int i = sel_.obstacle;
+    sel_.obstacle = -1;
     tryEdit([&] { return deleteObstacle(doc_.scene(), i); }, "delete obstacle " + std::to_string(i));
   }
   ImGui::SameLine();
   if (ImGui::Button("Duplicate")) {
-    const int i = selected_;
+    const int i = sel_.obstacle;
     tryEdit([&] { return duplicateObstacle(doc_.scene(), i, Vec2(0.5, 0.5)); },
             "duplicate obstacle " + std::to_string(i));
     if (status_.rfind("duplicate", 0) == 0 && status_.find("refused") == std::string::npos)
-      selected_ = static_cast<int>(doc_.scene().static_obstacles.size()) - 1;
+      sel_.obstacle = static_cast<int>(doc_.scene().static_obstacles.size()) - 1;
   }
   ImGui::SetNextItemWidth(80);
-  ImGui::InputDouble("deg", &rotate_degrees_, 0, 0, "%.1f");
+  ImGui::InputDouble("deg", &fields_.rotate_degrees, 0, 0, "%.1f");
   ImGui::SameLine();
   if (ImGui::Button("Rotate")) {
-    const int i = selected_;
-    const double d = rotate_degrees_;
+    const int i = sel_.obstacle;
+    const double d = fields_.rotate_degrees;
     tryEdit([&] { return rotateObstacle(doc_.scene(), i, d); }, "rotate obstacle " + std::to_string(i));
   }
   ImGui::EndDisabled();
@@ -91,12 +91,12 @@ void GuiApp::movingPanel() {
   float t = static_cast<float>(preview_t_);
   if (ImGui::SliderFloat("preview t (s)", &t, 0, static_cast<float>(end), "%.2f"))
     preview_t_ = t, mode_ = mode_ == ViewMode::Run ? mode_ : ViewMode::Edit;
-  ImGui::InputScalarN("new semi-axes", ImGuiDataType_Double, moving_axes_.data(), 2, nullptr, nullptr, "%.2f");
-  ImGui::InputDouble("speed (m/s)", &moving_speed_, 0.1, 0.5, "%.2f");
+  ImGui::InputScalarN("new semi-axes", ImGuiDataType_Double, fields_.moving_axes.data(), 2, nullptr, nullptr, "%.2f");
+  ImGui::InputDouble("speed (m/s)", &fields_.moving_speed, 0.1, 0.5, "%.2f");
   ImGui::Text("%zu moving obstacles; selected: %s", s.moving_obstacles.size(),
-              selected_moving_ >= 0 ? std::to_string(selected_moving_).c_str() : "none");
-  if (selected_moving_ < 0) return;
-  const int i = selected_moving_;
+              sel_.moving >= 0 ? std::to_string(sel_.moving).c_str() : "none");
+  if (sel_.moving < 0) return;
+  const int i = sel_.moving;
   const std::string n = std::to_string(i);
   const MovingObstacle& m = s.moving_obstacles[i];
   double axes[2] = {m.semi_axes.x(), m.semi_axes.y()};
@@ -107,12 +107,12 @@ void GuiApp::movingPanel() {
   if (ImGui::Combo("loop", &loop, "once\0repeat\0pingpong\0"))
     tryEdit([&] { return setMovingLoop(doc_.scene(), i, static_cast<LoopMode>(loop)); }, "loop of moving " + n);
   if (ImGui::Button("Constant speed")) {
-    const double v = moving_speed_;
+    const double v = fields_.moving_speed;
     tryEdit([&] { return setMovingSpeed(doc_.scene(), i, v); }, "times of moving " + n + " from the speed");
   }
   ImGui::SameLine();
   if (ImGui::Button("Delete moving")) {
-    selected_moving_ = -1;
+    sel_.moving = -1;
     tryEdit([&] { return deleteMoving(doc_.scene(), i); }, "delete moving obstacle " + n);
     return;
   }

@@ -137,11 +137,11 @@ bool ScriptRunner::runAction(const Action& a) {
     }
     switch (e->second.selects) {
       case Selects::Unchanged: break;
-      case Selects::TheObstacle: app_.selected_ = a.index, app_.selected_moving_ = -1; break;
+      case Selects::TheObstacle: app_.sel_.obstacle = a.index, app_.sel_.moving = -1; break;
       case Selects::TheNewMoving:
-        app_.selected_moving_ = static_cast<int>(app_.doc_.scene().moving_obstacles.size()) - 1, app_.selected_ = -1;
+        app_.sel_.moving = static_cast<int>(app_.doc_.scene().moving_obstacles.size()) - 1, app_.sel_.obstacle = -1;
         break;
-      case Selects::NoMoving: app_.selected_moving_ = -1; break;
+      case Selects::NoMoving: app_.sel_.moving = -1; break;
     }
   } else if (!(this->*handlers.at(a.kind))(a)) {
     return false;
@@ -163,7 +163,7 @@ bool ScriptRunner::runFileAction(const Action& a) {
         failAction(a, e.what());
       }
       app_.sceneChanged();
-      app_.selected_ = app_.selected_moving_ = -1;
+      app_.sel_.obstacle = app_.sel_.moving = -1;
       app_.preview_t_ = 0;
       app_.status_ = "opened " + a.path;
       app_.files_.remember(a.path);
