@@ -627,6 +627,52 @@ TEST_F(Gui, MovingObstaclesSaveTheExpectedSceneAndUndoRedo) {
   EXPECT_TRUE(loadScene(redone) == loadScene(edited)) << readText(redone);
 }
 
+TEST_F(Gui, MovingPathsAreEditedPointByPoint) {
+  // A new path point's time comes from the speed (the action's, else the panel's 0.5 m/s); an inserted point sits
+  // between its neighbours in time in proportion to the distances; yaw per point; the whole path moves; every
+  // edit undoes and redoes.
+  const std::string edited = path("edited.json"), undone = path("undone.json"), redone = path("redone.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "add_moving", "semi_axes": [0.3, 0.3], "points": [[2, 2]]},
+    {"action": "save_as", "path": ")" + undone + R"("},
+    {"action": "add_moving_point", "index": 0, "point": [5, 2], "speed": 1.5},
+    {"action": "add_moving_point", "index": 0, "point": [5, 6]},
+    {"action": "insert_moving_point", "index": 0, "before": 1, "point": [3, 3]},
+    {"action": "set_moving_yaw", "index": 0, "point": 2, "yaw": 0.5},
+    {"action": "move_moving", "index": 0, "delta": [1, 1]},
+    {"action": "save_as", "path": ")" + edited + R"("},
+    {"action": "undo"}, {"action": "undo"}, {"action": "undo"}, {"action": "undo"}, {"action": "undo"},
+    {"action": "save_as", "path": ")" + path("undone2.json") + R"("},
+    {"action": "redo"}, {"action": "redo"}, {"action": "redo"}, {"action": "redo"}, {"action": "redo"},
+    {"action": "save_as", "path": ")" + redone + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log), 0) << log;
+  const double t1 = 2 * std::sqrt(2.0) / (std::sqrt(2.0) + std::sqrt(5.0));  // (3, 3) between t = 0 and t = 2
+  Scene expected = loadScene(sourcePath("scenes/empty.json"));
+  MovingObstacle m;
+  m.semi_axes = {0.3, 0.3};
+  m.path = {{0, {3, 3}, 0}, {t1, {4, 4}, 0}, {2, {6, 3}, 0.5}, {2 + 4 / 0.5, {6, 7}, 0}};
+  expected.moving_obstacles = {m};
+  expectSceneNear(loadScene(edited), expected);
+  EXPECT_TRUE(loadScene(path("undone2.json")) == loadScene(undone)) << readText(path("undone2.json"));
+  EXPECT_TRUE(loadScene(redone) == loadScene(edited)) << readText(redone);
+  const nlohmann::json refused = nlohmann::json::parse(R"([
+    {"action": "add_moving", "semi_axes": [0.3, 0.3], "points": [[2, 2], [4, 2]], "speed": 1},
+    {"action": "insert_moving_point", "index": 0, "before": 2, "point": [3, 3]}])");
+  EXPECT_EQ(runScript(refused, log), 2) << log;
+  EXPECT_NE(log.find("actions[1]: insert_moving_point: a point is inserted between two path points: before must be "
+                     "1..1, got 2"),
+            std::string::npos)
+      << log;
+  const nlohmann::json slow = nlohmann::json::parse(R"([
+    {"action": "add_moving", "semi_axes": [0.3, 0.3], "points": [[2, 2]]},
+    {"action": "add_moving_point", "index": 0, "point": [4, 2], "speed": 0}])");
+  EXPECT_EQ(runScript(slow, log), 2) << log;
+  EXPECT_NE(log.find("actions[1].speed: expected a number in 0.001 .. 100"), std::string::npos) << log;
+}
+
 TEST_F(Gui, MovingObstacleRefusals) {
   std::string log;
   const nlohmann::json same_point = nlohmann::json::parse(R"([
@@ -997,6 +1043,49 @@ TEST_F(Gui, RealMouseAndKeysEditTheScene) {
   EXPECT_TRUE(undone == box) << out;
   EXPECT_TRUE(redone == moved) << out;
   EXPECT_TRUE(deleted == empty) << out;
+}
+
+// Real X input on a moving obstacle (xdotool, as above): with the select tool a drag that grabs its ellipse (off its
+// path point's handle) moves the whole path by about 75 px / 37.4 px per m, and a click on it then Delete removes
+// it.
+TEST_F(Gui, RealMouseDragsAMovingPathAndDeleteRemovesIt) {
+  if (std::system("command -v xdotool > /dev/null") != 0)
+    GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
+  const std::string a = path("a.json"), b = path("b.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "add_moving", "semi_axes": [0.5, 0.5], "points": [[5, 5], [7, 5]], "speed": 1},
+    {"action": "camera", "preset": "top"},
+    {"action": "wait", "seconds": 10},
+    {"action": "save_as", "path": ")" + a + R"("},
+    {"action": "wait", "seconds": 8},
+    {"action": "save_as", "path": ")" + b + R"("}
+  ])");
+  // (5, 5) m is at (580, 250) px; the press at (5, 5.35) m, inside the ellipse and 0.35 m from the path point
+  std::string out;
+  const int status =
+      runWithXEvents(actions,
+                     "after 2\n"
+                     "xdotool mousemove --window $w 580 237 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 620 "
+                     "237 sleep 0.5 mousemove --window $w 655 237 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
+                     "700 450\n"
+                     "after 4\n"
+                     "xdotool mousemove --window $w 655 237 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
+                     "mousemove --window $w 700 450 sleep 0.5 key --delay 300 Delete\n",
+                     out);
+  ASSERT_EQ(status, 0) << out;
+  const Scene moved = loadScene(a), deleted = loadScene(b);
+  ASSERT_EQ(moved.moving_obstacles.size(), 1u) << out;
+  const auto& path0 = moved.moving_obstacles[0].path;
+  ASSERT_EQ(path0.size(), 2u);
+  const Vec2 shift = path0[0].p - Vec2(5, 5);
+  std::printf("dragged the path by (%.3f, %.3f)\n", shift.x(), shift.y());
+  EXPECT_GT(shift.x(), 1.5) << out;  // 75 px at 37.4 px/m: 2.0 m
+  EXPECT_LT(shift.x(), 2.5) << out;
+  EXPECT_NEAR(shift.y(), 0.0, 0.3) << out;
+  EXPECT_NEAR((path0[1].p - path0[0].p - Vec2(2, 0)).norm(), 0.0, 1e-9) << out;  // the whole path, rigidly
+  EXPECT_EQ(path0[1].t, 2.0);
+  EXPECT_TRUE(deleted.moving_obstacles.empty()) << out;
 }
 
 // Real X clicks on a panel widget and in the view, and the mouse's camera control (xdotool, as above): a

@@ -341,6 +341,8 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
     std::vector<Vec2> pts;
     for (const PathPoint& pp : s.moving_obstacles[i].path) pts.push_back(pp.p);
     if (i == sel_.moving && moved && drag_.kind == DragKind::PathPoint) pts[drag_.index] = drag_.to;
+    if (i == sel_.moving && moved && drag_.kind == DragKind::MovingPath)
+      for (Vec2& q : pts) q += drag_.to - drag_.from;
     const bool sel = i == sel_.moving;
     render::OverlayPolyline pl = outline(pts, sel ? kSelectedRgba : kPathRgba, "moving_path");
     pl.closed = false;

@@ -48,7 +48,8 @@ void GuiApp::handleMouse() {
       drag_.active = false;
       const Vec2 delta = drag_.to - drag_.from, to = drag_.to;
       if (delta.norm() > 1e-6) {
-        const int i = drag_.kind == DragKind::PathPoint ? sel_.moving : sel_.obstacle, k = drag_.index;
+        const bool moving = drag_.kind == DragKind::PathPoint || drag_.kind == DragKind::MovingPath;
+        const int i = moving ? sel_.moving : sel_.obstacle, k = drag_.index;
         const std::string n = std::to_string(i);
         if (drag_.kind == DragKind::Obstacle)
           tryEdit([&] { return moveObstacle(doc_.scene(), i, delta); }, "move obstacle " + n);
@@ -58,6 +59,8 @@ void GuiApp::handleMouse() {
         else if (drag_.kind == DragKind::PathPoint)
           tryEdit([&] { return moveMovingPoint(doc_.scene(), i, k, to); },
                   "move path point " + std::to_string(k) + " of moving obstacle " + n);
+        else if (drag_.kind == DragKind::MovingPath)
+          tryEdit([&] { return moveMoving(doc_.scene(), i, delta); }, "move the path of moving obstacle " + n);
       }
       drag_.kind = DragKind::None;
     }
@@ -103,6 +106,7 @@ void GuiApp::handleMouse() {
         sel_.obstacle = obstacleAt(s, *p);
         sel_.moving = sel_.obstacle >= 0 || run_view ? -1 : movingAt(s, *p, preview_t_);
         if (sel_.obstacle >= 0) startDrag(DragKind::Obstacle, sel_.obstacle);
+        if (sel_.moving >= 0) startDrag(DragKind::MovingPath, sel_.moving);  // its ellipse drags the whole path
         break;
       }
       case Tool::AddRectangle:
@@ -135,8 +139,14 @@ void GuiApp::handleMouse() {
           break;
         }
         {
-          const int i = sel_.moving;
-          tryEdit([&] { return addMovingPoint(s, i, *p); }, "add path point to moving obstacle " + std::to_string(i));
+          // on a segment of its path: a point inserted there; elsewhere: appended, reached at the panel's speed
+          const int i = sel_.moving, before = movingSegmentAt(s, i, *p, kHandleRadius);
+          const double v = fields_.moving_speed;
+          const std::string n = std::to_string(i);
+          if (before > 0)
+            tryEdit([&] { return insertMovingPoint(s, i, before, *p); }, "insert path point into moving obstacle " + n);
+          else
+            tryEdit([&] { return addMovingPoint(s, i, *p, v); }, "add path point to moving obstacle " + n);
         }
         break;
     }

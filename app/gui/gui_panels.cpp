@@ -1,7 +1,9 @@
 // The ImGui panels of `stride gui`: scene editing, moving obstacles, corridor step-through, run, view; the run's plot
-// window. (The File menu and panel: gui_files.cpp.)
+// window. (The File menu and panel: file_controller.h.)
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+
+#include <cmath>
 
 #include "app/gui/gui_app.h"
 
@@ -111,7 +113,9 @@ void GuiApp::movingPanel() {
     tryEdit([&] { return setMovingSpeed(doc_.scene(), i, v); }, "times of moving " + n + " from the speed");
   }
   ImGui::SameLine();
-  if (ImGui::Button("Delete moving")) {
+  const bool delete_key = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) &&
+                          !ImGui::GetIO().WantCaptureKeyboard;
+  if (ImGui::Button("Delete moving") || delete_key) {
     sel_.moving = -1;
     tryEdit([&] { return deleteMoving(doc_.scene(), i); }, "delete moving obstacle " + n);
     return;
@@ -125,6 +129,13 @@ void GuiApp::movingPanel() {
       for (const PathPoint& pp : m.path) times.push_back(pp.t);
       times[k] = tk;
       tryEdit([&] { return setMovingTimes(doc_.scene(), i, times); }, "times of moving " + n);
+    }
+    ImGui::SameLine();
+    double yaw_deg = m.path[k].yaw * 180 / M_PI;
+    ImGui::SetNextItemWidth(60);
+    if (ImGui::InputDouble("deg##yaw", &yaw_deg, 0, 0, "%.0f", ImGuiInputTextFlags_EnterReturnsTrue)) {
+      const double yaw = yaw_deg * M_PI / 180;
+      tryEdit([&] { return setMovingYaw(doc_.scene(), i, k, yaw); }, "yaw of path point " + std::to_string(k));
     }
     ImGui::SameLine();
     ImGui::Text("s  (%.2f, %.2f)", m.path[k].p.x(), m.path[k].p.y());

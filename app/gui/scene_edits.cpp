@@ -219,18 +219,62 @@ EditResult setMovingTimes(const Scene& s, int index, const std::vector<double>& 
   return checked(std::move(out));
 }
 
-EditResult addMovingPoint(const Scene& s, int index, const Vec2& p) {
+EditResult addMovingPoint(const Scene& s, int index, const Vec2& p, double speed) {
   checkMoving(s, index);
+  if (!(speed > 0) || !std::isfinite(speed)) throw EditRefused("the speed must be > 0 m/s");
   Scene out = s;
   auto& path = out.moving_obstacles[index].path;
-  double length = 0;
-  for (size_t k = 1; k < path.size(); ++k) length += (path[k].p - path[k - 1].p).norm();
-  const double duration = path.back().t - path.front().t;
-  const double speed = length > 0 && duration > 0 ? length / duration : 1.0;
   const double d = (p - path.back().p).norm();
   if (!(d > 0)) throw EditRefused("the new path point is the path's last point");
   path.push_back({path.back().t + d / speed, p, path.back().yaw});
   return checked(std::move(out));
+}
+
+EditResult insertMovingPoint(const Scene& s, int index, int before, const Vec2& p) {
+  checkMoving(s, index);
+  const auto& old = s.moving_obstacles[index].path;
+  if (before < 1 || before >= static_cast<int>(old.size()))
+    throw EditRefused("a point is inserted between two path points: before must be 1.." +
+                      std::to_string(old.size() - 1) + ", got " + std::to_string(before));
+  const PathPoint& a = old[before - 1];
+  const PathPoint& b = old[before];
+  const double da = (p - a.p).norm(), db = (b.p - p).norm();
+  if (!(da > 0) || !(db > 0)) throw EditRefused("the new path point coincides with a neighbour");
+  Scene out = s;
+  auto& path = out.moving_obstacles[index].path;
+  path.insert(path.begin() + before, PathPoint{a.t + (b.t - a.t) * da / (da + db), p, a.yaw});
+  return checked(std::move(out));
+}
+
+EditResult setMovingYaw(const Scene& s, int index, int point, double yaw) {
+  checkMoving(s, index);
+  checkPoint(s.moving_obstacles[index], index, point);
+  if (!std::isfinite(yaw)) throw EditRefused("the yaw must be a finite angle");
+  Scene out = s;
+  out.moving_obstacles[index].path[point].yaw = yaw;
+  return checked(std::move(out));
+}
+
+EditResult moveMoving(const Scene& s, int index, const Vec2& delta) {
+  checkMoving(s, index);
+  Scene out = s;
+  for (PathPoint& pp : out.moving_obstacles[index].path) pp.p += delta;
+  return checked(std::move(out));
+}
+
+int movingSegmentAt(const Scene& s, int index, const Vec2& p, double radius) {
+  if (index < 0 || index >= static_cast<int>(s.moving_obstacles.size())) return -1;
+  const auto& path = s.moving_obstacles[index].path;
+  for (size_t k = 1; k < path.size(); ++k) {
+    const Vec2 a = path[k - 1].p, d = path[k].p - a;
+    const double len2 = d.squaredNorm();
+    if (!(len2 > 0)) continue;
+    const double u = std::clamp((p - a).dot(d) / len2, 0.0, 1.0);
+    const Vec2 q = a + u * d;
+    if ((p - q).norm() <= radius && (p - a).norm() > radius && (p - path[k].p).norm() > radius)
+      return static_cast<int>(k);
+  }
+  return -1;
 }
 
 EditResult moveMovingPoint(const Scene& s, int index, int point, const Vec2& to) {

@@ -57,8 +57,18 @@ EditResult setMovingSemiAxes(const Scene& s, int index, const Vec2& semi_axes);
 EditResult setMovingSpeed(const Scene& s, int index, double speed);
 /// Sets the path times (one per path point, strictly increasing).
 EditResult setMovingTimes(const Scene& s, int index, const std::vector<double>& times);
-/// Appends a path point; its time continues at the path's mean speed (1 m/s for a one-point path).
-EditResult addMovingPoint(const Scene& s, int index, const Vec2& p);
+/// Appends a path point, reached at `speed` (m/s, > 0) from the last one; its yaw is the last one's.
+EditResult addMovingPoint(const Scene& s, int index, const Vec2& p, double speed);
+/// Inserts a path point before point `before` (1 .. points - 1): between its neighbours in time, in proportion to
+/// the distances from them (the other points keep their times); its yaw is the previous point's.
+EditResult insertMovingPoint(const Scene& s, int index, int before, const Vec2& p);
+/// Sets the yaw (rad, counter-clockwise from +x) of path point `point`.
+EditResult setMovingYaw(const Scene& s, int index, int point, double yaw);
+/// Translates the whole path of moving obstacle `index` by `delta` (the times are kept).
+EditResult moveMoving(const Scene& s, int index, const Vec2& delta);
+/// The path segment of moving obstacle `index` within `radius` (m) of p, away from its end points by more than
+/// `radius` (where a click means the point itself): the index of the point it would be inserted before, or -1.
+int movingSegmentAt(const Scene& s, int index, const Vec2& p, double radius);
 /// Moves path point `point` (its time is kept).
 EditResult moveMovingPoint(const Scene& s, int index, int point, const Vec2& to);
 /// Deletes path point `point`; refused for the last remaining point.

@@ -199,6 +199,27 @@ const NamedSyntax kEditActions[] = {
     [](F f, Action& a) {
       a.index = index(f["index"]);
       a.point = f["point"].point();
+      a.rate = optionalIn(f, "speed", 1e-3, 100);  // m/s from the last point; absent: the panel's speed field
+    }}},
+  {"insert_moving_point",
+   {K::InsertMovingPoint,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.count = index(f["before"]);
+      a.point = f["point"].point();
+    }}},
+  {"set_moving_yaw",
+   {K::SetMovingYaw,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.count = index(f["point"]);
+      a.value = f["yaw"].number();
+    }}},
+  {"move_moving",
+   {K::MoveMoving,
+    [](F f, Action& a) {
+      a.index = index(f["index"]);
+      a.point = f["delta"].point();
     }}},
   {"move_moving_point",
    {K::MoveMovingPoint,

@@ -14,7 +14,7 @@ enum class ActionKind {
   Open, Save, SaveAs, AddObstacle, MoveObstacle, DeleteObstacle, DuplicateObstacle, SetStart, SetGoal,
   SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot, DragVertex, RotateObstacle,
   AddMoving, DeleteMoving, SetMovingLoop, SetMovingSpeed, SetMovingTimes, SetMovingSemiAxes, AddMovingPoint,
-  MoveMovingPoint, DeleteMovingPoint, PreviewTime, OpenRecent, SavePlan, PolygonClick, PolygonFinish, PolygonCancel,
+  MoveMovingPoint, DeleteMovingPoint, InsertMovingPoint, SetMovingYaw, MoveMoving, PreviewTime, OpenRecent, SavePlan, PolygonClick, PolygonFinish, PolygonCancel,
   Play, PlayCorridor, Show, Robot, StepRun, ResetRun, Wait, OpenDialog, DialogPick, ConfirmDiscard, ConfirmOverwrite
 };
 
@@ -31,7 +31,8 @@ struct Action {
   Vec2 point{0, 0};          ///< center (add_obstacle), point (set_start/goal), delta / offset, workspace min, at
   Vec2 point2{0, 0};         ///< size (rectangle), workspace max
   double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run, play, play_corridor, wait)
-  double rate = 0;           ///< play: speed (run s per s), play_corridor: events per s; 0: the panel's
+  double rate = 0;           ///< play: speed (run s per s), play_corridor: events per s, add_moving_point: m/s;
+                             ///< 0: the panel's
   double rotation = 0;       ///< polygon: rad
   int index = 0;             ///< obstacle index (static or moving), open_recent: list index
   int count = 1;             ///< sides (polygon), n (step, step_run), vertex (drag_vertex), point (moving path point)

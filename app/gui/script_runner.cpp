@@ -75,7 +75,12 @@ const std::map<ActionKind, SceneEditAction>& sceneEditActions() {
       {K::SetMovingSpeed, {[](const Scene& s, const Action& a) { return setMovingSpeed(s, a.index, a.value); }}},
       {K::SetMovingTimes, {[](const Scene& s, const Action& a) { return setMovingTimes(s, a.index, a.times); }}},
       {K::SetMovingSemiAxes, {[](const Scene& s, const Action& a) { return setMovingSemiAxes(s, a.index, a.point); }}},
-      {K::AddMovingPoint, {[](const Scene& s, const Action& a) { return addMovingPoint(s, a.index, a.point); }}},
+      {K::AddMovingPoint,
+       {[](const Scene& s, const Action& a) { return addMovingPoint(s, a.index, a.point, a.rate); }}},
+      {K::InsertMovingPoint,
+       {[](const Scene& s, const Action& a) { return insertMovingPoint(s, a.index, a.count, a.point); }}},
+      {K::SetMovingYaw, {[](const Scene& s, const Action& a) { return setMovingYaw(s, a.index, a.count, a.value); }}},
+      {K::MoveMoving, {[](const Scene& s, const Action& a) { return moveMoving(s, a.index, a.point); }}},
       {K::MoveMovingPoint,
        {[](const Scene& s, const Action& a) { return moveMovingPoint(s, a.index, a.count, a.point); }}},
       {K::DeleteMovingPoint, {[](const Scene& s, const Action& a) { return deleteMovingPoint(s, a.index, a.count); }}},
@@ -130,8 +135,10 @@ bool ScriptRunner::runAction(const Action& a) {
   };
   const auto& edits = sceneEditActions();
   if (const auto e = edits.find(a.kind); e != edits.end()) {
+    Action act = a;
+    if (act.kind == ActionKind::AddMovingPoint && act.rate <= 0) act.rate = app_.fields_.moving_speed;
     try {
-      app_.edit(e->second.make(app_.doc_.scene(), a), a.name);
+      app_.edit(e->second.make(app_.doc_.scene(), act), a.name);
     } catch (const EditRefused& refused) {
       failAction(a, refused.what());
     }
