@@ -90,43 +90,6 @@ class RunVideo {
   double next_frame_ = 0, seconds_ = 0;
 };
 
-long failedSolves(const loop::CorridorRunResult& r) {
-  long failed = 0;
-  for (int v : r.recovery) failed += v == static_cast<int>(Recovery::Failed);
-  return failed;
-}
-
-/// The report (sc-run-report/1) without its plots.
-nlohmann::json runReport(const loop::CorridorRunResult& r, const loop::CorridorRunOptions& opt,
-                         const DigitRunArgs& args, double wall) {
-  const control::DigitRunMetrics& m = r.metrics;
-  nlohmann::json rep;
-  rep["format"] = "sc-run-report/1";
-  rep["scene"] = args.scene_path;
-  rep["robot"] = "digit";
-  rep["outcome"] = loop::toString(r.outcome);
-  rep["reason"] = r.reason;
-  rep["simulated_time"] = r.time;
-  rep["steps"] = r.steps;
-  addRunMetrics(rep, m);
-  nlohmann::ordered_json clearance;
-  clearanceToJson(r.clearance, clearance);
-  for (const auto& [key, value] : clearance.items()) rep[key] = value;
-  rep["mpc_solves"] = r.recovery.size();
-  rep["mpc_failed_solves"] = failedSolves(r);
-  rep["safest_steps"] = r.safest_steps;
-  rep["capture_steps"] = r.capture_steps;
-  rep["step_timing"] = opt.step_timing.enabled;
-  rep["moving_barriers"] = toString(opt.mpc.mpc.moving_barriers);
-  rep["path_safety"] = opt.mpc.mpc.path_safety;
-  rep["dcm_safety"] = opt.mpc.mpc.dcm_safety;
-  rep["shortened_steps"] = r.shortened_steps;
-  rep["stalls"] = r.stalls;
-  rep["replans"] = nlohmann::json(replansToJson(r.replans));
-  rep["real_time_factor"] = wall > 0 ? r.time / wall : 0;
-  return rep;
-}
-
 /// --plots PREFIX: the trace CSV, the tracking-error chart and the COM path over the map.
 void writePlots(const Scene& scene, const Corridor& corridor, const loop::CorridorRunResult& r,
                 const DigitRunArgs& args, nlohmann::json& rep) {
@@ -190,7 +153,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   progress.finish();
   video.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - video.seconds();
-  nlohmann::json rep = runReport(r, opt, args, wall);
+  nlohmann::json rep = runReport(r, opt, args.scene_path, wall);
   if (!args.plots.empty()) writePlots(scene, corridor, r, args, rep);
   if (!args.report.empty()) writeFileAtomic(args.report, rep.dump(2) + "\n");
   if (!args.quiet) printSummary(scene, r, opt, rep["real_time_factor"].get<double>());

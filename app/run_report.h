@@ -1,9 +1,13 @@
 #pragma once
-// The JSON fields `stride walk` (sc-walk-report/1) and `stride run --robot digit` (sc-run-report/1) share.
+// The reports of Digit runs: the JSON fields `stride walk` (sc-walk-report/1) and `stride run --robot digit`
+// (sc-run-report/1) share, and the run report itself (also saved by the GUI's Digit run).
 #include <nlohmann/json.hpp>
+
+#include <string>
 
 #include "app/stats.h"
 #include "control/sim/digit_simulation.h"
+#include "loop/corridor_run.h"
 
 namespace stride::app {
 
@@ -28,5 +32,13 @@ inline void addRunMetrics(nlohmann::json& rep, const control::DigitRunMetrics& m
   rep["qp_solve_us"] = percentilesJson(m.qp_us);
   rep["mpc_solve_ms"] = percentilesJson(m.mpc_ms);
 }
+
+/// MPC solves that failed with their Remark 3 recovery (answered with a fallback step).
+long failedSolves(const loop::CorridorRunResult& r);
+
+/// The run report (sc-run-report/1, docs/control.md) of the run of `scene_path` with `options`, without its plots;
+/// `wall`: s of wall clock the simulation took (the real-time factor).
+nlohmann::json runReport(const loop::CorridorRunResult& r, const loop::CorridorRunOptions& options,
+                         const std::string& scene_path, double wall);
 
 }  // namespace stride::app

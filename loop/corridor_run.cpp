@@ -94,7 +94,8 @@ Eigen::Vector2d captureStep(const LipState& x, Foot placed, double th, double om
 class CorridorRun {
  public:
   CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
-              const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits);
+              const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits,
+              const PushRequests& push_requests);
   CorridorRunResult run();
 
  private:
@@ -109,6 +110,8 @@ class CorridorRun {
   const CorridorRunOptions& options_;
   const RunObserver& observer_;
   const SceneEdits& edits_;
+  const PushRequests& push_requests_;
+  std::vector<Push> pushes_;  // scheduled and requested
   const SequentialMpcOptions mpc_opt_;
   const LipDiscrete lip_;
   Scene scene_;     // what the outcome is checked against; edits replace it
@@ -130,10 +133,13 @@ SequentialMpcOptions CorridorRun::mpcOptions(const CorridorRunOptions& o) {
 }
 
 CorridorRun::CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
-                         const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits)
+                         const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits,
+                         const PushRequests& push_requests)
     : options_(options),
       observer_(observer),
       edits_(edits),
+      push_requests_(push_requests),
+      pushes_(options.pushes),
       mpc_opt_(mpcOptions(options)),
       lip_(discretize(mpc_opt_.lip)),
       scene_(scene),
@@ -202,8 +208,10 @@ void CorridorRun::applyEdits() {
 }
 
 void CorridorRun::applyPushes() {
+  if (push_requests_)
+    for (Push p : push_requests_(sim_.time())) p.t = sim_.time(), pushes_.push_back(p);
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
-  for (const Push& p : options_.pushes)
+  for (const Push& p : pushes_)
     if (sim_.time() >= p.t && sim_.time() < p.t + p.duration) f += p.force;
   const int torso = sim_.model().index().torso_body;
   for (int k = 0; k < 3; ++k) sim_.mutableData()->xfrc_applied[6 * torso + k] = f(k);
@@ -278,14 +286,18 @@ CorridorRunResult CorridorRun::run() {
   out_.shortened_steps = out_.metrics.shortened_steps;
   out_.trace = sim_.trace();
   out_.replans = mpc_.events();
+  std::stable_sort(pushes_.begin(), pushes_.end(), [](const Push& a, const Push& b) { return a.t < b.t; });
+  for (const Push& p : pushes_)
+    if (p.t < out_.time) out_.pushes.push_back(p);
   return std::move(out_);
 }
 
 }  // namespace
 
 CorridorRunResult runCorridor(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
-                              const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits) {
-  CorridorRun run(model, scene, corridor, options, observer, edits);
+                              const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits,
+                              const PushRequests& push_requests) {
+  CorridorRun run(model, scene, corridor, options, observer, edits, push_requests);
   return run.run();
 }
 

@@ -113,6 +113,9 @@ struct CorridorRunResult {
   int capture_steps = 0;              ///< failed solves answered with a capture step
   int shortened_steps = 0;            ///< steps ended early by the step timing
   int stalls = 0;                     ///< stalls detected (each re-planned: a ReplanEvent with cause "stalled")
+  /// Every push that began before the run ended, scheduled (CorridorRunOptions::pushes) or requested during it
+  /// (PushRequests), in the order they began.
+  std::vector<Push> pushes;
   control::DigitRunMetrics metrics;   ///< tracking error, QP / MPC times, saturation (digit_simulation.h)
   control::DigitTrace trace;          ///< per control tick: COM, reference, phase
 };
@@ -127,10 +130,14 @@ using RunObserver = std::function<void(const control::DigitSimulation&, const Re
 /// keeps the corridor in force, as its ReplanEvent says). The start is ignored (the robot has left it).
 using SceneEdits = std::function<std::optional<Scene>()>;
 
+/// Pushes requested during the run (the GUI), polled before every physics step with the simulated time t: each
+/// push returned begins at t (its own `t` is ignored) and is recorded in CorridorRunResult::pushes.
+using PushRequests = std::function<std::vector<Push>(double t)>;
+
 /// Runs Digit from the scene's start (heading toward w_1) until an outcome. `corridor` should be built with
 /// options.mpc.pipeline. Throws std::invalid_argument for an empty corridor.
 CorridorRunResult runCorridor(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                               const CorridorRunOptions& options, const RunObserver& observer = {},
-                              const SceneEdits& edits = {});
+                              const SceneEdits& edits = {}, const PushRequests& push_requests = {});
 
 }  // namespace stride::loop

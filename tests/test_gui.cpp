@@ -1328,6 +1328,66 @@ TEST_F(Gui, DigitRunWalksPausesAndPlotsItsTrackingError) {
 // start at 2 m/s: the MPC finds no step, or the robot's disc is hit); `run` stops there, early. An edit during a
 // Digit run stops it with a message (it is not re-planned) and the next `run` starts a new one. Without the Digit
 // model the run is refused with the loader's message.
+TEST_F(Gui, DigitRunIsPushedAndSavesItsReport) {
+  // A push given mid-run (as the panel's Push button does) acts from the next physics step, shows as an arrow while it
+  // acts, and is in the saved report (sc-run-report/1, the fields of `stride run -o`); pushing a LIP run or saving a
+  // report before the run has ended is refused.
+  const std::string report = path("report.json"), during = path("during.png"), after = path("after.png");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "set_start", "point": [7.5, 7.5]},
+    {"action": "robot", "robot": "digit"},
+    {"action": "camera", "preset": "top"},
+    {"action": "show", "hud": false},
+    {"action": "run", "seconds": 3},
+    {"action": "push", "force": [0, 45, 0], "duration": 0.2},
+    {"action": "run", "seconds": 0.1},
+    {"action": "screenshot", "path": ")" + during + R"("},
+    {"action": "run", "seconds": 0.2},
+    {"action": "screenshot", "path": ")" + after + R"("},
+    {"action": "run", "seconds": 40},
+    {"action": "save_report", "path": ")" + report + R"("}
+  ])");
+  std::string log;
+  ASSERT_EQ(runScript(actions, log, "--size 640x400"), 0) << log;
+  EXPECT_NE(log.find("[6] push: push (0.0, 45.0, 0.0) N for 0.20 s from t = 3.000 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("[12] save_report: saved the Digit run's report (reached, 1 pushes) to " + report),
+            std::string::npos)
+      << log;
+  const nlohmann::json r = nlohmann::json::parse(readText(report));
+  EXPECT_EQ(r["format"], "sc-run-report/1");
+  EXPECT_EQ(r["outcome"], "reached");
+  ASSERT_EQ(r["pushes"].size(), 1u) << r.dump();
+  EXPECT_NEAR(r["pushes"][0]["t"].get<double>(), 3.0, 0.002) << r.dump();  // the physics step after the pause
+  EXPECT_EQ(r["pushes"][0]["duration"].get<double>(), 0.2);
+  EXPECT_EQ(r["pushes"][0]["force"], nlohmann::json::parse("[0.0, 45.0, 0.0]"));
+  for (const char* key : {"max_tracking_error", "min_static_clearance", "replans", "real_time_factor", "steps"})
+    EXPECT_TRUE(r.contains(key)) << key;
+  // the arrow: red pixels at 3.1 s (the push acts), none at 3.3 s (it has ended)
+  auto red = [](const render::Image& im) {
+    int n = 0;
+    for (int i = 0; i < im.width * im.height; ++i) {
+      const unsigned char* p = &im.rgb[3 * i];
+      n += p[0] > 200 && p[1] < 90 && p[2] < 90;
+    }
+    return n;
+  };
+  const int red_during = red(render::readPng(during)), red_after = red(render::readPng(after));
+  EXPECT_GT(red_during, red_after + 40) << log;
+  EXPECT_LT(red_after, 10) << log;
+  const nlohmann::json lip = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "run", "seconds": 1},
+    {"action": "push", "force": [0, 45, 0]}])");
+  EXPECT_EQ(runScript(lip, log), 2) << log;
+  EXPECT_NE(log.find("actions[2]: push: no Digit run to push"), std::string::npos) << log;
+  const nlohmann::json early = nlohmann::json::parse(R"([
+    {"action": "robot", "robot": "digit"}, {"action": "run", "seconds": 1},
+    {"action": "save_report", "path": ")" + report + R"("}])");
+  EXPECT_EQ(runScript(early, log), 2) << log;
+  EXPECT_NE(log.find("actions[2]: save_report: no report: the Digit run has not ended"), std::string::npos) << log;
+}
+
 TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditReplansIt) {
   const nlohmann::json actions = nlohmann::json::parse(R"([
     {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},

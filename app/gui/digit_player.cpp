@@ -38,6 +38,10 @@ void DigitPlayer::start(const control::DigitModel& model, const Scene& scene, co
   published_t_ = -1, previous_t_ = 0, active_wall_ = active_sim_ = active_sim_since_ = 0;
   next_sample_ = next_solve_ = published_replans_ = 0;
   edit_.reset();
+  pending_pushes_.clear();
+  result_.reset();
+  pushes_.clear();
+  options_ = options;
   corridor_ = std::make_shared<const Corridor>(corridor);
   error_t_.clear(), error_.clear(), solve_ms_.clear();
   title_ = scene.name.empty() ? "Digit" : scene.name + " (Digit)";
@@ -65,9 +69,12 @@ void DigitPlayer::work(const control::DigitModel& model, Scene scene, Corridor c
         loop::runCorridor(
             model, scene, corridor, options,
             [this](const control::DigitSimulation& sim, const ReplanningMpc& mpc) { observe(sim, mpc); },
-            [this] { return takeEdit(); });
+            [this] { return takeEdit(); }, [this](double t) { return takePushes(t); });
     o.outcome = r.outcome, o.reason = r.reason, o.time = r.time, o.steps = r.steps;
     extendSeries(r.trace, r.metrics.mpc_ms);  // the last frame may be a display period old: the series to the end
+    auto result = std::make_shared<const loop::CorridorRunResult>(r);
+    std::lock_guard<std::mutex> lock(mutex_);
+    result_ = std::move(result);
   } catch (const Aborted&) {
     return;
   } catch (const std::exception& e) {
@@ -86,6 +93,26 @@ void DigitPlayer::extendSeries(const control::DigitTrace& trace, const std::vect
     error_.push_back(static_cast<float>((trace.com[next_sample_] - trace.com_reference[next_sample_]).norm()));
   }
   for (; next_solve_ < mpc_ms.size(); ++next_solve_) solve_ms_.push_back(static_cast<float>(mpc_ms[next_solve_]));
+}
+
+std::vector<loop::Push> DigitPlayer::takePushes(double t) {
+  std::vector<loop::Push> taken;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    taken.swap(pending_pushes_);
+  }
+  for (loop::Push& p : taken) p.t = t, pushes_.push_back(p);
+  return taken;
+}
+
+void DigitPlayer::push(const loop::Push& push) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_pushes_.push_back(push);
+}
+
+std::shared_ptr<const loop::CorridorRunResult> DigitPlayer::result() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return result_;
 }
 
 std::optional<Scene> DigitPlayer::takeEdit() {
@@ -108,6 +135,9 @@ DigitFrame DigitPlayer::take(const control::DigitSimulation& sim, const Replanni
   DigitFrame f;
   f.corridor = corridor_;
   f.replans = mpc.events();
+  for (const loop::Push& p : options_.pushes)  // the scheduled ones that have begun, then the given ones
+    if (p.t <= sim.time()) f.pushes.push_back(p);
+  f.pushes.insert(f.pushes.end(), pushes_.begin(), pushes_.end());
   f.frame = render::digitSnapshot(sim, title_);
   f.frame.active_polytope = mpc.index();
   f.frame.predicted_path = mpc.prediction();

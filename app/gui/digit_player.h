@@ -40,6 +40,8 @@ struct DigitFrame {
   std::shared_ptr<const Corridor> corridor;
   /// The run's re-plans so far (edits and, with ReplanOptions::enabled, the COM leaving H_i).
   std::vector<ReplanEvent> replans;
+  /// The pushes begun so far (scheduled, and given with push(), each starting at the physics step that took it).
+  std::vector<loop::Push> pushes;
 };
 
 /// How a Digit run ended (loop::CorridorRunResult's outcome), or why it could not run.
@@ -65,6 +67,9 @@ class DigitPlayer {
   /// physics step, or at once while paused; the frame then shows the new corridor and the ReplanEvent. An edit
   /// not yet taken is replaced by a newer one.
   void edit(const Scene& scene);
+  /// Pushes the torso with `push.force` for `push.duration` s from the next physics step (its `t` is ignored; while
+  /// paused, from the step the run resumes with); recorded in the frames and the result.
+  void push(const loop::Push& push);
 
   /// A run was started and not stopped (it may have ended: outcome()).
   bool active() const { return worker_.joinable(); }
@@ -72,6 +77,9 @@ class DigitPlayer {
   DigitFrame frame() const;
   /// How the run ended, once it has.
   std::optional<DigitOutcome> outcome() const;
+  /// The ended run's result and options (the report's), once it has ended without an error; else nullptr.
+  std::shared_ptr<const loop::CorridorRunResult> result() const;
+  const loop::CorridorRunOptions& options() const { return options_; }
   /// True when the worker waits for the UI: paused (at a runFor() target or by pause()) or ended.
   bool settled() const;
 
@@ -94,6 +102,8 @@ class DigitPlayer {
   void observe(const control::DigitSimulation& sim, const ReplanningMpc& mpc);
   /// runCorridor's SceneEdits: the pending edit, taken.
   std::optional<Scene> takeEdit();
+  /// runCorridor's PushRequests: the pending pushes, taken, beginning at t.
+  std::vector<loop::Push> takePushes(double t);
   /// Appends the samples of `trace` and the solve times not in the plot series yet.
   void extendSeries(const control::DigitTrace& trace, const std::vector<double>& mpc_ms);
   /// The frame of `sim` now, with the plot series extended.
@@ -106,6 +116,8 @@ class DigitPlayer {
   DigitFrame latest_;
   std::optional<DigitOutcome> outcome_;
   std::optional<Scene> edit_;  ///< posted by edit(), taken by the worker
+  std::vector<loop::Push> pending_pushes_;  ///< posted by push(), taken by the worker
+  std::shared_ptr<const loop::CorridorRunResult> result_;
   bool abort_ = false, paused_ = false, waiting_ = false, reanchor_ = false;
   std::optional<double> run_for_;   ///< s: set by runFor(), turned into pause_at_ by the worker
   std::optional<double> pause_at_;  ///< s, simulated: pause at the first physics step at or after it
@@ -116,6 +128,8 @@ class DigitPlayer {
   double anchor_sim_ = 0, published_t_ = -1, previous_t_ = 0, active_wall_ = 0, active_sim_ = 0, active_sim_since_ = 0;
   size_t next_sample_ = 0, next_solve_ = 0, published_replans_ = 0;
   std::shared_ptr<const Corridor> corridor_;  ///< the corridor in force, as the frames carry it
+  std::vector<loop::Push> pushes_;            ///< begun so far, as the frames carry them
+  loop::CorridorRunOptions options_;          ///< of the run (set before the worker starts)
   std::vector<float> error_t_, error_, solve_ms_;
   std::string title_;
 };

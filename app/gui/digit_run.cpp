@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/gui/overlay_style.h"
+#include "app/run_report.h"
+#include "planner/core/atomic_file.h"
+
 namespace stride::app::gui {
 namespace {
 
@@ -16,7 +20,49 @@ ImVec4 outcomeColor(const std::optional<DigitOutcome>& o) {
                                                                    : ImVec4(1.0f, 0.35f, 0.3f, 1);
 }
 
+/// The push as an arrow from the COM at the torso's height: shaft and head, 0.03 m per N of horizontal force.
+render::OverlayPolyline pushArrow(const Vec2& com, const loop::Push& p) {
+  const Vec2 f(p.force.x(), p.force.y());
+  const Vec2 tip = com + 0.03 * f, dir = f.normalized(), side(-dir.y(), dir.x());
+  const double head = std::min(0.25, 0.4 * (tip - com).norm());
+  render::OverlayPolyline pl =
+      outline({com, tip, tip - head * dir + 0.5 * head * side, tip, tip - head * dir - 0.5 * head * side},
+              {0.95f, 0.2f, 0.15f, 1.0f}, "push");
+  pl.closed = false;
+  pl.width = 0.04;
+  pl.z = 1.2;  // above the torso
+  return pl;
+}
+
 }  // namespace
+
+void DigitRunController::push(const Eigen::Vector3d& force, double duration) {
+  loop::Push p;
+  p.force = force, p.duration = duration;
+  player_.push(p);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "push (%.1f, %.1f, %.1f) N for %.2f s from t = %.3f s", force.x(), force.y(),
+                force.z(), duration, frame_.t);
+  status_ = buf;
+}
+
+bool DigitRunController::saveReport(const std::string& path, const std::string& scene_path) {
+  const std::shared_ptr<const loop::CorridorRunResult> r = player_.result();
+  if (!r) {
+    status_ = "no report: the Digit run has not ended (or failed to run)";
+    return false;
+  }
+  const double wall = frame_.real_time_factor > 0 ? r->time / frame_.real_time_factor : 0;
+  try {
+    writeFileAtomic(path, app::runReport(*r, player_.options(), scene_path, wall).dump(2) + "\n");
+  } catch (const std::exception& e) {
+    status_ = std::string("report not saved: ") + e.what();
+    return false;
+  }
+  status_ = "saved the Digit run's report (" + std::string(loop::toString(r->outcome)) + ", " +
+            std::to_string(r->pushes.size()) + " pushes) to " + path;
+  return true;
+}
 
 bool DigitRunController::start(const Scene& scene, const Corridor& corridor, const CorridorPipelineOptions& pipeline,
                                SolverKind solver, bool paused) {
@@ -117,10 +163,13 @@ render::FrameSnapshot DigitRunController::snapshot(const Scene& scene) const {
   disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};
   disc.tag = "robot-disc";
   snap.discs.push_back(disc);
+  for (const loop::Push& p : frame_.pushes)
+    if (frame_.t >= p.t && frame_.t < p.t + p.duration && p.force.head<2>().norm() > 1e-9)
+      snap.polylines.push_back(pushArrow(snap.com, p));
   return snap;
 }
 
-bool DigitRunController::panel(bool& shown) {
+bool DigitRunController::panel(bool& shown, const std::string& scene_path) {
   if (ImGui::InputDouble("safety margin (m)", &safety_margin_, 0.01, 0.05, "%.3f"))
     safety_margin_ = std::clamp(safety_margin_, 0.0, 0.999);
   if (!player_.active()) return false;
@@ -149,6 +198,19 @@ bool DigitRunController::panel(bool& shown) {
   ImGui::Text("t = %.2f s, %d steps, MPC(%d), %s", f.t, f.steps, f.mpc_index, f.phase.c_str());
   ImGui::Text("tracking error %.1f mm; %.2fx real time", 1000 * f.tracking_error, f.real_time_factor);
   if (!f.solve_ms.empty()) ImGui::Text("MPC solves: %zu, the last %.2f ms", f.solve_ms.size(), f.solve_ms.back());
+  ImGui::InputScalarN("push (N)", ImGuiDataType_Double, push_force_.data(), 3, nullptr, nullptr, "%.0f");
+  ImGui::InputDouble("push for (s)", &push_duration_, 0.05, 0.1, "%.2f");
+  push_duration_ = std::clamp(push_duration_, 0.001, 10.0);
+  ImGui::BeginDisabled(o.has_value());
+  if (ImGui::Button("Push##digit")) push(push_force_, push_duration_);
+  ImGui::EndDisabled();
+  if (!f.pushes.empty()) ImGui::Text("%zu pushes", f.pushes.size());
+  if (o) {
+    char file[512];
+    std::snprintf(file, sizeof file, "%s", report_path_.c_str());
+    if (ImGui::InputText("report", file, sizeof file)) report_path_ = file;
+    if (ImGui::Button("Save report##digit")) saveReport(report_path_, scene_path);
+  }
   return reset;
 }
 

@@ -34,14 +34,22 @@ class DigitRunController {
   void replan(const Scene& scene, const std::string& what);
   /// An edit was sent to the run and its re-plan is not in the frames yet (the run goes on).
   bool replanPending() const;
+  /// Pushes the torso (as MuJoCo's `simulate` perturbs bodies): `force` (N, world frame) for `duration` s from the
+  /// next physics step; drawn as an arrow while it acts, recorded in the run's result and report.
+  void push(const Eigen::Vector3d& force, double duration);
+  /// Writes the ended run's report (sc-run-report/1, as `stride run -o`; `scene_path` names the scene) atomically
+  /// to `path`; false with the reason in the status line when the run has not ended or the file cannot be written.
+  bool saveReport(const std::string& path, const std::string& scene_path);
   /// The run in one line: time, steps, MPC(i), tracking error, real-time factor, and how it ended.
   std::string line() const;
-  /// The view's frame: the latest one with the robot's disc (of `scene`'s radius) around the COM.
+  /// The view's frame: the latest one with the robot's disc (of `scene`'s radius) around the COM and an arrow for
+  /// each push acting at the frame's time (0.03 m per N, above the torso).
   render::FrameSnapshot snapshot(const Scene& scene) const;
   /// The run panel's Digit part: the safety margin; with a run, Play / Pause, Step, Reset, speed, its outcome and
-  /// numbers. Returns true when Reset was pressed (the caller restarts the run, paused); `shown` becomes true when
-  /// Play, Pause or Step was (the view should show the run).
-  bool panel(bool& shown);
+  /// numbers, the push (force, duration, Push) and, once it has ended, Save report (to the file field; the report
+  /// names `scene_path`). Returns true when Reset was pressed (the caller restarts the run, paused); `shown` becomes
+  /// true when Play, Pause or Step was (the view should show the run).
+  bool panel(bool& shown, const std::string& scene_path);
 
   /// m, the run's CorridorPipelineOptions::safety_margin (the panel's field, the `robot` action's).
   double safetyMargin() const { return safety_margin_; }
@@ -65,6 +73,9 @@ class DigitRunController {
   DigitFrame frame_;                    ///< the worker's latest frame, copied once per window frame (poll)
   loop::CorridorRunOptions options_;    ///< the defaults of runCorridor; start() sets the MPC's
   double safety_margin_ = 0;
+  Eigen::Vector3d push_force_{0, 40, 0};  ///< N, the panel's push
+  double push_duration_ = 0.2;            ///< s
+  std::string report_path_ = "digit_report.json";  ///< the panel's Save report file
   bool outcome_shown_ = false;          ///< the outcome went to the status line
   size_t replans_awaited_ = 0;          ///< the frames' re-plan count that an edit's re-plan will reach
   std::string replan_edit_;             ///< the status of the edit whose re-plan runs (its outcome is appended)

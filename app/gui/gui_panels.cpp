@@ -191,7 +191,7 @@ void GuiApp::runPanel() {
   ImGui::Checkbox("plots window", &show_plots_);
   if (robot_ == Robot::Digit) {
     bool shown = false;
-    if (digit_.panel(shown)) startDigitRun(true);
+    if (digit_.panel(shown, doc_.path().empty() ? doc_.scene().name : doc_.path())) startDigitRun(true);
     if (shown) mode_ = ViewMode::Run;
     return;
   }

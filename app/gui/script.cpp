@@ -285,6 +285,15 @@ const NamedSyntax kRunActions[] = {
       a.value = f["seconds"].number();
       if (a.value < 0 || a.value > 60) f["seconds"].fail("expected a number in 0 .. 60");
     }}},
+  {"push",
+   {K::Push,
+    [](F f, Action& a) {
+      const JsonField v = f["force"];
+      if (v.arraySize() != 3) v.fail("expected [x, y, z] (N)");
+      for (size_t i = 0; i < 3; ++i) a.times.push_back(v[i].number());
+      a.value = f.has("duration") ? optionalIn(f, "duration", 0.001, 10) : 0.1;
+    }}},
+  {"save_report", {K::SaveReport, parsePath}},
 };
 
 /// Script actions: the view.

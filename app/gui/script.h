@@ -15,7 +15,8 @@ enum class ActionKind {
   SetRobotRadius, SetWorkspace, Undo, Redo, BuildCorridor, Step, Run, Camera, Screenshot, DragVertex, RotateObstacle,
   AddMoving, DeleteMoving, SetMovingLoop, SetMovingSpeed, SetMovingTimes, SetMovingSemiAxes, AddMovingPoint,
   MoveMovingPoint, DeleteMovingPoint, InsertMovingPoint, SetMovingYaw, MoveMoving, PreviewTime, OpenRecent, SavePlan, PolygonClick, PolygonFinish, PolygonCancel,
-  Play, PlayCorridor, Show, Robot, StepRun, ResetRun, Wait, OpenDialog, DialogPick, ConfirmDiscard, ConfirmOverwrite
+  Play, PlayCorridor, Show, Robot, StepRun, ResetRun, Wait, OpenDialog, DialogPick, ConfirmDiscard, ConfirmOverwrite,
+  Push, SaveReport
 };
 
 /// What `show` switches on or off: the View panel's overlays and the run's plot window.
@@ -25,12 +26,14 @@ enum class Shown { Polytopes, Paths, Footsteps, Predictions, Hud, Chart, Plots }
 struct Action {
   ActionKind kind = ActionKind::Undo;
   std::string name;          ///< as written ("add_obstacle")
-  std::string path;          ///< open, save_as, screenshot, save_plan; open_dialog: folder; dialog_pick: name
+  std::string path;          ///< open, save_as, screenshot, save_plan, save_report; open_dialog: folder;
+                             ///< dialog_pick: name
   std::string shape;         ///< add_obstacle: "rectangle" | "polygon" | "vertices"
   std::string camera;        ///< camera: "top" | "follow"
   Vec2 point{0, 0};          ///< center (add_obstacle), point (set_start/goal), delta / offset, workspace min, at
   Vec2 point2{0, 0};         ///< size (rectangle), workspace max
-  double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run, play, play_corridor, wait)
+  double value = 0;          ///< radius (polygon, set_robot_radius), seconds (run, play, play_corridor, wait,
+                             ///< push)
   double rate = 0;           ///< play: speed (run s per s), play_corridor: events per s, add_moving_point: m/s;
                              ///< 0: the panel's
   double rotation = 0;       ///< polygon: rad
@@ -40,7 +43,7 @@ struct Action {
                              ///< open_dialog: "open" | "save_as"
   bool discard = false;      ///< confirm_discard; confirm_overwrite: replace
   double margin = -1;        ///< robot: the Digit run's safety margin (m); < 0: unchanged
-  std::vector<double> times; ///< set_moving_times
+  std::vector<double> times; ///< set_moving_times; push: the force (N, [x, y, z])
   unsigned seed = 1;         ///< build_corridor: RRT* seed
   std::vector<Vec2> vertices;  ///< add_obstacle with shape "vertices"; add_moving: path points
   std::vector<std::pair<Shown, bool>> shown;  ///< show: what, and whether it is shown

@@ -126,7 +126,8 @@ bool ScriptRunner::runAction(const Action& a) {
       {K::Step, &ScriptRunner::runCorridorAction},      {K::PlayCorridor, &ScriptRunner::runCorridorAction},
       {K::Robot, &ScriptRunner::runRunAction},          {K::Run, &ScriptRunner::runRunAction},
       {K::StepRun, &ScriptRunner::runRunAction},        {K::ResetRun, &ScriptRunner::runRunAction},
-      {K::Wait, &ScriptRunner::runRunAction},           {K::Play, &ScriptRunner::runPlayAction},
+      {K::Wait, &ScriptRunner::runRunAction},           {K::Push, &ScriptRunner::runRunAction},
+      {K::SaveReport, &ScriptRunner::runRunAction},     {K::Play, &ScriptRunner::runPlayAction},
       {K::PreviewTime, &ScriptRunner::runViewAction},   {K::Show, &ScriptRunner::runViewAction},
       {K::Camera, &ScriptRunner::runViewAction},        {K::Screenshot, &ScriptRunner::runViewAction},
       {K::Undo, &ScriptRunner::runViewAction},          {K::Redo, &ScriptRunner::runViewAction},
@@ -355,6 +356,17 @@ bool ScriptRunner::runRunAction(const Action& a) {
       app_.player_.reset();
       app_.status_ = "reset_run: t = " + std::to_string(app_.player_.time()) + " s";
       break;
+    case ActionKind::Push:
+      if (!digit || !app_.digit_.active()) failAction(a, "no Digit run to push (use robot digit and run first)");
+      if (app_.digit_.player().outcome()) failAction(a, "the Digit run has ended");
+      app_.digit_.push(Eigen::Vector3d(a.times[0], a.times[1], a.times[2]), a.value);
+      break;
+    case ActionKind::SaveReport: {
+      if (!digit || !app_.digit_.active()) failAction(a, "no Digit run (use robot digit and run first)");
+      const std::string scene = app_.doc_.path().empty() ? app_.doc_.scene().name : app_.doc_.path();
+      if (!app_.digit_.saveReport(a.path, scene)) failAction(a, app_.status_);
+      break;
+    }
     case ActionKind::Wait: {
       if (!play_left_) play_left_ = a.value, play_frames_ = 0, play_wall0_ = std::chrono::steady_clock::now();
       ++play_frames_;
