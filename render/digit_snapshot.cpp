@@ -2,7 +2,16 @@
 
 #include <cstdio>
 
+#include "planner/geometry/polyline.h"
+
 namespace stride::render {
+
+namespace {
+
+/// m: the drawn COM path's largest deviation from the 50 Hz samples.
+constexpr double kPathTolerance = 0.005;
+
+}  // namespace
 
 FrameSnapshot digitSnapshot(const control::DigitSimulation& sim, const std::string& title, double chart_window) {
   FrameSnapshot s;
@@ -13,7 +22,11 @@ FrameSnapshot digitSnapshot(const control::DigitSimulation& sim, const std::stri
   const Eigen::Vector3d com = sim.lastTick().com;
   s.com = Vec2(com.x(), com.y());
   s.robot_qpos.assign(d->qpos, d->qpos + sim.model().model()->nq);
-  for (size_t i = 0; i < tr.com.size(); i += 8) s.executed_path.push_back(Vec2(tr.com[i].x(), tr.com[i].y()));
+  // The COM path at 50 Hz, simplified to within 5 mm (a pixel is 1-2 cm in the views): a long walk draws hundreds
+  // of segments, not thousands of capsules (the software renderer's cost grew with the path).
+  std::vector<Vec2> path;
+  for (size_t i = 0; i < tr.com.size(); i += 8) path.push_back(Vec2(tr.com[i].x(), tr.com[i].y()));
+  s.executed_path = simplifyPolyline(path, kPathTolerance);
   for (Foot f : {Foot::Left, Foot::Right}) {
     const Eigen::Vector3d p = c.footPose(f);
     s.footsteps.push_back(Footprint{Vec2(p.x(), p.y()), p.z(), f == Foot::Left});
