@@ -10,14 +10,12 @@
 #include "app/clearance_summary.h"
 #include "app/run_charts.h"
 #include "app/run_report.h"
+#include "app/run_video.h"
 #include "app/stats.h"
 #include "loop/corridor_run.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/mpc/plan_io.h"
-#include "render/digit_snapshot.h"
-#include "render/offscreen_context.h"
-#include "render/video_encoder.h"
 
 namespace stride::app {
 namespace {
@@ -33,62 +31,6 @@ loop::CorridorRunOptions runOptions(const DigitRunArgs& args) {
   applySafetyOptions(args.safety, opt.mpc);
   return opt;
 }
-
-/// --video: a frame every 1 / fps s of simulated time, with the corridor in force (the scene model holds the
-/// corridor's polytopes, so it is rebuilt when a re-plan replaces the corridor), the active polytope, the MPC's
-/// prediction and the robot's safety disc.
-class RunVideo {
- public:
-  RunVideo(const Scene& scene, const Corridor& corridor, const control::DigitModel& model, const DigitRunArgs& args)
-      : scene_(scene), model_(model), args_(args) {
-    if (args.video.empty()) return;
-    gl_ = std::make_unique<render::OffscreenContext>(args.width, args.height);
-    showCorridor(corridor);
-    render::VideoOptions vopt;
-    vopt.fps = args.fps;
-    encoder_ = std::make_unique<render::VideoEncoder>(args.video, args.width, args.height, vopt);
-  }
-  void add(const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
-    if (!encoder_ || sim.time() < next_frame_) return;
-    const auto r0 = std::chrono::steady_clock::now();
-    if (mpc.events().size() != shown_replans_) showCorridor(mpc.corridor()), shown_replans_ = mpc.events().size();
-    render::FrameSnapshot snap = render::digitSnapshot(sim, scene_.name);
-    snap.active_polytope = mpc.index();
-    snap.predicted_path = mpc.prediction();
-    render::OverlayDisc disc;  // the robot's safety disc around the COM
-    disc.center = snap.com, disc.radius = scene_.robot_radius, disc.flat = true, disc.z = 0.015;
-    disc.rgba = {0.1f, 0.3f, 0.9f, 0.25f};
-    disc.tag = "robot-disc";
-    snap.discs.push_back(disc);
-    encoder_->addFrame(renderer_->render(snap, args_.view));
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-    next_frame_ += 1.0 / args_.fps;
-  }
-  void finish() {
-    if (encoder_) encoder_->finish();
-  }
-  double seconds() const { return seconds_; }  ///< wall time spent on frames
-
- private:
-  void showCorridor(const Corridor& c) {
-    renderer_.reset();
-    render::SceneModelOptions mopt;
-    mopt.offscreen_width = args_.width, mopt.offscreen_height = args_.height;
-    scene_model_ = std::make_unique<render::SceneModel>(scene_, &c, mopt);
-    renderer_ = std::make_unique<render::FrameRenderer>(*scene_model_, args_.width, args_.height);
-    renderer_->setRobotModel(model_.model());
-  }
-
-  const Scene& scene_;
-  const control::DigitModel& model_;
-  const DigitRunArgs& args_;
-  std::unique_ptr<render::OffscreenContext> gl_;
-  std::unique_ptr<render::SceneModel> scene_model_;
-  std::unique_ptr<render::FrameRenderer> renderer_;
-  std::unique_ptr<render::VideoEncoder> encoder_;
-  size_t shown_replans_ = 0;
-  double next_frame_ = 0, seconds_ = 0;
-};
 
 /// --plots PREFIX: the trace CSV, the tracking-error chart and the COM path over the map.
 void writePlots(const Scene& scene, const Corridor& corridor, const loop::CorridorRunResult& r,
@@ -139,7 +81,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   const control::DigitModel model =
       control::loadDigitModel(args.model.empty() ? control::defaultDigitModelPath() : args.model);
   const loop::CorridorRunOptions opt = runOptions(args);
-  RunVideo video(scene, corridor, model, args);
+  RunVideo video(scene, corridor, model, args.video, args.width, args.height, args.fps, args.view);
   // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
   const double limit = loop::runTimeLimit(corridor, opt);
   Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);

@@ -3,13 +3,21 @@
 // and --help shows the shared options' defaults.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <string>
 #include <sys/wait.h>
 #include <utility>
 #include <vector>
+
+#include "render/video_encoder.h"
 
 namespace {
 
@@ -97,3 +105,23 @@ TEST(Cli, EveryCommandOfTheTableIsListedAndTheSharedOptionsShowTheirDefaults) {
 }
 
 }  // namespace
+
+TEST(CliRunVideo, TheDigitRunsVideoHasAFrameForEveryFrameTimeOfTheRun) {
+  // `stride run --video` renders on its own thread from a bounded queue of snapshots (app/run_video.h): the video
+  // must still hold one frame per 1 / fps s of the run, in order, none lost when the run ends, at the asked size.
+  const std::string dir = testing::TempDir() + "stride_run_video_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string scene = dir + "/short.json", video = dir + "/run.mp4", report = dir + "/run.json";
+  std::ofstream(scene) << R"({"format": "sc-scene/1", "name": "short", "workspace": {"min": [0, 0], "max": [10, 10]},
+    "robot": {"radius": 0.5}, "start": [7.5, 7.5], "goal": [9, 9], "static_obstacles": [], "moving_obstacles": []})";
+  const Result r = runStride("run " + scene + " -q --video " + video + " --fps 10 --size 320x180 -o " + report);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(report);
+  const nlohmann::json rep = nlohmann::json::parse(in);
+  const double t_end = rep["simulated_time"].get<double>();
+  const stride::render::VideoInfo info = stride::render::probeVideo(video);
+  EXPECT_EQ(info.width, 320);
+  EXPECT_EQ(info.height, 180);
+  EXPECT_NEAR(info.frames, std::floor(t_end * 10) + 1, 1) << "simulated " << t_end << " s";
+  std::filesystem::remove_all(dir);
+}
