@@ -989,6 +989,18 @@ TEST_F(Gui, RunPlotsWindowShowsTheTrackingErrorAndTheSolveTimes) {
       << log;
 }
 
+namespace {
+
+/// An xdotool line: a left drag in the GUI's window $w from (x0, y0) to (x1, y1) px, through the midpoint, each
+/// move 0.5 s apart (Dear ImGui 1.86 samples the mouse once per frame), then the mouse off the map.
+std::string xdoDrag(int x0, int y0, int x1, int y1) {
+  auto at = [](int x, int y) { return "mousemove --window $w " + std::to_string(x) + " " + std::to_string(y); };
+  return "xdotool " + at(x0, y0) + " sleep 0.5 mousedown 1 sleep 0.5 " + at((x0 + x1) / 2, (y0 + y1) / 2) +
+         " sleep 0.5 " + at(x1, y1) + " sleep 0.5 mouseup 1 sleep 0.5 " + at(700, 450) + "\n";
+}
+
+}  // namespace
+
 // The real mouse and keyboard, through the X server (xdotool, Debian xdotool), not script actions: under
 // the top camera a drag of the box with the select tool moves it (by about 100 px / 37.4 px per m), Ctrl+Z undoes
 // it, Ctrl+Y redoes it, a click selects it and Delete deletes it. The script only opens, waits and saves; the
@@ -1016,10 +1028,8 @@ TEST_F(Gui, RealMouseAndKeysEditTheScene) {
   std::string out;
   const int status =
       runWithXEvents(actions,
-                     "after 2\n"  // 1.5 s into the first wait
-                     "xdotool mousemove --window $w 580 250 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 630 "
-                     "250 sleep 0.5 mousemove --window $w 680 250 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
-                     "700 450\n"
+                     "after 2\n" +  // 1.5 s into the first wait
+                         xdoDrag(580, 250, 680, 250) +
                      "after 4\n"  // the second
                      "xdotool keydown ctrl sleep 0.3 keydown z sleep 0.3 keyup z sleep 0.3 keyup ctrl\n"
                      "after 6\n"  // the third
@@ -1065,10 +1075,8 @@ TEST_F(Gui, RealMouseDragsAMovingPathAndDeleteRemovesIt) {
   std::string out;
   const int status =
       runWithXEvents(actions,
-                     "after 2\n"
-                     "xdotool mousemove --window $w 580 237 sleep 0.5 mousedown 1 sleep 0.5 mousemove --window $w 620 "
-                     "237 sleep 0.5 mousemove --window $w 655 237 sleep 0.5 mouseup 1 sleep 0.5 mousemove --window $w "
-                     "700 450\n"
+                     "after 2\n" +
+                         xdoDrag(580, 237, 655, 237) +
                      "after 4\n"
                      "xdotool mousemove --window $w 655 237 sleep 0.5 mousedown 1 sleep 0.5 mouseup 1 sleep 0.5 "
                      "mousemove --window $w 700 450 sleep 0.5 key --delay 300 Delete\n",
