@@ -22,6 +22,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev   # stride gui: window and input (GLFW), panels (Dear ImGui 1.86 + its GLFW/OpenGL3 backends)
   xvfb xauth               # stride gui under a virtual X display (xvfb-run) for the GUI tests
   xdotool                  # real mouse and key events for the GUI test Gui.RealMouseAndKeysEditTheScene
+  parallel                 # GNU parallel: the sharded-bench test runs the shards of `stride bench push` with it
 )
 
 SUDO=""

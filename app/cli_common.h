@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_items.h"
 #include "app/shared_options.h"
 #include "planner/core/input_error.h"
 #include "planner/corridor/pipeline.h"
@@ -49,14 +50,11 @@ inline std::vector<std::string> jsonFilesIn(const std::string& dir, const std::s
   return files;
 }
 
-/// The items i with i % N == K - 1 (K = 1..N) of `items` for `--shard K/N` (addShardOption); all of them for an
-/// empty spec. Throws InputError for a malformed spec.
+/// The items i with i % N == K - 1 (K = 1..N) of `items` for `--shard K/N` (addShardOption); without a spec, the
+/// shard of the array job the process runs in (shardOrEnvironment, app/bench_items.h), else all of them. Throws
+/// InputError for a malformed spec.
 inline std::vector<std::string> shardOf(const std::vector<std::string>& items, const std::string& spec) {
-  if (spec.empty()) return items;
-  int k = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(spec.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
-    throw InputError("", "--shard", "expected K/N with 1 <= K <= N, got \"" + spec + "\"");
+  const auto [k, n] = shardOrEnvironment(spec);
   std::vector<std::string> mine;
   for (size_t i = 0; i < items.size(); ++i)
     if (static_cast<int>(i % n) == k - 1) mine.push_back(items[i]);

@@ -5,9 +5,14 @@
 // instants at most 2 s apart; a trial succeeds if Digit reaches the goal without a fall or a collision.
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "app/bench_items.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/parallel_for.h"
@@ -22,9 +27,37 @@
 
 namespace stride::app {
 
+namespace {
+
+/// A trial's result as stored (BenchItems) and reported: its row of the results JSON, the smallest clearance of the
+/// COM disc (m, < 0: entered; null without obstacles) and its COM path at 20 Hz (for the PNG).
+nlohmann::json trialJson(int k, const loop::CorridorRunResult& r, const std::vector<loop::Push>& schedule) {
+  int pushes_applied = 0;
+  for (const auto& p : schedule) pushes_applied += p.t < r.time;
+  nlohmann::ordered_json t = {{"trial", k}, {"outcome", loop::toString(r.outcome)}, {"reason", r.reason},
+                              {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
+                              {"max_tracking_error", r.metrics.max_error}};
+  clearanceToJson(r.clearance, t);
+  t.update({{"safest_steps", r.safest_steps}, {"capture_steps", r.capture_steps},
+            {"shortened_steps", r.shortened_steps}, {"replans", r.replans.size()}});
+  nlohmann::json path = nlohmann::json::array();
+  for (size_t i = 0; i < r.trace.com.size(); i += 20) path.push_back({r.trace.com[i].x(), r.trace.com[i].y()});
+  return {{"trial", t}, {"smallest_clearance", r.clearance.smallest()}, {"path", path}};
+}
+
+/// The scene file's text: the items depend on what it holds, not on where it is.
+std::string loadSceneText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
 Runner addBenchPush(CLI::App& cmd) {
   struct Args {
-    std::string scene, png, out, model;
+    std::string scene, png, out, model, items, shard;
     int trials = 30, jobs = 2;
     unsigned seed = 1;
     double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = CorridorPipelineOptions{}.safety_margin;
@@ -46,6 +79,10 @@ Runner addBenchPush(CLI::App& cmd) {
   cmd.add_flag("--keep-moving", args->keep_moving, "keep the scene's moving obstacles (the paper removes them)");
   addSafetyOptions(cmd, args->safety);
   addQuietFlag(cmd, args->quiet);
+  addShardOption(cmd, args->shard);
+  cmd.add_option("--items", args->items,
+                 "folder of per-trial results: each trial stored when done; a rerun takes the stored ones (resume), "
+                 "a run with all stored assembles the shards' tables");
   return [args]() {
     Scene scene = loadScene(args->scene);
     if (!args->keep_moving) scene.moving_obstacles.clear();
@@ -69,36 +106,52 @@ Runner addBenchPush(CLI::App& cmd) {
     po.first_after = base.sim.stand_time + 1.0;
     const std::vector<std::vector<loop::Push>> schedules = loop::pushSchedules(args->seed, args->trials, po);
 
-    std::vector<loop::CorridorRunResult> results(args->trials);
-    Progress progress("bench push: trials", args->trials, args->quiet);
-    parallelFor(args->trials, args->jobs, [&](size_t k) {
+    const nlohmann::json key = {{"bench", "push"}, {"scene", loadSceneText(args->scene)}, {"seed", args->seed},
+                                {"trials", args->trials}, {"max_force", args->max_force},
+                                {"push_duration", args->duration}, {"max_gap", args->max_gap},
+                                {"keep_moving", args->keep_moving}, {"replan", args->replan},
+                                {"step_timing", !args->fixed_step_timing}, {"safety_margin", args->safety_margin},
+                                {"safety", safetyKey(args->safety)}, {"model", args->model}};
+    const BenchItems items(args->items, key);
+    const auto [shard, shards] = shardOrEnvironment(args->shard);
+    std::vector<std::optional<nlohmann::json>> done(args->trials);
+    std::vector<size_t> todo;
+    for (int k = 0; k < args->trials; ++k) {
+      done[k] = items.load(k);
+      if (!done[k] && k % shards == shard - 1) todo.push_back(k);
+    }
+    Progress progress("bench push: trials", todo.size(), args->quiet);
+    parallelFor(todo.size(), args->jobs, [&](size_t j) {
+      const size_t k = todo[j];
       loop::CorridorRunOptions o = base;
       o.pushes = schedules[k];
-      results[k] = loop::runCorridor(model, scene, corridor, o);
+      nlohmann::json item = trialJson(static_cast<int>(k), loop::runCorridor(model, scene, corridor, o), schedules[k]);
+      items.store(k, item);
+      done[k] = std::move(item);
       progress.advance();
     });
     progress.finish();
+    if (items.enabled() && !args->quiet)
+      std::fprintf(stderr, "bench push: %zu trials run, %zu taken from %s\n", todo.size(),
+                   static_cast<size_t>(std::count_if(done.begin(), done.end(), [](const auto& d) { return d.has_value(); })) -
+                       todo.size(),
+                   args->items.c_str());
 
-    int reached = 0, entered = 0;
+    int reached = 0, entered = 0, covered = 0;
     double deepest = 0;
     nlohmann::ordered_json trials = nlohmann::ordered_json::array();
     std::vector<std::vector<Vec2>> paths;
     for (int k = 0; k < args->trials; ++k) {
-      const auto& r = results[k];
-      reached += r.outcome == loop::RunOutcome::Reached;
-      const double depth = r.clearance.smallest();
+      if (!done[k]) continue;  // another shard's, not done yet
+      const nlohmann::json& item = *done[k];
+      ++covered;
+      reached += item["trial"]["outcome"] == "reached";
+      const nlohmann::json& smallest = item["smallest_clearance"];  // null: no obstacle (+inf)
+      const double depth = smallest.is_number() ? smallest.get<double>() : std::numeric_limits<double>::infinity();
       if (depth < 0) ++entered, deepest = std::min(deepest, depth);
-      int pushes_applied = 0;
-      for (const auto& p : schedules[k]) pushes_applied += p.t < r.time;
-      nlohmann::ordered_json t = {{"trial", k}, {"outcome", loop::toString(r.outcome)}, {"reason", r.reason},
-                                  {"time", r.time}, {"steps", r.steps}, {"pushes", pushes_applied},
-                                  {"max_tracking_error", r.metrics.max_error}};
-      clearanceToJson(r.clearance, t);
-      t.update({{"safest_steps", r.safest_steps}, {"capture_steps", r.capture_steps},
-                {"shortened_steps", r.shortened_steps}, {"replans", r.replans.size()}});
-      trials.push_back(t);
+      trials.push_back(nlohmann::ordered_json(item["trial"]));
       std::vector<Vec2> p;
-      for (size_t i = 0; i < r.trace.com.size(); i += 20) p.push_back(Vec2(r.trace.com[i].x(), r.trace.com[i].y()));
+      for (const auto& q : item["path"]) p.push_back(Vec2(q[0].get<double>(), q[1].get<double>()));
       paths.push_back(std::move(p));
     }
     nlohmann::ordered_json out = {{"format", "sc-push-results/1"}, {"scene", args->scene}, {"seed", args->seed},
@@ -107,14 +160,16 @@ Runner addBenchPush(CLI::App& cmd) {
                           {"step_timing", !args->fixed_step_timing},
                           {"moving_barriers", toString(base.mpc.mpc.moving_barriers)},
                           {"path_safety", base.mpc.mpc.path_safety}, {"dcm_safety", base.mpc.mpc.dcm_safety},
-                          {"trials", args->trials}, {"reached", reached},
+                          {"trials", covered}, {"complete", covered == args->trials}, {"reached", reached},
                           {"entered", entered}, {"deepest_entry", -deepest}, {"runs", trials}};
     if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
     if (!args->png.empty()) writeComPathsPng(args->png, scene, &corridor, paths);
     if (!args->quiet)
       std::printf("push recovery on %s: %d of %d trials reached the goal; %d entered an obstacle (COM disc at every "
-                  "physics step, bounded between them), deepest %.1f mm\n",
-                  scene.name.c_str(), reached, args->trials, entered, -1000 * deepest);
+                  "physics step, bounded between them), deepest %.1f mm%s\n",
+                  scene.name.c_str(), reached, covered, entered, -1000 * deepest,
+                  covered == args->trials ? "" : (" (" + std::to_string(args->trials - covered) +
+                                                  " trials of other shards not done yet)").c_str());
     return static_cast<int>(kOk);
   };
 }

@@ -2,6 +2,7 @@
 // The MPC's safety options and its real-time solve budget, shared by `stride plan`, `run`, `bench mpc`,
 // `bench push` and `bench digit`: one definition each.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 
@@ -19,6 +20,15 @@ struct SafetyArgs {
   std::optional<double> moving_margin;      ///< m; unset: the program's own (the LIP's or Digit's)
   double solve_budget_ms = 0;  ///< SolveOptions::max_time_ms
 };
+
+/// The options as JSON (what a bench's stored items depend on; app/bench_items.h).
+inline nlohmann::json safetyKey(const SafetyArgs& a) {
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  return {{"discrete_moving_barriers", a.discrete_moving_barriers}, {"no_path_safety", a.no_path_safety},
+          {"no_dcm_safety", a.no_dcm_safety}, {"capture_lookahead", opt(a.capture_lookahead)},
+          {"swept_lookahead", opt(a.swept_lookahead)}, {"moving_lead", opt(a.moving_lead)},
+          {"moving_margin", opt(a.moving_margin)}, {"solve_budget_ms", a.solve_budget_ms}};
+}
 
 inline void addSafetyOptions(CLI::App& cmd, SafetyArgs& a) {
   cmd.add_flag("--discrete-moving-barriers", a.discrete_moving_barriers,

@@ -86,7 +86,8 @@ inline std::pair<int, int> parseSize(const std::string& s) {
 /// --shard K/N for the benches: run only the items i with i % N == K - 1 (shardOf in cli_common.h).
 inline CLI::Option* addShardOption(CLI::App& cmd, std::string& spec) {
   return cmd.add_option("--shard", spec,
-                        "K/N: run only the K-th of N shares of the items (K = 1..N; item i in share i % N + 1)");
+                        "K/N: run only the K-th of N shares of the items (K = 1..N; item i in share i % N + 1); "
+                        "default: the Slurm array task or Kubernetes indexed Job (docs/cluster.md), else all");
 }
 
 }  // namespace stride::app

@@ -125,3 +125,59 @@ TEST(CliRunVideo, TheDigitRunsVideoHasAFrameForEveryFrameTimeOfTheRun) {
   EXPECT_NEAR(info.frames, std::floor(t_end * 10) + 1, 1) << "simulated " << t_end << " s";
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+/// A short walk (1.4 m on the empty map) for benches that run Digit many times.
+std::string writeShortScene(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::string scene = dir + "/short.json";
+  std::ofstream(scene) << R"({"format": "sc-scene/1", "name": "short", "workspace": {"min": [0, 0], "max": [10, 10]},
+    "robot": {"radius": 0.5}, "start": [7.5, 7.5], "goal": [9, 9], "static_obstacles": [], "moving_obstacles": []})";
+  return scene;
+}
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(CliBenchItems, FourShardsMergedEqualTheSingleRunAndAResumeRunsOnlyWhatIsMissing) {
+  // app/bench_items.h: 4 shards of `bench push`, run side by side by GNU parallel into one --items folder, then the
+  // same command over the folder (it runs nothing) give exactly the single run's results. A run stopped after
+  // shard 1 of 2 and resumed without --shard runs only the other trials: the stored ones are not run again.
+  if (std::system("command -v parallel > /dev/null") != 0) GTEST_SKIP() << "GNU parallel is not installed";
+  const std::string dir = testing::TempDir() + "stride_bench_items_" + std::to_string(::getpid());
+  const std::string scene = writeShortScene(dir), bench = "bench push " + scene + " --trials 4 --jobs 1 -q";
+  ASSERT_EQ(runStride(bench + " -o " + dir + "/single.json").code, 0);
+  const std::string shards = "parallel --halt now,fail=1 '" + std::string(STRIDE_EXE) + "' " + bench +
+                             " --items " + dir + "/items --shard {}/4 ::: 1 2 3 4";
+  ASSERT_EQ(std::system(shards.c_str()), 0) << shards;
+  const Result merged = runStride("bench push " + scene + " --trials 4 --jobs 1 --items " + dir + "/items -o " + dir +
+                                  "/merged.json");
+  ASSERT_EQ(merged.code, 0) << merged.output;
+  EXPECT_NE(merged.output.find("bench push: 0 trials run, 4 taken from " + dir + "/items"), std::string::npos)
+      << merged.output;
+  const nlohmann::json single = readJson(dir + "/single.json");
+  EXPECT_EQ(readJson(dir + "/merged.json"), single);
+  EXPECT_EQ(single["trials"], 4);
+  EXPECT_EQ(single["complete"], true);
+
+  ASSERT_EQ(runStride(bench + " --items " + dir + "/resume --shard 1/2").code, 0);  // "killed" after trials 0, 2
+  const auto stored = std::filesystem::last_write_time(dir + "/resume/item-00000.json");
+  const Result resumed = runStride("bench push " + scene + " --trials 4 --jobs 1 --items " + dir + "/resume -o " +
+                                   dir + "/resumed.json");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("bench push: 2 trials run, 2 taken from"), std::string::npos) << resumed.output;
+  EXPECT_EQ(std::filesystem::last_write_time(dir + "/resume/item-00000.json"), stored);
+  EXPECT_EQ(readJson(dir + "/resumed.json"), single);
+  // items of other options are refused, naming the file and the field
+  const Result other = runStride(bench + " --seed 2 --items " + dir + "/resume");
+  EXPECT_EQ(other.code, 2) << other.output;
+  EXPECT_NE(other.output.find("item-0000"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("key: the folder holds items of another bench or other options"), std::string::npos)
+      << other.output;
+  std::filesystem::remove_all(dir);
+}
