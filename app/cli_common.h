@@ -85,20 +85,32 @@ inline PlanFile loadPlanFor(const Scene& scene, const std::string& path) {
   return plan;
 }
 
-/// The options of Algorithm 1 that the commands plan with: RRT* seed `seed`, corridor method `method`.
-inline CorridorPipelineOptions corridorPipelineOptions(unsigned seed, CorridorMethod method = CorridorMethod::Iris) {
+/// `--seed-path rrtstar|thetastar`; throws InputError otherwise.
+inline SeedPathMethod parseSeedPathOption(const std::string& s) {
+  try {
+    return seedPathMethodFromString(s);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", "--seed-path", e.what());
+  }
+}
+
+/// The options of Algorithm 1 that the commands plan with: RRT* seed `seed`, seed path search `seed_path`
+/// (--seed-path), corridor method `method`.
+inline CorridorPipelineOptions corridorPipelineOptions(unsigned seed, const std::string& seed_path,
+                                                       CorridorMethod method = CorridorMethod::Iris) {
   CorridorPipelineOptions opt;
   opt.seed_path.seed = seed;
+  opt.seed_path.method = parseSeedPathOption(seed_path);
   opt.method = method;
   return opt;
 }
 
-/// Seed path and corridor for the scene read from `scene_path` (corridorPipelineOptions(seed, method)); on failure
-/// prints the reason and returns nullopt (the caller exits with code 3).
+/// Seed path and corridor for the scene read from `scene_path` (corridorPipelineOptions(seed, seed_path, method));
+/// on failure prints the reason and returns nullopt (the caller exits with code 3).
 inline std::optional<CorridorPipelineResult> corridorOrReport(const Scene& scene, const std::string& scene_path,
-                                                              unsigned seed,
+                                                              unsigned seed, const std::string& seed_path,
                                                               CorridorMethod method = CorridorMethod::Iris) {
-  auto res = buildCorridorForScene(scene, corridorPipelineOptions(seed, method));
+  auto res = buildCorridorForScene(scene, corridorPipelineOptions(seed, seed_path, method));
   if (!res.ok) {
     std::fprintf(stderr, "%s: %s\n", scene_path.c_str(), res.reason.c_str());
     return std::nullopt;

@@ -156,6 +156,7 @@ struct Args {
   bool liu_boundary_only = false;
   int jobs = 1, repeat = 5;
   unsigned seed = 1;
+  std::string seed_path = "rrtstar";
   bool quiet = false, no_exact = false, keep_thin = false;
 };
 
@@ -194,6 +195,7 @@ std::vector<Row> runAll(const std::vector<std::string>& files, const Args& a, co
   lopt.cloud_interior = !a.liu_boundary_only;
   CorridorPipelineOptions opt;
   opt.seed_path.seed = a.seed;
+  opt.seed_path.method = parseSeedPathOption(a.seed_path);
   opt.corridor.widen_thin_overlaps = !a.keep_thin;
   std::vector<Row> rows(files.size());
   std::atomic<size_t> next{0};
@@ -355,6 +357,7 @@ Runner addBenchCorridor(CLI::App& cmd) {
   addShardOption(cmd, args->shard);
   cmd.add_option("--repeat", args->repeat, "corridor runs per map; the median is reported");
   addSeedOption(cmd, args->seed);
+  addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--methods", args->methods, "comma-separated corridor methods: iris (Algorithm 1), liu (Liu et al. "
                  "2017); both run on the same seed paths");
   cmd.add_option("--png", args->png, "with --methods iris,liu: bar chart like the paper's Fig. 4 (PNG)")->check(writableOutput());

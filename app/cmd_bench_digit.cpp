@@ -36,6 +36,7 @@ struct BenchArgs {
   std::vector<std::string> scenes;
   int limit = 0, jobs = 2, moving = 0;
   unsigned seed = 1;
+  std::string seed_path = "rrtstar";
   bool pushes = false, quiet = false;
   SafetyArgs safety;
 };
@@ -83,7 +84,7 @@ SceneResult runScene(const control::DigitModel& model, const std::string& file, 
   loop::CorridorRunOptions opt;
   opt.mpc = loop::digitCorridorMpcOptions();
   applySafetyOptions(a.safety, opt.mpc);
-  opt.mpc.replan.pipeline = corridorPipelineOptions(a.seed);
+  opt.mpc.replan.pipeline = corridorPipelineOptions(a.seed, a.seed_path);
   if (a.pushes) {
     loop::PushScheduleOptions po;
     po.first_after = opt.sim.stand_time + 1.0;
@@ -165,6 +166,7 @@ Runner addBenchDigit(CLI::App& cmd) {
                "push the torso as bench push does (forces uniform in [-50, 50] N per axis for 0.1 s, at most 2 s "
                "apart; a schedule per scene), without the moving obstacles")->excludes("--moving");
   addSeedOption(cmd, args->seed, "RRT*, --moving and --pushes");
+  addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("-o,--out", args->out, "results JSON (sc-digit-bench/1)")->check(writableOutput());
   cmd.add_option("--png", args->png, "the COM paths of every scene as small multiples (PNG), failures in red")->check(writableOutput());
   addDigitModelOption(cmd, args->model);

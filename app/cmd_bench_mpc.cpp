@@ -34,6 +34,7 @@ struct Args {
   std::vector<int> horizons{2, 3, 4};
   int moving = 0, limit = 0;
   unsigned seed = 1;
+  std::string seed_path = "rrtstar";
   bool quiet = false, replan = false, baseline = false;
   SafetyArgs safety;
   double push = 0;
@@ -103,6 +104,7 @@ void runMap(const std::string& file, const Args& a, SolverKind solver, const std
   Scene scene = loadScene(file);
   CorridorPipelineOptions copt;
   copt.seed_path.seed = a.seed;
+  copt.seed_path.method = parseSeedPathOption(a.seed_path);
   auto cres = buildCorridorForScene(scene, copt);
   const int obstacles = static_cast<int>(scene.static_obstacles.size());
   std::mt19937 rng(a.seed);
@@ -180,6 +182,7 @@ Runner addBenchMpc(CLI::App& cmd) {
   addSolverOption(cmd, args->solver);
   cmd.add_option("--moving", args->moving, "random moving obstacles crossing each seed path");
   addSeedOption(cmd, args->seed, "RRT* and the moving obstacles");
+  addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
   addSafetyOptions(cmd, args->safety);
   cmd.add_flag("--with-discrete-baseline", args->baseline,

@@ -27,6 +27,7 @@ Runner addBenchPush(CLI::App& cmd) {
     std::string scene, png, out, model;
     int trials = 30, jobs = 2;
     unsigned seed = 1;
+    std::string seed_path = "rrtstar";
     double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = loop::CorridorRunOptions{}.safety_margin;
     bool keep_moving = false, replan = false, quiet = false, fixed_step_timing = false;
     SafetyArgs safety;
@@ -35,6 +36,7 @@ Runner addBenchPush(CLI::App& cmd) {
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
   cmd.add_option("--trials", args->trials, "number of trials")->check(CLI::Range(1, 10000));
   addSeedOption(cmd, args->seed, "the pushes");
+  addSeedPathOption(cmd, args->seed_path);
   addJobsOption(cmd, args->jobs, "trials run in parallel (the results do not depend on it)");
   cmd.add_option("--png", args->png, "all COM paths over the map (PNG)")->check(writableOutput());
   cmd.add_option("-o,--out", args->out, "results JSON (sc-push-results/1)")->check(writableOutput());
@@ -50,7 +52,8 @@ Runner addBenchPush(CLI::App& cmd) {
     Scene scene = loadScene(args->scene);
     if (!args->keep_moving) scene.moving_obstacles.clear();
     parseSafetyMarginOption(args->safety_margin);
-    auto cres = corridorOrReport(loop::planningScene(scene, args->safety_margin), args->scene, 1);
+    auto cres =
+        corridorOrReport(loop::planningScene(scene, args->safety_margin), args->scene, 1, args->seed_path);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
     const control::DigitModel model = control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
@@ -60,7 +63,7 @@ Runner addBenchPush(CLI::App& cmd) {
     base.safety_margin = args->safety_margin;
     base.mpc.replan.enabled = args->replan;
     base.step_timing.enabled = !args->fixed_step_timing;
-    base.mpc.replan.pipeline = corridorPipelineOptions(1);
+    base.mpc.replan.pipeline = corridorPipelineOptions(1, args->seed_path);
 
     // The push schedules, drawn up front so that the results do not depend on --jobs.
     loop::PushScheduleOptions po;

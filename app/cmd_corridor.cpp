@@ -1,9 +1,10 @@
-// stride corridor SCENE.json [--method iris|liu] [-o corridor.json] [--seed N] [--trace trace.json]
-//                 [--video build.mp4] [--fps 30] [--size 1280x720] [--png-at T --png frame.png]
+// stride corridor SCENE.json [--method iris|liu] [-o corridor.json] [--seed N] [--seed-path rrtstar|thetastar]
+//                 [--trace trace.json] [--video build.mp4] [--fps 30] [--size 1280x720] [--png-at T --png frame.png]
 // stride corridor SCENE.json --from-trace trace.json [--video ...] [--png ...]: animate a saved trace again.
 #include <chrono>
 #include <cstdio>
 
+#include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/shared_options.h"
 #include "planner/core/progress.h"
@@ -20,7 +21,7 @@ namespace stride::app {
 
 Runner addCorridor(CLI::App& cmd) {
   struct Args {
-    std::string scene, out, trace, video, png, size = "1280x720", method = "iris", from_trace;
+    std::string scene, out, trace, video, png, size = "1280x720", method = "iris", from_trace, seed_path = "rrtstar";
     int fps = 30;
     double png_at = -1;
     unsigned seed = 1;
@@ -35,6 +36,7 @@ Runner addCorridor(CLI::App& cmd) {
       ->check(CLI::IsMember({"iris", "liu"}));
   cmd.add_option("-o,--output", args->out, "write the corridor (sc-corridor/1) here")->check(writableOutput());
   addSeedOption(cmd, args->seed);
+  addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--trace", args->trace, "write the construction trace (sc-trace/1) here")->check(writableOutput());
   cmd.add_option("--video", args->video, "write an MP4 animation of the construction (from the trace) here")->check(writableOutput());
   cmd.add_option("--fps", args->fps, "video frames per second")->check(CLI::Range(1, 120));
@@ -90,6 +92,7 @@ Runner addCorridor(CLI::App& cmd) {
     }
     CorridorPipelineOptions opt;
     opt.seed_path.seed = args->seed;
+    opt.seed_path.method = parseSeedPathOption(args->seed_path);
     opt.seed_path.iterations = args->iterations;
     opt.corridor.min_overlap_radius = args->min_overlap;
     if (args->method == "liu") opt.method = CorridorMethod::Liu;

@@ -19,6 +19,7 @@ Runner addPlan(CLI::App& cmd) {
     std::string scene, out, solver = "fast";
     int horizon = MpcParams{}.N;
     unsigned seed = 1;
+    std::string seed_path = "rrtstar";
     bool quiet = false, replan = false;
     SafetyArgs safety;
     double push = 0;
@@ -30,6 +31,7 @@ Runner addPlan(CLI::App& cmd) {
   cmd.add_option("--horizon", args->horizon, "MPC horizon N (steps)");
   addSolverOption(cmd, args->solver);
   addSeedOption(cmd, args->seed);
+  addSeedPathOption(cmd, args->seed_path);
   addSafetyOptions(cmd, args->safety);
   cmd.add_option("--push", args->push, "random LIP velocity kicks of up to DV m/s every 3-6 steps (0: none)");
   cmd.add_option("--push-seed", args->push_seed, "random seed of the kicks");
@@ -50,6 +52,7 @@ Runner addPlan(CLI::App& cmd) {
     Scene scene = loadScene(args->scene);
     CorridorPipelineOptions copt;
     copt.seed_path.seed = args->seed;
+    copt.seed_path.method = parseSeedPathOption(args->seed_path);
     auto cres = buildCorridorForScene(scene, copt);
     if (!cres.ok) {
       std::fprintf(stderr, "%s: %s\n", args->scene.c_str(), cres.reason.c_str());

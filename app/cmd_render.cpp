@@ -19,6 +19,7 @@ Runner addRender(CLI::App& cmd) {
     double at = -1;
     bool corridor = false;
     unsigned seed = 1;
+    std::string seed_path = "rrtstar";
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
@@ -27,6 +28,7 @@ Runner addRender(CLI::App& cmd) {
   addSizeOption(cmd, args->size, "image");
   cmd.add_option("--camera", args->camera, "top | follow");
   addSeedOption(cmd, args->seed, "RRT* (with --corridor)");
+  addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--plan", args->plan, "draw this plan file (sc-plan/1, from stride plan -o) instead of planning");
   cmd.add_option("--at", args->at, "with --plan: the time (s) of the frame (default: the end of the plan)");
   return [args]() {
@@ -43,7 +45,7 @@ Runner addRender(CLI::App& cmd) {
       plan = loadPlanFor(scene, args->plan);
       corridor = plan->corridor;
     } else if (args->corridor) {
-      auto res = corridorOrReport(scene, args->scene, args->seed);
+      auto res = corridorOrReport(scene, args->scene, args->seed, args->seed_path);
       if (!res) return static_cast<int>(kNoResult);
       corridor = res->corridor.corridor;
     }

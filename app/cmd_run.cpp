@@ -30,6 +30,7 @@ struct Args {
   int fps = 30;
   double png_at = -1, safety_margin = loop::CorridorRunOptions{}.safety_margin;
   unsigned seed = 1;
+  std::string seed_path = "rrtstar";
   bool quiet = false, replan = false, fixed_step_timing = false;
   SafetyArgs safety;
 };
@@ -111,6 +112,7 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--png-at", args->png_at, "also write the frame at this time (s) ...");
   cmd.add_option("--png", args->png, "... to this PNG")->check(writableOutput());
   addSeedOption(cmd, args->seed);
+  addSeedPathOption(cmd, args->seed_path);
   addQuietFlag(cmd, args->quiet);
   cmd.add_option("--robot", args->robot,
                  "digit (Digit in MuJoCo, OSC-QP; the default) | lip (the LIP plan; the default with --plan)");
@@ -143,7 +145,7 @@ Runner addRun(CLI::App& cmd) {
     } else {
       applySafetyOptions(args->safety, opt);
       cres = corridorOrReport(digit ? loop::planningScene(scene, args->safety_margin) : scene, args->scene,
-                              args->seed, method);
+                              args->seed, args->seed_path, method);
       if (!cres) return static_cast<int>(kNoResult);
     }
     const Corridor& corridor = replay ? replay->corridor : cres->corridor.corridor;
@@ -154,7 +156,7 @@ Runner addRun(CLI::App& cmd) {
     d.safety_margin = args->safety_margin;
     d.fixed_step_timing = args->fixed_step_timing;
     d.safety = args->safety;
-    d.replan = args->replan, d.pipeline = corridorPipelineOptions(args->seed, method);
+    d.replan = args->replan, d.pipeline = corridorPipelineOptions(args->seed, args->seed_path, method);
     return runDigitScene(scene, corridor, d);
   };
 }

@@ -23,6 +23,14 @@ inline CLI::Option* addSeedOption(CLI::App& cmd, unsigned& seed, const std::stri
   return cmd.add_option("--seed", seed, "random seed: " + what);
 }
 
+/// --seed-path rrtstar|thetastar: the seed path's search (SeedPathOptions::method, docs/corridor.md); parsed by
+/// parseSeedPathOption.
+inline CLI::Option* addSeedPathOption(CLI::App& cmd, std::string& method) {
+  return cmd.add_option("--seed-path", method, "seed path search: rrtstar (OMPL's RRT*, the paper's) or thetastar "
+                        "(Theta* on a grid: complete, proves an unreachable goal)")
+      ->check(CLI::IsMember({"rrtstar", "thetastar"}));
+}
+
 /// --jobs N (1..64): worker threads; `what` says what runs in parallel and whether the results depend on it.
 inline CLI::Option* addJobsOption(CLI::App& cmd, int& jobs, const std::string& what) {
   return cmd.add_option("--jobs", jobs, "worker threads: " + what)->check(CLI::Range(1, 64));

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "planner/corridor/obstacle_index.h"
 #include "planner/corridor/obstacle_set.h"
 #include "planner/geometry/ellipse.h"
 #include "planner/geometry/hpolytope.h"
@@ -43,8 +44,11 @@ struct IrisResult {
   bool stopped_for_containment = false;  ///< the last alternation would have lost the seed
 };
 
-/// Generate_Polytopes(W^s, seed). Returns nullopt (with `error` set) if the seed is not in the free space.
+/// Generate_Polytopes(W^s, seed). Returns nullopt (with `error` set) if the seed is not in the free space. With
+/// `index` (an ObstacleIndex of `obstacles`) step (a) looks only at the obstacles near the ellipse; the result is
+/// the same as without, where every obstacle is looked at.
 std::optional<IrisResult> generatePolytope(const ObstacleSet& obstacles, const Vec2& seed, const IrisOptions& options,
-                                           CorridorObserver* observer = nullptr, std::string* error = nullptr);
+                                           CorridorObserver* observer = nullptr, std::string* error = nullptr,
+                                           const ObstacleIndex* index = nullptr);
 
 }  // namespace stride

@@ -8,6 +8,7 @@ namespace {
 
 struct Builder {
   const ObstacleSet& obs;
+  const ObstacleIndex& index;
   const CorridorOptions& opt;
   CorridorObserver* observer;
   CorridorResult res;
@@ -25,7 +26,7 @@ struct Builder {
     }
     if (observer) observer->seedChosen(seed, why);
     std::string err;
-    auto iris = generatePolytope(obs, seed, opt.iris, observer, &err);
+    auto iris = generatePolytope(obs, seed, opt.iris, observer, &err, &index);
     ++res.iris_calls;
     if (!iris) {
       char buf[96];
@@ -166,7 +167,8 @@ struct Builder {
 
 CorridorResult polyFsGen(const ObstacleSet& obstacles, const std::vector<Vec2>& seed_path,
                          const CorridorOptions& options, CorridorObserver* observer) {
-  Builder b{obstacles, options, observer, {}, 0};
+  const ObstacleIndex index(obstacles);
+  Builder b{obstacles, index, options, observer, {}, 0};
   b.res.ok = b.run(seed_path);
   if (observer) observer->finished(b.res.ok, b.res.ok ? "corridor of " + std::to_string(b.res.corridor.size()) +
                                                              " polytopes"

@@ -10,7 +10,9 @@
 #include <ompl/util/Console.h>
 
 #include <chrono>
+#include <limits>
 #include <memory>
+#include <stdexcept>
 
 namespace stride {
 namespace ob = ompl::base;
@@ -81,36 +83,8 @@ class ExactMotionValidator : public ob::MotionValidator {
   const ObstacleSet* obstacles_;
 };
 
-std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleSet& obstacles) {
-  if (path.size() <= 2) return path;
-  std::vector<Vec2> out{path.front()};
-  size_t i = 0;
-  while (i + 1 < path.size()) {
-    size_t j = path.size() - 1;
-    while (j > i + 1 && !obstacles.segmentFree(path[i], path[j])) --j;
-    out.push_back(path[j]);
-    i = j;
-  }
-  return out;
-}
-
-SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double clearance) {
-  SeedPathResult res;
-  res.clearance_used = clearance;
-  ObstacleSet obstacles = inflateObstacles(scene, clearance);
-  if (!obstacles.pointFree(scene.start)) {
-    res.reason = "start is inside an inflated obstacle";
-    return res;
-  }
-  if (!obstacles.pointFree(scene.goal)) {
-    res.reason = "goal is inside an inflated obstacle";
-    return res;
-  }
-  if (obstacles.segmentFree(scene.start, scene.goal)) {
-    res.found = true;
-    res.path = res.raw_path = {scene.start, scene.goal};
-    return res;
-  }
+// RRT* from start to goal (res.raw_path, res.iterations; res.reason if none).
+void rrtStar(const Scene& scene, const ObstacleSet& obstacles, const SeedPathOptions& opt, SeedPathResult& res) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, obstacles.bounds.min.x());
@@ -165,16 +139,65 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double clear
   if (!pdef->hasExactSolution()) {
     res.reason = timed_out ? "RRT* found no path within the time limit"
                            : "RRT* found no path in " + std::to_string(res.iterations) + " iterations";
-    return res;
+    return;
   }
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   for (size_t i = 0; i < path->getStateCount(); ++i) res.raw_path.push_back(toVec(path->getState(i)));
+}
+
+SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double clearance) {
+  SeedPathResult res;
+  res.clearance_used = clearance;
+  ObstacleSet obstacles = inflateObstacles(scene, clearance);
+  if (!obstacles.pointFree(scene.start)) {
+    res.reason = "start is inside an inflated obstacle";
+    return res;
+  }
+  if (!obstacles.pointFree(scene.goal)) {
+    res.reason = "goal is inside an inflated obstacle";
+    return res;
+  }
+  if (obstacles.segmentFree(scene.start, scene.goal)) {
+    res.found = true;
+    res.path = res.raw_path = {scene.start, scene.goal};
+    return res;
+  }
+  if (opt.method == SeedPathMethod::ThetaStar) {
+    GridSearchResult grid = gridSearch(obstacles, scene.start, scene.goal, opt.grid);
+    res.iterations = static_cast<int>(std::min<long>(grid.expansions, std::numeric_limits<int>::max()));
+    res.raw_path = std::move(grid.path);
+    res.reason = grid.reason;
+  } else {
+    rrtStar(scene, obstacles, opt, res);
+  }
+  if (res.raw_path.empty()) return res;
   res.path = shortcut(res.raw_path, obstacles);
   res.found = true;
   return res;
 }
 
 }  // namespace
+
+SeedPathMethod seedPathMethodFromString(const std::string& s) {
+  if (s == "rrtstar") return SeedPathMethod::RrtStar;
+  if (s == "thetastar") return SeedPathMethod::ThetaStar;
+  throw std::invalid_argument("unknown seed path method \"" + s + "\" (expected rrtstar, thetastar)");
+}
+
+const char* toString(SeedPathMethod m) { return m == SeedPathMethod::ThetaStar ? "thetastar" : "rrtstar"; }
+
+std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleSet& obstacles) {
+  if (path.size() <= 2) return path;
+  std::vector<Vec2> out{path.front()};
+  size_t i = 0;
+  while (i + 1 < path.size()) {
+    size_t j = path.size() - 1;
+    while (j > i + 1 && !obstacles.segmentFree(path[i], path[j])) --j;
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
 
 double SeedPathResult::length() const {
   double l = 0;

@@ -48,7 +48,14 @@ struct Barrier {
       Vec5 dq;  // gradient of q
       dq << -2 * a1 * g1, -2 * (a2 * g1 + a1 * g2), -2 * a2 * g2, -2 * r * a1, -2 * r * a2;
       grad -= dq / q;
-      hess += dq * dq.transpose() / (q * q);
+      // hess += dq dq^T / q^2 on the upper triangle, mirrored: the same rounded values in half the operations.
+      const double q2 = q * q;
+      for (int r1 = 0; r1 < 5; ++r1)
+        for (int c1 = r1; c1 < 5; ++c1) {
+          const double term = dq(r1) * dq(c1) / q2;
+          hess(r1, c1) += term;
+          if (c1 != r1) hess(c1, r1) += term;
+        }
       // -hess(q) / q: hess(q) = diag(-2 M^T M, 2 a a^T).
       const double k = 2.0 / q;
       hess(0, 0) += k * a1 * a1;

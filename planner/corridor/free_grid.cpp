@@ -1,0 +1,119 @@
+#include "planner/corridor/free_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+namespace stride {
+namespace {
+
+struct Interval {
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  bool empty() const { return lo > hi; }
+};
+
+// The x-extent of the convex polygon's part with y in [ya, yb] (ya <= yb; ya == yb gives a horizontal cut).
+Interval xExtent(const ConvexPolygon& poly, double ya, double yb) {
+  Interval out;
+  const auto& v = poly.vertices;
+  for (size_t k = 0, n = v.size(); k < n; ++k) {
+    const Vec2& p = v[k];
+    const Vec2& q = v[(k + 1) % n];
+    const double lo = std::min(p.y(), q.y()), hi = std::max(p.y(), q.y());
+    if (hi < ya || lo > yb) continue;
+    if (hi == lo) {  // horizontal edge inside the strip
+      out.lo = std::min({out.lo, p.x(), q.x()});
+      out.hi = std::max({out.hi, p.x(), q.x()});
+      continue;
+    }
+    for (double y : {std::max(lo, ya), std::min(hi, yb)}) {
+      const double x = p.x() + (y - p.y()) / (q.y() - p.y()) * (q.x() - p.x());
+      out.lo = std::min(out.lo, x);
+      out.hi = std::max(out.hi, x);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+FreeGrid::FreeGrid(const ObstacleSet& obstacles, double cell, double margin)
+    : origin_(obstacles.bounds.min), cell_(cell) {
+  const Vec2 size = obstacles.bounds.size();
+  nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell)));
+  state_.assign(static_cast<size_t>(nx_) * ny_, kFree);
+  // Cells not entirely inside the workspace (with the margin) are not free.
+  const Box2& b = obstacles.bounds;
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const Vec2 lo = origin_ + cell_ * Vec2(i, j), hi = lo + Vec2(cell_, cell_);
+      if (lo.x() < b.min.x() + margin || lo.y() < b.min.y() + margin || hi.x() > b.max.x() - margin ||
+          hi.y() > b.max.y() - margin)
+        state_[index(i, j)] = kTouched;
+    }
+  for (const auto& poly : obstacles.polygons) rasterize(poly, margin);
+}
+
+// Per row of cells: the cells meeting the polygon grown by `margin` are touched (the polygon's part in the row's
+// strip is convex, so its x-extent decides), and those whose square grown by `margin` has its four corners in the
+// polygon are solid (convexity: the corners decide).
+void FreeGrid::rasterize(const ConvexPolygon& poly, double margin) {
+  const Box2 box = boundingBox(poly.vertices);
+  const int j0 = std::max(0, static_cast<int>(std::floor((box.min.y() - margin - origin_.y()) / cell_)));
+  const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((box.max.y() + margin - origin_.y()) / cell_)));
+  for (int j = j0; j <= j1; ++j) {
+    const double ya = origin_.y() + j * cell_, yb = ya + cell_;
+    const Interval touch = xExtent(poly, ya - margin, yb + margin);
+    if (touch.empty()) continue;
+    const Interval bottom = xExtent(poly, ya - margin, ya - margin), top = xExtent(poly, yb + margin, yb + margin);
+    const double in_lo = std::max(bottom.lo, top.lo), in_hi = std::min(bottom.hi, top.hi);
+    const int i0 = std::max(0, static_cast<int>(std::floor((touch.lo - margin - origin_.x()) / cell_)));
+    const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((touch.hi + margin - origin_.x()) / cell_)));
+    for (int i = i0; i <= i1; ++i) {
+      const double xa = origin_.x() + i * cell_, xb = xa + cell_;
+      State& s = state_[index(i, j)];
+      if (xa - margin >= in_lo && xb + margin <= in_hi) s = kSolid;
+      else if (s != kSolid && xb >= touch.lo - margin && xa <= touch.hi + margin) s = kTouched;
+    }
+  }
+}
+
+Vec2 FreeGrid::center(int id) const { return origin_ + cell_ * Vec2(col(id) + 0.5, row(id) + 0.5); }
+
+int FreeGrid::cellOf(const Vec2& p) const {
+  const int i = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)), 0, nx_ - 1);
+  const int j = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / cell_)), 0, ny_ - 1);
+  return index(i, j);
+}
+
+bool FreeGrid::cellContains(int id, const Vec2& p) const {
+  const Vec2 lo = origin_ + cell_ * Vec2(col(id), row(id));
+  return p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= lo.x() + cell_ && p.y() <= lo.y() + cell_;
+}
+
+// The cells met by the segment between two cell centres (J. Amanatides and A. Woo's walk in integers); through a
+// grid corner it steps diagonally, the segment touching the two other cells only at that corner, which belongs
+// to the free cells on either side.
+bool FreeGrid::lineOfSight(int a, int b) const {
+  int x = col(a), y = row(a);
+  const int x1 = col(b), y1 = row(b);
+  int dx = std::abs(x1 - x), dy = std::abs(y1 - y);
+  const int sx = x1 > x ? 1 : -1, sy = y1 > y ? 1 : -1;
+  int err = dx - dy;
+  dx *= 2, dy *= 2;
+  for (int n = (dx + dy) / 2; n > 0;) {
+    if (!free(x, y)) return false;
+    if (err > 0) {
+      x += sx, err -= dy, --n;
+    } else if (err < 0) {
+      y += sy, err += dx, --n;
+    } else {
+      x += sx, y += sy, err += dx - dy, n -= 2;
+    }
+  }
+  return free(x1, y1);
+}
+
+}  // namespace stride

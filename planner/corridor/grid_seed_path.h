@@ -1,0 +1,38 @@
+#pragma once
+// The grid seed path (beyond the paper, for maps of any size): Theta* (A. Nash, K. Daniel, S. Koenig and A. Felner,
+// "Theta*: Any-Angle Path Planning on Grids", AAAI 2007), in its lazy form (Nash, Koenig and Tovey 2010), over the
+// free cells of planner/corridor/free_grid.h, entered from the start and left to the goal through free cells they
+// see exactly. Complete in this sense: if
+// Theta* finds nothing, a flood fill over the non-solid cells either proves that the goal cannot be reached (the
+// start's region of non-solid cells misses the goal) or the search is repeated on a grid of half the cell size,
+// down to `min_grid_cell` and `max_grid_cells`, the bound reported when hit.
+#include <string>
+#include <vector>
+
+#include "planner/corridor/obstacle_set.h"
+
+namespace stride {
+
+struct GridSearchOptions {
+  /// Cell side (m) of the first grid. 0.2 m resolves the passages of the paper's maps (a path with 0.3 m
+  /// clearance from the radius-inflated obstacles exists, docs/corridor.md) on most maps at the first try.
+  double grid_cell = 0.2;
+  /// Finest cell side (m) tried before reporting that no path was found (passages narrower than about two
+  /// cells may be missed; a proof of "no path" does not depend on it).
+  double min_grid_cell = 0.025;
+  /// Bound on a grid's cells (memory 14 bytes each): 2^22 cells = a 200 m square at 0.1 m.
+  long max_grid_cells = 1L << 22;
+};
+
+struct GridSearchResult {
+  bool found = false;
+  std::string reason;      ///< why not found: "the goal is unreachable ..." when proven, else the bound hit
+  std::vector<Vec2> path;  ///< start, cell centres, goal (not yet shortcut)
+  long expansions = 0;     ///< Theta* expansions over all grids
+};
+
+/// Theta* from start to goal (both free in `obstacles`) on successively finer grids.
+GridSearchResult gridSearch(const ObstacleSet& obstacles, const Vec2& start, const Vec2& goal,
+                            const GridSearchOptions& options = {});
+
+}  // namespace stride

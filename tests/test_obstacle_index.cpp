@@ -1,0 +1,81 @@
+// IRIS with the obstacle index (planner/corridor/obstacle_index.h) gives bit for bit the polytope and ellipse of
+// IRIS over every obstacle, on the sample maps and on random maps of several sizes and obstacle counts.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "planner/corridor/iris.h"
+#include "planner/corridor/obstacle_index.h"
+#include "planner/corridor/seed_path.h"
+#include "planner/scene/scene_io.h"
+#include "tests/random_scenes.h"
+#include "tests/sample_maps.h"
+
+using namespace stride;
+
+namespace {
+
+// IRIS at `seed` with and without the index: the same outcome, faces, ellipse and iteration count, exactly.
+void expectSameIris(const ObstacleSet& set, const ObstacleIndex& index, const Vec2& seed, const std::string& where) {
+  std::string e1, e2;
+  const auto plain = generatePolytope(set, seed, IrisOptions{}, nullptr, &e1);
+  const auto indexed = generatePolytope(set, seed, IrisOptions{}, nullptr, &e2, &index);
+  ASSERT_EQ(plain.has_value(), indexed.has_value()) << where;
+  EXPECT_EQ(e1, e2) << where;
+  if (!plain) return;
+  EXPECT_EQ(plain->polytope.P, indexed->polytope.P) << where;
+  EXPECT_EQ(plain->polytope.b, indexed->polytope.b) << where;
+  EXPECT_EQ(plain->ellipse.C, indexed->ellipse.C) << where;
+  EXPECT_EQ(plain->ellipse.d, indexed->ellipse.d) << where;
+  EXPECT_EQ(plain->iterations, indexed->iterations) << where;
+}
+
+// Seeds: the seed path's points (`method`) and `random` uniform free points.
+void expectSameIrisOn(const Scene& s, int random, SeedPathMethod method) {
+  const ObstacleSet set = inflateObstacles(s);
+  const ObstacleIndex index(set);
+  SeedPathOptions opt;
+  opt.method = method;
+  const SeedPathResult path = planSeedPath(s, opt);
+  for (const Vec2& p : path.path) expectSameIris(set, index, p, s.name + " seed path");
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(set.bounds.min.x(), set.bounds.max.x()),
+      uy(set.bounds.min.y(), set.bounds.max.y());
+  for (int k = 0; k < random; ++k) {
+    const Vec2 p(ux(rng), uy(rng));
+    if (set.pointFree(p)) expectSameIris(set, index, p, s.name + " random " + std::to_string(k));
+  }
+}
+
+}  // namespace
+
+TEST(ObstacleIndex, NearestComesInOrderOfDistance) {
+  const Scene s = test::randomScene(3, 60, 200, 3);
+  const ObstacleSet set = inflateObstacles(s);
+  const ObstacleIndex index(set);
+  const Vec2 p(21, 33);
+  NearestObstacles near(index, p);
+  double last = 0;
+  std::vector<bool> seen(set.polygons.size(), false);
+  while (!near.done()) {
+    const double gap = near.gap();
+    EXPECT_GE(gap, last);
+    const int i = near.next();
+    ASSERT_FALSE(seen[i]);
+    seen[i] = true;
+    // The bound holds for the circle itself.
+    EXPECT_LE(gap, std::max(0.0, (set.circle_centers[i] - p).norm() - set.circle_radii[i]) + 1e-12);
+    last = gap;
+  }
+  for (bool b : seen) EXPECT_TRUE(b);
+}
+
+TEST(ObstacleIndex, IrisUnchangedOnSampleMaps) {
+  for (const std::string& f : test::sampleMaps()) expectSameIrisOn(loadScene(f), 10, SeedPathMethod::RrtStar);
+}
+
+TEST(ObstacleIndex, IrisUnchangedOnRandomMapsOfSeveralSizes) {
+  for (unsigned seed = 1; seed <= 6; ++seed)
+    for (const auto& [size, count] : {std::pair{20.0, 15}, std::pair{60.0, 150}, std::pair{150.0, 700}})
+      expectSameIrisOn(test::randomScene(seed, size, count, 4), 20, SeedPathMethod::ThetaStar);
+}
