@@ -1,11 +1,14 @@
 // IRIS with the obstacle index (planner/corridor/obstacle_index.h) gives bit for bit the polytope and ellipse of
-// IRIS over every obstacle, on the sample maps and on random maps of several sizes and obstacle counts.
+// IRIS over every obstacle, and so polyFsGen the same corridor, on the sample maps and on random maps of several
+// sizes and obstacle counts.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "planner/corridor/iris.h"
 #include "planner/corridor/obstacle_index.h"
+#include "planner/corridor/poly_fs_gen.h"
 #include "planner/corridor/seed_path.h"
 #include "planner/scene/scene_io.h"
 #include "tests/random_scenes.h"
@@ -78,4 +81,28 @@ TEST(ObstacleIndex, IrisUnchangedOnRandomMapsOfSeveralSizes) {
   for (unsigned seed = 1; seed <= 6; ++seed)
     for (const auto& [size, count] : {std::pair{20.0, 15}, std::pair{60.0, 150}, std::pair{150.0, 700}})
       expectSameIrisOn(test::randomScene(seed, size, count, 4), 20, SeedPathMethod::ThetaStar);
+}
+
+TEST(ObstacleIndex, CorridorTheSameWithAndWithoutTheIndex) {
+  std::vector<Scene> scenes;
+  for (const std::string& f : test::sampleMaps()) scenes.push_back(loadScene(f));
+  for (unsigned seed = 1; seed <= 3; ++seed) scenes.push_back(test::randomScene(seed, 80, 300, 4));
+  SeedPathOptions theta;
+  theta.method = SeedPathMethod::ThetaStar;
+  for (const Scene& s : scenes) {
+    const SeedPathResult path = planSeedPath(s, theta);
+    if (!path.found) continue;
+    const ObstacleSet set = inflateObstacles(s);
+    CorridorOptions with, without;
+    with.index_min_obstacles = 0;
+    without.index_min_obstacles = std::numeric_limits<int>::max();
+    const CorridorResult a = polyFsGen(set, path.path, with), b = polyFsGen(set, path.path, without);
+    ASSERT_EQ(a.ok, b.ok) << s.name;
+    ASSERT_EQ(a.corridor.size(), b.corridor.size()) << s.name;
+    for (int i = 0; i < a.corridor.size(); ++i) {
+      EXPECT_EQ(a.corridor.polytopes[i].polytope.P, b.corridor.polytopes[i].polytope.P) << s.name << " " << i;
+      EXPECT_EQ(a.corridor.polytopes[i].polytope.b, b.corridor.polytopes[i].polytope.b) << s.name << " " << i;
+    }
+    EXPECT_EQ(a.corridor.waypoints, b.corridor.waypoints) << s.name;
+  }
 }

@@ -1,5 +1,7 @@
 #include "planner/corridor/poly_fs_gen.h"
 
+#include <optional>
+
 #include "planner/corridor/trace.h"
 #include "planner/geometry/chebyshev.h"
 
@@ -8,7 +10,7 @@ namespace {
 
 struct Builder {
   const ObstacleSet& obs;
-  const ObstacleIndex& index;
+  const ObstacleIndex* index;
   const CorridorOptions& opt;
   CorridorObserver* observer;
   CorridorResult res;
@@ -26,7 +28,7 @@ struct Builder {
     }
     if (observer) observer->seedChosen(seed, why);
     std::string err;
-    auto iris = generatePolytope(obs, seed, opt.iris, observer, &err, &index);
+    auto iris = generatePolytope(obs, seed, opt.iris, observer, &err, index);
     ++res.iris_calls;
     if (!iris) {
       char buf[96];
@@ -167,8 +169,9 @@ struct Builder {
 
 CorridorResult polyFsGen(const ObstacleSet& obstacles, const std::vector<Vec2>& seed_path,
                          const CorridorOptions& options, CorridorObserver* observer) {
-  const ObstacleIndex index(obstacles);
-  Builder b{obstacles, index, options, observer, {}, 0};
+  std::optional<ObstacleIndex> index;
+  if (static_cast<int>(obstacles.polygons.size()) >= options.index_min_obstacles) index.emplace(obstacles);
+  Builder b{obstacles, index ? &*index : nullptr, options, observer, {}, 0};
   b.res.ok = b.run(seed_path);
   if (observer) observer->finished(b.res.ok, b.res.ok ? "corridor of " + std::to_string(b.res.corridor.size()) +
                                                              " polytopes"
