@@ -77,10 +77,22 @@ inline PlanFile loadPlanFor(const Scene& scene, const std::string& path) {
   return plan;
 }
 
-/// The options of Algorithm 1 that the commands plan with: RRT* seed `seed`, corridor method `method`.
-inline CorridorPipelineOptions corridorPipelineOptions(unsigned seed, CorridorMethod method = CorridorMethod::Iris) {
+/// `--seed-path rrtstar|thetastar`; throws InputError otherwise.
+inline SeedPathMethod parseSeedPathOption(const std::string& s) {
+  try {
+    return seedPathMethodFromString(s);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", "--seed-path", e.what());
+  }
+}
+
+/// The options of Algorithm 1 that the commands plan with: RRT* seed `seed`, seed path search `seed_path`
+/// (--seed-path), corridor method `method`.
+inline CorridorPipelineOptions corridorPipelineOptions(unsigned seed, const std::string& seed_path,
+                                                       CorridorMethod method = CorridorMethod::Iris) {
   CorridorPipelineOptions opt;
   opt.seed_path.seed = seed;
+  opt.seed_path.method = parseSeedPathOption(seed_path);
   opt.method = method;
   return opt;
 }

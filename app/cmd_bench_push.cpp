@@ -60,6 +60,7 @@ Runner addBenchPush(CLI::App& cmd) {
     std::string scene, png, out, model, items, shard;
     int trials = 30, jobs = 2;
     unsigned seed = 1;
+    std::string seed_path = "rrtstar";
     double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = CorridorPipelineOptions{}.safety_margin;
     bool keep_moving = false, replan = false, quiet = false, fixed_step_timing = false;
     SafetyArgs safety;
@@ -68,6 +69,7 @@ Runner addBenchPush(CLI::App& cmd) {
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();
   cmd.add_option("--trials", args->trials, "number of trials")->check(CLI::Range(1, 10000));
   addSeedOption(cmd, args->seed, "the pushes");
+  addSeedPathOption(cmd, args->seed_path);
   addJobsOption(cmd, args->jobs, "trials run in parallel (the results do not depend on it)");
   cmd.add_option("--png", args->png, "all COM paths over the map (PNG)")->check(writableOutput());
   cmd.add_option("-o,--out", args->out, "results JSON (sc-push-results/1)")->check(writableOutput());
@@ -86,7 +88,7 @@ Runner addBenchPush(CLI::App& cmd) {
   return [args]() {
     Scene scene = loadScene(args->scene);
     if (!args->keep_moving) scene.moving_obstacles.clear();
-    CorridorPipelineOptions pipeline = corridorPipelineOptions(1);
+    CorridorPipelineOptions pipeline = corridorPipelineOptions(1, args->seed_path);
     pipeline.safety_margin = args->safety_margin;
     auto cres = corridorOrReport(scene, args->scene, pipeline);
     if (!cres) return static_cast<int>(kNoResult);
@@ -111,7 +113,8 @@ Runner addBenchPush(CLI::App& cmd) {
                                 {"push_duration", args->duration}, {"max_gap", args->max_gap},
                                 {"keep_moving", args->keep_moving}, {"replan", args->replan},
                                 {"step_timing", !args->fixed_step_timing}, {"safety_margin", args->safety_margin},
-                                {"safety", safetyKey(args->safety)}, {"model", args->model}};
+                                {"safety", safetyKey(args->safety)}, {"model", args->model},
+                                {"seed_path", args->seed_path}};
     const BenchItems items(args->items, key);
     const auto [shard, shards] = shardOrEnvironment(args->shard);
     std::vector<std::optional<nlohmann::json>> done(args->trials);

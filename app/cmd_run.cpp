@@ -31,6 +31,7 @@ struct Args {
   int fps = 30;
   double png_at = -1, safety_margin = CorridorPipelineOptions{}.safety_margin;
   unsigned seed = 1;
+  std::string seed_path = "rrtstar";
   bool quiet = false, replan = false, fixed_step_timing = false;
   SafetyArgs safety;
 };
@@ -111,6 +112,7 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--png-at", args->png_at, "also write the frame at this time (s) ...");
   cmd.add_option("--png", args->png, "... to this PNG")->check(writableOutput());
   addSeedOption(cmd, args->seed);
+  addSeedPathOption(cmd, args->seed_path);
   addQuietFlag(cmd, args->quiet);
   cmd.add_option("--robot", args->robot,
                  "digit (Digit in MuJoCo, OSC-QP; the default) | lip (the LIP plan; the default with --plan)");
@@ -135,7 +137,7 @@ Runner addRun(CLI::App& cmd) {
     opt.solver = parseSolverOption(args->solver);
     const bool digit = digitRobot(*args);
     const CorridorMethod method = args->corridor_method == "liu" ? CorridorMethod::Liu : CorridorMethod::Iris;
-    CorridorPipelineOptions pipeline = corridorPipelineOptions(args->seed, method);
+    CorridorPipelineOptions pipeline = corridorPipelineOptions(args->seed, args->seed_path, method);
     if (digit) pipeline.safety_margin = args->safety_margin;
     std::optional<PlanFile> replay;
     std::optional<CorridorPipelineResult> cres;
