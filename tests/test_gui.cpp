@@ -240,6 +240,21 @@ TEST_F(Gui, StepThroughShowsTheEventsOfCorridorTrace) {
   EXPECT_NE(log.find("[3] step: event " + n + " of " + n + " (finished)"), std::string::npos) << log;
   EXPECT_NE(log.find("[4] step: event " + n + " of " + n), std::string::npos) << log;  // clamped at the end
   EXPECT_NE(log.find("[5] step: event 1 of " + n + " (seed_path)"), std::string::npos) << log;
+  // The panel's Theta* seed path builds the corridor `stride corridor --seed-path thetastar` builds: the same trace.
+  const std::string theta_trace = path("theta.json");
+  ASSERT_EQ(std::system((std::string(STRIDE_EXE) + " corridor " + scene + " --seed-path thetastar --trace " +
+                         theta_trace + " -q")
+                            .c_str()),
+            0);
+  std::ifstream theta_in(theta_trace);
+  const size_t theta_events = nlohmann::json::parse(theta_in)["events"].size();
+  const nlohmann::json theta = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + scene + R"("},
+    {"action": "build_corridor", "seed_path": "thetastar"}])");
+  ASSERT_EQ(runScript(theta, log), 0) << log;
+  EXPECT_NE(log.find(" polytopes (thetastar seed path), " + std::to_string(theta_events) + " trace events"),
+            std::string::npos)
+      << log;
 }
 
 TEST_F(Gui, RunReachesTheGoalOnTheEmptyMap) {

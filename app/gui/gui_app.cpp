@@ -205,8 +205,9 @@ void GuiApp::buildCorridor() {
   player_.clear();
   digit_.stop();
   mode_ = ViewMode::Corridor;
-  status_ = stepper_.ok() ? "corridor of " + std::to_string(stepper_.corridor().size()) + " polytopes, " +
-                                std::to_string(stepper_.events()) + " trace events"
+  const std::string search = toString(corridor_options_.seed_path.method);
+  status_ = stepper_.ok() ? "corridor of " + std::to_string(stepper_.corridor().size()) + " polytopes (" + search +
+                                " seed path), " + std::to_string(stepper_.events()) + " trace events"
                           : "no corridor: " + stepper_.reason() + " (" + std::to_string(stepper_.events()) +
                                 " trace events)";
 }

@@ -151,6 +151,9 @@ void GuiApp::movingPanel() {
 
 void GuiApp::corridorPanel() {
   if (!ImGui::CollapsingHeader("Corridor (Algorithm 1)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  int method = corridor_options_.seed_path.method == SeedPathMethod::ThetaStar ? 1 : 0;
+  if (ImGui::Combo("seed path", &method, "RRT* (the paper's)\0Theta* (grid, complete)\0"))
+    corridor_options_.seed_path.method = method == 1 ? SeedPathMethod::ThetaStar : SeedPathMethod::RrtStar;
   int seed = static_cast<int>(corridor_options_.seed_path.seed);
   if (ImGui::InputInt("RRT* seed", &seed)) corridor_options_.seed_path.seed = static_cast<unsigned>(std::max(0, seed));
   ImGui::InputInt("RRT* iterations", &corridor_options_.seed_path.iterations);

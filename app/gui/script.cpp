@@ -251,6 +251,8 @@ const NamedSyntax kCorridorActions[] = {
    {K::BuildCorridor,
     [](F f, Action& a) {
       if (f.has("seed")) a.seed = static_cast<unsigned>(index(f["seed"]));
+      a.mode = f.has("seed_path") ? f["seed_path"].string() : "rrtstar";
+      if (a.mode != "rrtstar" && a.mode != "thetastar") f["seed_path"].fail("expected rrtstar or thetastar");
     }}},
   {"step", {K::Step, [](F f, Action& a) { a.count = f.has("n") ? integer(f["n"], -(1 << 30), 1 << 30) : 1; }}},
   {"play_corridor",

@@ -242,6 +242,7 @@ bool ScriptRunner::runFileAction(const Action& a) {
 bool ScriptRunner::runCorridorAction(const Action& a) {
   if (a.kind == ActionKind::BuildCorridor) {
     app_.corridor_options_.seed_path.seed = a.seed;
+    app_.corridor_options_.seed_path.method = seedPathMethodFromString(a.mode);
     app_.buildCorridor();
     return true;
   }
