@@ -18,26 +18,12 @@
 #include <vector>
 
 #include "render/video_encoder.h"
+#include "tests/run_stride.h"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result runStride(const std::string& args) {
-  const std::string cmd = std::string("'") + STRIDE_EXE + "' " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = test::StrideResult;
+using test::runStride;
 
 const std::string kScene = std::string(STRIDE_SOURCE_DIR) + "/scenes/fig7.json";
 const std::string kMissing = "/nonexistent-stride-folder/out";
