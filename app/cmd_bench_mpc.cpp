@@ -30,7 +30,7 @@ namespace stride::app {
 namespace {
 
 struct Args {
-  std::string maps, solver = "fast", failures;
+  std::string maps, solver = "fast", failures, shard;
   std::vector<int> horizons{2, 3, 4};
   int moving = 0, limit = 0;
   unsigned seed = 1;
@@ -49,10 +49,12 @@ struct Cell {
 };
 using CellKey = std::tuple<int, int, int>;  // (kind, N, obstacles); obstacles -1 = all
 
-/// --maps (sorted by name, the first --limit); --failures created and checked writable.
+/// --maps (sorted by name, the first --limit, this --shard's share); --failures created and checked writable.
 std::vector<std::string> benchMaps(const Args& a) {
   std::vector<std::string> files = jsonFilesIn(a.maps, "--maps");
   if (a.limit > 0 && static_cast<int>(files.size()) > a.limit) files.resize(a.limit);
+  files = shardOf(files, a.shard);  // each map's draws come from --seed alone: a shard's rows are the full run's
+  if (files.empty()) throw InputError(a.maps, "--shard", "no maps in this shard");
   if (!a.failures.empty()) {
     std::filesystem::create_directories(a.failures);
     checkWritable(a.failures + "/probe.json");
@@ -184,6 +186,7 @@ Runner addBenchMpc(CLI::App& cmd) {
   addSeedOption(cmd, args->seed, "RRT* and the moving obstacles");
   addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
+  addShardOption(cmd, args->shard);
   addSafetyOptions(cmd, args->safety);
   cmd.add_flag("--with-discrete-baseline", args->baseline,
                "also run every map with the paper's (10) and compare the solve times in this run");
