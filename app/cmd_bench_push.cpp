@@ -5,11 +5,9 @@
 // instants at most 2 s apart; a trial succeeds if Digit reaches the goal without a fall or a collision.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "app/bench_items.h"
@@ -43,14 +41,6 @@ nlohmann::json trialJson(int k, const loop::CorridorRunResult& r, const std::vec
   nlohmann::json path = nlohmann::json::array();
   for (size_t i = 0; i < r.trace.com.size(); i += 20) path.push_back({r.trace.com[i].x(), r.trace.com[i].y()});
   return {{"trial", t}, {"smallest_clearance", r.clearance.smallest()}, {"path", path}};
-}
-
-/// The scene file's text: the items depend on what it holds, not on where it is.
-std::string loadSceneText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
@@ -108,7 +98,8 @@ Runner addBenchPush(CLI::App& cmd) {
     po.first_after = base.sim.stand_time + 1.0;
     const std::vector<std::vector<loop::Push>> schedules = loop::pushSchedules(args->seed, args->trials, po);
 
-    const nlohmann::json key = {{"bench", "push"}, {"scene", loadSceneText(args->scene)}, {"seed", args->seed},
+    // What the stored trials depend on (the scene by what it holds, not where it is).
+    const nlohmann::json key = {{"bench", "push"}, {"scene", readFile(args->scene)}, {"seed", args->seed},
                                 {"trials", args->trials}, {"max_force", args->max_force},
                                 {"push_duration", args->duration}, {"max_gap", args->max_gap},
                                 {"keep_moving", args->keep_moving}, {"replan", args->replan},

@@ -9,6 +9,7 @@ namespace stride::app::gui {
 
 void CorridorStepper::build(const Scene& scene, const CorridorPipelineOptions& options) {
   TraceRecorder trace;
+  options_ = options;
   result_ = buildCorridorForScene(scene, options, &trace);
   events_ = trace.events();
   animation_ = std::make_unique<render::TraceAnimation>(scene, events_);

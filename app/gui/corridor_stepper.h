@@ -24,6 +24,8 @@ class CorridorStepper {
   const std::string& reason() const { return result_.reason; }
   const Corridor& corridor() const { return result_.corridor.corridor; }
   const CorridorPipelineResult& result() const { return result_; }
+  /// The options of the last build.
+  const CorridorPipelineOptions& options() const { return options_; }
 
   int events() const { return static_cast<int>(events_.size()); }
   int current() const { return current_; }
@@ -47,6 +49,7 @@ class CorridorStepper {
 
  private:
   CorridorPipelineResult result_;
+  CorridorPipelineOptions options_;
   std::vector<nlohmann::ordered_json> events_;
   std::unique_ptr<render::TraceAnimation> animation_;
   int current_ = 0;

@@ -196,12 +196,11 @@ CorridorPipelineOptions GuiApp::corridorOptions() const {
 }
 
 bool GuiApp::corridorCurrent() const {
-  return stepper_.built() && built_margin_ == corridorOptions().safety_margin;
+  return stepper_.built() && stepper_.options().safety_margin == corridorOptions().safety_margin;
 }
 
 void GuiApp::buildCorridor() {
   stepper_.build(doc_.scene(), corridorOptions());
-  built_margin_ = corridorOptions().safety_margin;
   player_.clear();
   digit_.stop();
   mode_ = ViewMode::Corridor;

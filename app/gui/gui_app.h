@@ -160,7 +160,6 @@ class GuiApp {
   CorridorPipelineOptions corridor_options_;
   SequentialMpcOptions mpc_options_;
   CorridorTiming run_corridor_timing_;  ///< of the run's first corridor (save_plan)
-  double built_margin_ = 0;             ///< the safety margin the stepper's corridor was built with
   int solver_index_ = 0;  ///< 0 fast, 1 ipopt
 
   FileController files_{doc_, status_, [this](bool opened) { documentReplaced(opened); }};

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planner/core/input_error.h"
+#include "planner/geometry/polyline.h"
 #include "planner/scene/scene_io.h"
 
 namespace stride::app::gui {
@@ -266,12 +267,8 @@ int movingSegmentAt(const Scene& s, int index, const Vec2& p, double radius) {
   if (index < 0 || index >= static_cast<int>(s.moving_obstacles.size())) return -1;
   const auto& path = s.moving_obstacles[index].path;
   for (size_t k = 1; k < path.size(); ++k) {
-    const Vec2 a = path[k - 1].p, d = path[k].p - a;
-    const double len2 = d.squaredNorm();
-    if (!(len2 > 0)) continue;
-    const double u = std::clamp((p - a).dot(d) / len2, 0.0, 1.0);
-    const Vec2 q = a + u * d;
-    if ((p - q).norm() <= radius && (p - a).norm() > radius && (p - path[k].p).norm() > radius)
+    const Vec2 a = path[k - 1].p, b = path[k].p;
+    if (segmentDistance(p, a, b) <= radius && (p - a).norm() > radius && (p - b).norm() > radius)
       return static_cast<int>(k);
   }
   return -1;

@@ -36,54 +36,56 @@ const char* shownName(Shown s) {
   return "";
 }
 
-/// The script actions that are scene edits (scene_edits.h, undoable): each builds its edit from the scene and the
-/// action, and says what is selected after it.
+/// The script actions that are scene edits (scene_edits.h, undoable): each builds its edit from the scene, the
+/// action and the panels' tool fields (for what the action leaves out), and says what is selected after it.
 enum class Selects { Unchanged, TheObstacle, TheNewMoving, NoMoving };
 struct SceneEditAction {
-  EditResult (*make)(const Scene& s, const Action& a);
+  EditResult (*make)(const Scene& s, const Action& a, const ToolFields& fields);
   Selects selects = Selects::Unchanged;
 };
 
 const std::map<ActionKind, SceneEditAction>& sceneEditActions() {
   using K = ActionKind;
   static const std::map<ActionKind, SceneEditAction> table = {
-      {K::AddObstacle, {[](const Scene& s, const Action& a) {
+      {K::AddObstacle, {[](const Scene& s, const Action& a, const ToolFields&) {
          if (a.shape == "rectangle") return addRectangle(s, a.point, a.point2);
          if (a.shape == "polygon") return addRegularPolygon(s, a.point, a.value, a.count, a.rotation);
          return addPolygon(s, a.vertices);
        }}},
-      {K::MoveObstacle, {[](const Scene& s, const Action& a) { return moveObstacle(s, a.index, a.point); }}},
-      {K::DeleteObstacle, {[](const Scene& s, const Action& a) { return deleteObstacle(s, a.index); }}},
-      {K::DuplicateObstacle, {[](const Scene& s, const Action& a) { return duplicateObstacle(s, a.index, a.point); }}},
-      {K::SetStart, {[](const Scene& s, const Action& a) { return setStart(s, a.point); }}},
-      {K::SetGoal, {[](const Scene& s, const Action& a) { return setGoal(s, a.point); }}},
-      {K::SetRobotRadius, {[](const Scene& s, const Action& a) { return setRobotRadius(s, a.value); }}},
-      {K::SetWorkspace, {[](const Scene& s, const Action& a) {
+      {K::MoveObstacle, {[](const Scene& s, const Action& a, const ToolFields&) { return moveObstacle(s, a.index, a.point); }}},
+      {K::DeleteObstacle, {[](const Scene& s, const Action& a, const ToolFields&) { return deleteObstacle(s, a.index); }}},
+      {K::DuplicateObstacle, {[](const Scene& s, const Action& a, const ToolFields&) { return duplicateObstacle(s, a.index, a.point); }}},
+      {K::SetStart, {[](const Scene& s, const Action& a, const ToolFields&) { return setStart(s, a.point); }}},
+      {K::SetGoal, {[](const Scene& s, const Action& a, const ToolFields&) { return setGoal(s, a.point); }}},
+      {K::SetRobotRadius, {[](const Scene& s, const Action& a, const ToolFields&) { return setRobotRadius(s, a.value); }}},
+      {K::SetWorkspace, {[](const Scene& s, const Action& a, const ToolFields&) {
          return setWorkspace(s, Box2{a.point, a.point2});
        }}},
       {K::DragVertex,
-       {[](const Scene& s, const Action& a) { return dragVertex(s, a.index, a.count, a.point); },
+       {[](const Scene& s, const Action& a, const ToolFields&) { return dragVertex(s, a.index, a.count, a.point); },
         Selects::TheObstacle}},
       {K::RotateObstacle,
-       {[](const Scene& s, const Action& a) { return rotateObstacle(s, a.index, a.value); }, Selects::TheObstacle}},
+       {[](const Scene& s, const Action& a, const ToolFields&) { return rotateObstacle(s, a.index, a.value); }, Selects::TheObstacle}},
       {K::AddMoving,
-       {[](const Scene& s, const Action& a) { return addMoving(s, a.point, a.vertices, a.value); },
+       {[](const Scene& s, const Action& a, const ToolFields&) { return addMoving(s, a.point, a.vertices, a.value); },
         Selects::TheNewMoving}},
-      {K::DeleteMoving, {[](const Scene& s, const Action& a) { return deleteMoving(s, a.index); }, Selects::NoMoving}},
+      {K::DeleteMoving, {[](const Scene& s, const Action& a, const ToolFields&) { return deleteMoving(s, a.index); }, Selects::NoMoving}},
       {K::SetMovingLoop,
-       {[](const Scene& s, const Action& a) { return setMovingLoop(s, a.index, *loopModeFromString(a.mode)); }}},
-      {K::SetMovingSpeed, {[](const Scene& s, const Action& a) { return setMovingSpeed(s, a.index, a.value); }}},
-      {K::SetMovingTimes, {[](const Scene& s, const Action& a) { return setMovingTimes(s, a.index, a.times); }}},
-      {K::SetMovingSemiAxes, {[](const Scene& s, const Action& a) { return setMovingSemiAxes(s, a.index, a.point); }}},
+       {[](const Scene& s, const Action& a, const ToolFields&) { return setMovingLoop(s, a.index, *loopModeFromString(a.mode)); }}},
+      {K::SetMovingSpeed, {[](const Scene& s, const Action& a, const ToolFields&) { return setMovingSpeed(s, a.index, a.value); }}},
+      {K::SetMovingTimes, {[](const Scene& s, const Action& a, const ToolFields&) { return setMovingTimes(s, a.index, a.times); }}},
+      {K::SetMovingSemiAxes, {[](const Scene& s, const Action& a, const ToolFields&) { return setMovingSemiAxes(s, a.index, a.point); }}},
       {K::AddMovingPoint,
-       {[](const Scene& s, const Action& a) { return addMovingPoint(s, a.index, a.point, a.rate); }}},
+       {[](const Scene& s, const Action& a, const ToolFields& f) {
+         return addMovingPoint(s, a.index, a.point, a.rate > 0 ? a.rate : f.moving_speed);
+       }}},
       {K::InsertMovingPoint,
-       {[](const Scene& s, const Action& a) { return insertMovingPoint(s, a.index, a.count, a.point); }}},
-      {K::SetMovingYaw, {[](const Scene& s, const Action& a) { return setMovingYaw(s, a.index, a.count, a.value); }}},
-      {K::MoveMoving, {[](const Scene& s, const Action& a) { return moveMoving(s, a.index, a.point); }}},
+       {[](const Scene& s, const Action& a, const ToolFields&) { return insertMovingPoint(s, a.index, a.count, a.point); }}},
+      {K::SetMovingYaw, {[](const Scene& s, const Action& a, const ToolFields&) { return setMovingYaw(s, a.index, a.count, a.value); }}},
+      {K::MoveMoving, {[](const Scene& s, const Action& a, const ToolFields&) { return moveMoving(s, a.index, a.point); }}},
       {K::MoveMovingPoint,
-       {[](const Scene& s, const Action& a) { return moveMovingPoint(s, a.index, a.count, a.point); }}},
-      {K::DeleteMovingPoint, {[](const Scene& s, const Action& a) { return deleteMovingPoint(s, a.index, a.count); }}},
+       {[](const Scene& s, const Action& a, const ToolFields&) { return moveMovingPoint(s, a.index, a.count, a.point); }}},
+      {K::DeleteMovingPoint, {[](const Scene& s, const Action& a, const ToolFields&) { return deleteMovingPoint(s, a.index, a.count); }}},
   };
   return table;
 }
@@ -136,10 +138,8 @@ bool ScriptRunner::runAction(const Action& a) {
   };
   const auto& edits = sceneEditActions();
   if (const auto e = edits.find(a.kind); e != edits.end()) {
-    Action act = a;
-    if (act.kind == ActionKind::AddMovingPoint && act.rate <= 0) act.rate = app_.fields_.moving_speed;
     try {
-      app_.edit(e->second.make(app_.doc_.scene(), act), a.name);
+      app_.edit(e->second.make(app_.doc_.scene(), a, app_.fields_), a.name);
     } catch (const EditRefused& refused) {
       failAction(a, refused.what());
     }
