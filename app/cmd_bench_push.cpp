@@ -77,6 +77,16 @@ Runner addBenchPush(CLI::App& cmd) {
                  "a run with all stored assembles the shards' tables");
   return [args]() {
     Scene scene = loadScene(args->scene);
+    // What the stored trials depend on (the scene by what it holds, not where it is); the
+    // folder is checked before any work.
+    const nlohmann::json key = {{"bench", "push"}, {"scene", readFile(args->scene)}, {"seed", args->seed},
+                                {"trials", args->trials}, {"max_force", args->max_force},
+                                {"push_duration", args->duration}, {"max_gap", args->max_gap},
+                                {"keep_moving", args->keep_moving}, {"replan", args->replan},
+                                {"step_timing", !args->fixed_step_timing}, {"safety_margin", args->safety_margin},
+                                {"safety", safetyKey(args->safety)}, {"model", args->model},
+                                {"seed_path", args->seed_path}};
+    const BenchItems items(args->items, key);
     if (!args->keep_moving) scene.moving_obstacles.clear();
     CorridorPipelineOptions pipeline = corridorPipelineOptions(1, args->seed_path);
     pipeline.safety_margin = args->safety_margin;
@@ -98,15 +108,6 @@ Runner addBenchPush(CLI::App& cmd) {
     po.first_after = base.sim.stand_time + 1.0;
     const std::vector<std::vector<loop::Push>> schedules = loop::pushSchedules(args->seed, args->trials, po);
 
-    // What the stored trials depend on (the scene by what it holds, not where it is).
-    const nlohmann::json key = {{"bench", "push"}, {"scene", readFile(args->scene)}, {"seed", args->seed},
-                                {"trials", args->trials}, {"max_force", args->max_force},
-                                {"push_duration", args->duration}, {"max_gap", args->max_gap},
-                                {"keep_moving", args->keep_moving}, {"replan", args->replan},
-                                {"step_timing", !args->fixed_step_timing}, {"safety_margin", args->safety_margin},
-                                {"safety", safetyKey(args->safety)}, {"model", args->model},
-                                {"seed_path", args->seed_path}};
-    const BenchItems items(args->items, key);
     const auto [shard, shards] = shardOrEnvironment(args->shard);
     std::vector<std::optional<nlohmann::json>> done(args->trials);
     std::vector<size_t> todo;
