@@ -12,8 +12,12 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
+#include "app/bench_items.h"
+#include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/fig4_chart.h"
@@ -49,6 +53,12 @@ struct Row {
   double liu_leak_area = 0;       ///< max overlap area (m^2) over those pairs
   std::vector<double> liu_pair_depths;  ///< penetration depth (m) of every leaking pair
 };
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Row, name, obstacles, ok, reason, seed_ms, corridor_ms, polytopes, iris_calls,
+                                   union_area, min_overlap, thin_overlaps, exact_ok, exact_problem, seed_found, liu_run,
+                                   liu_ok, liu_reason, liu_ms, liu_cloud_ms, liu_union_area, liu_min_overlap,
+                                   liu_polytopes, liu_cloud_points, liu_leak_pairs, liu_leak_depth, liu_leak_area,
+                                   liu_pair_depths)
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -151,7 +161,7 @@ Row runOne(const std::string& path, const CorridorPipelineOptions& opt, int repe
 }
 
 struct Args {
-  std::string maps, csv, shard, methods = "iris", png;
+  std::string maps, csv, shard, methods = "iris", png, items;
   double liu_bbox = LiuOptions{}.local_bbox.x();
   bool liu_boundary_only = false;
   int jobs = 1, repeat = 5;
@@ -181,15 +191,18 @@ Methods parseMethods(const std::string& list) {
   return m;
 }
 
-/// The .json maps of --maps, sorted by name, this shard's share of them.
-std::vector<std::string> mapFiles(const Args& a) {
-  const std::vector<std::string> files = shardOf(jsonFilesIn(a.maps, "--maps"), a.shard);
-  if (files.empty()) throw InputError(a.maps, "--shard", "no maps in this shard");
-  return files;
+/// What the stored maps depend on (app/bench_items.h): every option of the bench but --jobs, --shard and outputs.
+nlohmann::json benchKey(const Args& a, size_t maps) {
+  return {{"bench", "corridor"}, {"items", maps}, {"seed", a.seed}, {"seed_path", a.seed_path},
+          {"methods", a.methods}, {"liu_bbox", a.liu_bbox}, {"liu_boundary_only", a.liu_boundary_only},
+          {"no_exact", a.no_exact}, {"keep_thin", a.keep_thin}, {"repeat", a.repeat}};
 }
 
-/// runOne on every map, a.jobs worker threads; the first exception of any is rethrown after all finished.
-std::vector<Row> runAll(const std::vector<std::string>& files, const Args& a, const Methods& m) {
+/// runOne on the maps `todo` of `files`, a.jobs worker threads, each row stored in `items` and `done` when done;
+/// the first exception of any is rethrown after all finished.
+void runAll(const std::vector<std::string>& files, const std::vector<size_t>& todo, const Args& a, const Methods& m,
+            const BenchItems& items, const std::vector<std::string>& ids,
+            std::vector<std::optional<nlohmann::json>>& done) {
   LiuOptions lopt;
   lopt.local_bbox = Vec2(a.liu_bbox, a.liu_bbox);
   lopt.cloud_interior = !a.liu_boundary_only;
@@ -197,15 +210,18 @@ std::vector<Row> runAll(const std::vector<std::string>& files, const Args& a, co
   opt.seed_path.seed = a.seed;
   opt.seed_path.method = parseSeedPathOption(a.seed_path);
   opt.corridor.widen_thin_overlaps = !a.keep_thin;
-  std::vector<Row> rows(files.size());
   std::atomic<size_t> next{0};
-  Progress progress("bench corridor", files.size(), a.quiet);
+  Progress progress("bench corridor", todo.size(), a.quiet);
   std::mutex err_mutex;
   std::exception_ptr first_error;
   auto worker = [&]() {
-    for (size_t i; (i = next++) < files.size();) {
+    for (size_t j; (j = next++) < todo.size();) {
+      const size_t i = todo[j];
       try {
-        rows[i] = runOne(files[i], opt, std::max(1, a.repeat), !a.no_exact, m.iris, m.liu ? &lopt : nullptr);
+        const nlohmann::json row =
+            runOne(files[i], opt, std::max(1, a.repeat), !a.no_exact, m.iris, m.liu ? &lopt : nullptr);
+        items.store(i, row, ids[i]);
+        done[i] = row;
       } catch (...) {
         std::lock_guard<std::mutex> lock(err_mutex);
         if (!first_error) first_error = std::current_exception();
@@ -218,7 +234,6 @@ std::vector<Row> runAll(const std::vector<std::string>& files, const Args& a, co
   for (auto& t : pool) t.join();
   progress.finish();
   if (first_error) std::rethrow_exception(first_error);
-  return rows;
 }
 
 /// --csv: one line per map.
@@ -318,7 +333,7 @@ Fig4Group printLiuLine(const std::string& label, const std::vector<const Row*>& 
 
 /// The Markdown tables on stdout (Algorithm 1; with liu the Fig. 4 comparison), the failures on stderr and the
 /// Fig. 4 chart (--png).
-void report(const std::vector<Row>& rows, const Args& a, const Methods& m) {
+void report(const std::vector<Row>& rows, bool no_exact, const std::string& png, const Methods& m) {
   std::map<int, std::vector<const Row*>> by_count;
   for (const auto& r : rows) by_count[r.obstacles].push_back(&r);
   std::vector<const Row*> all;
@@ -329,10 +344,10 @@ void report(const std::vector<Row>& rows, const Args& a, const Methods& m) {
         "| polytopes median | union area m^2 median | min overlap radius m (min) | maps with a thin "
         "overlap |\n");
     std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    for (auto& [count, rs] : by_count) printIrisLine(std::to_string(count), rs, a.no_exact);
-    printIrisLine("all", all, a.no_exact);
+    for (auto& [count, rs] : by_count) printIrisLine(std::to_string(count), rs, no_exact);
+    printIrisLine("all", all, no_exact);
     for (const auto& r : rows)
-      if (!r.ok || (!a.no_exact && !r.exact_ok))
+      if (!r.ok || (!no_exact && !r.exact_ok))
         std::fprintf(stderr, "%s: %s\n", r.name.c_str(), (r.ok ? r.exact_problem : r.reason).c_str());
   }
   if (!m.liu) return;
@@ -343,14 +358,30 @@ void report(const std::vector<Row>& rows, const Args& a, const Methods& m) {
               "| leak depth m median | max | pair depth median | leak overlap m^2 max |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   std::vector<Fig4Group> groups;
-  for (auto& [count, rs] : by_count) groups.push_back(printLiuLine(std::to_string(count), rs, m.iris, a.no_exact));
-  printLiuLine("all", all, m.iris, a.no_exact);
+  for (auto& [count, rs] : by_count) groups.push_back(printLiuLine(std::to_string(count), rs, m.iris, no_exact));
+  printLiuLine("all", all, m.iris, no_exact);
   for (const auto& r : rows)
     if (r.seed_found && !r.liu_ok) std::fprintf(stderr, "%s: Liu et al.: %s\n", r.name.c_str(), r.liu_reason.c_str());
-  if (!a.png.empty()) writeFig4Png(a.png, groups);
+  if (!png.empty()) writeFig4Png(png, groups);
 }
 
 }  // namespace
+
+int assembleBenchCorridor(const BenchItemSet& set, const BenchOutputs& outputs) {
+  const Methods m = parseMethods(set.key["methods"].get<std::string>());
+  const bool no_exact = set.key["no_exact"].get<bool>();
+  if (!outputs.png.empty() && !(m.iris && m.liu && !no_exact))
+    throw InputError(set.folders.front(), "--png", "the Fig. 4 chart needs --methods iris,liu with the exact areas");
+  std::vector<Row> rows;
+  for (const auto& item : set.results)
+    if (item) rows.push_back(item->get<Row>());
+  if (!outputs.csv.empty()) writeCsv(outputs.csv, rows, m.liu);
+  report(rows, no_exact, outputs.png, m);  // the tables are the bench's output: printed also with --quiet
+  if (rows.size() < set.results.size())
+    std::fprintf(stderr, "bench corridor: %zu of %zu maps (the others: shards not done yet)\n", rows.size(),
+                 set.results.size());
+  return static_cast<int>(kOk);
+}
 
 Runner addBenchCorridor(CLI::App& cmd) {
   auto args = std::make_shared<Args>();
@@ -358,6 +389,7 @@ Runner addBenchCorridor(CLI::App& cmd) {
   cmd.add_option("--csv", args->csv, "per-map results (CSV)")->check(writableOutput());
   addJobsOption(cmd, args->jobs, "maps built in parallel (timings are per thread; use 1 for the reported numbers)");
   addShardOption(cmd, args->shard);
+  addItemsOption(cmd, args->items, "map");
   cmd.add_option("--repeat", args->repeat, "corridor runs per map; the median is reported");
   addSeedOption(cmd, args->seed);
   addSeedPathOption(cmd, args->seed_path);
@@ -373,15 +405,24 @@ Runner addBenchCorridor(CLI::App& cmd) {
                "Algorithm 1 as the paper has it: no extra region where an overlap is thinner than the minimum radius");
   addQuietFlag(cmd, args->quiet, "no progress line");
   return [args]() {
-    const std::vector<std::string> files = mapFiles(*args);
+    const std::vector<std::string> files = jsonFilesIn(args->maps, "--maps");
     const Methods m = parseMethods(args->methods);
     if (!args->png.empty() && !(m.iris && m.liu))
       throw InputError("", "--png", "the Fig. 4 chart needs --methods iris,liu");
     if (!args->png.empty() && args->no_exact) throw InputError("", "--png", "the chart needs the exact union areas");
-    const std::vector<Row> rows = runAll(files, *args, m);
-    if (!args->csv.empty()) writeCsv(args->csv, rows, m.liu);
-    report(rows, *args, m);
-    return static_cast<int>(kOk);
+    const nlohmann::json key = benchKey(*args, files.size());
+    const BenchItems items(args->items, key);
+    std::vector<std::optional<nlohmann::json>> done(files.size());
+    std::vector<std::string> ids(files.size());
+    for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = contentHash(readFile(files[i])));
+    std::vector<size_t> todo;
+    for (size_t i : shardIndices(files.size(), shardOrEnvironment(args->shard)))
+      if (!done[i]) todo.push_back(i);
+    if (todo.empty() && !items.enabled()) throw InputError(args->maps, "--shard", "no maps in this shard");
+    runAll(files, todo, *args, m, items, ids, done);
+    reportItemsTaken("bench corridor", "maps", todo.size(), done, args->items, args->quiet);
+    return assembleBenchCorridor(BenchItemSet{key, std::move(done), {args->items}},
+                                 BenchOutputs{"", args->png, args->csv, false});
   };
 }
 

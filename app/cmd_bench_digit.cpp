@@ -9,10 +9,15 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "app/bench_items.h"
+#include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/parallel_for.h"
@@ -32,7 +37,7 @@ namespace stride::app {
 namespace {
 
 struct BenchArgs {
-  std::string maps, out, model, shard, png;
+  std::string maps, out, model, shard, png, items;
   std::vector<std::string> scenes;
   int limit = 0, jobs = 2, moving = 0;
   unsigned seed = 1;
@@ -50,6 +55,7 @@ struct SceneResult {
   loop::CorridorRunResult digit;
   double wall = 0;  // s
   int pushes = 0;   // pushes that began before the run ended
+  int moving = 0;       // --moving
   int discs_added = 0;  // --moving: the discs that found room (crossingDisc)
 };
 
@@ -70,6 +76,7 @@ double pathLength(const control::DigitTrace& tr) {
 SceneResult runScene(const control::DigitModel& model, const std::string& file, const BenchArgs& a) {
   SceneResult r;
   r.file = file;
+  r.moving = a.moving;
   r.name = std::filesystem::path(file).stem().string();
   try {
     r.scene = loadScene(file);
@@ -107,6 +114,7 @@ SceneResult runScene(const control::DigitModel& model, const std::string& file, 
   return r;
 }
 
+/// Every scene of the bench (the files, then --maps sorted by name, the first --limit); each shard runs its share.
 std::vector<std::string> sceneFiles(const BenchArgs& a) {
   std::vector<std::string> files = a.scenes;
   if (!a.maps.empty()) {
@@ -116,7 +124,7 @@ std::vector<std::string> sceneFiles(const BenchArgs& a) {
   }
   if (files.empty()) throw InputError("", "--maps", "give a folder (--maps) or scene files");
   if (a.limit > 0 && static_cast<int>(files.size()) > a.limit) files.resize(a.limit);
-  return shardOf(files, a.shard);
+  return files;
 }
 
 nlohmann::ordered_json digitJson(const SceneResult& r) {
@@ -137,20 +145,127 @@ nlohmann::ordered_json digitJson(const SceneResult& r) {
   return j;
 }
 
-void printRow(const SceneResult& r, double lip_time) {
-  if (!r.error.empty())
-    return (void)std::printf("| %s | bad scene | | | | | | | | | %s |\n", r.name.c_str(), r.error.c_str());
-  if (!r.corridor)
-    return (void)std::printf("| %s | no corridor | | | | | | | | | %s |\n", r.name.c_str(), r.corridor_reason.c_str());
-  const auto& d = r.digit;
-  std::printf("| %s | %s | %.1f | %s | %.1f | %.2f | %.3f | %.3f / %.3f | %.1f | %d | %s |\n", r.name.c_str(),
-              toString(r.plan.status), lip_time, loop::toString(d.outcome), d.time, d.time / lip_time,
-              d.time > 0 ? (r.scene.goal - r.scene.start).norm() / d.time : 0.0, d.clearance.statics.value,
-              d.clearance.moving.value, d.metrics.max_error_after_first_step * 1000, d.stalls,
-              (d.reason.empty() ? r.plan.reason : d.reason).c_str());
+/// What a scene's result is stored as (BenchItems) and assembled from: its entry of the results JSON ("run"), the
+/// scene as run (with --moving's discs, for the PNG) and the COM path at 50 Hz / 40.
+nlohmann::json sceneItem(const SceneResult& r) {
+  nlohmann::ordered_json j = {{"scene", r.name}, {"file", r.file}};
+  if (!r.error.empty()) {
+    j["error"] = r.error;
+    return {{"run", j}};
+  }
+  if (r.moving > 0) j["discs_added"] = r.discs_added;
+  if (!r.corridor) {
+    j["corridor"] = r.corridor_reason;
+    return {{"run", j}};
+  }
+  nlohmann::ordered_json lipj = {{"status", toString(r.plan.status)}, {"reason", r.plan.reason},
+                                 {"time", r.plan.steps.size() * SequentialMpcOptions{}.lip.T},
+                                 {"steps", r.plan.steps.size()}};
+  clearanceToJson(r.plan.clearance, lipj);
+  j["lip"] = lipj;
+  j["digit"] = digitJson(r);
+  nlohmann::json path = nlohmann::json::array();
+  for (size_t i = 0; i < r.digit.trace.com.size(); i += 40)
+    path.push_back({r.digit.trace.com[i].x(), r.digit.trace.com[i].y()});
+  return {{"run", j}, {"scene", sceneToJson(r.scene)}, {"path", path}};
+}
+
+/// The smallest of a run's static and moving clearances (null: none of that kind, +inf).
+double smallestClearance(const nlohmann::json& run) {
+  double c = std::numeric_limits<double>::infinity();
+  for (const char* k : {"min_static_clearance", "min_moving_clearance"})
+    if (run.contains(k) && run[k].is_number()) c = std::min(c, run[k].get<double>());
+  return c;
+}
+
+std::string num(const nlohmann::json& v, const char* fmt) {
+  char b[32];
+  std::snprintf(b, sizeof b, fmt, v.is_number() ? v.get<double>() : std::numeric_limits<double>::infinity());
+  return b;
+}
+
+void printRow(const nlohmann::json& run) {
+  const std::string name = run["scene"].get<std::string>();
+  if (run.contains("error"))
+    return (void)std::printf("| %s | bad scene | | | | | | | | | %s |\n", name.c_str(),
+                             run["error"].get<std::string>().c_str());
+  if (run.contains("corridor"))
+    return (void)std::printf("| %s | no corridor | | | | | | | | | %s |\n", name.c_str(),
+                             run["corridor"].get<std::string>().c_str());
+  const nlohmann::json &lip = run["lip"], &d = run["digit"];
+  const std::string reason = d["reason"].get<std::string>().empty() ? lip["reason"].get<std::string>()
+                                                                     : d["reason"].get<std::string>();
+  std::printf("| %s | %s | %.1f | %s | %.1f | %.2f | %.3f | %s / %s | %.1f | %d | %s |\n", name.c_str(),
+              lip["status"].get<std::string>().c_str(), lip["time"].get<double>(),
+              d["outcome"].get<std::string>().c_str(), d["simulated_time"].get<double>(),
+              d["simulated_time"].get<double>() / lip["time"].get<double>(), d["mean_speed"].get<double>(),
+              num(d["min_static_clearance"], "%.3f").c_str(), num(d["min_moving_clearance"], "%.3f").c_str(),
+              d["max_tracking_error"].get<double>() * 1000, d["stalls"].get<int>(), reason.c_str());
 }
 
 }  // namespace
+
+int assembleBenchDigit(const BenchItemSet& set, const BenchOutputs& outputs) {
+  int lip_reached = 0, digit_reached = 0, lip_entered = 0, digit_entered = 0, no_corridor = 0, bad = 0, falls = 0;
+  int n = 0;
+  double lip_deepest = 0, digit_deepest = 0;
+  std::vector<double> ratio, speed, err;  // Digit's time over its LIP plan's (both reached); mean speed; error
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  std::vector<ScenePanel> panels;
+  if (!outputs.quiet)
+    std::printf(
+        "| scene | LIP plan | LIP s | Digit | Digit s | Digit / LIP time | mean speed m/s | clearance static / "
+        "moving m | max tracking error mm | stalls | reason |\n"
+        "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|\n");
+  for (const auto& item : set.results) {
+    if (!item) continue;  // another shard's, not done yet
+    ++n;
+    const nlohmann::json& run = (*item)["run"];
+    runs.push_back(nlohmann::ordered_json(run));
+    if (!outputs.quiet) printRow(run);
+    if (run.contains("error") || run.contains("corridor")) {
+      (run.contains("error") ? bad : no_corridor) += 1;
+      if (run.contains("error")) std::fprintf(stderr, "%s\n", run["error"].get<std::string>().c_str());
+      continue;
+    }
+    const nlohmann::json &lip = run["lip"], &d = run["digit"];
+    const bool lip_ok = lip["status"] == "reached", digit_ok = d["outcome"] == "reached";
+    lip_reached += lip_ok, digit_reached += digit_ok;
+    falls += d["outcome"] == "fell";
+    if (smallestClearance(lip) < 0) ++lip_entered, lip_deepest = std::min(lip_deepest, smallestClearance(lip));
+    if (smallestClearance(d) < 0) ++digit_entered, digit_deepest = std::min(digit_deepest, smallestClearance(d));
+    if (lip_ok && digit_ok) ratio.push_back(d["simulated_time"].get<double>() / lip["time"].get<double>());
+    if (digit_ok) speed.push_back(d["mean_speed"].get<double>());
+    err.push_back(d["max_tracking_error"].get<double>());
+    ScenePanel p{parseScene((*item)["scene"].dump(), run["file"].get<std::string>()), {}, run["scene"], !digit_ok};
+    for (const auto& q : (*item)["path"]) p.path.emplace_back(q[0].get<double>(), q[1].get<double>());
+    panels.push_back(std::move(p));
+  }
+  const nlohmann::json& key = set.key;
+  const int total = static_cast<int>(set.results.size());
+  nlohmann::ordered_json out = {
+      {"format", "sc-digit-bench/1"}, {"seed", key["seed"]}, {"moving", key["moving"]}, {"pushes", key["pushes"]},
+      {"scenes", n}, {"complete", n == total}, {"bad_scenes", bad}, {"no_corridor", no_corridor},
+      {"lip", {{"reached", lip_reached}, {"entered", lip_entered}, {"deepest_entry", -lip_deepest}}},
+      {"digit", {{"reached", digit_reached}, {"fell", falls}, {"entered", digit_entered},
+                 {"deepest_entry", -digit_deepest}, {"time_over_lip", percentilesJson(ratio)},
+                 {"mean_speed_reached", percentilesJson(speed)}, {"max_tracking_error", percentilesJson(err)}}},
+      {"runs", runs}};
+  if (!outputs.json.empty()) writeFileAtomic(outputs.json, out.dump(2) + "\n");
+  if (!outputs.png.empty()) writeScenePanelsPng(outputs.png, panels);
+  if (!outputs.quiet)
+    std::printf(
+        "%d scenes%s: LIP plan reached %d (%.1f %%), %d entered an obstacle (deepest %.1f mm); Digit reached %d "
+        "(%.1f %%), fell %d, %d entered (deepest %.1f mm); mean speed of the reached: median %.3f m/s, p10 "
+        "%.3f; Digit's time over its plan's: median %.2f, p90 %.2f (%zu scenes both reached); max tracking "
+        "error after the first step: median %.1f mm, max %.1f; %d without a corridor, %d bad scenes\n",
+        n, n == total ? "" : (" of " + std::to_string(total) + " (the others: shards not done yet)").c_str(),
+        lip_reached, 100.0 * lip_reached / std::max(n, 1), lip_entered, -1000 * lip_deepest, digit_reached,
+        100.0 * digit_reached / std::max(n, 1), falls, digit_entered, -1000 * digit_deepest, quantile(speed, 0.5),
+        quantile(speed, 0.1), quantile(ratio, 0.5), quantile(ratio, 0.9), ratio.size(), 1000 * quantile(err, 0.5),
+        1000 * quantile(err, 1.0), no_corridor, bad);
+  return static_cast<int>(bad > 0 ? kBadInput : kOk);
+}
 
 Runner addBenchDigit(CLI::App& cmd) {
   auto args = std::make_shared<BenchArgs>();
@@ -159,6 +274,7 @@ Runner addBenchDigit(CLI::App& cmd) {
   cmd.add_option("--limit", args->limit, "use only the first L scenes (sorted by name)");
   addJobsOption(cmd, args->jobs, "scenes run in parallel (the results do not depend on it)");
   addShardOption(cmd, args->shard);
+  addItemsOption(cmd, args->items, "scene");
   cmd.add_option("--moving", args->moving,
                  "add K discs per scene crossing its start-goal line at 0.2-0.4 m/s (where one finds room: "
                  "discs_added per scene)")
@@ -176,83 +292,34 @@ Runner addBenchDigit(CLI::App& cmd) {
   addQuietFlag(cmd, args->quiet, "no progress or table");
   return [args]() {
     const std::vector<std::string> files = sceneFiles(*args);
+    const nlohmann::json key = {{"bench", "digit"}, {"items", files.size()}, {"seed", args->seed},
+                                {"moving", args->moving}, {"pushes", args->pushes}, {"seed_path", args->seed_path},
+                                {"safety", safetyKey(args->safety)}, {"model", args->model}};
+    const BenchItems items(args->items, key);
+    std::vector<std::optional<nlohmann::json>> done(files.size());
+    std::vector<nlohmann::json> ids(files.size());
+    for (size_t i = 0; i < files.size(); ++i) {
+      std::ifstream in(files[i], std::ios::binary);
+      ids[i] = in ? contentHash(std::string(std::istreambuf_iterator<char>(in), {})) : "unreadable";
+      done[i] = items.load(i, ids[i]);
+    }
+    std::vector<size_t> todo;
+    for (size_t i : shardIndices(files.size(), shardOrEnvironment(args->shard)))
+      if (!done[i]) todo.push_back(i);
     const control::DigitModel model =
         control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
-
-    std::vector<SceneResult> results(files.size());
-    Progress progress("bench digit: scenes", files.size(), args->quiet);
-    parallelFor(files.size(), args->jobs, [&](size_t k) {
-      results[k] = runScene(model, files[k], *args);
+    Progress progress("bench digit: scenes", todo.size(), args->quiet);
+    parallelFor(todo.size(), args->jobs, [&](size_t j) {
+      const size_t i = todo[j];
+      nlohmann::json item = sceneItem(runScene(model, files[i], *args));
+      items.store(i, item, ids[i]);
+      done[i] = std::move(item);
       progress.advance();
     });
     progress.finish();
-
-    int lip_reached = 0, digit_reached = 0, lip_entered = 0, digit_entered = 0, no_corridor = 0, bad = 0, falls = 0;
-    double lip_deepest = 0, digit_deepest = 0;
-    std::vector<double> ratio, speed, err;  // Digit's time over its LIP plan's (both reached); mean speed; error
-    nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-    std::vector<ScenePanel> panels;
-    if (!args->quiet)
-      std::printf(
-          "| scene | LIP plan | LIP s | Digit | Digit s | Digit / LIP time | mean speed m/s | clearance static / "
-          "moving m | max tracking error mm | stalls | reason |\n"
-          "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|\n");
-    for (const SceneResult& r : results) {
-      nlohmann::ordered_json j = {{"scene", r.name}, {"file", r.file}};
-      if (args->moving > 0) j["discs_added"] = r.discs_added;
-      const double lip_time = r.plan.steps.size() * SequentialMpcOptions{}.lip.T;
-      if (!args->quiet) printRow(r, lip_time);
-      if (!r.error.empty() || !r.corridor) {
-        (r.error.empty() ? no_corridor : bad) += 1;
-        if (!r.error.empty()) std::fprintf(stderr, "%s\n", r.error.c_str());
-        j[r.error.empty() ? "corridor" : "error"] = r.error.empty() ? r.corridor_reason : r.error;
-        runs.push_back(j);
-        continue;
-      }
-      const bool lip_ok = r.plan.status == PlanStatus::Reached, digit_ok = r.digit.outcome == loop::RunOutcome::Reached;
-      lip_reached += lip_ok, digit_reached += digit_ok;
-      falls += r.digit.outcome == loop::RunOutcome::Fell;
-      if (r.plan.clearance.smallest() < 0)
-        ++lip_entered, lip_deepest = std::min(lip_deepest, r.plan.clearance.smallest());
-      if (r.digit.clearance.smallest() < 0)
-        ++digit_entered, digit_deepest = std::min(digit_deepest, r.digit.clearance.smallest());
-      if (lip_ok && digit_ok) ratio.push_back(r.digit.time / lip_time);
-      if (digit_ok) speed.push_back((r.scene.goal - r.scene.start).norm() / r.digit.time);
-      err.push_back(r.digit.metrics.max_error_after_first_step);
-      nlohmann::ordered_json lipj = {{"status", toString(r.plan.status)}, {"reason", r.plan.reason},
-                                     {"time", lip_time}, {"steps", r.plan.steps.size()}};
-      clearanceToJson(r.plan.clearance, lipj);
-      j["lip"] = lipj;
-      j["digit"] = digitJson(r);
-      runs.push_back(j);
-      ScenePanel p{r.scene, {}, r.name, !digit_ok};
-      for (size_t i = 0; i < r.digit.trace.com.size(); i += 40)
-        p.path.emplace_back(r.digit.trace.com[i].x(), r.digit.trace.com[i].y());
-      panels.push_back(std::move(p));
-    }
-    const int n = static_cast<int>(files.size());
-    nlohmann::ordered_json out = {
-        {"format", "sc-digit-bench/1"}, {"maps", args->maps}, {"shard", args->shard}, {"seed", args->seed},
-        {"moving", args->moving}, {"pushes", args->pushes}, {"scenes", n}, {"bad_scenes", bad},
-        {"no_corridor", no_corridor},
-        {"lip", {{"reached", lip_reached}, {"entered", lip_entered}, {"deepest_entry", -lip_deepest}}},
-        {"digit", {{"reached", digit_reached}, {"fell", falls}, {"entered", digit_entered},
-                   {"deepest_entry", -digit_deepest}, {"time_over_lip", percentilesJson(ratio)},
-                   {"mean_speed_reached", percentilesJson(speed)}, {"max_tracking_error", percentilesJson(err)}}},
-        {"runs", runs}};
-    if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
-    if (!args->png.empty()) writeScenePanelsPng(args->png, panels);
-    if (!args->quiet)
-      std::printf(
-          "%d scenes: LIP plan reached %d (%.1f %%), %d entered an obstacle (deepest %.1f mm); Digit reached %d "
-          "(%.1f %%), fell %d, %d entered (deepest %.1f mm); mean speed of the reached: median %.3f m/s, p10 "
-          "%.3f; Digit's time over its plan's: median %.2f, p90 %.2f (%zu scenes both reached); max tracking "
-          "error after the first step: median %.1f mm, max %.1f; %d without a corridor, %d bad scenes\n",
-          n, lip_reached, 100.0 * lip_reached / n, lip_entered, -1000 * lip_deepest, digit_reached,
-          100.0 * digit_reached / n, falls, digit_entered, -1000 * digit_deepest, quantile(speed, 0.5),
-          quantile(speed, 0.1), quantile(ratio, 0.5), quantile(ratio, 0.9), ratio.size(), 1000 * quantile(err, 0.5),
-          1000 * quantile(err, 1.0), no_corridor, bad);
-    return static_cast<int>(bad > 0 ? kBadInput : kOk);
+    reportItemsTaken("bench digit", "scenes", todo.size(), done, args->items, args->quiet);
+    return assembleBenchDigit(BenchItemSet{key, std::move(done), {args->items}},
+                              BenchOutputs{args->out, args->png, "", args->quiet});
   };
 }
 

@@ -14,6 +14,8 @@
 #include <random>
 #include <tuple>
 
+#include "app/bench_items.h"
+#include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/safety_options.h"
@@ -30,7 +32,7 @@ namespace stride::app {
 namespace {
 
 struct Args {
-  std::string maps, solver = "fast", failures, shard;
+  std::string maps, solver = "fast", failures, shard, items;
   std::vector<int> horizons{2, 3, 4};
   int moving = 0, limit = 0;
   unsigned seed = 1;
@@ -49,12 +51,11 @@ struct Cell {
 };
 using CellKey = std::tuple<int, int, int>;  // (kind, N, obstacles); obstacles -1 = all
 
-/// --maps (sorted by name, the first --limit, this --shard's share); --failures created and checked writable.
+/// --maps (sorted by name, the first --limit); --failures created and checked writable. Each map's draws come from
+/// --seed alone, so a shard's rows are the full run's.
 std::vector<std::string> benchMaps(const Args& a) {
   std::vector<std::string> files = jsonFilesIn(a.maps, "--maps");
   if (a.limit > 0 && static_cast<int>(files.size()) > a.limit) files.resize(a.limit);
-  files = shardOf(files, a.shard);  // each map's draws come from --seed alone: a shard's rows are the full run's
-  if (files.empty()) throw InputError(a.maps, "--shard", "no maps in this shard");
   if (!a.failures.empty()) {
     std::filesystem::create_directories(a.failures);
     checkWritable(a.failures + "/probe.json");
@@ -82,35 +83,55 @@ SolverKind checkArgs(const Args& a) {
   return solver;
 }
 
-void count(Cell& c, const std::optional<PlanResult>& plan, int pushes) {
-  ++c.runs;
-  if (!plan) return;
-  c.reached += plan->status == PlanStatus::Reached;
-  c.collided += plan->status == PlanStatus::Collided;
-  c.stuck += plan->status == PlanStatus::Stuck;
-  c.infeasible += plan->status == PlanStatus::Infeasible;
-  for (const PlanStep& s : plan->steps) c.ms.push_back(s.solve_ms);
-  const double depth = std::min(plan->clearance.statics.value, plan->clearance.moving.value);
-  if (depth < 0) ++c.entered, c.deepest = std::min(c.deepest, depth);
-  c.pushes += pushes;
+/// One run of a map as stored (BenchItems) and counted: barrier kind, horizon, status (null: no corridor), every
+/// step's solve time, the deepest entry (m, 0: none), the pushes and the re-plans by kind.
+nlohmann::json runJson(MovingBarriers kind, int N, const std::optional<PlanResult>& plan, int pushes) {
+  nlohmann::json j = {{"kind", static_cast<int>(kind)}, {"N", N}, {"status", nullptr}, {"pushes", pushes}};
+  if (!plan) return j;
+  std::vector<double> ms;
+  for (const PlanStep& s : plan->steps) ms.push_back(s.solve_ms);
+  int rewired = 0, rebuilt = 0, failed = 0;
   for (const ReplanEvent& e : plan->replans) {
-    c.rewired += e.kind == ReplanKind::Rewired;
-    c.rebuilt += e.kind == ReplanKind::Rebuilt;
-    c.replan_failed += e.kind == ReplanKind::Failed;
+    rewired += e.kind == ReplanKind::Rewired;
+    rebuilt += e.kind == ReplanKind::Rebuilt;
+    failed += e.kind == ReplanKind::Failed;
   }
+  j.update({{"status", toString(plan->status)}, {"ms", ms},
+            {"depth", std::min(0.0, std::min(plan->clearance.statics.value, plan->clearance.moving.value))},
+            {"rewired", rewired}, {"rebuilt", rebuilt}, {"replan_failed", failed}});
+  return j;
 }
 
-/// One map: its corridor, the moving obstacles added, and the sequential MPC for every horizon and barrier kind.
-void runMap(const std::string& file, const Args& a, SolverKind solver, const std::vector<MovingBarriers>& kinds,
-            const std::optional<LipPushOptions>& push, std::map<CellKey, Cell>& cells, Progress& progress) {
+void count(Cell& c, const nlohmann::json& run) {
+  ++c.runs;
+  c.pushes += run["pushes"].get<int>();
+  if (run["status"].is_null()) return;
+  const std::string status = run["status"];
+  c.reached += status == "reached";
+  c.collided += status == "collided";
+  c.stuck += status == "stuck";
+  c.infeasible += status == "infeasible";
+  for (const auto& ms : run["ms"]) c.ms.push_back(ms.get<double>());
+  const double depth = run["depth"].get<double>();
+  if (depth < 0) ++c.entered, c.deepest = std::min(c.deepest, depth);
+  c.rewired += run["rewired"].get<int>();
+  c.rebuilt += run["rebuilt"].get<int>();
+  c.replan_failed += run["replan_failed"].get<int>();
+}
+
+/// One map: its corridor, the moving obstacles added, and the sequential MPC for every horizon and barrier kind;
+/// its item: the obstacle count and each run (runJson).
+nlohmann::json runMap(const std::string& file, const Args& a, SolverKind solver,
+                      const std::vector<MovingBarriers>& kinds, const std::optional<LipPushOptions>& push,
+                      Progress& progress) {
   Scene scene = loadScene(file);
   CorridorPipelineOptions copt;
   copt.seed_path.seed = a.seed;
   copt.seed_path.method = parseSeedPathOption(a.seed_path);
   auto cres = buildCorridorForScene(scene, copt);
-  const int obstacles = static_cast<int>(scene.static_obstacles.size());
   std::mt19937 rng(a.seed);
   if (cres.ok) addCrossingObstacles(scene, cres.corridor.corridor.seed_path, a.moving, rng);
+  nlohmann::json runs = nlohmann::json::array();
   for (int N : a.horizons)
     for (MovingBarriers kind : kinds) {
       SequentialMpcOptions opt;
@@ -130,9 +151,10 @@ void runMap(const std::string& file, const Args& a, SolverKind solver, const std
       if (cres.ok) plan = runSequentialMpc(scene, cres.corridor.corridor, opt);
       if (plan && plan->status != PlanStatus::Reached && !a.failures.empty())
         saveScene(scene, a.failures + "/" + scene.name + "-N" + std::to_string(N) + "-" + toString(kind) + ".json");
-      for (int key : {obstacles, -1}) count(cells[{static_cast<int>(kind), N, key}], plan, pushes);
+      runs.push_back(runJson(kind, N, plan, pushes));
       progress.advance();
     }
+  return {{"obstacles", scene.static_obstacles.size()}, {"runs", runs}};
 }
 
 void printRow(MovingBarriers kind, const std::string& obst, int N, const Cell& c) {
@@ -148,25 +170,26 @@ void printRow(MovingBarriers kind, const std::string& obst, int N, const Cell& c
 
 /// The options line, the table (per obstacle count, then all), and with --with-discrete-baseline the solve-time
 /// ratios measured in this run.
-void printTable(std::map<CellKey, Cell>& cells, const Args& a, SolverKind solver, size_t maps) {
+void printTable(std::map<CellKey, Cell>& cells, const nlohmann::json& key, size_t maps) {
   SequentialMpcOptions shown_options;
-  applySafetyOptions(a.safety, shown_options);
+  applySafetyOptions(safetyArgsFromKey(key["safety"]), shown_options);
   const MpcParams& shown = shown_options.mpc;
   std::printf("solver %s, %d moving obstacle(s) added, %zu maps, path rows %s, DCM rows %s, capture look-ahead %g s, "
               "swept look-ahead %g s, pushes up to %.2f m/s, re-planning %s\n",
-              toString(solver), a.moving, maps, shown.path_safety ? "on" : "off", shown.dcm_safety ? "on" : "off",
-              shown.capture_lookahead, shown.swept_lookahead, a.push, a.replan ? "on" : "off");
+              key["solver"].get<std::string>().c_str(), key["moving"].get<int>(), maps,
+              shown.path_safety ? "on" : "off", shown.dcm_safety ? "on" : "off", shown.capture_lookahead,
+              shown.swept_lookahead, key["push"].get<double>(), key["replan"].get<bool>() ? "on" : "off");
   std::printf("| moving barriers | N | obstacles | runs | reached | success %% | collided | stuck | infeasible | "
               "runs entering an obstacle | %% | deepest entry mm | solves | solve ms median | p90 | p99 | pushes | "
               "re-plans: rewired / rebuilt / failed |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   for (bool all : {false, true})
-    for (const auto& [key, c] : cells)
-      if ((std::get<2>(key) < 0) == all)
-        printRow(static_cast<MovingBarriers>(std::get<0>(key)), all ? "all" : std::to_string(std::get<2>(key)),
-                 std::get<1>(key), c);
-  if (!a.baseline) return;
-  for (int N : a.horizons) {
+    for (const auto& [k, c] : cells)
+      if ((std::get<2>(k) < 0) == all)
+        printRow(static_cast<MovingBarriers>(std::get<0>(k)), all ? "all" : std::to_string(std::get<2>(k)),
+                 std::get<1>(k), c);
+  if (!key["baseline"].get<bool>()) return;
+  for (int N : key["horizons"]) {
     const Cell& sw = cells[{static_cast<int>(MovingBarriers::Swept), N, -1}];
     const Cell& di = cells[{static_cast<int>(MovingBarriers::Discrete), N, -1}];
     std::printf("N = %d: median solve swept / discrete = %.3f / %.3f ms = %.2fx; p90 %.2fx\n", N, quantile(sw.ms, 0.5),
@@ -176,6 +199,22 @@ void printTable(std::map<CellKey, Cell>& cells, const Args& a, SolverKind solver
 }
 
 }  // namespace
+
+int assembleBenchMpc(const BenchItemSet& set, const BenchOutputs& outputs) {
+  std::map<CellKey, Cell> cells;
+  size_t maps = 0;
+  for (const auto& item : set.results) {
+    if (!item) continue;  // another shard's, not done yet
+    ++maps;
+    const int obstacles = (*item)["obstacles"].get<int>();
+    for (const auto& run : (*item)["runs"])
+      for (int k : {obstacles, -1}) count(cells[{run["kind"].get<int>(), run["N"].get<int>(), k}], run);
+  }
+  printTable(cells, set.key, maps);  // the table is the bench's output: printed also with --quiet
+  if (maps < set.results.size())
+    std::printf("(%zu of %zu maps: the others are other shards', not done yet)\n", maps, set.results.size());
+  return static_cast<int>(kOk);
+}
 
 Runner addBenchMpc(CLI::App& cmd) {
   auto args = std::make_shared<Args>();
@@ -187,6 +226,7 @@ Runner addBenchMpc(CLI::App& cmd) {
   addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--limit", args->limit, "use only the first L maps (sorted by name)");
   addShardOption(cmd, args->shard);
+  addItemsOption(cmd, args->items, "map");
   addSafetyOptions(cmd, args->safety);
   cmd.add_flag("--with-discrete-baseline", args->baseline,
                "also run every map with the paper's (10) and compare the solve times in this run");
@@ -200,15 +240,29 @@ Runner addBenchMpc(CLI::App& cmd) {
     const SolverKind solver = checkArgs(*args);
     const std::optional<LipPushOptions> push = parsePushOption(args->push, args->seed);
     const std::vector<std::string> files = benchMaps(*args);
+    const nlohmann::json key = {{"bench", "mpc"}, {"items", files.size()}, {"solver", args->solver},
+                                {"horizons", args->horizons}, {"moving", args->moving}, {"seed", args->seed},
+                                {"seed_path", args->seed_path}, {"safety", safetyKey(args->safety)},
+                                {"baseline", args->baseline}, {"push", args->push}, {"replan", args->replan}};
+    const BenchItems items(args->items, key);
     std::vector<MovingBarriers> kinds{args->safety.discrete_moving_barriers ? MovingBarriers::Discrete
                                                                              : MovingBarriers::Swept};
     if (args->baseline) kinds.push_back(MovingBarriers::Discrete);
-    std::map<CellKey, Cell> cells;
-    Progress progress("bench mpc", files.size() * args->horizons.size() * kinds.size(), args->quiet);
-    for (const std::string& f : files) runMap(f, *args, solver, kinds, push, cells, progress);
+    std::vector<std::optional<nlohmann::json>> done(files.size());
+    std::vector<std::string> ids(files.size());
+    std::vector<size_t> todo;
+    for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = contentHash(readFile(files[i])));
+    for (size_t i : shardIndices(files.size(), shardOrEnvironment(args->shard)))
+      if (!done[i]) todo.push_back(i);
+    if (todo.empty() && !items.enabled()) throw InputError(args->maps, "--shard", "no maps in this shard");
+    Progress progress("bench mpc", todo.size() * args->horizons.size() * kinds.size(), args->quiet);
+    for (size_t i : todo) {
+      done[i] = runMap(files[i], *args, solver, kinds, push, progress);
+      items.store(i, *done[i], ids[i]);
+    }
     progress.finish();
-    printTable(cells, *args, solver, files.size());
-    return static_cast<int>(kOk);
+    reportItemsTaken("bench mpc", "maps", todo.size(), done, args->items, args->quiet);
+    return assembleBenchMpc(BenchItemSet{key, std::move(done), {args->items}}, BenchOutputs{"", "", "", args->quiet});
   };
 }
 

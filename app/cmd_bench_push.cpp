@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/bench_items.h"
+#include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/parallel_for.h"
@@ -43,7 +44,60 @@ nlohmann::json trialJson(int k, const loop::CorridorRunResult& r, const std::vec
   return {{"trial", t}, {"smallest_clearance", r.clearance.smallest()}, {"path", path}};
 }
 
+/// The pipeline options of the key (the corridor the trials walk: RRT* seed 1, as every Digit command).
+CorridorPipelineOptions keyPipeline(const nlohmann::json& key) {
+  CorridorPipelineOptions pipeline = corridorPipelineOptions(1, key["seed_path"].get<std::string>());
+  pipeline.safety_margin = key["safety_margin"].get<double>();
+  return pipeline;
+}
+
 }  // namespace
+
+int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
+  const nlohmann::json& key = set.key;
+  Scene scene = parseScene(key["scene"].get<std::string>(), "scene");
+  if (!key["keep_moving"].get<bool>()) scene.moving_obstacles.clear();
+  SequentialMpcOptions mpc = loop::digitCorridorMpcOptions();
+  applySafetyOptions(safetyArgsFromKey(key["safety"]), mpc);
+  int reached = 0, entered = 0, covered = 0;
+  double deepest = 0;
+  nlohmann::ordered_json trials = nlohmann::ordered_json::array();
+  std::vector<std::vector<Vec2>> paths;
+  for (const auto& done : set.results) {
+    if (!done) continue;  // another shard's, not done yet
+    const nlohmann::json& item = *done;
+    ++covered;
+    reached += item["trial"]["outcome"] == "reached";
+    const nlohmann::json& smallest = item["smallest_clearance"];  // null: no obstacle (+inf)
+    const double depth = smallest.is_number() ? smallest.get<double>() : std::numeric_limits<double>::infinity();
+    if (depth < 0) ++entered, deepest = std::min(deepest, depth);
+    trials.push_back(nlohmann::ordered_json(item["trial"]));
+    std::vector<Vec2> p;
+    for (const auto& q : item["path"]) p.push_back(Vec2(q[0].get<double>(), q[1].get<double>()));
+    paths.push_back(std::move(p));
+  }
+  const int total = static_cast<int>(set.results.size());
+  nlohmann::ordered_json out = {{"format", "sc-push-results/1"}, {"scene", scene.name}, {"seed", key["seed"]},
+                                {"max_force", key["max_force"]}, {"push_duration", key["push_duration"]},
+                                {"max_gap", key["max_gap"]}, {"moving_obstacles", key["keep_moving"]},
+                                {"replan", key["replan"]}, {"step_timing", key["step_timing"]},
+                                {"moving_barriers", toString(mpc.mpc.moving_barriers)},
+                                {"path_safety", mpc.mpc.path_safety}, {"dcm_safety", mpc.mpc.dcm_safety},
+                                {"trials", covered}, {"complete", covered == total}, {"reached", reached},
+                                {"entered", entered}, {"deepest_entry", -deepest}, {"runs", trials}};
+  if (!outputs.json.empty()) writeFileAtomic(outputs.json, out.dump(2) + "\n");
+  if (!outputs.png.empty()) {
+    const auto cres = buildCorridorForScene(scene, keyPipeline(key));
+    writeComPathsPng(outputs.png, scene, cres.ok ? &cres.corridor.corridor : nullptr, paths);
+  }
+  if (!outputs.quiet)
+    std::printf("push recovery on %s: %d of %d trials reached the goal; %d entered an obstacle (COM disc at every "
+                "physics step, bounded between them), deepest %.1f mm%s\n",
+                scene.name.c_str(), reached, covered, entered, -1000 * deepest,
+                covered == total ? "" : (" (" + std::to_string(total - covered) +
+                                         " trials of other shards not done yet)").c_str());
+  return static_cast<int>(kOk);
+}
 
 Runner addBenchPush(CLI::App& cmd) {
   struct Args {
@@ -72,15 +126,13 @@ Runner addBenchPush(CLI::App& cmd) {
   addSafetyOptions(cmd, args->safety);
   addQuietFlag(cmd, args->quiet);
   addShardOption(cmd, args->shard);
-  cmd.add_option("--items", args->items,
-                 "folder of per-trial results: each trial stored when done; a rerun takes the stored ones (resume), "
-                 "a run with all stored assembles the shards' tables");
+  addItemsOption(cmd, args->items, "trial");
   return [args]() {
     Scene scene = loadScene(args->scene);
     // What the stored trials depend on (the scene by what it holds, not where it is); the
     // folder is checked before any work.
-    const nlohmann::json key = {{"bench", "push"}, {"scene", readFile(args->scene)}, {"seed", args->seed},
-                                {"trials", args->trials}, {"max_force", args->max_force},
+    const nlohmann::json key = {{"bench", "push"}, {"items", args->trials}, {"scene", readFile(args->scene)},
+                                {"seed", args->seed}, {"max_force", args->max_force},
                                 {"push_duration", args->duration}, {"max_gap", args->max_gap},
                                 {"keep_moving", args->keep_moving}, {"replan", args->replan},
                                 {"step_timing", !args->fixed_step_timing}, {"safety_margin", args->safety_margin},
@@ -88,8 +140,7 @@ Runner addBenchPush(CLI::App& cmd) {
                                 {"seed_path", args->seed_path}};
     const BenchItems items(args->items, key);
     if (!args->keep_moving) scene.moving_obstacles.clear();
-    CorridorPipelineOptions pipeline = corridorPipelineOptions(1, args->seed_path);
-    pipeline.safety_margin = args->safety_margin;
+    const CorridorPipelineOptions pipeline = keyPipeline(key);
     auto cres = corridorOrReport(scene, args->scene, pipeline);
     if (!cres) return static_cast<int>(kNoResult);
     const Corridor& corridor = cres->corridor.corridor;
@@ -126,46 +177,10 @@ Runner addBenchPush(CLI::App& cmd) {
       progress.advance();
     });
     progress.finish();
-    if (items.enabled() && !args->quiet)
-      std::fprintf(stderr, "bench push: %zu trials run, %zu taken from %s\n", todo.size(),
-                   static_cast<size_t>(std::count_if(done.begin(), done.end(), [](const auto& d) { return d.has_value(); })) -
-                       todo.size(),
-                   args->items.c_str());
 
-    int reached = 0, entered = 0, covered = 0;
-    double deepest = 0;
-    nlohmann::ordered_json trials = nlohmann::ordered_json::array();
-    std::vector<std::vector<Vec2>> paths;
-    for (int k = 0; k < args->trials; ++k) {
-      if (!done[k]) continue;  // another shard's, not done yet
-      const nlohmann::json& item = *done[k];
-      ++covered;
-      reached += item["trial"]["outcome"] == "reached";
-      const nlohmann::json& smallest = item["smallest_clearance"];  // null: no obstacle (+inf)
-      const double depth = smallest.is_number() ? smallest.get<double>() : std::numeric_limits<double>::infinity();
-      if (depth < 0) ++entered, deepest = std::min(deepest, depth);
-      trials.push_back(nlohmann::ordered_json(item["trial"]));
-      std::vector<Vec2> p;
-      for (const auto& q : item["path"]) p.push_back(Vec2(q[0].get<double>(), q[1].get<double>()));
-      paths.push_back(std::move(p));
-    }
-    nlohmann::ordered_json out = {{"format", "sc-push-results/1"}, {"scene", args->scene}, {"seed", args->seed},
-                          {"max_force", args->max_force}, {"push_duration", args->duration},
-                          {"max_gap", args->max_gap}, {"moving_obstacles", args->keep_moving}, {"replan", args->replan},
-                          {"step_timing", !args->fixed_step_timing},
-                          {"moving_barriers", toString(base.mpc.mpc.moving_barriers)},
-                          {"path_safety", base.mpc.mpc.path_safety}, {"dcm_safety", base.mpc.mpc.dcm_safety},
-                          {"trials", covered}, {"complete", covered == args->trials}, {"reached", reached},
-                          {"entered", entered}, {"deepest_entry", -deepest}, {"runs", trials}};
-    if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
-    if (!args->png.empty()) writeComPathsPng(args->png, scene, &corridor, paths);
-    if (!args->quiet)
-      std::printf("push recovery on %s: %d of %d trials reached the goal; %d entered an obstacle (COM disc at every "
-                  "physics step, bounded between them), deepest %.1f mm%s\n",
-                  scene.name.c_str(), reached, covered, entered, -1000 * deepest,
-                  covered == args->trials ? "" : (" (" + std::to_string(args->trials - covered) +
-                                                  " trials of other shards not done yet)").c_str());
-    return static_cast<int>(kOk);
+    reportItemsTaken("bench push", "trials", todo.size(), done, args->items, args->quiet);
+    BenchItemSet set{key, std::move(done), {args->items}};
+    return assembleBenchPush(set, BenchOutputs{args->out, args->png, "", args->quiet});
   };
 }
 

@@ -31,6 +31,7 @@ Runner addWalk(CLI::App& app);
 Runner addBenchPush(CLI::App& bench);
 Runner addBenchDigit(CLI::App& bench);
 Runner addBenchQp(CLI::App& bench);
+Runner addBenchMerge(CLI::App& bench);
 Runner addGui(CLI::App& app);
 
 }  // namespace stride::app

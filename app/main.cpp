@@ -35,6 +35,7 @@ const Command kCommands[] = {
     {"bench", "mpc", "sequential MPC over a folder of maps (paper Fig. 5)", addBenchMpc},
     {"bench", "push", "Digit push recovery on a scene's corridor (paper Fig. 7(c))", addBenchPush},
     {"bench", "digit", "Digit and its LIP plan through every scene of a folder or list", addBenchDigit},
+    {"bench", "merge", "the report of a bench from its shards' --items folders (docs/cluster.md)", addBenchMerge},
     {"bench", "qp", "dense OSC-sized QP solver, warm and cold (400 Hz loop)", addBenchQp},
 };
 

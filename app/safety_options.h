@@ -30,6 +30,21 @@ inline nlohmann::json safetyKey(const SafetyArgs& a) {
           {"moving_margin", opt(a.moving_margin)}, {"solve_budget_ms", a.solve_budget_ms}};
 }
 
+/// The options of safetyKey back (a merge of a bench's items, app/bench_merge.h).
+inline SafetyArgs safetyArgsFromKey(const nlohmann::json& j) {
+  auto opt = [&j](const char* name) {
+    return j.at(name).is_null() ? std::optional<double>() : std::optional<double>(j.at(name).get<double>());
+  };
+  SafetyArgs a;
+  a.discrete_moving_barriers = j.at("discrete_moving_barriers").get<bool>();
+  a.no_path_safety = j.at("no_path_safety").get<bool>();
+  a.no_dcm_safety = j.at("no_dcm_safety").get<bool>();
+  a.capture_lookahead = opt("capture_lookahead"), a.swept_lookahead = opt("swept_lookahead");
+  a.moving_lead = opt("moving_lead"), a.moving_margin = opt("moving_margin");
+  a.solve_budget_ms = j.at("solve_budget_ms").get<double>();
+  return a;
+}
+
 inline void addSafetyOptions(CLI::App& cmd, SafetyArgs& a) {
   cmd.add_flag("--discrete-moving-barriers", a.discrete_moving_barriers,
                "the paper's moving-obstacle barriers (10), at the step instants only, instead of the swept rows that "

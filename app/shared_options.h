@@ -98,4 +98,13 @@ inline CLI::Option* addShardOption(CLI::App& cmd, std::string& spec) {
                         "default: the Slurm array task or Kubernetes indexed Job (docs/cluster.md), else all");
 }
 
+/// --items DIR for the benches (app/bench_items.h): each `noun` (trial, scene, map) stored when done; a rerun takes
+/// the stored ones (resume); a run with all stored, or `stride bench merge DIR...`, assembles the shards' report.
+inline CLI::Option* addItemsOption(CLI::App& cmd, std::string& dir, const std::string& noun) {
+  return cmd.add_option("--items", dir,
+                        "folder of per-" + noun + " results: each " + noun +
+                            " stored when done; a rerun takes the stored ones (resume); a run with all stored, or "
+                            "`stride bench merge DIR...`, assembles the shards' report");
+}
+
 }  // namespace stride::app

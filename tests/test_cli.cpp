@@ -150,8 +150,21 @@ TEST(CliBenchItems, FourShardsMergedEqualTheSingleRunAndAResumeRunsOnlyWhatIsMis
   EXPECT_EQ(readJson(dir + "/merged.json"), single);
   EXPECT_EQ(single["trials"], 4);
   EXPECT_EQ(single["complete"], true);
+  // `bench merge` gives the same from the folder alone, and its plot
+  const Result merge = runStride("bench merge " + dir + "/items -o " + dir + "/merge.json --png " + dir + "/merge.png");
+  ASSERT_EQ(merge.code, 0) << merge.output;
+  EXPECT_EQ(readJson(dir + "/merge.json"), single);
+  EXPECT_GT(std::filesystem::file_size(dir + "/merge.png"), 1000u);
 
   ASSERT_EQ(runStride(bench + " --items " + dir + "/resume --shard 1/2").code, 0);  // "killed" after trials 0, 2
+  // a merge of the stopped run's folder says what is missing, and assembles it only when told to
+  const Result missing = runStride("bench merge " + dir + "/resume -o " + dir + "/partial.json");
+  EXPECT_EQ(missing.code, 3) << missing.output;
+  EXPECT_NE(missing.output.find("2 of 4 push items missing (1, 3)"), std::string::npos) << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/partial.json"));
+  ASSERT_EQ(runStride("bench merge " + dir + "/resume --partial -q -o " + dir + "/partial.json").code, 0);
+  EXPECT_EQ(readJson(dir + "/partial.json")["trials"], 2);
+  EXPECT_EQ(readJson(dir + "/partial.json")["complete"], false);
   const auto stored = std::filesystem::last_write_time(dir + "/resume/item-00000.json");
   const Result resumed = runStride("bench push " + scene + " --trials 4 --jobs 1 --items " + dir + "/resume -o " +
                                    dir + "/resumed.json");

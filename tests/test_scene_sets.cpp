@@ -111,7 +111,7 @@ TEST(BenchDigit, ABadSceneIsReportedByNameAndTheOthersRun) {
   EXPECT_EQ(rc("bench digit --maps " + d.string() + " -o " + out.string() + " --png " + (d / "out" / "p.png").string() +
                " --jobs 2 -q"),
             2);
-  const nlohmann::json j = nlohmann::json::parse(slurp(out));
+  const nlohmann::json j = nlohmann::json::parse(slurp(out)), single = j;
   ASSERT_EQ(j["runs"].size(), 2u);
   EXPECT_EQ(j["bad_scenes"], 1);
   EXPECT_EQ(j["runs"][0]["scene"], "short-walk");
@@ -123,6 +123,14 @@ TEST(BenchDigit, ABadSceneIsReportedByNameAndTheOthersRun) {
   // Shards: the second of two holds only b.json; an empty folder and a bad shard are input errors.
   EXPECT_EQ(rc("bench digit --maps " + d.string() + " --shard 2/2 -o " + out.string() + " -q"), 2);
   EXPECT_EQ(nlohmann::json::parse(slurp(out))["runs"].size(), 1u);
+  // The two shards' --items merged: the single run's JSON (but the wall times)
+  const std::string items = (d / "items").string(), merged = (d / "out" / "merged.json").string();
+  EXPECT_EQ(rc("bench digit --maps " + d.string() + " --shard 1/2 --items " + items + " -q"), 0);
+  EXPECT_EQ(rc("bench digit --maps " + d.string() + " --shard 2/2 --items " + items + " -q"), 2);
+  EXPECT_EQ(rc("bench merge " + items + " -q -o " + merged), 2);  // the bad scene, as the bench
+  nlohmann::json a = single, b = nlohmann::json::parse(slurp(merged));
+  a["runs"][0]["digit"].erase("wall_time"), b["runs"][0]["digit"].erase("wall_time");
+  EXPECT_EQ(b, a);
   EXPECT_EQ(rc("bench digit --maps " + d.string() + " --shard 3/2 -q"), 2);
   fs::create_directories(d / "empty");
   EXPECT_EQ(rc("bench digit --maps " + (d / "empty").string() + " -q"), 2);
