@@ -1411,6 +1411,45 @@ TEST_F(Gui, DigitRunIsPushedAndSavesItsReport) {
   EXPECT_NE(log.find("actions[2]: save_report: no report: the Digit run has not ended"), std::string::npos) << log;
 }
 
+// Real X input (xdotool, as above): Ctrl + a left drag in the view during a Digit run pushes the torso, as MuJoCo's
+// `simulate` perturbs a body; the force is the drag's ground vector at 1/0.03 N per m (40 px at 37.4 px per m:
+// about 36 N along +x), for the panel's 0.2 s, from the physics step after the paused run's 3.0 s.
+TEST_F(Gui, RealCtrlDragPushesDigit) {
+  if (std::system("command -v xdotool > /dev/null") != 0)
+    GTEST_SKIP() << "xdotool is not installed (setup.sh installs it)";
+  const std::string report = path("report.json");
+  const nlohmann::json actions = nlohmann::json::parse(R"([
+    {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},
+    {"action": "set_start", "point": [7.5, 7.5]},
+    {"action": "robot", "robot": "digit"},
+    {"action": "camera", "preset": "top"},
+    {"action": "run", "seconds": 3},
+    {"action": "wait", "seconds": 8},
+    {"action": "run", "seconds": 40},
+    {"action": "save_report", "path": ")" + report + R"("}
+  ])");
+  std::string out;
+  const int status = runWithXEvents(
+      actions,
+      "after 4\n"
+      "xdotool mousemove --window $w 580 300 sleep 0.5 keydown ctrl sleep 0.3 mousedown 1 sleep 0.5 mousemove "
+      "--window $w 600 300 sleep 0.5 mousemove --window $w 620 300 sleep 0.5 mouseup 1 sleep 0.3 keyup ctrl sleep 0.5 "
+      "mousemove --window $w 700 450\n",
+      out);
+  ASSERT_EQ(status, 0) << out;
+  const nlohmann::json r = nlohmann::json::parse(readText(report));
+  ASSERT_EQ(r["pushes"].size(), 1u) << r.dump() << out;
+  const nlohmann::json& f = r["pushes"][0]["force"];
+  std::printf("Ctrl + drag pushed (%.1f, %.1f, %.1f) N\n", f[0].get<double>(), f[1].get<double>(), f[2].get<double>());
+  EXPECT_GT(f[0].get<double>(), 28) << out;
+  EXPECT_LT(f[0].get<double>(), 44) << out;
+  EXPECT_NEAR(f[1].get<double>(), 0, 4) << out;
+  EXPECT_EQ(f[2].get<double>(), 0);
+  EXPECT_EQ(r["pushes"][0]["duration"].get<double>(), 0.2);
+  EXPECT_NEAR(r["pushes"][0]["t"].get<double>(), 3.0, 0.002);
+  EXPECT_EQ(r["outcome"], "reached") << out;
+}
+
 TEST_F(Gui, DigitRunShowsItsOutcomeAndAnEditReplansIt) {
   const nlohmann::json actions = nlohmann::json::parse(R"([
     {"action": "open", "path": ")" + sourcePath("scenes/empty.json") + R"("},

@@ -20,9 +20,8 @@ ImVec4 outcomeColor(const std::optional<DigitOutcome>& o) {
                                                                    : ImVec4(1.0f, 0.35f, 0.3f, 1);
 }
 
-/// The push as an arrow from the COM at the torso's height: shaft and head, 0.03 m per N of horizontal force.
-render::OverlayPolyline pushArrow(const Vec2& com, const loop::Push& p) {
-  const Vec2 f(p.force.x(), p.force.y());
+/// The push of horizontal force `f` (N) as an arrow from the COM at the torso's height: shaft and head, 0.03 m per N.
+render::OverlayPolyline pushArrow(const Vec2& com, const Vec2& f) {
   const Vec2 tip = com + 0.03 * f, dir = f.normalized(), side(-dir.y(), dir.x());
   const double head = std::min(0.25, 0.4 * (tip - com).norm());
   render::OverlayPolyline pl =
@@ -35,6 +34,12 @@ render::OverlayPolyline pushArrow(const Vec2& com, const loop::Push& p) {
 }
 
 }  // namespace
+
+Eigen::Vector3d DigitRunController::dragForce(const Vec2& drag) {
+  Vec2 f = kPushNewtonsPerMetre * drag;
+  if (f.norm() > kMaxDragForce) f *= kMaxDragForce / f.norm();
+  return Eigen::Vector3d(f.x(), f.y(), 0);
+}
 
 void DigitRunController::push(const Eigen::Vector3d& force, double duration) {
   loop::Push p;
@@ -150,7 +155,7 @@ std::string DigitRunController::line() const {
   return line;
 }
 
-render::FrameSnapshot DigitRunController::snapshot(const Scene& scene) const {
+render::FrameSnapshot DigitRunController::snapshot(const Scene& scene, const std::optional<Vec2>& drag) const {
   render::FrameSnapshot snap = frame_.frame;
   if (snap.robot_qpos.empty()) {  // before the worker's first frame
     snap.com = scene.start;
@@ -165,7 +170,8 @@ render::FrameSnapshot DigitRunController::snapshot(const Scene& scene) const {
   snap.discs.push_back(disc);
   for (const loop::Push& p : frame_.pushes)
     if (frame_.t >= p.t && frame_.t < p.t + p.duration && p.force.head<2>().norm() > 1e-9)
-      snap.polylines.push_back(pushArrow(snap.com, p));
+      snap.polylines.push_back(pushArrow(snap.com, p.force.head<2>()));
+  if (drag && drag->norm() > 1e-9) snap.polylines.push_back(pushArrow(snap.com, dragForce(*drag).head<2>()));
   return snap;
 }
 

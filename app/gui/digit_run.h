@@ -5,6 +5,7 @@
 // the window's status line. The window decides what an edit does to a run (run_edit.h); this class carries out a
 // re-plan.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/gui/digit_player.h"
@@ -37,14 +38,24 @@ class DigitRunController {
   /// Pushes the torso (as MuJoCo's `simulate` perturbs bodies): `force` (N, world frame) for `duration` s from the
   /// next physics step; drawn as an arrow while it acts, recorded in the run's result and report.
   void push(const Eigen::Vector3d& force, double duration);
+  /// The push of a Ctrl + drag in the view (as MuJoCo's `simulate` perturbs a body with Ctrl + drag): horizontal,
+  /// the drag's ground vector at kPushNewtonsPerMetre N per m (the arrow drawn is then the drag itself), at most
+  /// kMaxDragForce N; it lasts the panel's push duration.
+  static Eigen::Vector3d dragForce(const Vec2& drag);
+  void pushByDrag(const Vec2& drag) { push(dragForce(drag), push_duration_); }
+  /// A run that can take a push now: active and not ended.
+  bool pushable() const { return player_.active() && !player_.outcome(); }
+  static constexpr double kPushNewtonsPerMetre = 1 / 0.03;  ///< the inverse of the arrows' 0.03 m per N
+  static constexpr double kMaxDragForce = 300;              ///< N: a push Digit cannot take is still a choice
   /// Writes the ended run's report (sc-run-report/1, as `stride run -o`; `scene_path` names the scene) atomically
   /// to `path`; false with the reason in the status line when the run has not ended or the file cannot be written.
   bool saveReport(const std::string& path, const std::string& scene_path);
   /// The run in one line: time, steps, MPC(i), tracking error, real-time factor, and how it ended.
   std::string line() const;
   /// The view's frame: the latest one with the robot's disc (of `scene`'s radius) around the COM and an arrow for
-  /// each push acting at the frame's time (0.03 m per N, above the torso).
-  render::FrameSnapshot snapshot(const Scene& scene) const;
+  /// each push acting at the frame's time (0.03 m per N, above the torso), and `drag`'s push being drawn (a Ctrl +
+  /// drag in progress).
+  render::FrameSnapshot snapshot(const Scene& scene, const std::optional<Vec2>& drag = std::nullopt) const;
   /// The run panel's Digit part: the safety margin; with a run, Play / Pause, Step, Reset, speed, its outcome and
   /// numbers, the push (force, duration, Push) and, once it has ended, Save report (to the file field; the report
   /// names `scene_path`). Returns true when Reset was pressed (the caller restarts the run, paused); `shown` becomes

@@ -9,8 +9,9 @@ namespace stride::app::gui {
 /// What a left click in the view does (AddPolygon: a regular polygon at the click; DrawPolygon: the next vertex of
 /// a polygon, polygon_tool.h).
 enum class Tool { Select, AddRectangle, AddPolygon, SetStart, SetGoal, AddMoving, AddPathPoint, DrawPolygon };
-/// What a left drag in the view moves (MovingPath: the whole path of a moving obstacle, grabbed by its ellipse).
-enum class DragKind { None, Obstacle, Vertex, PathPoint, MovingPath };
+/// What a left drag in the view moves (MovingPath: the whole path of a moving obstacle, grabbed by its ellipse;
+/// Push: Ctrl + drag during a Digit run, a push of the torso whose force is the drag, DigitRunController::dragForce).
+enum class DragKind { None, Obstacle, Vertex, PathPoint, MovingPath, Push };
 
 /// The selected obstacle: a static one or a moving one (at most one of the two is >= 0).
 struct Selection {

@@ -305,7 +305,10 @@ render::FrameSnapshot GuiApp::currentSnapshot() {
   if (mode_ == ViewMode::Corridor && stepper_.built()) {
     snap = stepper_.snapshot();
   } else if (mode_ == ViewMode::Run && (player_.ready() || digit_.active())) {
-    snap = digit_.active() ? digit_.snapshot(doc_.scene()) : player_.snapshot();
+    const bool pushing = drag_.active && drag_.kind == DragKind::Push;
+    snap = digit_.active() ? digit_.snapshot(doc_.scene(), pushing ? std::optional<Vec2>(drag_.to - drag_.from)
+                                                                   : std::nullopt)
+                           : player_.snapshot();
     if (!show_paths_) snap.executed_path.clear();
     if (!show_footsteps_) snap.footsteps.clear();
     if (!show_predictions_) {

@@ -1,6 +1,7 @@
 // The view's mouse (GuiApp): the ground point under the cursor; the tools' clicks (select, add a rectangle or a
 // polygon, draw a polygon, set the start or the goal, add a moving obstacle and its path points); dragging an
-// obstacle, a vertex or a path point; the camera's orbit, pan and zoom.
+// obstacle, a vertex or a path point; Ctrl + drag during a Digit run, a push of its torso; the camera's orbit, pan
+// and zoom.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -61,6 +62,8 @@ void GuiApp::handleMouse() {
                   "move path point " + std::to_string(k) + " of moving obstacle " + n);
         else if (drag_.kind == DragKind::MovingPath)
           tryEdit([&] { return moveMoving(doc_.scene(), i, delta); }, "move the path of moving obstacle " + n);
+        else if (drag_.kind == DragKind::Push && digit_.pushable())
+          digit_.pushByDrag(delta);
       }
       drag_.kind = DragKind::None;
     }
@@ -74,6 +77,10 @@ void GuiApp::handleMouse() {
     auto startDrag = [&](DragKind kind, int index) {
       drag_.active = true, drag_.kind = kind, drag_.index = index, drag_.from = drag_.to = *p;
     };
+    if (mode_ == ViewMode::Run && io.KeyCtrl && digit_.pushable()) {  // Ctrl + drag: push Digit's torso
+      startDrag(DragKind::Push, -1);
+      return;
+    }
     auto nearest = [&](const std::vector<Vec2>& pts) {
       int best = -1;
       double bd = kHandleRadius;
