@@ -39,7 +39,8 @@ std::pair<int, int> shardOrEnvironment(const std::string& spec) {
     k = static_cast<int>(*id - envNumber("SLURM_ARRAY_TASK_MIN").value_or(0) + 1), n = static_cast<int>(*count);
   } else if (const auto index = envNumber("JOB_COMPLETION_INDEX")) {
     const auto count = envNumber("STRIDE_SHARD_COUNT");
-    if (!count) throw InputError("", "STRIDE_SHARD_COUNT", "set it to the Job's completions beside JOB_COMPLETION_INDEX");
+    if (!count)
+      throw InputError("", "STRIDE_SHARD_COUNT", "set it to the Job's completions beside JOB_COMPLETION_INDEX");
     k = static_cast<int>(*index + 1), n = static_cast<int>(*count);
   }
   if (n < 1 || k < 1 || k > n)
@@ -107,7 +108,8 @@ void BenchItems::store(size_t i, const nlohmann::json& result, const nlohmann::j
 }
 
 size_t BenchItemSet::done() const {
-  return static_cast<size_t>(std::count_if(results.begin(), results.end(), [](const auto& r) { return r.has_value(); }));
+  return static_cast<size_t>(
+      std::count_if(results.begin(), results.end(), [](const auto& r) { return r.has_value(); }));
 }
 
 std::vector<size_t> BenchItemSet::missing() const {
@@ -156,7 +158,8 @@ BenchItemSet readBenchItems(const std::vector<std::string>& dirs) {
 void reportItemsTaken(const std::string& bench, const std::string& noun, size_t run,
                       const std::vector<std::optional<nlohmann::json>>& done, const std::string& dir, bool quiet) {
   if (dir.empty() || quiet) return;
-  const size_t n = static_cast<size_t>(std::count_if(done.begin(), done.end(), [](const auto& d) { return d.has_value(); }));
+  const size_t n =
+      static_cast<size_t>(std::count_if(done.begin(), done.end(), [](const auto& d) { return d.has_value(); }));
   std::fprintf(stderr, "%s: %zu %s run, %zu taken from %s\n", bench.c_str(), run, noun.c_str(), n - run, dir.c_str());
 }
 

@@ -244,12 +244,23 @@ int assembleBenchDigit(const BenchItemSet& set, const BenchOutputs& outputs) {
   const nlohmann::json& key = set.key;
   const int total = static_cast<int>(set.results.size());
   nlohmann::ordered_json out = {
-      {"format", "sc-digit-bench/1"}, {"seed", key["seed"]}, {"moving", key["moving"]}, {"pushes", key["pushes"]},
-      {"scenes", n}, {"complete", n == total}, {"bad_scenes", bad}, {"no_corridor", no_corridor},
-      {"lip", {{"reached", lip_reached}, {"entered", lip_entered}, {"deepest_entry", -lip_deepest}}},
-      {"digit", {{"reached", digit_reached}, {"fell", falls}, {"entered", digit_entered},
-                 {"deepest_entry", -digit_deepest}, {"time_over_lip", percentilesJson(ratio)},
-                 {"mean_speed_reached", percentilesJson(speed)}, {"max_tracking_error", percentilesJson(err)}}},
+      {"format", "sc-digit-bench/1"},
+      {"seed", key["seed"]},
+      {"moving", key["moving"]},
+      {"pushes", key["pushes"]},
+      {"scenes", n},
+      {"complete", n == total},
+      {"bad_scenes", bad},
+      {"no_corridor", no_corridor},
+      {"lip", {{"reached", lip_reached}, {"entered", lip_entered}, {"deepest_entry", std::max(0.0, -lip_deepest)}}},
+      {"digit",
+       {{"reached", digit_reached},
+        {"fell", falls},
+        {"entered", digit_entered},
+        {"deepest_entry", std::max(0.0, -digit_deepest)},
+        {"time_over_lip", percentilesJson(ratio)},
+        {"mean_speed_reached", percentilesJson(speed)},
+        {"max_tracking_error", percentilesJson(err)}}},
       {"runs", runs}};
   if (!outputs.json.empty()) writeFileAtomic(outputs.json, out.dump(2) + "\n");
   if (!outputs.png.empty()) writeScenePanelsPng(outputs.png, panels);
@@ -260,10 +271,10 @@ int assembleBenchDigit(const BenchItemSet& set, const BenchOutputs& outputs) {
         "%.3f; Digit's time over its plan's: median %.2f, p90 %.2f (%zu scenes both reached); max tracking "
         "error after the first step: median %.1f mm, max %.1f; %d without a corridor, %d bad scenes\n",
         n, n == total ? "" : (" of " + std::to_string(total) + " (the others: shards not done yet)").c_str(),
-        lip_reached, 100.0 * lip_reached / std::max(n, 1), lip_entered, -1000 * lip_deepest, digit_reached,
-        100.0 * digit_reached / std::max(n, 1), falls, digit_entered, -1000 * digit_deepest, quantile(speed, 0.5),
-        quantile(speed, 0.1), quantile(ratio, 0.5), quantile(ratio, 0.9), ratio.size(), 1000 * quantile(err, 0.5),
-        1000 * quantile(err, 1.0), no_corridor, bad);
+        lip_reached, 100.0 * lip_reached / std::max(n, 1), lip_entered, 1000 * std::max(0.0, -lip_deepest),
+        digit_reached, 100.0 * digit_reached / std::max(n, 1), falls, digit_entered,
+        1000 * std::max(0.0, -digit_deepest), quantile(speed, 0.5), quantile(speed, 0.1), quantile(ratio, 0.5),
+        quantile(ratio, 0.9), ratio.size(), 1000 * quantile(err, 0.5), 1000 * quantile(err, 1.0), no_corridor, bad);
   return static_cast<int>(bad > 0 ? kBadInput : kOk);
 }
 

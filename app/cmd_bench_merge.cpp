@@ -25,7 +25,8 @@ Runner addBenchMerge(CLI::App& cmd) {
   cmd.add_option("--png", args->out.png, "the bench's plot, as its --png")->check(writableOutput());
   cmd.add_option("--csv", args->out.csv, "per-item rows, as bench corridor's --csv")->check(writableOutput());
   cmd.add_flag("--partial", args->partial, "assemble the items that are there when some are missing");
-  addQuietFlag(cmd, args->out.quiet, "no table (bench push and digit; corridor and mpc print theirs always, as they do)");
+  addQuietFlag(cmd, args->out.quiet,
+               "no table (bench push and digit; corridor and mpc print theirs always, as they do)");
   return [args]() {
     const BenchItemSet set = readBenchItems(args->dirs);
     const std::vector<size_t> missing = set.missing();

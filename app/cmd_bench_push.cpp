@@ -84,7 +84,7 @@ int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
                                 {"moving_barriers", toString(mpc.mpc.moving_barriers)},
                                 {"path_safety", mpc.mpc.path_safety}, {"dcm_safety", mpc.mpc.dcm_safety},
                                 {"trials", covered}, {"complete", covered == total}, {"reached", reached},
-                                {"entered", entered}, {"deepest_entry", -deepest}, {"runs", trials}};
+                                {"entered", entered}, {"deepest_entry", std::max(0.0, -deepest)}, {"runs", trials}};
   if (!outputs.json.empty()) writeFileAtomic(outputs.json, out.dump(2) + "\n");
   if (!outputs.png.empty()) {
     const auto cres = buildCorridorForScene(scene, keyPipeline(key));
@@ -93,7 +93,7 @@ int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
   if (!outputs.quiet)
     std::printf("push recovery on %s: %d of %d trials reached the goal; %d entered an obstacle (COM disc at every "
                 "physics step, bounded between them), deepest %.1f mm%s\n",
-                scene.name.c_str(), reached, covered, entered, -1000 * deepest,
+                scene.name.c_str(), reached, covered, entered, 1000 * std::max(0.0, -deepest),
                 covered == total ? "" : (" (" + std::to_string(total - covered) +
                                          " trials of other shards not done yet)").c_str());
   return static_cast<int>(kOk);
