@@ -16,6 +16,7 @@ PACKAGES=(
   libgtest-dev             # tests
   libmujoco-dev libqhull-dev   # MuJoCo 2.2 (its CMake config names qhull's include folder)
   libosmesa6-dev           # headless OpenGL (software rendering)
+  libegl-dev libegl-mesa0  # headless OpenGL through EGL: a GPU's driver, else Mesa's software device (--gl)
   libpng-dev               # PNG output
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # MP4 (H.264) output
   libplplot-dev            # Fig. 4 bar chart (stride bench corridor --png)

@@ -16,9 +16,18 @@
 #include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/mpc_solver.h"
 #include "planner/mpc/plan_io.h"
+#include "render/gl_backend.h"
 #include "render/view.h"
 
 namespace stride::app {
+
+/// Chooses the process's OpenGL backend for `--gl` (before any offscreen context) and says which on stderr unless
+/// quiet; throws render::GlUnavailable (exit 1) when `egl` was asked for and cannot be used.
+inline render::GlChoice chooseGlOption(const std::string& gl, bool quiet) {
+  const render::GlChoice c = render::selectGl(render::glRequestFromString(gl));
+  if (!quiet) std::fprintf(stderr, "render: %s\n", c.description.c_str());
+  return c;
+}
 
 inline render::CameraPreset parseCameraOption(const std::string& s) {
   try {

@@ -1,5 +1,6 @@
 // stride corridor SCENE.json [--method iris|liu] [-o corridor.json] [--seed N] [--seed-path rrtstar|thetastar]
 //                 [--trace trace.json] [--video build.mp4] [--fps 30] [--size 1280x720] [--png-at T --png frame.png]
+//                 [--jobs 1] [--gl osmesa|egl|auto]
 // stride corridor SCENE.json --from-trace trace.json [--video ...] [--png ...]: animate a saved trace again.
 #include <chrono>
 #include <cstdio>
@@ -22,7 +23,8 @@ namespace stride::app {
 Runner addCorridor(CLI::App& cmd) {
   struct Args {
     std::string scene, out, trace, video, png, size = "1280x720", method = "iris", from_trace, seed_path = "rrtstar";
-    int fps = 30;
+    std::string gl = "auto";
+    int fps = 30, jobs = 1;
     double png_at = -1;
     unsigned seed = 1;
     int iterations = SeedPathOptions{}.iterations;
@@ -48,18 +50,22 @@ Runner addCorridor(CLI::App& cmd) {
   cmd.add_option("--min-overlap", args->min_overlap, "minimum Chebyshev radius (m) of consecutive overlaps");
   cmd.add_option("--from-trace", args->from_trace,
                  "animate this saved trace (sc-trace/1) with --video / --png instead of building the corridor");
-  addQuietFlag(cmd, args->quiet, "no summary line");
+  addQuietFlag(cmd, args->quiet, "no summary line, no OpenGL backend line");
+  addJobsOption(cmd, args->jobs, "render threads of --video, each with its own OpenGL context (the video does not "
+                "depend on it)");
+  addGlOption(cmd, args->gl);
   return [args]() {
     Scene scene = loadScene(args->scene);
     const auto [w, h] = parseSize(args->size);
     // The construction animation (--video, --png) of the trace `events`.
     auto animate = [&](const std::vector<nlohmann::ordered_json>& events) {
       const auto t0 = std::chrono::steady_clock::now();
-      render::OffscreenContext gl(w, h);
+      chooseGlOption(args->gl, args->quiet);
       render::TraceVideoOptions vopt;
-      vopt.width = w, vopt.height = h;
+      vopt.width = w, vopt.height = h, vopt.threads = args->jobs;
       vopt.animation.fps = args->fps;
       if (!args->png.empty()) {
+        render::OffscreenContext gl(w, h);
         render::TraceAnimation anim(scene, events, vopt.animation);
         render::SceneModelOptions mopt;
         mopt.offscreen_width = w, mopt.offscreen_height = h;

@@ -1,5 +1,5 @@
 // stride render SCENE.json [--corridor | --plan plan.json [--at T]] --png out.png [--size WxH] [--camera top|follow]
-//               [--seed N]
+//               [--seed N] [--gl osmesa|egl|auto] [-q]
 #include <cstdio>
 
 #include "app/cli_common.h"
@@ -15,9 +15,9 @@ namespace stride::app {
 
 Runner addRender(CLI::App& cmd) {
   struct Args {
-    std::string scene, png, size = "1280x720", camera = "top", plan;
+    std::string scene, png, size = "1280x720", camera = "top", plan, gl = "auto";
     double at = -1;
-    bool corridor = false;
+    bool corridor = false, quiet = false;
     unsigned seed = 1;
     std::string seed_path = "rrtstar";
   };
@@ -31,6 +31,8 @@ Runner addRender(CLI::App& cmd) {
   addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--plan", args->plan, "draw this plan file (sc-plan/1, from stride plan -o) instead of planning");
   cmd.add_option("--at", args->at, "with --plan: the time (s) of the frame (default: the end of the plan)");
+  addGlOption(cmd, args->gl);
+  addQuietFlag(cmd, args->quiet, "nothing on stderr (the OpenGL backend line)");
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
@@ -49,6 +51,7 @@ Runner addRender(CLI::App& cmd) {
       if (!res) return static_cast<int>(kNoResult);
       corridor = res->corridor.corridor;
     }
+    chooseGlOption(args->gl, args->quiet);
     render::OffscreenContext gl(w, h);
     render::SceneModelOptions mopt;
     mopt.offscreen_width = w, mopt.offscreen_height = h;

@@ -1,5 +1,5 @@
 // stride run SCENE.json [--robot digit|lip | --plan plan.json] [--video out.mp4] [--fps 30] [--size 1280x720] [--camera
-// top|follow]
+// top|follow] [--jobs 1] [--gl osmesa|egl|auto]
 //                       [--png-at T --png out.png] [-o report.json] [--plots PREFIX] [--corridor-method iris|liu]
 // Digit in MuJoCo walking the safe corridor (run_digit.h; the default), or the closed loop of `stride plan` with the
 // LIP as the robot (--robot lip; --plan replays a saved LIP plan), rendered headless and encoded to H.264 MP4.
@@ -18,6 +18,7 @@
 #include "planner/scene/scene_io.h"
 #include "render/lip_snapshot.h"
 #include "render/offscreen_context.h"
+#include "render/render_pool.h"
 #include "render/video_encoder.h"
 #include "render/view.h"
 
@@ -27,8 +28,8 @@ namespace {
 
 struct Args {
   std::string scene, video, png, size = "1280x720", camera = "top", solver = "fast", robot;
-  std::string report, plots, model, corridor_method = "iris", plan;
-  int fps = 30;
+  std::string report, plots, model, corridor_method = "iris", plan, gl = "auto";
+  int fps = 30, jobs = 1;
   double png_at = -1, safety_margin = CorridorPipelineOptions{}.safety_margin;
   unsigned seed = 1;
   std::string seed_path = "rrtstar";
@@ -59,17 +60,17 @@ int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOpti
   const auto wall0 = std::chrono::steady_clock::now();
   const PlanResult plan = replay ? replay->plan : runSequentialMpc(scene, corridor, opt);
 
-  render::OffscreenContext gl(w, h);
   render::SceneModelOptions mopt;
   mopt.offscreen_width = w, mopt.offscreen_height = h;
   mopt.com_height = opt.lip.H;
-  render::SceneModel model(scene, &corridor, mopt);
-  render::FrameRenderer renderer(model, w, h);
   if (!a.png.empty()) {
+    render::OffscreenContext gl(w, h);
+    render::SceneModel model(scene, &corridor, mopt);
+    render::FrameRenderer renderer(model, w, h);
     const double t = a.png_at >= 0 ? a.png_at : render::planDuration(plan, opt.lip);
     render::writePng(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, t), view), a.png);
   }
-  double frame_ms_total = 0;
+  double render_ms = 0, encode_ms = 0;
   int frames = 0;
   if (!a.video.empty()) {
     render::VideoOptions vopt;
@@ -78,23 +79,34 @@ int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOpti
     const double duration = render::planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
     frames = static_cast<int>(std::ceil(duration * a.fps));
     Progress progress("run: frames", frames, a.quiet);
-    for (int f = 0; f < frames; ++f) {
+    render::RenderPoolOptions popt;
+    popt.width = w, popt.height = h, popt.threads = a.jobs, popt.model = mopt, popt.view = view;
+    render::RenderPool pool(scene, popt, [&](const render::Image& frame) {
       const auto t0 = std::chrono::steady_clock::now();
-      enc.addFrame(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, f / double(a.fps)), view));
-      frame_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      enc.addFrame(frame);
+      encode_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       progress.advance();
+    });
+    const auto shared = std::make_shared<const Corridor>(corridor);
+    for (int f = 0; f < frames; ++f) {
+      render::RenderJob job;
+      job.snapshot = render::lipSnapshot(scene, corridor, plan, opt, f / double(a.fps));
+      job.corridor = shared;
+      pool.submit(std::move(job));
     }
+    pool.finish();
     enc.finish();
     progress.finish();
+    for (double ms : pool.renderMilliseconds()) render_ms += ms;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::vector<double> ms;
   for (const PlanStep& s : plan.steps) ms.push_back(s.solve_ms);
   if (!a.quiet)
-    std::printf("%s: %s, %zu steps, %.2f m, solve p50 %.3f ms p99 %.3f ms; %d frames at %.1f ms/frame (render + "
-                "read-back + encode), wall %.1f s%s%s\n",
+    std::printf("%s: %s, %zu steps, %.2f m, solve p50 %.3f ms p99 %.3f ms; %d frames, per frame %.1f ms render + "
+                "read-back (%d threads) and %.1f ms encode, wall %.1f s%s%s\n",
                 scene.name.c_str(), toString(plan.status), plan.steps.size(), plan.distance, quantile(ms, 0.5),
-                quantile(ms, 0.99), frames, frames ? frame_ms_total / frames : 0.0, wall,
+                quantile(ms, 0.99), frames, frames ? render_ms / frames : 0.0, a.jobs, frames ? encode_ms / frames : 0.0, wall,
                 plan.reason.empty() ? "" : "; ", plan.reason.c_str());
   return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
 }
@@ -127,6 +139,9 @@ Runner addRun(CLI::App& cmd) {
   addSafetyOptions(cmd, args->safety);
   cmd.add_option("--corridor-method", args->corridor_method, "iris (Algorithm 1, default) | liu (Liu et al. 2017)");
   cmd.add_option("--plan", args->plan, "lip: replay this plan file (sc-plan/1, from stride plan -o), no planning");
+  addJobsOption(cmd, args->jobs, "render threads of --video, each with its own OpenGL context (the video does not "
+                "depend on it)");
+  addGlOption(cmd, args->gl);
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);
@@ -151,10 +166,12 @@ Runner addRun(CLI::App& cmd) {
       if (!cres) return static_cast<int>(kNoResult);
     }
     const Corridor& corridor = replay ? replay->corridor : cres->corridor.corridor;
+    if (!args->video.empty() || !args->png.empty()) chooseGlOption(args->gl, args->quiet);
     if (!digit) return runLip(scene, corridor, opt, replay, view, *args);
     DigitRunArgs d;
     d.scene_path = args->scene, d.video = args->video, d.report = args->report, d.plots = args->plots;
     d.model = args->model, d.width = w, d.height = h, d.fps = args->fps, d.view = view, d.quiet = args->quiet;
+    d.jobs = args->jobs;
     d.fixed_step_timing = args->fixed_step_timing;
     d.safety = args->safety;
     d.replan = args->replan, d.pipeline = pipeline;

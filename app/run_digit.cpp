@@ -81,7 +81,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   const control::DigitModel model =
       control::loadDigitModel(args.model.empty() ? control::defaultDigitModelPath() : args.model);
   const loop::CorridorRunOptions opt = runOptions(args);
-  RunVideo video(scene, corridor, model, args.video, args.width, args.height, args.fps, args.view);
+  RunVideo video(scene, corridor, model, args.video, args.width, args.height, args.fps, args.view, args.jobs);
   // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
   const double limit = loop::runTimeLimit(corridor, opt);
   Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);

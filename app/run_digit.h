@@ -15,6 +15,7 @@ namespace stride::app {
 struct DigitRunArgs {
   std::string scene_path, video, report, plots, model;
   int width = 1280, height = 720, fps = 30;
+  int jobs = 1;  ///< render threads of the video (--jobs; app/run_video.h)
   render::ViewOptions view;
   double qp_rate = 400, mpc_rate = 15;
   /// Online re-planning when the COM leaves H_i (--replan; ReplanOptions::enabled).

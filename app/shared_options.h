@@ -91,6 +91,13 @@ inline std::pair<int, int> parseSize(const std::string& s) {
   return {w, h};
 }
 
+/// --gl osmesa|egl|auto: the OpenGL backend of headless rendering (render/gl_backend.h); chosen by chooseGlOption.
+inline CLI::Option* addGlOption(CLI::App& cmd, std::string& gl) {
+  return cmd.add_option("--gl", gl, "OpenGL backend: auto (EGL on a GPU when the machine has one, else OSMesa), "
+                        "osmesa (software), egl (a GPU, else Mesa's software EGL; fails when EGL is unavailable)")
+      ->check(CLI::IsMember({"osmesa", "egl", "auto"}));
+}
+
 /// --shard K/N for the benches: run only the items i with i % N == K - 1 (shardOf in cli_common.h).
 inline CLI::Option* addShardOption(CLI::App& cmd, std::string& spec) {
   return cmd.add_option("--shard", spec,

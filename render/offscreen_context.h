@@ -1,7 +1,11 @@
 #pragma once
-// A headless OpenGL context: OSMesa software rendering (no display, no GPU). MuJoCo renders into its own offscreen
-// framebuffer inside it; this context only has to be current.
+// A headless OpenGL context, current on the thread that made it: OSMesa (software, no display, no GPU) or EGL
+// without a surface (a GPU's driver, or Mesa's software device), whichever the process chose (render/gl_backend.h;
+// OSMesa when nothing was chosen). MuJoCo renders into its own offscreen framebuffer inside it; this context only
+// has to be current. Each render thread makes its own.
 #include <memory>
+
+#include "render/gl_backend.h"
 
 namespace stride::render {
 
@@ -14,6 +18,7 @@ class OffscreenContext {
   OffscreenContext& operator=(const OffscreenContext&) = delete;
   int width() const { return width_; }
   int height() const { return height_; }
+  GlBackend backend() const;
 
  private:
   struct Impl;

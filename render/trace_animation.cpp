@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "planner/geometry/ellipse.h"
+#include "render/render_pool.h"
 #include "render/scene_model.h"
 #include "render/video_encoder.h"
 #include "render/view.h"
@@ -340,23 +341,25 @@ FrameSnapshot TraceAnimation::snapshotAtEvent(int k) const {
 int writeTraceVideo(const Scene& scene, const std::vector<ordered_json>& events, const std::string& path,
                     const TraceVideoOptions& options, const std::function<void(int, int)>& on_frame) {
   TraceAnimation anim(scene, events, options.animation);
-  SceneModelOptions mopt;
-  mopt.offscreen_width = options.width, mopt.offscreen_height = options.height;
-  SceneModel model(scene, nullptr, mopt);
-  FrameRenderer renderer(model, options.width, options.height);
   VideoOptions vopt;
   vopt.fps = options.animation.fps;
   VideoEncoder enc(path, options.width, options.height, vopt);
-  ViewOptions view;
   const int n = anim.frames();
-  int shown = -2;
-  Image frame;
-  for (int f = 0; f < n; ++f) {
-    const int e = anim.eventAtFrame(f);
-    if (e != shown) frame = renderer.render(anim.snapshotAtEvent(e), view), shown = e;  // held frames are identical
+  int written = 0;
+  RenderPoolOptions popt;
+  popt.width = options.width, popt.height = options.height, popt.threads = options.threads;
+  RenderPool pool(scene, popt, [&](const Image& frame) {
     enc.addFrame(frame);
-    if (on_frame) on_frame(f + 1, n);
+    if (on_frame) on_frame(++written, n);
+  });
+  for (int f = 0; f < n;) {  // each event's frame is rendered once and held for its frames
+    const int e = anim.eventAtFrame(f);
+    RenderJob job;
+    job.snapshot = anim.snapshotAtEvent(e);
+    for (job.repeat = 0; f < n && anim.eventAtFrame(f) == e; ++f) ++job.repeat;
+    pool.submit(std::move(job));
   }
+  pool.finish();
   enc.finish();
   return n;
 }

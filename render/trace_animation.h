@@ -61,12 +61,13 @@ class TraceAnimation {
 
 struct TraceVideoOptions {
   int width = 1280, height = 720;
+  int threads = 1;  ///< render threads (render/render_pool.h; the video does not depend on it)
   TraceAnimationOptions animation;
 };
 
-/// Renders the animation to an H.264 MP4 (atomically, render/video_encoder.h) with a top camera. Needs a current
-/// OpenGL context of at least width x height (OffscreenContext). `on_frame` is called after each frame (progress).
-/// Returns the number of frames written.
+/// Renders the animation to an H.264 MP4 (atomically, render/video_encoder.h) with a top camera, on
+/// `options.threads` render threads with their own contexts (render/render_pool.h). `on_frame` is called after each
+/// frame is encoded (progress; from a render thread). Returns the number of frames written.
 int writeTraceVideo(const Scene& scene, const std::vector<nlohmann::ordered_json>& events, const std::string& path,
                     const TraceVideoOptions& options, const std::function<void(int frame, int frames)>& on_frame = {});
 

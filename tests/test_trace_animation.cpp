@@ -124,7 +124,6 @@ TEST(TraceAnimation, RejectsAMalformedEvent) {
 TEST(TraceAnimation, VideoDecodesWithTheExpectedFrameCount) {
   Fig7 f;
   ASSERT_TRUE(f.result.ok);
-  render::OffscreenContext gl(kW, kH);
   render::TraceVideoOptions vo;
   vo.width = kW, vo.height = kH;
   vo.animation.fps = 8;  // fewer frames: the test stays quick
