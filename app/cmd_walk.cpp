@@ -1,4 +1,4 @@
-// stride walk [--cmd forward:0.3|turn:0.3|arc:0.3,0.2] [--duration S] [--video walk.mp4] [-o report.json]
+// stride walk [--cmd forward:0.3|turn:0.3|arc:0.3,0.2] [--duration S] [--video walk.mp4] [-o report.json] [--gl G]
 // Digit walks from standing under the weighted OSC-QP, with footsteps from the velocity-command LIP MPC (no map),
 // then stops and settles; MuJoCo at 2 kHz, QP at 400 Hz, MPC at 15 Hz by default (paper Sec. IV-V).
 #include <chrono>
@@ -43,6 +43,7 @@ Scene walkScene(const VelocityCommand& cmd, double duration) {
 
 struct Args {
   std::string command = "forward:0.3", video, png, report, model, size = "1280x720", solver = "fast";
+  std::string gl = "auto";
   double duration = 30, qp_rate = 400, mpc_rate = 15, settle = 3.0, png_at = -1;
   int fps = 30;
   bool quiet = false;
@@ -71,6 +72,7 @@ class WalkFrames {
     view_.chart = true;
     if (a.video.empty() && a.png.empty()) return;
     const auto [w, h] = parseSize(a.size);
+    chooseGlOption(a.gl, a.quiet);
     gl_ = std::make_unique<render::OffscreenContext>(w, h);
     render::SceneModelOptions mopt;
     mopt.offscreen_width = w, mopt.offscreen_height = h;
@@ -199,6 +201,7 @@ Runner addWalk(CLI::App& cmd) {
                  "s simulated after the stop request: up to one step, then the stop's two legs of 1 s each")
       ->check(CLI::Range(0.0, 60.0));
   addQuietFlag(cmd, args->quiet);
+  addGlOption(cmd, args->gl);
   return [args]() {
     const VelocityCommand vc = parseVelocityCommand(args->command);
     if (args->png.empty() != (args->png_at < 0)) throw InputError("", "--png", "--png and --png-at go together");
