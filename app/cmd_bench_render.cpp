@@ -4,6 +4,7 @@
 // (render/render_pool.h) with 1, 2, 4, ... up to --jobs render threads: each frame's render time on its thread
 // (MuJoCo scene update + rasterization + read-back), its encode time (RGB->yuv420p + libx264), the wall time per
 // frame and the speed-up over one thread. Each thread count is one item (--shard, --items: app/bench_items.h).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -142,11 +143,11 @@ Runner addBenchRender(CLI::App& cmd) {
         done[i] = std::move(item);
       }
     }
-    if (items.enabled() && !args->quiet)
+    if (items.enabled() && !args->quiet) {
+      const auto stored = std::count_if(done.begin(), done.end(), [](const auto& d) { return d.has_value(); });
       std::fprintf(stderr, "bench render: %zu thread counts run, %zu taken from %s\n", todo.size(),
-                   static_cast<size_t>(std::count_if(done.begin(), done.end(), [](const auto& d) { return d.has_value(); })) -
-                       todo.size(),
-                   args->items.c_str());
+                   static_cast<size_t>(stored) - todo.size(), args->items.c_str());
+    }
     printTable(w, h, args->frames, done);
     return static_cast<int>(kOk);
   };

@@ -53,60 +53,63 @@ bool digitRobot(const Args& a) {
   return digit;
 }
 
+struct LipVideoTimes {
+  int frames = 0;
+  double render_ms = 0, encode_ms = 0;  ///< per frame, mean: on its render thread; in the encoder
+};
+
+/// The LIP run's video: a frame every 1 / fps s of the plan, the last held for 1 s, on --jobs render threads.
+LipVideoTimes writeLipVideo(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt,
+                            const PlanResult& plan, const render::RenderPoolOptions& popt, const Args& a) {
+  LipVideoTimes times;
+  render::VideoOptions vopt;
+  vopt.fps = a.fps;
+  render::VideoEncoder enc(a.video, popt.width, popt.height, vopt);
+  times.frames = static_cast<int>(std::ceil((render::planDuration(plan, opt.lip) + 1.0) * a.fps));
+  Progress progress("run: frames", times.frames, a.quiet);
+  render::RenderPool pool(scene, popt, [&](const render::Image& frame) {
+    const auto t0 = std::chrono::steady_clock::now();
+    enc.addFrame(frame);
+    times.encode_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    progress.advance();
+  });
+  const auto shared = std::make_shared<const Corridor>(corridor);
+  for (int f = 0; f < times.frames; ++f)
+    pool.submit({render::lipSnapshot(scene, corridor, plan, opt, f / double(a.fps)), shared, 1});
+  pool.finish();
+  enc.finish();
+  progress.finish();
+  for (double ms : pool.renderMilliseconds()) times.render_ms += ms;
+  if (times.frames) times.render_ms /= times.frames, times.encode_ms /= times.frames;
+  return times;
+}
+
 /// The LIP run: plan (or the replayed plan), rendered to --png and --video; a summary line.
 int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt,
            const std::optional<PlanFile>& replay, const render::ViewOptions& view, const Args& a) {
   const auto [w, h] = parseSize(a.size);
   const auto wall0 = std::chrono::steady_clock::now();
   const PlanResult plan = replay ? replay->plan : runSequentialMpc(scene, corridor, opt);
-
-  render::SceneModelOptions mopt;
-  mopt.offscreen_width = w, mopt.offscreen_height = h;
-  mopt.com_height = opt.lip.H;
+  render::RenderPoolOptions popt;
+  popt.width = w, popt.height = h, popt.threads = a.jobs, popt.view = view;
+  popt.model.offscreen_width = w, popt.model.offscreen_height = h;
+  popt.model.com_height = opt.lip.H;
   if (!a.png.empty()) {
     render::OffscreenContext gl(w, h);
-    render::SceneModel model(scene, &corridor, mopt);
+    render::SceneModel model(scene, &corridor, popt.model);
     render::FrameRenderer renderer(model, w, h);
     const double t = a.png_at >= 0 ? a.png_at : render::planDuration(plan, opt.lip);
     render::writePng(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, t), view), a.png);
   }
-  double render_ms = 0, encode_ms = 0;
-  int frames = 0;
-  if (!a.video.empty()) {
-    render::VideoOptions vopt;
-    vopt.fps = a.fps;
-    render::VideoEncoder enc(a.video, w, h, vopt);
-    const double duration = render::planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
-    frames = static_cast<int>(std::ceil(duration * a.fps));
-    Progress progress("run: frames", frames, a.quiet);
-    render::RenderPoolOptions popt;
-    popt.width = w, popt.height = h, popt.threads = a.jobs, popt.model = mopt, popt.view = view;
-    render::RenderPool pool(scene, popt, [&](const render::Image& frame) {
-      const auto t0 = std::chrono::steady_clock::now();
-      enc.addFrame(frame);
-      encode_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      progress.advance();
-    });
-    const auto shared = std::make_shared<const Corridor>(corridor);
-    for (int f = 0; f < frames; ++f) {
-      render::RenderJob job;
-      job.snapshot = render::lipSnapshot(scene, corridor, plan, opt, f / double(a.fps));
-      job.corridor = shared;
-      pool.submit(std::move(job));
-    }
-    pool.finish();
-    enc.finish();
-    progress.finish();
-    for (double ms : pool.renderMilliseconds()) render_ms += ms;
-  }
+  const LipVideoTimes video = a.video.empty() ? LipVideoTimes{} : writeLipVideo(scene, corridor, opt, plan, popt, a);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::vector<double> ms;
   for (const PlanStep& s : plan.steps) ms.push_back(s.solve_ms);
   if (!a.quiet)
     std::printf("%s: %s, %zu steps, %.2f m, solve p50 %.3f ms p99 %.3f ms; %d frames, per frame %.1f ms render + "
-                "read-back (%d threads) and %.1f ms encode, wall %.1f s%s%s\n",
+                "read-back (%d render threads) and %.1f ms encode, wall %.1f s%s%s\n",
                 scene.name.c_str(), toString(plan.status), plan.steps.size(), plan.distance, quantile(ms, 0.5),
-                quantile(ms, 0.99), frames, frames ? render_ms / frames : 0.0, a.jobs, frames ? encode_ms / frames : 0.0, wall,
+                quantile(ms, 0.99), video.frames, video.render_ms, a.jobs, video.encode_ms, wall,
                 plan.reason.empty() ? "" : "; ", plan.reason.c_str());
   return static_cast<int>(plan.status == PlanStatus::Reached ? kOk : kNoResult);
 }

@@ -45,9 +45,8 @@ void RenderPool::stop() {
 void RenderPool::fail(std::exception_ptr e) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = e;
+    if (!error_) error_ = e;  // from now on nothing is rendered or delivered
     queue_.clear();
-    delivering_ = false;
   }
   changed_.notify_all();
 }
