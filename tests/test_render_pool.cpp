@@ -1,6 +1,6 @@
 // The render pool (render/render_pool.h): the sink receives the same images, in order, for any number of render
-// threads (across a change of the scene model's corridor), held frames repeat, memory stays bounded, and an error
-// stops the pool without a hang.
+// threads (across a change of the scene model's corridor, and with Digit drawn), held frames repeat, memory stays
+// bounded, and an error stops the pool without a hang.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -103,23 +103,29 @@ TEST(RenderPool, AHeldFrameReachesTheSinkAsOftenAsAsked) {
 }
 
 TEST(RenderPool, FramesInFlightStayWithinTheWindow) {
+  // The encoder holds back its first frame until the producer has run as far ahead as it can (or 10 s passed):
+  // the producer must stop at the window, never beyond it.
   const Scene s = loadScene(sourcePath("scenes/empty.json"));
+  const size_t window = render::RenderPool::window(2);
   std::atomic<size_t> submitted{0}, delivered{0}, most{0};
   render::RenderPool pool(s, small(2), [&](const render::Image&) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (delivered == 0 && submitted < window && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // Without the bound, the producer would run further ahead meanwhile.
+    std::this_thread::sleep_for(std::chrono::milliseconds(delivered == 0 ? 200 : 0));
     most = std::max<size_t>(most, submitted - delivered);
-    std::this_thread::sleep_for(std::chrono::milliseconds(3));  // a slow encoder
     ++delivered;
   });
-  for (int f = 0; f < 80; ++f) {
+  for (size_t f = 0; f < 3 * window; ++f) {
     render::FrameSnapshot snap;
     snap.com = s.start + Vec2(0.05 * f, 0);
     pool.submit({snap, nullptr, 1});
     ++submitted;
   }
   pool.finish();
-  EXPECT_EQ(delivered, 80u);
-  EXPECT_LE(most, render::RenderPool::window(2));
-  EXPECT_GE(most, render::RenderPool::window(2) - 2) << "the producer should run ahead up to the window";
+  EXPECT_EQ(delivered, 3 * window);
+  EXPECT_EQ(most, window) << "frames submitted and not yet encoded, at most";
 }
 
 TEST(RenderPool, AnErrorOfTheSinkStopsThePoolAndIsRethrown) {
