@@ -57,10 +57,10 @@ Runner addCorridor(CLI::App& cmd) {
   return [args]() {
     Scene scene = loadScene(args->scene);
     const auto [w, h] = parseSize(args->size);
+    if (!args->video.empty() || !args->png.empty()) chooseGlOption(args->gl, args->quiet);  // before any output
     // The construction animation (--video, --png) of the trace `events`.
     auto animate = [&](const std::vector<nlohmann::ordered_json>& events) {
       const auto t0 = std::chrono::steady_clock::now();
-      chooseGlOption(args->gl, args->quiet);
       render::TraceVideoOptions vopt;
       vopt.width = w, vopt.height = h, vopt.threads = args->jobs;
       vopt.animation.fps = args->fps;
