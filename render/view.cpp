@@ -135,10 +135,9 @@ Image FrameRenderer::render(const FrameSnapshot& snap, const ViewOptions& option
   img.width = width_;
   img.height = height_;
   img.rgb.resize(static_cast<size_t>(width_) * height_ * 3);
-  std::vector<unsigned char> raw(img.rgb.size());
-  mjr_readPixels(raw.data(), nullptr, viewport, &con_);
-  for (int y = 0; y < height_; ++y)  // OpenGL rows are bottom-up
-    std::copy_n(raw.data() + static_cast<size_t>(height_ - 1 - y) * width_ * 3, width_ * 3, img.pixel(0, y));
+  mjr_readPixels(img.rgb.data(), nullptr, viewport, &con_);
+  for (int y = 0; y < height_ / 2; ++y)  // OpenGL rows are bottom-up: flip in place
+    std::swap_ranges(img.pixel(0, y), img.pixel(0, y) + width_ * 3, img.pixel(0, height_ - 1 - y));
   return img;
 }
 
