@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "image_compare.h"
+#include "test_gl.h"
 #include "render/gl_backend.h"
 #include "render/lip_snapshot.h"
 #include "planner/corridor/pipeline.h"
@@ -29,20 +30,8 @@ std::string sourcePath(const std::string& rel) { return std::string(STRIDE_SOURC
 
 using test::expectMatchesGolden;
 
-/// This process's backend: OSMesa, or EGL with STRIDE_TEST_GL=egl (one backend per process: render/gl_backend.h).
-render::GlBackend testBackend() {
-  static const render::GlBackend backend = [] {
-    const char* env = std::getenv("STRIDE_TEST_GL");
-    const bool egl = env && std::string(env) == "egl";
-    const render::GlChoice c = render::selectGl(egl ? render::GlRequest::Egl : render::GlRequest::OSMesa);
-    std::printf("[ gl ] %s\n", c.description.c_str());
-    return c.backend;
-  }();
-  return backend;
-}
-
 struct Gl {
-  render::GlBackend backend = testBackend();  // chosen before the context is made
+  render::GlBackend backend = test::testGlBackend();  // chosen before the context is made
   render::OffscreenContext ctx{kW, kH};
 };
 
@@ -141,14 +130,15 @@ TEST(RenderGolden, DetectsAChange) {
   EXPECT_GT(d.fraction, 0.01);
 }
 
-// The same goldens on EGL (Mesa's software device here; a GPU's driver where there is one): RenderGolden.* run again
-// in a child process with STRIDE_TEST_GL=egl, since a process renders with one backend.
+// The same offscreen goldens on EGL (Mesa's software device here; a GPU's driver where there is one): RenderGolden.*
+// and the construction animation's golden run again in a child process with STRIDE_TEST_GL=egl, since a process
+// renders with one backend.
 TEST(RenderGoldenEgl, TheGoldensPassOnEglToo) {
   if (std::getenv("STRIDE_UPDATE_GOLDENS")) GTEST_SKIP() << "goldens are being rewritten";
   const std::string why = render::eglUnavailableReason();
   if (!why.empty()) GTEST_SKIP() << "EGL is unavailable on this machine: " << why;
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::string cmd = "STRIDE_TEST_GL=egl '" + self + "' --gtest_filter='RenderGolden.*' 2>&1";
+  const std::string cmd = "STRIDE_TEST_GL=egl '" + self + "' --gtest_filter='RenderGolden.*:TraceAnimation.MidConstructionGolden' 2>&1";
   std::string out;
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
@@ -157,13 +147,13 @@ TEST(RenderGoldenEgl, TheGoldensPassOnEglToo) {
   const int status = pclose(p);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
   EXPECT_NE(out.find("[ gl ] EGL on"), std::string::npos) << out;
-  EXPECT_NE(out.find("[  PASSED  ] 5 tests"), std::string::npos) << out;
+  EXPECT_NE(out.find("[  PASSED  ] 6 tests"), std::string::npos) << out;
   EXPECT_EQ(out.find("SKIPPED"), std::string::npos) << out;
 }
 
 // One backend per process: the first choice is final (MuJoCo resolves the OpenGL functions once).
 TEST(GlBackend, TheProcessKeepsItsFirstChoice) {
-  const render::GlBackend b = testBackend();
+  const render::GlBackend b = test::testGlBackend();
   EXPECT_EQ(render::selectGl(render::GlRequest::Auto).backend, b);
   EXPECT_THROW(render::selectGl(b == render::GlBackend::Egl ? render::GlRequest::OSMesa : render::GlRequest::Egl),
                std::runtime_error);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "image_compare.h"
+#include "test_gl.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/corridor/trace.h"
 #include "planner/scene/scene_io.h"
@@ -144,6 +145,7 @@ TEST(TraceAnimation, VideoDecodesWithTheExpectedFrameCount) {
 TEST(TraceAnimation, MidConstructionGolden) {
   Fig7 f;
   ASSERT_TRUE(f.result.ok);
+  test::testGlBackend();  // OSMesa, or EGL under RenderGoldenEgl
   render::OffscreenContext gl(kW, kH);
   render::SceneModelOptions mo;
   mo.offscreen_width = kW, mo.offscreen_height = kH;
