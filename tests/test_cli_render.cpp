@@ -43,6 +43,13 @@ struct ScopedEnv {
 
 }  // namespace
 
+TEST(CliGl, EveryCommandThatRendersTakesTheOneGlOption) {
+  for (const char* c : {"render", "run", "corridor", "walk", "bench render"}) {
+    const auto help = runStride(std::string(c) + " --help");
+    EXPECT_NE(help.output.find("--gl TEXT:{osmesa,egl,auto}=auto"), std::string::npos) << c << ":\n" << help.output;
+  }
+}
+
 TEST(CliGl, EachBackendIsNamedOnStderrAndQuietSilencesIt) {
   const std::string dir = tempDir("stride_cli_gl");
   const auto osmesa = runStride("render " + kEmpty + " --png " + dir + "/o.png --size 160x90 --gl osmesa");
