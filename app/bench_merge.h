@@ -23,5 +23,6 @@ int assembleBenchPush(const BenchItemSet& items, const BenchOutputs& out);
 int assembleBenchDigit(const BenchItemSet& items, const BenchOutputs& out);
 int assembleBenchMpc(const BenchItemSet& items, const BenchOutputs& out);
 int assembleBenchCorridor(const BenchItemSet& items, const BenchOutputs& out);
+int assembleBenchRender(const BenchItemSet& items, const BenchOutputs& out);
 
 }  // namespace stride::app

@@ -43,7 +43,8 @@ Runner addBenchMerge(CLI::App& cmd) {
     const std::map<std::string, Assembler> assemblers = {{"push", assembleBenchPush},
                                                          {"digit", assembleBenchDigit},
                                                          {"mpc", assembleBenchMpc},
-                                                         {"corridor", assembleBenchCorridor}};
+                                                         {"corridor", assembleBenchCorridor},
+                                                         {"render", assembleBenchRender}};
     const auto it = assemblers.find(bench);
     if (it == assemblers.end()) throw InputError(set.folders.front(), "key.bench", "unknown bench \"" + bench + "\"");
     return it->second(set, args->out);

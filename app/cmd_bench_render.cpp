@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "app/bench_items.h"
+#include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/shared_options.h"
@@ -86,6 +87,12 @@ void printTable(int w, int h, size_t frames, const std::vector<std::optional<nlo
 
 }  // namespace
 
+int assembleBenchRender(const BenchItemSet& set, const BenchOutputs& outputs) {
+  const auto [w, h] = parseSize(set.key["size"].get<std::string>());
+  printTable(w, h, set.key["frames"].get<size_t>(), set.results);  // the table is the bench's output: always printed
+  return static_cast<int>(kOk);
+}
+
 Runner addBenchRender(CLI::App& cmd) {
   struct Args {
     std::string scene, size = "1280x720", camera = "top", gl = "auto", shard, items;
@@ -101,9 +108,7 @@ Runner addBenchRender(CLI::App& cmd) {
   addJobsOption(cmd, args->jobs, "the most render threads measured (rows for 1, 2, 4, ... up to it)");
   addGlOption(cmd, args->gl);
   addShardOption(cmd, args->shard);
-  cmd.add_option("--items", args->items,
-                 "folder of per-thread-count results: each stored when done; a rerun takes the stored ones "
-                 "(resume), a run with all stored assembles the shards' table");
+  addItemsOption(cmd, args->items, "thread count");
   addQuietFlag(cmd, args->quiet, "nothing on stderr (the OpenGL backend line, the items' count); the table prints");
   return [args]() {
     Scene scene = loadScene(args->scene);
@@ -112,17 +117,16 @@ Runner addBenchRender(CLI::App& cmd) {
     view.camera = parseCameraOption(args->camera);
     const render::GlChoice gl = chooseGlOption(args->gl, args->quiet);
     const std::vector<int> counts = threadCounts(args->jobs);
-    const nlohmann::json key = {{"bench", "render"}, {"scene", readFile(args->scene)}, {"frames", args->frames},
+    const nlohmann::json key = {{"bench", "render"}, {"items", counts.size()}, {"scene", readFile(args->scene)},
+                                {"frames", args->frames},
                                 {"size", args->size}, {"camera", args->camera}, {"gl", render::toString(gl.backend)},
                                 {"threads", counts}};
     const BenchItems items(args->items, key);
-    const auto [shard, shards] = shardOrEnvironment(args->shard);
     std::vector<std::optional<nlohmann::json>> done(counts.size());
+    for (size_t i = 0; i < counts.size(); ++i) done[i] = items.load(i);
     std::vector<size_t> todo;
-    for (size_t i = 0; i < counts.size(); ++i) {
-      done[i] = items.load(i);
-      if (!done[i] && static_cast<int>(i % shards) == shard - 1) todo.push_back(i);
-    }
+    for (size_t i : shardIndices(counts.size(), shardOrEnvironment(args->shard)))
+      if (!done[i]) todo.push_back(i);
     if (!todo.empty()) {
       auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
       if (!cres.ok) return static_cast<int>(kNoResult);
@@ -143,13 +147,8 @@ Runner addBenchRender(CLI::App& cmd) {
         done[i] = std::move(item);
       }
     }
-    if (items.enabled() && !args->quiet) {
-      const auto stored = std::count_if(done.begin(), done.end(), [](const auto& d) { return d.has_value(); });
-      std::fprintf(stderr, "bench render: %zu thread counts run, %zu taken from %s\n", todo.size(),
-                   static_cast<size_t>(stored) - todo.size(), args->items.c_str());
-    }
-    printTable(w, h, args->frames, done);
-    return static_cast<int>(kOk);
+    reportItemsTaken("bench render", "thread counts", todo.size(), done, args->items, args->quiet);
+    return assembleBenchRender(BenchItemSet{key, std::move(done), {args->items}}, BenchOutputs{});
   };
 }
 

@@ -110,7 +110,7 @@ TEST(CliRenderJobs, TwoRenderThreadsWriteTheSameVideoFilesAsOne) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(CliBenchRender, TwoShardsIntoOneItemsFolderGiveEveryThreadCountsRow) {
+TEST(CliBenchRender, TwoShardsIntoOneItemsFolderGiveEveryThreadCountsRowAndMerge) {
   const std::string dir = tempDir("stride_bench_render_items");
   const std::string cmd = "bench render " + kEmpty + " --frames 3 --size 160x90 --jobs 2 --items " + dir + "/items";
   const auto s1 = runStride(cmd + " --shard 1/2");
@@ -125,5 +125,8 @@ TEST(CliBenchRender, TwoShardsIntoOneItemsFolderGiveEveryThreadCountsRow) {
   EXPECT_NE(all.output.find("0 thread counts run, 2 taken"), std::string::npos) << all.output;
   EXPECT_NE(all.output.find("\n| 1 |"), std::string::npos) << all.output;
   EXPECT_NE(all.output.find("\n| 2 |"), std::string::npos) << all.output;
+  const auto merged = runStride("bench merge " + dir + "/items");  // the same table from the folder alone
+  ASSERT_EQ(merged.code, 0) << merged.output;
+  EXPECT_NE(all.output.find(merged.output), std::string::npos) << merged.output << "\n" << all.output;
   std::filesystem::remove_all(dir);
 }
