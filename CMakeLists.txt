@@ -39,6 +39,25 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(GTest REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 
+# The Python module (python/, docs/python.md): on when Python 3 and pybind11 are found. Its static libraries are
+# linked into a shared module, so everything is built position-independent.
+option(STRIDE_PYTHON "Build the Python module stride (python/)" ON)
+if(STRIDE_PYTHON)
+  # Debian's python3 (the one python3-numpy and python3-pytest are for), not another found first on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(STATUS "Python module off: Python 3 or pybind11 (pybind11-dev) not found")
+    set(STRIDE_PYTHON OFF)
+  endif()
+endif()
+if(STRIDE_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(planner)
 add_subdirectory(control)
 add_subdirectory(loop)
@@ -47,3 +66,6 @@ add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
+if(STRIDE_PYTHON)
+  add_subdirectory(python)
+endif()

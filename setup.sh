@@ -23,6 +23,8 @@ PACKAGES=(
   xvfb xauth               # stride gui under a virtual X display (xvfb-run) for the GUI tests
   xdotool                  # real mouse and key events for the GUI test Gui.RealMouseAndKeysEditTheScene
   parallel                 # GNU parallel: the sharded-bench test runs the shards of `stride bench push` with it
+  python3-dev pybind11-dev python3-pybind11   # the Python module `stride` (python/, docs/python.md)
+  python3-numpy python3-pytest python3-matplotlib   # its arrays, its tests (through ctest), the examples' figures
 )
 
 SUDO=""

@@ -1,5 +1,5 @@
 add_executable(stride main.cpp cmd_corridor.cpp cmd_gen_maps.cpp cmd_bench_corridor.cpp cmd_plan.cpp cmd_bench_mpc.cpp cmd_render.cpp cmd_run.cpp cmd_bench_render.cpp cmd_bench_qp.cpp fig4_chart.cpp
-               cmd_walk.cpp run_digit.cpp run_report.cpp run_video.cpp bench_items.cpp run_charts.cpp cmd_bench_push.cpp cmd_bench_digit.cpp cmd_gui.cpp
+               cmd_walk.cpp run_digit.cpp bench_items.cpp run_charts.cpp cmd_bench_push.cpp cmd_bench_digit.cpp cmd_gui.cpp
                gui/edit_history.cpp gui/scene_edits.cpp gui/document.cpp gui/corridor_stepper.cpp gui/lip_player.cpp
                gui/view_camera.cpp gui/script.cpp gui/gui_app.cpp gui/gui_mouse.cpp gui/gui_panels.cpp gui/script_runner.cpp gui/recent_files.cpp
                gui/polygon_draft.cpp gui/polygon_tool.cpp gui/run_plots.cpp gui/digit_player.cpp gui/digit_run.cpp gui/run_edit.cpp

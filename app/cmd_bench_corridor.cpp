@@ -17,7 +17,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/fig4_chart.h"
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/corridor/liu_corridor.h"

@@ -17,9 +17,9 @@
 #include "app/commands.h"
 #include "app/parallel_for.h"
 #include "app/run_charts.h"
-#include "app/run_report.h"
+#include "loop/run_report.h"
 #include "app/safety_options.h"
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "loop/corridor_run.h"
 #include "loop/push_schedule.h"
 #include "planner/core/atomic_file.h"
@@ -237,8 +237,8 @@ Runner addBenchDigit(CLI::App& cmd) {
         {"no_corridor", no_corridor},
         {"lip", {{"reached", lip_reached}, {"entered", lip_entered}, {"deepest_entry", -lip_deepest}}},
         {"digit", {{"reached", digit_reached}, {"fell", falls}, {"entered", digit_entered},
-                   {"deepest_entry", -digit_deepest}, {"time_over_lip", percentilesJson(ratio)},
-                   {"mean_speed_reached", percentilesJson(speed)}, {"max_tracking_error", percentilesJson(err)}}},
+                   {"deepest_entry", -digit_deepest}, {"time_over_lip", loop::percentilesJson(ratio)},
+                   {"mean_speed_reached", loop::percentilesJson(speed)}, {"max_tracking_error", loop::percentilesJson(err)}}},
         {"runs", runs}};
     if (!args->out.empty()) writeFileAtomic(args->out, out.dump(2) + "\n");
     if (!args->png.empty()) writeScenePanelsPng(args->png, panels);

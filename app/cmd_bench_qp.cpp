@@ -11,7 +11,7 @@
 
 #include "app/commands.h"
 #include "app/shared_options.h"
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "control/qp/active_set_qp.h"
 #include "control/qp/random_qp.h"
 #include "planner/core/atomic_file.h"

@@ -9,7 +9,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/shared_options.h"
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
 #include "render/lip_snapshot.h"

@@ -6,7 +6,7 @@
 #include "app/commands.h"
 #include "app/clearance_summary.h"
 #include "app/safety_options.h"
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "planner/core/atomic_file.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/plan_io.h"

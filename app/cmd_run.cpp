@@ -10,15 +10,15 @@
 #include "app/commands.h"
 #include "app/run_digit.h"
 #include "app/shared_options.h"
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "loop/corridor_run.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
 #include "render/lip_snapshot.h"
+#include "render/lip_video.h"
 #include "render/offscreen_context.h"
-#include "render/video_encoder.h"
 #include "render/view.h"
 
 namespace stride::app {
@@ -60,32 +60,25 @@ int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOpti
   const PlanResult plan = replay ? replay->plan : runSequentialMpc(scene, corridor, opt);
 
   render::OffscreenContext gl(w, h);
-  render::SceneModelOptions mopt;
-  mopt.offscreen_width = w, mopt.offscreen_height = h;
-  mopt.com_height = opt.lip.H;
-  render::SceneModel model(scene, &corridor, mopt);
-  render::FrameRenderer renderer(model, w, h);
   if (!a.png.empty()) {
+    render::SceneModelOptions mopt;
+    mopt.offscreen_width = w, mopt.offscreen_height = h;
+    mopt.com_height = opt.lip.H;
+    render::SceneModel model(scene, &corridor, mopt);
+    render::FrameRenderer renderer(model, w, h);
     const double t = a.png_at >= 0 ? a.png_at : render::planDuration(plan, opt.lip);
     render::writePng(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, t), view), a.png);
   }
   double frame_ms_total = 0;
   int frames = 0;
   if (!a.video.empty()) {
-    render::VideoOptions vopt;
-    vopt.fps = a.fps;
-    render::VideoEncoder enc(a.video, w, h, vopt);
-    const double duration = render::planDuration(plan, opt.lip) + 1.0;  // hold the last frame for 1 s
-    frames = static_cast<int>(std::ceil(duration * a.fps));
-    Progress progress("run: frames", frames, a.quiet);
-    for (int f = 0; f < frames; ++f) {
-      const auto t0 = std::chrono::steady_clock::now();
-      enc.addFrame(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, f / double(a.fps)), view));
-      frame_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      progress.advance();
-    }
-    enc.finish();
+    const auto t0 = std::chrono::steady_clock::now();
+    Progress progress("run: frames", static_cast<size_t>(std::ceil((render::planDuration(plan, opt.lip) + 1) * a.fps)),
+                      a.quiet);
+    frames = render::writeLipVideo(scene, corridor, plan, opt, a.video, w, h, a.fps, view,
+                                   [&](int, int) { progress.advance(); });
     progress.finish();
+    frame_ms_total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::vector<double> ms;

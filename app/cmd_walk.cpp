@@ -9,9 +9,9 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
-#include "app/run_report.h"
+#include "loop/run_report.h"
 #include "app/shared_options.h"
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "control/sim/digit_simulation.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
@@ -166,7 +166,7 @@ nlohmann::json walkReport(const control::DigitSimulation& sim, const Args& a, co
   rep["steps"] = sim.controller().steps();
   rep["distance"] = w.distance;
   rep["path_length"] = w.path;
-  addRunMetrics(rep, m);
+  loop::addRunMetrics(rep, m);
   nlohmann::json sat = nlohmann::json::object();
   for (int k = 0; k < mm->nu; ++k)
     if (m.saturated_per_motor[k] > 0) sat[control::digit::motorName(k)] = m.saturated_per_motor[k];

@@ -9,9 +9,9 @@
 
 #include "app/clearance_summary.h"
 #include "app/run_charts.h"
-#include "app/run_report.h"
-#include "app/run_video.h"
-#include "app/stats.h"
+#include "loop/run_report.h"
+#include "render/run_video.h"
+#include "planner/core/stats.h"
 #include "loop/corridor_run.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
@@ -21,8 +21,7 @@ namespace stride::app {
 namespace {
 
 loop::CorridorRunOptions runOptions(const DigitRunArgs& args) {
-  loop::CorridorRunOptions opt;
-  opt.mpc = loop::digitCorridorMpcOptions();
+  loop::CorridorRunOptions opt = loop::digitCorridorRunOptions();
   opt.sim.qp_rate = args.qp_rate;
   opt.sim.mpc_rate = args.mpc_rate;
   opt.mpc.replan.enabled = args.replan;
@@ -62,7 +61,7 @@ void printSummary(const Scene& scene, const loop::CorridorRunResult& r, const lo
               "shortened, %d stalls; QP p50 %.0f us p99 %.0f us; %.2fx real time\n  %s\n",
               scene.name.c_str(), loop::toString(r.outcome), r.time, r.steps, r.reason.empty() ? "" : ": ",
               r.reason.c_str(), 1000 * m.max_error_after_first_step, 1000 * m.rmsErrorAfterFirstStep(),
-              1000 * m.max_error_startup, quantile(m.mpc_ms, 0.5), quantile(m.mpc_ms, 0.99), failedSolves(r),
+              1000 * m.max_error_startup, quantile(m.mpc_ms, 0.5), quantile(m.mpc_ms, 0.99), loop::failedSolves(r),
               r.safest_steps, r.capture_steps, r.shortened_steps, r.stalls,
               quantile(m.qp_us, 0.5), quantile(m.qp_us, 0.99),
               real_time,
@@ -81,7 +80,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   const control::DigitModel model =
       control::loadDigitModel(args.model.empty() ? control::defaultDigitModelPath() : args.model);
   const loop::CorridorRunOptions opt = runOptions(args);
-  RunVideo video(scene, corridor, model, args.video, args.width, args.height, args.fps, args.view);
+  render::RunVideo video(scene, corridor, model, args.video, args.width, args.height, args.fps, args.view);
   // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
   const double limit = loop::runTimeLimit(corridor, opt);
   Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
@@ -95,7 +94,7 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
   progress.finish();
   video.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - video.seconds();
-  nlohmann::json rep = runReport(r, opt, args.scene_path, wall);
+  nlohmann::json rep = loop::runReport(r, opt, args.scene_path, wall);
   if (!args.plots.empty()) writePlots(scene, corridor, r, args, rep);
   if (!args.report.empty()) writeFileAtomic(args.report, rep.dump(2) + "\n");
   if (!args.quiet) printSummary(scene, r, opt, rep["real_time_factor"].get<double>());

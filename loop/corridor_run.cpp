@@ -41,6 +41,12 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   return o;
 }
 
+CorridorRunOptions digitCorridorRunOptions() {
+  CorridorRunOptions o;
+  o.mpc = digitCorridorMpcOptions();
+  return o;
+}
+
 double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options) {
   if (options.time_limit > 0) return options.time_limit;
   double path = 0;

@@ -91,6 +91,10 @@ struct CorridorRunOptions {
 /// and a capture look-ahead of 4.2 s (MpcParams::capture_lookahead; the LIP's 1.4 s).
 SequentialMpcOptions digitCorridorMpcOptions();
 
+/// The options of a Digit run on the corridor as `stride run` starts from them (and the Python module's
+/// DigitRunOptions): the defaults above with mpc = digitCorridorMpcOptions().
+CorridorRunOptions digitCorridorRunOptions();
+
 /// s: options.time_limit, or when 0, 30 s + 4 x (seed path length) / (0.3 m/s).
 double runTimeLimit(const Corridor& corridor, const CorridorRunOptions& options);
 

@@ -5,5 +5,5 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 add_library(stride_render offscreen_context.cpp png_io.cpp scene_model.cpp view.cpp video_encoder.cpp lip_snapshot.cpp trace_animation.cpp
-            digit_snapshot.cpp)
+            digit_snapshot.cpp run_video.cpp lip_video.cpp)
 target_link_libraries(stride_render PUBLIC stride_mpc stride_control mujoco::mujoco PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::FFMPEG)

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "app/gui/overlay_style.h"
-#include "app/run_report.h"
+#include "loop/run_report.h"
 #include "planner/core/atomic_file.h"
 
 namespace stride::app::gui {
@@ -54,7 +54,7 @@ bool DigitRunController::saveReport(const std::string& path, const std::string& 
   }
   const double wall = frame_.real_time_factor > 0 ? r->time / frame_.real_time_factor : 0;
   try {
-    writeFileAtomic(path, app::runReport(*r, player_.options(), scene_path, wall).dump(2) + "\n");
+    writeFileAtomic(path, loop::runReport(*r, player_.options(), scene_path, wall).dump(2) + "\n");
   } catch (const std::exception& e) {
     status_ = std::string("report not saved: ") + e.what();
     return false;

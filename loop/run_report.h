@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "app/stats.h"
+#include "planner/core/stats.h"
 #include "control/sim/digit_simulation.h"
 #include "loop/corridor_run.h"
 
-namespace stride::app {
+namespace stride::loop {
 
 inline nlohmann::json axesJson(const Eigen::Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
 
@@ -34,11 +34,11 @@ inline void addRunMetrics(nlohmann::json& rep, const control::DigitRunMetrics& m
 }
 
 /// MPC solves that failed with their Remark 3 recovery (answered with a fallback step).
-long failedSolves(const loop::CorridorRunResult& r);
+long failedSolves(const CorridorRunResult& r);
 
 /// The run report (sc-run-report/1, docs/control.md) of the run of `scene_path` with `options`, without its plots;
 /// `wall`: s of wall clock the simulation took (the real-time factor).
-nlohmann::json runReport(const loop::CorridorRunResult& r, const loop::CorridorRunOptions& options,
+nlohmann::json runReport(const CorridorRunResult& r, const CorridorRunOptions& options,
                          const std::string& scene_path, double wall);
 
-}  // namespace stride::app
+}  // namespace stride::loop

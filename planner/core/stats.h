@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-namespace stride::app {
+namespace stride {
 
 /// The q-quantile (0..1) by linear interpolation between order statistics; 0 for an empty sample.
 inline double quantile(std::vector<double> v, double q) {
@@ -16,4 +16,4 @@ inline double quantile(std::vector<double> v, double q) {
   return v[i] + (pos - i) * (v[j] - v[i]);
 }
 
-}  // namespace stride::app
+}  // namespace stride

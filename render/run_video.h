@@ -1,5 +1,5 @@
 #pragma once
-// The video of a Digit run (`stride run --video`): a frame every 1 / fps s of simulated time, with the corridor in
+// The video of a Digit run (`stride run --video`, stride.run_digit(video=...)): a frame every 1 / fps s of simulated time, with the corridor in
 // force (the scene model holds the corridor's polytopes, so it is rebuilt when a re-plan replaces the corridor), the
 // active polytope, the MPC's prediction and the robot's safety disc.
 //
@@ -24,7 +24,7 @@
 #include "render/snapshot.h"
 #include "render/view.h"
 
-namespace stride::app {
+namespace stride::render {
 
 class RunVideo {
  public:
@@ -34,6 +34,8 @@ class RunVideo {
   /// Opens the encoder for `path` (empty: no video, every call does nothing) and starts the render thread.
   RunVideo(const Scene& scene, const Corridor& corridor, const control::DigitModel& model, const std::string& path,
            int width, int height, int fps, const render::ViewOptions& view);
+  /// Without finish() (the run ended with an exception, e.g. a Ctrl-C from Python): drops the queued frames and
+  /// writes no file.
   ~RunVideo();
   RunVideo(const RunVideo&) = delete;
   RunVideo& operator=(const RunVideo&) = delete;
@@ -64,9 +66,9 @@ class RunVideo {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> queue_;
-  bool closed_ = false, started_ = false;
+  bool closed_ = false, started_ = false, aborted_ = false;
   std::exception_ptr error_;
   std::thread thread_;
 };
 
-}  // namespace stride::app
+}  // namespace stride::render

@@ -1,22 +1,22 @@
-#include "app/run_report.h"
+#include "loop/run_report.h"
 
 #include "planner/mpc/plan_io.h"
 
-namespace stride::app {
+namespace stride::loop {
 
-long failedSolves(const loop::CorridorRunResult& r) {
+long failedSolves(const CorridorRunResult& r) {
   long failed = 0;
   for (int v : r.recovery) failed += v == static_cast<int>(Recovery::Failed);
   return failed;
 }
 
-nlohmann::json runReport(const loop::CorridorRunResult& r, const loop::CorridorRunOptions& opt,
+nlohmann::json runReport(const CorridorRunResult& r, const CorridorRunOptions& opt,
                          const std::string& scene_path, double wall) {
   nlohmann::json rep;
   rep["format"] = "sc-run-report/1";
   rep["scene"] = scene_path;
   rep["robot"] = "digit";
-  rep["outcome"] = loop::toString(r.outcome);
+  rep["outcome"] = toString(r.outcome);
   rep["reason"] = r.reason;
   rep["simulated_time"] = r.time;
   rep["steps"] = r.steps;
@@ -36,11 +36,11 @@ nlohmann::json runReport(const loop::CorridorRunResult& r, const loop::CorridorR
   rep["stalls"] = r.stalls;
   rep["replans"] = nlohmann::json(replansToJson(r.replans));
   nlohmann::json pushes = nlohmann::json::array();
-  for (const loop::Push& p : r.pushes)
+  for (const Push& p : r.pushes)
     pushes.push_back({{"t", p.t}, {"duration", p.duration}, {"force", {p.force.x(), p.force.y(), p.force.z()}}});
   rep["pushes"] = pushes;
   rep["real_time_factor"] = wall > 0 ? r.time / wall : 0;
   return rep;
 }
 
-}  // namespace stride::app
+}  // namespace stride::loop

@@ -1,4 +1,4 @@
-#include "app/run_video.h"
+#include "render/run_video.h"
 
 #include <chrono>
 
@@ -7,7 +7,7 @@
 #include "render/scene_model.h"
 #include "render/video_encoder.h"
 
-namespace stride::app {
+namespace stride::render {
 namespace {
 
 double since(std::chrono::steady_clock::time_point t0) {
@@ -35,7 +35,8 @@ RunVideo::~RunVideo() {
   if (!thread_.joinable()) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    closed_ = true;
+    closed_ = aborted_ = true;  // not finished: the run ended with an exception
+    queue_.clear();
   }
   changed_.notify_all();
   thread_.join();
@@ -56,12 +57,16 @@ void RunVideo::renderLoop(int width, int height, int fps, std::string path) {
       started_ = true;
     }
     changed_.notify_all();
+    bool aborted = false;
     for (;;) {
       Job job;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         changed_.wait(lock, [&] { return closed_ || !queue_.empty(); });
-        if (queue_.empty()) break;  // closed and drained
+        if (queue_.empty()) {  // closed and drained
+          aborted = aborted_;
+          break;
+        }
         job = std::move(queue_.front());
         queue_.pop_front();
       }
@@ -74,7 +79,7 @@ void RunVideo::renderLoop(int width, int height, int fps, std::string path) {
       }
       encoder.addFrame(renderer->render(job.snap, view_));
     }
-    encoder.finish();
+    if (!aborted) encoder.finish();  // else the encoder's destructor removes its temporary file
   } catch (...) {
     std::lock_guard<std::mutex> lock(mutex_);
     error_ = std::current_exception();
@@ -128,4 +133,4 @@ void RunVideo::finish() {
   if (error_) std::rethrow_exception(error_);
 }
 
-}  // namespace stride::app
+}  // namespace stride::render

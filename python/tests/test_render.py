@@ -1,0 +1,54 @@
+"""Renders through the CLI's path: the same PNG as `stride render`, videos of plans and of the construction."""
+import pytest
+
+import stride
+from conftest import REPO, SAMPLE_MAPS
+
+SIZE = stride.RenderOptions(width=320, height=240)
+
+
+def test_png_equals_the_clis(cli, tmp_path):
+    scene_path = SAMPLE_MAPS / "rect-30-000.json"
+    cli("render", scene_path, "--corridor", "--png", tmp_path / "cli.png", "--size", "320x240")
+    scene = stride.load_scene(str(scene_path))
+    img = stride.render_png(scene, str(tmp_path / "py.png"), corridor=stride.build_corridor(scene), render=SIZE)
+    assert img.shape == (240, 320, 3) and img.dtype.name == "uint8" and img.std() > 10
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+
+
+def test_plan_frame_equals_the_clis(cli, tmp_path):
+    scene_path = REPO / "scenes" / "fig7.json"
+    cli("plan", scene_path, "-o", tmp_path / "plan.json", "-q")
+    cli("render", scene_path, "--plan", tmp_path / "plan.json", "--at", 10, "--png", tmp_path / "cli.png",
+        "--size", "320x240")
+    scene = stride.load_scene(str(scene_path))
+    plan = stride.plan(scene, stride.build_corridor(scene))
+    stride.render_png(scene, str(tmp_path / "py.png"), plan=plan, at=10, render=SIZE)
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+
+
+def test_videos(tmp_path):
+    scene = stride.load_scene(str(SAMPLE_MAPS / "poly-30-001.json"))
+    traced = stride.build_corridor(scene, trace=True)
+    small = stride.RenderOptions(width=160, height=120, fps=10)
+    frames = stride.render_corridor_video(scene, traced, str(tmp_path / "build.mp4"), small)
+    assert frames > 10 and (tmp_path / "build.mp4").stat().st_size > 1000
+    scene = stride.load_scene(str(REPO / "scenes" / "fig7.json"))
+    plan = stride.plan(scene, stride.build_corridor(scene))
+    seen = []
+    frames = stride.render_plan_video(plan, str(tmp_path / "plan.mp4"), small,
+                                      progress=lambda label, done, total: seen.append((done, total)))
+    assert frames == seen[-1][0] == seen[-1][1]
+    assert (tmp_path / "plan.mp4").stat().st_size > 1000
+
+
+def test_bad_render_input():
+    scene = stride.load_scene(str(REPO / "scenes" / "empty.json"))
+    with pytest.raises(stride.InputError, match="size"):
+        stride.render_png(scene, render=stride.RenderOptions(width=15))
+    with pytest.raises(stride.InputError, match="camera"):
+        stride.render_png(scene, render=stride.RenderOptions(camera="side"))
+    with pytest.raises(stride.InputError, match="trace"):
+        stride.render_corridor_video(scene, stride.build_corridor(scene), "/tmp/x.mp4")
+    with pytest.raises(stride.InputError):
+        stride.render_png(scene, "/nonexistent-folder/x.png")
