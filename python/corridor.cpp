@@ -6,6 +6,7 @@
 
 #include "planner/core/atomic_file.h"
 #include "planner/exact/exact_checks.h"
+#include "planner/scene/scene_io.h"
 #include "planner/corridor/trace.h"
 #include "python/arrays.h"
 #include "python/bindings.h"
@@ -20,6 +21,8 @@ const Corridor& CorridorBuild::corridor() const {
   if (!result.ok) throw std::runtime_error("no corridor: " + result.reason);
   return result.corridor.corridor;
 }
+
+void checkScene(const Scene& scene) { validateScene(scene, scene.name.empty() ? "<scene>" : scene.name); }
 
 namespace {
 
@@ -64,6 +67,7 @@ class HookedRecorder : public TraceRecorder {
 
 CorridorBuild buildCorridor(const Scene& scene, const CorridorPipelineOptions& options, bool trace,
                             pyb::object progress) {
+  checkScene(scene);
   WorkHook hook(std::move(progress), "corridor: polytopes");
   CorridorBuild b;
   b.options = options, b.scene = scene.name, b.traced = trace;

@@ -3,6 +3,7 @@
 // was built for, and the construction trace when recorded. stride.plan and stride.run_digit take it, so that they
 // plan with the options the corridor was built with, as the CLI does.
 #include <nlohmann/json.hpp>
+#include <pybind11/pybind11.h>
 
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct CorridorBuild {
   /// The corridor; throws std::runtime_error (stride.Error) when the build failed, with its reason.
   const Corridor& corridor() const;
 };
+
+/// validateScene with the scene's name as the file (the checks of loading a scene file; InputError).
+void checkScene(const Scene& scene);
 
 /// The JSON document as Python objects (dict, list, ...).
 template <class Json>

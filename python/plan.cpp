@@ -30,6 +30,7 @@ void checkOptions(const SequentialMpcOptions& o) {
 
 PlanRun plan(const Scene& scene, const CorridorBuild& corridor, const SequentialMpcOptions& options, double push,
              unsigned push_seed, pyb::object progress) {
+  checkScene(scene);
   PlanRun r{{}, options, corridor, scene};
   r.options.pipeline = corridor.options;
   checkOptions(r.options);

@@ -34,6 +34,7 @@ struct DigitRun {
 DigitRun runDigit(const Scene& scene, const CorridorBuild& corridor, const loop::CorridorRunOptions& options,
                   const std::string& model_path, const std::string& scene_path, const std::string& video,
                   const RenderArgs& render_args, pyb::object progress) {
+  checkScene(scene);
   loop::CorridorRunOptions opt = options;
   opt.mpc.pipeline = corridor.options;
   const Corridor& c = corridor.corridor();

@@ -5,7 +5,7 @@ import stride
 
 
 def cli_default(help_text, option):
-    m = re.search(re.escape(option) + r" \S+ \[([^\]]+)\]", help_text)
+    m = re.search(re.escape(option) + r" [^=\s]+(?: in \[[^\]]+\])?=(\S+)", help_text)
     assert m, f"{option} not in --help"
     return m.group(1)
 

@@ -17,12 +17,14 @@ def test_png_equals_the_clis(cli, tmp_path):
 
 
 def test_plan_frame_equals_the_clis(cli, tmp_path):
+    # The CLI draws the plan file of the Python plan (the HUD shows the step's solve time, which differs between
+    # two plans of the same scene).
     scene_path = REPO / "scenes" / "fig7.json"
-    cli("plan", scene_path, "-o", tmp_path / "plan.json", "-q")
-    cli("render", scene_path, "--plan", tmp_path / "plan.json", "--at", 10, "--png", tmp_path / "cli.png",
-        "--size", "320x240")
     scene = stride.load_scene(str(scene_path))
     plan = stride.plan(scene, stride.build_corridor(scene))
+    plan.save(str(tmp_path / "plan.json"))
+    cli("render", scene_path, "--plan", tmp_path / "plan.json", "--at", 10, "--png", tmp_path / "cli.png",
+        "--size", "320x240")
     stride.render_png(scene, str(tmp_path / "py.png"), plan=plan, at=10, render=SIZE)
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
 

@@ -27,7 +27,7 @@ def test_threads_give_the_same_corridors():
 
 
 def test_the_gil_is_released_during_a_plan():
-    scene = stride.load_scene(str(REPO / "scenes" / "fig7.json"))
+    scene = stride.load_scene(str(SAMPLE_MAPS / "rect-30-000.json"))
     corridor = stride.build_corridor(scene)
     ticks = []
     done = threading.Event()
@@ -49,7 +49,7 @@ def test_the_gil_is_released_during_a_plan():
 
 
 def test_progress_is_reported_and_its_exception_ends_the_work():
-    scene = stride.load_scene(str(REPO / "scenes" / "fig7.json"))
+    scene = stride.load_scene(str(SAMPLE_MAPS / "rect-30-000.json"))
     corridor = stride.build_corridor(scene)
     seen = []
     stride.plan(scene, corridor, progress=lambda label, done, total: seen.append((label, done)))
