@@ -56,6 +56,21 @@ nlohmann::ordered_json planDocument(const PlanRun& r) {
                     corridorToJson(r.corridor.corridor(), r.scene.name, r.corridor.result.timing));
 }
 
+/// Per step: a 1-D array of value(step).
+template <class T, class F>
+pyb::array_t<T> stepSeries(const PlanRun& r, F&& value) {
+  std::vector<T> v;
+  for (const PlanStep& s : r.plan.steps) v.push_back(value(s));
+  return seriesArray(v);
+}
+
+/// Per step: an (n, k) array, row(step, out).
+template <class F>
+DoubleArray stepTable(const PlanRun& r, size_t k, F&& row) {
+  return tableArray(r.plan.steps.size(), k, [&](size_t i, double* out) { row(r.plan.steps[i], out); });
+}
+
+/// Per step: a list of names.
 template <class F>
 pyb::list stepNames(const PlanRun& r, F&& name) {
   pyb::list l;
@@ -65,84 +80,50 @@ pyb::list stepNames(const PlanRun& r, F&& name) {
 
 /// The smallest clearances of each step's continuous LIP path: (n, 2) [static, moving] (inf without obstacles).
 DoubleArray stepClearances(const PlanRun& r) {
-  return tableArray(r.plan.steps.size(), 2, [&](size_t i, double* row) {
-    const PlanStep& s = r.plan.steps[i];
+  return stepTable(r, 2, [&](const PlanStep& s, double* row) {
     PathClearance c;
     addStepClearance(r.scene, r.options.lip, s.x, s.u, s.t, r.options.lip.T, &c);
     row[0] = c.statics.value, row[1] = c.moving.value;
   });
 }
 
-void bindResult(pyb::module_& m) {
-  pyb::class_<PlanRun>(m, "PlanResult", "The LIP plan of a scene (stride.plan). Per-step arrays have one row per "
-                       "step k; the state x is [x, xd, y, yd, theta] (paper (1)-(2)).")
-      .def_property_readonly("status", [](const PlanRun& r) { return std::string(toString(r.plan.status)); },
-                             "reached | collided | stuck | infeasible")
-      .def_property_readonly("reached", [](const PlanRun& r) { return r.plan.status == PlanStatus::Reached; })
-      .def_property_readonly("reason", [](const PlanRun& r) { return r.plan.reason; })
-      .def_property_readonly("distance", [](const PlanRun& r) { return r.plan.distance; }, "m, COM path length")
-      .def_property_readonly("options", [](const PlanRun& r) { return r.options; })
-      .def_property_readonly("corridor", [](const PlanRun& r) { return r.corridor; })
-      .def_property_readonly("k", [](const PlanRun& r) {
-        std::vector<int> v;
-        for (const PlanStep& s : r.plan.steps) v.push_back(s.k);
-        return seriesArray(v);
-      })
-      .def_property_readonly("t", [](const PlanRun& r) {
-        std::vector<double> v;
-        for (const PlanStep& s : r.plan.steps) v.push_back(s.t);
-        return seriesArray(v);
-      }, "s, k T")
+void bindStepArrays(pyb::class_<PlanRun>& c) {
+  c.def_property_readonly("k", [](const PlanRun& r) { return stepSeries<int>(r, [](auto& s) { return s.k; }); })
+      .def_property_readonly("t", [](const PlanRun& r) { return stepSeries<double>(r, [](auto& s) { return s.t; }); },
+                             "s, k T")
       .def_property_readonly("x", [](const PlanRun& r) {
-        return tableArray(r.plan.steps.size(), 5, [&](size_t i, double* row) {
-          for (int j = 0; j < 5; ++j) row[j] = r.plan.steps[i].x(j);
-        });
+        return stepTable(r, 5, [](const PlanStep& s, double* o) { Eigen::Map<LipState>{o} = s.x; });
       }, "(n, 5) state at each step's start")
       .def_property_readonly("u", [](const PlanRun& r) {
-        return tableArray(r.plan.steps.size(), 3, [&](size_t i, double* row) {
-          for (int j = 0; j < 3; ++j) row[j] = r.plan.steps[i].u(j);
-        });
+        return stepTable(r, 3, [](const PlanStep& s, double* o) { Eigen::Map<LipInput>{o} = s.u; });
       }, "(n, 3) input [u^x, u^y, u^theta]")
       .def_property_readonly("footholds", [](const PlanRun& r) {
-        return tableArray(r.plan.steps.size(), 2, [&](size_t i, double* row) {
-          row[0] = r.plan.steps[i].foot(0), row[1] = r.plan.steps[i].foot(1);
-        });
+        return stepTable(r, 2, [](const PlanStep& s, double* o) { o[0] = s.foot(0), o[1] = s.foot(1); });
       }, "(n, 2) placed foot")
       .def_property_readonly("headings", [](const PlanRun& r) {
-        std::vector<double> v;
-        for (const PlanStep& s : r.plan.steps) v.push_back(s.foot(2));
-        return seriesArray(v);
+        return stepSeries<double>(r, [](auto& s) { return s.foot(2); });
       }, "rad, the placed foot's heading theta + u^theta")
       .def_property_readonly("dcm", [](const PlanRun& r) {
         const double omega = r.options.lip.omega();
-        return tableArray(r.plan.steps.size(), 2, [&](size_t i, double* row) {
-          const Vec2 xi = dcmOf(r.plan.steps[i].x, omega);
-          row[0] = xi.x(), row[1] = xi.y();
-        });
+        return stepTable(r, 2, [omega](const PlanStep& s, double* o) { Eigen::Map<Vec2>{o} = dcmOf(s.x, omega); });
       }, "(n, 2) DCM C x + C xdot / omega at each step's start")
       .def_property_readonly("sides", [](const PlanRun& r) {
-        return stepNames(r, [](const PlanStep& s) { return toString(s.side); });
+        return stepNames(r, [](auto& s) { return toString(s.side); });
       }, "the placed foot, left | right")
       .def_property_readonly("mpc_index", [](const PlanRun& r) {
-        std::vector<int> v;
-        for (const PlanStep& s : r.plan.steps) v.push_back(s.mpc_index);
-        return seriesArray(v);
+        return stepSeries<int>(r, [](auto& s) { return s.mpc_index; });
       }, "i of MPC(i)")
       .def_property_readonly("solve_ms", [](const PlanRun& r) {
-        std::vector<double> v;
-        for (const PlanStep& s : r.plan.steps) v.push_back(s.solve_ms);
-        return seriesArray(v);
+        return stepSeries<double>(r, [](auto& s) { return s.solve_ms; });
       })
       .def_property_readonly("iterations", [](const PlanRun& r) {
-        std::vector<int> v;
-        for (const PlanStep& s : r.plan.steps) v.push_back(s.iterations);
-        return seriesArray(v);
+        return stepSeries<int>(r, [](auto& s) { return s.iterations; });
       })
       .def_property_readonly("solver_status", [](const PlanRun& r) {
-        return stepNames(r, [](const PlanStep& s) { return toString(s.solver_status); });
+        return stepNames(r, [](auto& s) { return toString(s.solver_status); });
       })
       .def_property_readonly("recovery", [](const PlanRun& r) {
-        return stepNames(r, [](const PlanStep& s) { return toString(s.recovery); });
+        return stepNames(r, [](auto& s) { return toString(s.recovery); });
       }, "Remark 3 recovery of each step (none when solved)")
       .def_property_readonly("predicted", [](const PlanRun& r) {
         pyb::list l;
@@ -151,7 +132,19 @@ void bindResult(pyb::module_& m) {
       }, "per step, the (N, 2) predicted outputs")
       .def("step_clearances", &stepClearances,
            "(n, 2) smallest clearance (m) of each step's continuous LIP path from the static and the moving "
-           "obstacles (inf without any)")
+           "obstacles (inf without any)");
+}
+
+void bindResult(pyb::module_& m) {
+  pyb::class_<PlanRun> c(m, "PlanResult", "The LIP plan of a scene (stride.plan). Per-step arrays have one row per "
+                         "step k; the state x is [x, xd, y, yd, theta] (paper (1)-(2)).");
+  c.def_property_readonly("status", [](const PlanRun& r) { return std::string(toString(r.plan.status)); },
+                          "reached | collided | stuck | infeasible")
+      .def_property_readonly("reached", [](const PlanRun& r) { return r.plan.status == PlanStatus::Reached; })
+      .def_property_readonly("reason", [](const PlanRun& r) { return r.plan.reason; })
+      .def_property_readonly("distance", [](const PlanRun& r) { return r.plan.distance; }, "m, COM path length")
+      .def_property_readonly("options", [](const PlanRun& r) { return r.options; })
+      .def_property_readonly("corridor", [](const PlanRun& r) { return r.corridor; })
       .def_property_readonly("clearance", [](const PlanRun& r) {
         nlohmann::ordered_json j;
         clearanceToJson(r.plan.clearance, j);
@@ -168,6 +161,7 @@ void bindResult(pyb::module_& m) {
         return "PlanResult(" + std::string(toString(r.plan.status)) + ", " + std::to_string(r.plan.steps.size()) +
                " steps)";
       });
+  bindStepArrays(c);
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ TEST(Cli, EveryCommandOfTheTableIsListedAndTheSharedOptionsShowTheirDefaults) {
 }  // namespace
 
 TEST(CliRunVideo, TheDigitRunsVideoHasAFrameForEveryFrameTimeOfTheRun) {
-  // `stride run --video` renders on its own thread from a bounded queue of snapshots (app/run_video.h): the video
+  // `stride run --video` renders on its own thread from a bounded queue of snapshots (render/run_video.h): the video
   // must still hold one frame per 1 / fps s of the run, in order, none lost when the run ends, at the asked size.
   const std::string dir = testing::TempDir() + "stride_run_video_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
