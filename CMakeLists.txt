@@ -42,6 +42,11 @@ find_package(mujoco 2.2 REQUIRED)
 # The Python module (python/, docs/python.md): on when Python 3 and pybind11 are found. Its static libraries are
 # linked into a shared module, so everything is built position-independent.
 option(STRIDE_PYTHON "Build the Python module stride (python/)" ON)
+if(STRIDE_PYTHON AND (STRIDE_SANITIZE OR STRIDE_FUZZ))
+  # python3 would have to preload the sanitizer runtimes to load an instrumented module.
+  message(STATUS "Python module off in sanitizer and fuzz builds")
+  set(STRIDE_PYTHON OFF)
+endif()
 if(STRIDE_PYTHON)
   # Debian's python3 (the one python3-numpy and python3-pytest are for), not another found first on PATH.
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
