@@ -11,11 +11,11 @@
 
 #include "app/commands.h"
 #include "app/shared_options.h"
-#include "planner/core/stats.h"
 #include "control/qp/active_set_qp.h"
 #include "control/qp/random_qp.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
+#include "planner/core/stats.h"
 
 namespace stride::app {
 

@@ -2,12 +2,12 @@
 //             [--no-path-safety] [--push DV] [--push-seed N] [--replan] [--quiet]
 #include <cstdio>
 
+#include "app/clearance_summary.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
-#include "app/clearance_summary.h"
 #include "app/safety_options.h"
-#include "planner/core/stats.h"
 #include "planner/core/atomic_file.h"
+#include "planner/core/stats.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/plan_io.h"
 #include "planner/scene/scene_io.h"

@@ -9,13 +9,13 @@
 
 #include "app/clearance_summary.h"
 #include "app/run_charts.h"
-#include "loop/run_report.h"
-#include "render/run_video.h"
-#include "planner/core/stats.h"
 #include "loop/corridor_run.h"
+#include "loop/run_report.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
+#include "planner/core/stats.h"
 #include "planner/mpc/plan_io.h"
+#include "render/run_video.h"
 
 namespace stride::app {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "planner/core/stats.h"
 #include "control/sim/digit_simulation.h"
 #include "loop/corridor_run.h"
+#include "planner/core/stats.h"
 
 namespace stride::loop {
 
