@@ -22,13 +22,13 @@
 #include "app/commands.h"
 #include "app/parallel_for.h"
 #include "app/run_charts.h"
-#include "app/run_report.h"
 #include "app/safety_options.h"
-#include "app/stats.h"
 #include "loop/corridor_run.h"
 #include "loop/push_schedule.h"
+#include "loop/run_report.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
+#include "planner/core/stats.h"
 #include "planner/mpc/plan_io.h"
 #include "planner/scene/crossing_scenes.h"
 #include "planner/scene/scene_io.h"
@@ -258,9 +258,9 @@ int assembleBenchDigit(const BenchItemSet& set, const BenchOutputs& outputs) {
         {"fell", falls},
         {"entered", digit_entered},
         {"deepest_entry", std::max(0.0, -digit_deepest)},
-        {"time_over_lip", percentilesJson(ratio)},
-        {"mean_speed_reached", percentilesJson(speed)},
-        {"max_tracking_error", percentilesJson(err)}}},
+        {"time_over_lip", loop::percentilesJson(ratio)},
+        {"mean_speed_reached", loop::percentilesJson(speed)},
+        {"max_tracking_error", loop::percentilesJson(err)}}},
       {"runs", runs}};
   if (!outputs.json.empty()) writeFileAtomic(outputs.json, out.dump(2) + "\n");
   if (!outputs.png.empty()) writeScenePanelsPng(outputs.png, panels);

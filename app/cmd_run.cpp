@@ -4,22 +4,22 @@
 // Digit in MuJoCo walking the safe corridor (run_digit.h; the default), or the closed loop of `stride plan` with the
 // LIP as the robot (--robot lip; --plan replays a saved LIP plan), rendered headless and encoded to H.264 MP4.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/run_digit.h"
 #include "app/shared_options.h"
-#include "app/stats.h"
 #include "loop/corridor_run.h"
 #include "planner/core/atomic_file.h"
 #include "planner/core/progress.h"
+#include "planner/core/stats.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/scene/scene_io.h"
 #include "render/lip_snapshot.h"
+#include "render/lip_video.h"
 #include "render/offscreen_context.h"
-#include "render/render_pool.h"
-#include "render/video_encoder.h"
 #include "render/view.h"
 
 namespace stride::app {
@@ -53,37 +53,6 @@ bool digitRobot(const Args& a) {
   return digit;
 }
 
-struct LipVideoTimes {
-  int frames = 0;
-  double render_ms = 0, encode_ms = 0;  ///< per frame, mean: on its render thread; in the encoder
-};
-
-/// The LIP run's video: a frame every 1 / fps s of the plan, the last held for 1 s, on --jobs render threads.
-LipVideoTimes writeLipVideo(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt,
-                            const PlanResult& plan, const render::RenderPoolOptions& popt, const Args& a) {
-  LipVideoTimes times;
-  render::VideoOptions vopt;
-  vopt.fps = a.fps;
-  render::VideoEncoder enc(a.video, popt.width, popt.height, vopt);
-  times.frames = static_cast<int>(std::ceil((render::planDuration(plan, opt.lip) + 1.0) * a.fps));
-  Progress progress("run: frames", times.frames, a.quiet);
-  render::RenderPool pool(scene, popt, [&](const render::Image& frame) {
-    const auto t0 = std::chrono::steady_clock::now();
-    enc.addFrame(frame);
-    times.encode_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    progress.advance();
-  });
-  const auto shared = std::make_shared<const Corridor>(corridor);
-  for (int f = 0; f < times.frames; ++f)
-    pool.submit({render::lipSnapshot(scene, corridor, plan, opt, f / double(a.fps)), shared, 1});
-  pool.finish();
-  enc.finish();
-  progress.finish();
-  for (double ms : pool.renderMilliseconds()) times.render_ms += ms;
-  if (times.frames) times.render_ms /= times.frames, times.encode_ms /= times.frames;
-  return times;
-}
-
 /// The LIP run: plan (or the replayed plan), rendered to --png and --video; a summary line.
 int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOptions& opt,
            const std::optional<PlanFile>& replay, const render::ViewOptions& view, const Args& a) {
@@ -101,7 +70,14 @@ int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOpti
     const double t = a.png_at >= 0 ? a.png_at : render::planDuration(plan, opt.lip);
     render::writePng(renderer.render(render::lipSnapshot(scene, corridor, plan, opt, t), view), a.png);
   }
-  const LipVideoTimes video = a.video.empty() ? LipVideoTimes{} : writeLipVideo(scene, corridor, opt, plan, popt, a);
+  render::LipVideoTimes video;
+  if (!a.video.empty()) {
+    Progress progress("run: frames", static_cast<size_t>(std::ceil((render::planDuration(plan, opt.lip) + 1) * a.fps)),
+                      a.quiet);
+    video =
+        render::writeLipVideo(scene, corridor, plan, opt, a.video, a.fps, popt, [&](int, int) { progress.advance(); });
+    progress.finish();
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::vector<double> ms;
   for (const PlanStep& s : plan.steps) ms.push_back(s.solve_ms);

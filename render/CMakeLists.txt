@@ -11,6 +11,7 @@ endif()
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 add_library(stride_render offscreen_context.cpp png_io.cpp scene_model.cpp view.cpp video_encoder.cpp lip_snapshot.cpp trace_animation.cpp
-            digit_snapshot.cpp gl_backend.cpp egl_display.cpp render_pool.cpp)
+            digit_snapshot.cpp gl_backend.cpp egl_display.cpp render_pool.cpp run_video.cpp
+            lip_video.cpp)
 target_link_libraries(stride_render PUBLIC stride_mpc stride_control mujoco::mujoco PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::FFMPEG ${CMAKE_DL_LIBS})
 target_include_directories(stride_render PRIVATE ${EGL_INCLUDE_DIR})

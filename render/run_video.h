@@ -1,5 +1,5 @@
 #pragma once
-// The video of a Digit run (`stride run --video`): a frame every 1 / fps s of simulated time, with the corridor in
+// The video of a Digit run (`stride run --video`, `stride.run_digit(video=...)`): a frame every 1 / fps s of simulated time, with the corridor in
 // force (the scene model holds the corridor's polytopes, so it is rebuilt when a re-plan replaces the corridor), the
 // active polytope, the MPC's prediction and the robot's safety disc.
 //
@@ -21,13 +21,16 @@
 #include "render/video_encoder.h"
 #include "render/view.h"
 
-namespace stride::app {
+namespace stride::render {
 
 class RunVideo {
  public:
   /// Opens the encoder for `path` (empty: no video, every call does nothing) and starts `threads` render threads.
   RunVideo(const Scene& scene, const Corridor& corridor, const control::DigitModel& model, const std::string& path,
            int width, int height, int fps, const render::ViewOptions& view, int threads);
+  /// Without finish() (the run ended with an exception, e.g. a Ctrl-C from Python): the pool stops, the queued
+  /// frames are dropped and no file is written (the encoder's destructor removes its temporary file).
+  ~RunVideo() = default;
   RunVideo(const RunVideo&) = delete;
   RunVideo& operator=(const RunVideo&) = delete;
 
@@ -47,4 +50,4 @@ class RunVideo {
   std::optional<render::RenderPool> pool_;     // after the encoder: stopped before it is destroyed
 };
 
-}  // namespace stride::app
+}  // namespace stride::render

@@ -1,10 +1,10 @@
-#include "app/run_video.h"
+#include "render/run_video.h"
 
 #include <chrono>
 
 #include "render/digit_snapshot.h"
 
-namespace stride::app {
+namespace stride::render {
 namespace {
 
 double since(std::chrono::steady_clock::time_point t0) {
@@ -58,4 +58,4 @@ void RunVideo::finish() {
   seconds_ += since(t0);
 }
 
-}  // namespace stride::app
+}  // namespace stride::render
