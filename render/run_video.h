@@ -1,7 +1,7 @@
 #pragma once
-// The video of a Digit run (`stride run --video`, `stride.run_digit(video=...)`): a frame every 1 / fps s of simulated time, with the corridor in
-// force (the scene model holds the corridor's polytopes, so it is rebuilt when a re-plan replaces the corridor), the
-// active polytope, the MPC's prediction and the robot's safety disc.
+// The video of a Digit run (`stride run --video`, `stride.run_digit(video=...)`): a frame every 1 / fps s of
+// simulated time, with the corridor in force (the scene model holds the corridor's polytopes, so it is rebuilt when
+// a re-plan replaces the corridor), the active polytope, the MPC's prediction and the robot's safety disc.
 //
 // Rendering runs beside the simulation, as MuJoCo's `simulate` keeps physics apart from drawing: the simulation
 // thread only takes the frame's snapshot (render/digit_snapshot.h) and submits it to a pool of render threads
