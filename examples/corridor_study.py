@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Corridor study over generated maps (as the paper's Fig. 4): the safe corridor's union area and construction
-time against the obstacle count, as a table and a Matplotlib figure.
+time against the obstacle count, as a table and a Matplotlib figure; each corridor checked exactly (CGAL), as
+`stride bench corridor` does.
 
     PYTHONPATH=build/python python3 examples/corridor_study.py --out study            # 8 generated maps
     PYTHONPATH=build/python python3 examples/corridor_study.py --maps tests/data/maps-sample --jobs 4 --out study
@@ -38,7 +39,7 @@ def study(path):
     wall_ms = 1000 * (time.perf_counter() - t0)
     row = {"map": path.stem, "obstacles": len(scene.static_obstacles), "ok": c.ok, "wall_ms": wall_ms,
            "seed_path_ms": c.seed_path_ms, "corridor_ms": c.corridor_ms, "polytopes": len(c) if c.ok else 0,
-           "union_area": c.union_area() if c.ok else 0.0}
+           "union_area": c.union_area() if c.ok else 0.0, "exactly_valid": c.ok and c.check_exact()["ok"]}
     return row
 
 
@@ -72,8 +73,8 @@ def main():
         w.writerows(rows)
     counts = sorted({r["obstacles"] for r in rows})
     print(f"{len(maps)} maps in {total:.2f} s with {a.jobs} threads")
-    print(f"{'obstacles':>9} {'maps':>4} {'ok':>3} {'polytopes':>9} {'area m2':>9} {'corridor ms p50':>15} "
-          f"{'p90':>7} {'seed path ms p50':>16}")
+    print(f"{'obstacles':>9} {'maps':>4} {'ok':>3} {'exact':>5} {'polytopes':>9} {'area m2':>9} "
+          f"{'corridor ms p50':>15} {'p90':>7} {'seed path ms p50':>16}")
     table = []
     for n in counts:
         rs = [r for r in rows if r["obstacles"] == n]
@@ -81,8 +82,10 @@ def main():
         area = statistics.median(r["union_area"] for r in ok) if ok else 0
         ms = [r["corridor_ms"] for r in ok] or [0]
         table.append((n, area, statistics.median(ms), p90(ms)))
-        print(f"{n:>9} {len(rs):>4} {len(ok):>3} {statistics.median([r['polytopes'] for r in ok] or [0]):>9} "
-              f"{area:>9.1f} {statistics.median(ms):>15.2f} {p90(ms):>7.2f} "
+        exact = sum(r["exactly_valid"] for r in rs)
+        print(f"{n:>9} {len(rs):>4} {len(ok):>3} {exact:>5} "
+              f"{statistics.median([r['polytopes'] for r in ok] or [0]):>9} {area:>9.1f} "
+              f"{statistics.median(ms):>15.2f} {p90(ms):>7.2f} "
               f"{statistics.median([r['seed_path_ms'] for r in ok] or [0]):>16.2f}")
 
     import matplotlib

@@ -44,9 +44,10 @@ def corridor_overhead(cli, rounds):
             own.append(c.seed_path_ms + c.corridor_ms)
             bench_ms.append(bench[scene.name])
     print(f"corridor per map, {len(MAPS)} sample maps x {rounds} rounds: Python wall median {m(wall):.2f} ms, the "
-          f"library's own timing of the same calls {m(own):.2f} ms (overhead: total {100 * (sum(wall) / sum(own) - 1):.2f} "
-          f"%, median per call {100 * m([w / o - 1 for w, o in zip(wall, own)]):.2f} %); stride bench corridor "
-          f"median {m(bench_ms):.2f} ms (Python wall / bench: totals {sum(wall) / sum(bench_ms):.3f}, medians "
+          f"library's own timing of the same calls {m(own):.2f} ms (overhead: total "
+          f"{100 * (sum(wall) / sum(own) - 1):.2f} %, median per call "
+          f"{100 * m([w / o - 1 for w, o in zip(wall, own)]):.2f} %); stride bench corridor median "
+          f"{m(bench_ms):.2f} ms (Python wall / bench: totals {sum(wall) / sum(bench_ms):.3f}, medians "
           f"{m(wall) / m(bench_ms):.3f})")
 
 

@@ -23,8 +23,7 @@ inline DoubleArray pointsArray(const std::vector<Vec2>& points) {
 /// The points of an (n, 2) array (anything NumPy converts to one); std::invalid_argument (ValueError) naming
 /// `what` for another shape.
 inline std::vector<Vec2> arrayPoints(const DoubleArray& a, const std::string& what) {
-  if (a.ndim() != 2 || a.shape(1) != 2)
-    throw std::invalid_argument(what + ": expected an (n, 2) array of points");
+  if (a.ndim() != 2 || a.shape(1) != 2) throw std::invalid_argument(what + ": expected an (n, 2) array of points");
   auto r = a.unchecked<2>();
   std::vector<Vec2> points;
   for (pybind11::ssize_t i = 0; i < r.shape(0); ++i) points.emplace_back(r(i, 0), r(i, 1));

@@ -15,9 +15,9 @@ namespace stride::py {
 struct CorridorBuild {
   CorridorPipelineResult result;
   CorridorPipelineOptions options;
-  std::string scene;                                ///< the scene's name
+  std::string scene;  ///< the scene's name
   bool traced = false;
-  std::vector<nlohmann::ordered_json> trace;        ///< the events of sc-trace/1 when traced
+  std::vector<nlohmann::ordered_json> trace;  ///< the events of sc-trace/1 when traced
 
   /// The corridor; throws std::runtime_error (stride.Error) when the build failed, with its reason.
   const Corridor& corridor() const;

@@ -14,8 +14,8 @@ namespace pyb = pybind11;
 
 void bindErrors(pyb::module_& m) {
   // Created once and never freed (exception types live as long as the interpreter).
-  static PyObject* error = PyErr_NewExceptionWithDoc("stride._stride.Error", "Base class of stride's errors.",
-                                                     PyExc_RuntimeError, nullptr);
+  static PyObject* error =
+      PyErr_NewExceptionWithDoc("stride._stride.Error", "Base class of stride's errors.", PyExc_RuntimeError, nullptr);
   static PyObject* input_error = PyErr_NewExceptionWithDoc(
       "stride._stride.InputError",
       "Bad input (a scene, an option, a file): the message the CLI prints after 'error: ' (its exit code 2). "

@@ -17,11 +17,14 @@ class OptionClass {
  public:
   /// `defaults`: the values the CLI starts from (T{} unless the command builds them otherwise, as Digit's run).
   OptionClass(pybind11::module_& m, const char* name, const std::string& doc, std::string source, T defaults = T{})
-      : cls_(m, name, doc.c_str()), source_(std::move(source)), defaults_(std::move(defaults)),
+      : cls_(m, name, doc.c_str()),
+        source_(std::move(source)),
+        defaults_(std::move(defaults)),
         names_(std::make_shared<std::vector<std::string>>()) {
     const T d = defaults_;
     cls_.def(pybind11::init([d]() { return T(d); }), "The defaults (the CLI's).");
-    cls_.def("copy", [](const T& t) { return T(t); }, "An independent copy.");
+    cls_.def(
+        "copy", [](const T& t) { return T(t); }, "An independent copy.");
     cls_.def("__copy__", [](const T& t) { return T(t); });
     cls_.def("__deepcopy__", [](const T& t, pybind11::dict) { return T(t); });
     auto names = names_;

@@ -16,13 +16,17 @@ namespace {
 
 void bindEnums(pyb::module_& m) {
   pyb::enum_<SeedPathMethod>(m, "SeedPathMethod", "The seed path's search (the CLI's --seed-path).")
-      .value("rrtstar", SeedPathMethod::RrtStar).value("thetastar", SeedPathMethod::ThetaStar);
+      .value("rrtstar", SeedPathMethod::RrtStar)
+      .value("thetastar", SeedPathMethod::ThetaStar);
   pyb::enum_<CorridorMethod>(m, "CorridorMethod", "The corridor's construction (the CLI's --method).")
-      .value("iris", CorridorMethod::Iris).value("liu", CorridorMethod::Liu);
+      .value("iris", CorridorMethod::Iris)
+      .value("liu", CorridorMethod::Liu);
   pyb::enum_<MovingBarriers>(m, "MovingBarriers", "How moving obstacles enter MPC(i) (--discrete-moving-barriers).")
-      .value("swept", MovingBarriers::Swept).value("discrete", MovingBarriers::Discrete);
+      .value("swept", MovingBarriers::Swept)
+      .value("discrete", MovingBarriers::Discrete);
   pyb::enum_<SolverKind>(m, "SolverKind", "The MPC solver (the CLI's --solver).")
-      .value("fast", SolverKind::Fast).value("ipopt", SolverKind::Ipopt);
+      .value("fast", SolverKind::Fast)
+      .value("ipopt", SolverKind::Ipopt);
   pyb::enum_<Foot>(m, "Foot", "A foot.").value("left", Foot::Left).value("right", Foot::Right);
 }
 
@@ -49,7 +53,8 @@ void bindCorridorOptions(pyb::module_& m) {
       .field("max_newton_iterations", &MvieOptions::max_newton_iterations, "Newton iterations at most");
   OptionClass<IrisOptions>(m, "IrisOptions", "IRIS (Deits & Tedrake 2015), Generate_Polytopes of Algorithm 1.",
                            "planner/corridor/iris.h")
-      .field("termination_threshold", &IrisOptions::termination_threshold, "relative growth of the ellipse's area "
+      .field("termination_threshold", &IrisOptions::termination_threshold,
+             "relative growth of the ellipse's area "
              "below which IRIS stops")
       .field("max_iterations", &IrisOptions::max_iterations, "IRIS alternations at most")
       .field("initial_radius", &IrisOptions::initial_radius, "m, the first ellipse (a disc at the seed)")
@@ -96,7 +101,8 @@ void bindCorridorOptions(pyb::module_& m) {
 
 void bindMpcOptions(pyb::module_& m) {
   OptionClass<LipParams>(m, "LipParams", "The 3-D LIP (paper Sec. II), Digit-like.", "planner/lip/lip_params.h")
-      .field("H", &LipParams::H, "m, COM height").field("T", &LipParams::T, "s, step duration")
+      .field("H", &LipParams::H, "m, COM height")
+      .field("T", &LipParams::T, "s, step duration")
       .field("g", &LipParams::g, "m/s^2, gravity");
   using P = MpcParams;
   OptionClass<P>(m, "MpcParams", "MPC(i) (paper (5), (9)-(14)); `stride plan --horizon` sets N.",
@@ -146,8 +152,10 @@ void bindMpcOptions(pyb::module_& m) {
                  "The sequential MPC (Sec. III-B-3), what `stride plan` runs. `pipeline` is replaced by the corridor's "
                  "own options in stride.plan (as the CLI plans with the options it built the corridor with).",
                  "planner/mpc/sequential_mpc.h")
-      .field("lip", &S::lip, "the LIP").field("mpc", &S::mpc, "MPC(i)")
-      .field("solver", &S::solver, "solver (--solver)").field("solve", &S::solve, "one solve")
+      .field("lip", &S::lip, "the LIP")
+      .field("mpc", &S::mpc, "MPC(i)")
+      .field("solver", &S::solver, "solver (--solver)")
+      .field("solve", &S::solve, "one solve")
       .field("first_foot", &S::first_foot, "the foot of the first step")
       .field("goal_tolerance", &S::goal_tolerance, "m, the goal counts as reached within this")
       .field("stuck_steps", &S::stuck_steps, "steps without progress before 'stuck'")
@@ -161,8 +169,9 @@ void bindMpcOptions(pyb::module_& m) {
 
 void bindRunOptions(pyb::module_& m) {
   OptionClass<loop::StepTimingOptions>(m, "StepTimingOptions", "Step-timing adaptation (beyond the paper).",
-                                 "loop/step_timing.h")
-      .field("enabled", &loop::StepTimingOptions::enabled, "steps end early to keep the DCM in H_i (--fixed-step-timing: "
+                                       "loop/step_timing.h")
+      .field("enabled", &loop::StepTimingOptions::enabled,
+             "steps end early to keep the DCM in H_i (--fixed-step-timing: "
              "off)")
       .field("margin", &loop::StepTimingOptions::margin, "m");
   OptionClass<control::DigitSimOptions>(m, "DigitSimOptions", "The simulation loop's rates.",
@@ -171,17 +180,20 @@ void bindRunOptions(pyb::module_& m) {
       .field("mpc_rate", &control::DigitSimOptions::mpc_rate, "Hz, the footstep MPC")
       .field("fall_height", &control::DigitSimOptions::fall_height, "m, torso height of a fall")
       .field("stand_time", &control::DigitSimOptions::stand_time, "s standing before the walk");
-  pyb::class_<loop::Push>(m, "Push", "A force on Digit's torso (paper Fig. 7(c)): force (N, world) for [t, t + "
+  pyb::class_<loop::Push>(m, "Push",
+                          "A force on Digit's torso (paper Fig. 7(c)): force (N, world) for [t, t + "
                           "duration).")
       .def(pyb::init([](double t, double duration, Eigen::Vector3d force) {
              return loop::Push{t, duration, force};
-           }), pyb::arg("t") = 0.0, pyb::arg("duration") = 0.1, pyb::arg("force") = Eigen::Vector3d::Zero().eval())
-      .def_readwrite("t", &loop::Push::t).def_readwrite("duration", &loop::Push::duration)
+           }),
+           pyb::arg("t") = 0.0, pyb::arg("duration") = 0.1, pyb::arg("force") = Eigen::Vector3d::Zero().eval())
+      .def_readwrite("t", &loop::Push::t)
+      .def_readwrite("duration", &loop::Push::duration)
       .def_readwrite("force", &loop::Push::force)
       .def("__repr__", [](const loop::Push& p) {
         return "Push(t=" + std::to_string(p.t) + ", duration=" + std::to_string(p.duration) + ", force=[" +
-               std::to_string(p.force.x()) + ", " + std::to_string(p.force.y()) + ", " +
-               std::to_string(p.force.z()) + "])";
+               std::to_string(p.force.x()) + ", " + std::to_string(p.force.y()) + ", " + std::to_string(p.force.z()) +
+               "])";
       });
   using R = loop::CorridorRunOptions;
   OptionClass<R>(m, "DigitRunOptions",
@@ -219,7 +231,8 @@ void bindMapOptions(pyb::module_& m) {
       .field("size", &MapGenOptions::size, "m, square workspace (--size)")
       .field("coverage", &MapGenOptions::coverage, "area fraction of the obstacles (--coverage)")
       .field("coverage_tolerance", &MapGenOptions::coverage_tolerance, "of coverage")
-      .field("start", &MapGenOptions::start, "m").field("goal", &MapGenOptions::goal, "m")
+      .field("start", &MapGenOptions::start, "m")
+      .field("goal", &MapGenOptions::goal, "m")
       .field("robot_radius", &MapGenOptions::robot_radius, "m")
       .field("keepout", &MapGenOptions::keepout, "m, no obstacle this close to start or goal")
       .field("passage_clearance", &MapGenOptions::passage_clearance, "m, a path with this clearance exists")

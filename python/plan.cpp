@@ -89,73 +89,94 @@ DoubleArray stepClearances(const PlanRun& r) {
 
 void bindStepArrays(pyb::class_<PlanRun>& c) {
   c.def_property_readonly("k", [](const PlanRun& r) { return stepSeries<int>(r, [](auto& s) { return s.k; }); })
-      .def_property_readonly("t", [](const PlanRun& r) { return stepSeries<double>(r, [](auto& s) { return s.t; }); },
-                             "s, k T")
-      .def_property_readonly("x", [](const PlanRun& r) {
-        return stepTable(r, 5, [](const PlanStep& s, double* o) { Eigen::Map<LipState>{o} = s.x; });
-      }, "(n, 5) state at each step's start")
-      .def_property_readonly("u", [](const PlanRun& r) {
-        return stepTable(r, 3, [](const PlanStep& s, double* o) { Eigen::Map<LipInput>{o} = s.u; });
-      }, "(n, 3) input [u^x, u^y, u^theta]")
-      .def_property_readonly("footholds", [](const PlanRun& r) {
-        return stepTable(r, 2, [](const PlanStep& s, double* o) { o[0] = s.foot(0), o[1] = s.foot(1); });
-      }, "(n, 2) placed foot")
-      .def_property_readonly("headings", [](const PlanRun& r) {
-        return stepSeries<double>(r, [](auto& s) { return s.foot(2); });
-      }, "rad, the placed foot's heading theta + u^theta")
-      .def_property_readonly("dcm", [](const PlanRun& r) {
-        const double omega = r.options.lip.omega();
-        return stepTable(r, 2, [omega](const PlanStep& s, double* o) { Eigen::Map<Vec2>{o} = dcmOf(s.x, omega); });
-      }, "(n, 2) DCM C x + C xdot / omega at each step's start")
-      .def_property_readonly("sides", [](const PlanRun& r) {
-        return stepNames(r, [](auto& s) { return toString(s.side); });
-      }, "the placed foot, left | right")
-      .def_property_readonly("mpc_index", [](const PlanRun& r) {
-        return stepSeries<int>(r, [](auto& s) { return s.mpc_index; });
-      }, "i of MPC(i)")
-      .def_property_readonly("solve_ms", [](const PlanRun& r) {
-        return stepSeries<double>(r, [](auto& s) { return s.solve_ms; });
-      })
-      .def_property_readonly("iterations", [](const PlanRun& r) {
-        return stepSeries<int>(r, [](auto& s) { return s.iterations; });
-      })
-      .def_property_readonly("solver_status", [](const PlanRun& r) {
-        return stepNames(r, [](auto& s) { return toString(s.solver_status); });
-      })
-      .def_property_readonly("recovery", [](const PlanRun& r) {
-        return stepNames(r, [](auto& s) { return toString(s.recovery); });
-      }, "Remark 3 recovery of each step (none when solved)")
-      .def_property_readonly("predicted", [](const PlanRun& r) {
-        pyb::list l;
-        for (const PlanStep& s : r.plan.steps) l.append(pointsArray(s.predicted));
-        return l;
-      }, "per step, the (N, 2) predicted outputs")
+      .def_property_readonly(
+          "t", [](const PlanRun& r) { return stepSeries<double>(r, [](auto& s) { return s.t; }); }, "s, k T")
+      .def_property_readonly(
+          "x",
+          [](const PlanRun& r) {
+            return stepTable(r, 5, [](const PlanStep& s, double* o) { Eigen::Map<LipState>{o} = s.x; });
+          },
+          "(n, 5) state at each step's start")
+      .def_property_readonly(
+          "u",
+          [](const PlanRun& r) {
+            return stepTable(r, 3, [](const PlanStep& s, double* o) { Eigen::Map<LipInput>{o} = s.u; });
+          },
+          "(n, 3) input [u^x, u^y, u^theta]")
+      .def_property_readonly(
+          "footholds",
+          [](const PlanRun& r) {
+            return stepTable(r, 2, [](const PlanStep& s, double* o) { o[0] = s.foot(0), o[1] = s.foot(1); });
+          },
+          "(n, 2) placed foot")
+      .def_property_readonly(
+          "headings", [](const PlanRun& r) { return stepSeries<double>(r, [](auto& s) { return s.foot(2); }); },
+          "rad, the placed foot's heading theta + u^theta")
+      .def_property_readonly(
+          "dcm",
+          [](const PlanRun& r) {
+            const double omega = r.options.lip.omega();
+            return stepTable(r, 2, [omega](const PlanStep& s, double* o) { Eigen::Map<Vec2>{o} = dcmOf(s.x, omega); });
+          },
+          "(n, 2) DCM C x + C xdot / omega at each step's start")
+      .def_property_readonly(
+          "sides", [](const PlanRun& r) { return stepNames(r, [](auto& s) { return toString(s.side); }); },
+          "the placed foot, left | right")
+      .def_property_readonly(
+          "mpc_index", [](const PlanRun& r) { return stepSeries<int>(r, [](auto& s) { return s.mpc_index; }); },
+          "i of MPC(i)")
+      .def_property_readonly("solve_ms",
+                             [](const PlanRun& r) { return stepSeries<double>(r, [](auto& s) { return s.solve_ms; }); })
+      .def_property_readonly("iterations",
+                             [](const PlanRun& r) { return stepSeries<int>(r, [](auto& s) { return s.iterations; }); })
+      .def_property_readonly(
+          "solver_status",
+          [](const PlanRun& r) { return stepNames(r, [](auto& s) { return toString(s.solver_status); }); })
+      .def_property_readonly(
+          "recovery", [](const PlanRun& r) { return stepNames(r, [](auto& s) { return toString(s.recovery); }); },
+          "Remark 3 recovery of each step (none when solved)")
+      .def_property_readonly(
+          "predicted",
+          [](const PlanRun& r) {
+            pyb::list l;
+            for (const PlanStep& s : r.plan.steps) l.append(pointsArray(s.predicted));
+            return l;
+          },
+          "per step, the (N, 2) predicted outputs")
       .def("step_clearances", &stepClearances,
            "(n, 2) smallest clearance (m) of each step's continuous LIP path from the static and the moving "
            "obstacles (inf without any)");
 }
 
 void bindResult(pyb::module_& m) {
-  pyb::class_<PlanRun> c(m, "PlanResult", "The LIP plan of a scene (stride.plan). Per-step arrays have one row per "
+  pyb::class_<PlanRun> c(m, "PlanResult",
+                         "The LIP plan of a scene (stride.plan). Per-step arrays have one row per "
                          "step k; the state x is [x, xd, y, yd, theta] (paper (1)-(2)).");
-  c.def_property_readonly("status", [](const PlanRun& r) { return std::string(toString(r.plan.status)); },
-                          "reached | collided | stuck | infeasible")
+  c.def_property_readonly(
+       "status", [](const PlanRun& r) { return std::string(toString(r.plan.status)); },
+       "reached | collided | stuck | infeasible")
       .def_property_readonly("reached", [](const PlanRun& r) { return r.plan.status == PlanStatus::Reached; })
       .def_property_readonly("reason", [](const PlanRun& r) { return r.plan.reason; })
-      .def_property_readonly("distance", [](const PlanRun& r) { return r.plan.distance; }, "m, COM path length")
+      .def_property_readonly(
+          "distance", [](const PlanRun& r) { return r.plan.distance; }, "m, COM path length")
       .def_property_readonly("options", [](const PlanRun& r) { return r.options; })
       .def_property_readonly("corridor", [](const PlanRun& r) { return r.corridor; })
-      .def_property_readonly("clearance", [](const PlanRun& r) {
-        nlohmann::ordered_json j;
-        clearanceToJson(r.plan.clearance, j);
-        return pythonJson(j);
-      }, "min_static_clearance, min_moving_clearance and when / which (the plan file's fields)")
+      .def_property_readonly(
+          "clearance",
+          [](const PlanRun& r) {
+            nlohmann::ordered_json j;
+            clearanceToJson(r.plan.clearance, j);
+            return pythonJson(j);
+          },
+          "min_static_clearance, min_moving_clearance and when / which (the plan file's fields)")
       .def_property_readonly("replans", [](const PlanRun& r) { return pythonJson(replansToJson(r.plan.replans)); })
-      .def("to_json", [](const PlanRun& r) { return pythonJson(planDocument(r)); },
-           "The sc-plan/1 document (`stride plan -o`) as a dict.")
-      .def("save", [](const PlanRun& r, const std::string& path) {
-        writeFileAtomic(path, planDocument(r).dump(1) + "\n");
-      }, pyb::arg("path"), "Writes the plan file as `stride plan -o` does.")
+      .def(
+          "to_json", [](const PlanRun& r) { return pythonJson(planDocument(r)); },
+          "The sc-plan/1 document (`stride plan -o`) as a dict.")
+      .def(
+          "save",
+          [](const PlanRun& r, const std::string& path) { writeFileAtomic(path, planDocument(r).dump(1) + "\n"); },
+          pyb::arg("path"), "Writes the plan file as `stride plan -o` does.")
       .def("__len__", [](const PlanRun& r) { return r.plan.steps.size(); })
       .def("__repr__", [](const PlanRun& r) {
         return "PlanResult(" + std::string(toString(r.plan.status)) + ", " + std::to_string(r.plan.steps.size()) +

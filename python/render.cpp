@@ -25,8 +25,9 @@ namespace pyb = pybind11;
 
 render::ViewOptions RenderArgs::view() const {
   if (width < 16 || height < 16 || width > 8192 || height > 8192 || width % 2 || height % 2)
-    throw InputError("", "size", "expected even width and height in 16..8192, got " + std::to_string(width) + "x" +
-                                     std::to_string(height));
+    throw InputError(
+        "", "size",
+        "expected even width and height in 16..8192, got " + std::to_string(width) + "x" + std::to_string(height));
   if (fps < 1 || fps > 120) throw InputError("", "--fps", "must be in [1, 120], got " + std::to_string(fps));
   render::ViewOptions v;
   try {
@@ -86,13 +87,13 @@ int renderPlanVideo(const PlanRun& plan, const std::string& path, const RenderAr
   return withoutGil([&] {
     std::lock_guard<std::mutex> lock(renderMutex());
     render::OffscreenContext gl(a.width, a.height);
-    return render::writeLipVideo(plan.scene, plan.corridor.corridor(), plan.plan, plan.options, path, a.width,
-                                 a.height, a.fps, view, [&](int f, int n) { hook.tick(f, n, f == n); });
+    return render::writeLipVideo(plan.scene, plan.corridor.corridor(), plan.plan, plan.options, path, a.width, a.height,
+                                 a.fps, view, [&](int f, int n) { hook.tick(f, n, f == n); });
   });
 }
 
-int renderCorridorVideo(const Scene& scene, const CorridorBuild& corridor, const std::string& path,
-                        const RenderArgs& a, pyb::object progress) {
+int renderCorridorVideo(const Scene& scene, const CorridorBuild& corridor, const std::string& path, const RenderArgs& a,
+                        pyb::object progress) {
   a.view();
   if (!corridor.traced) throw InputError("", "corridor", "no trace: build it with build_corridor(..., trace=True)");
   checkWritable(path);
@@ -110,13 +111,17 @@ int renderCorridorVideo(const Scene& scene, const CorridorBuild& corridor, const
 }  // namespace
 
 void bindRender(pyb::module_& m) {
-  pyb::class_<RenderArgs>(m, "RenderOptions", "Image / frame size, frame rate and camera of a render (the CLI's "
+  pyb::class_<RenderArgs>(m, "RenderOptions",
+                          "Image / frame size, frame rate and camera of a render (the CLI's "
                           "--size, --fps, --camera).")
       .def(pyb::init([](int width, int height, int fps, const std::string& camera) {
              return RenderArgs{width, height, fps, camera};
-           }), pyb::arg("width") = 1280, pyb::arg("height") = 720, pyb::arg("fps") = 30, pyb::arg("camera") = "top")
-      .def_readwrite("width", &RenderArgs::width).def_readwrite("height", &RenderArgs::height)
-      .def_readwrite("fps", &RenderArgs::fps).def_readwrite("camera", &RenderArgs::camera)
+           }),
+           pyb::arg("width") = 1280, pyb::arg("height") = 720, pyb::arg("fps") = 30, pyb::arg("camera") = "top")
+      .def_readwrite("width", &RenderArgs::width)
+      .def_readwrite("height", &RenderArgs::height)
+      .def_readwrite("fps", &RenderArgs::fps)
+      .def_readwrite("camera", &RenderArgs::camera)
       .def("__repr__", [](const RenderArgs& a) {
         return "RenderOptions(width=" + std::to_string(a.width) + ", height=" + std::to_string(a.height) +
                ", fps=" + std::to_string(a.fps) + ", camera='" + a.camera + "')";

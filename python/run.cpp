@@ -49,11 +49,11 @@ DigitRun runDigit(const Scene& scene, const CorridorBuild& corridor, const loop:
     const double limit = loop::runTimeLimit(c, opt);
     const auto wall0 = std::chrono::steady_clock::now();
     DigitRun r;
-    r.result = loop::runCorridor(model, scene, c, opt, [&](const control::DigitSimulation& sim,
-                                                           const ReplanningMpc& mpc) {
-      frames.add(sim, mpc);
-      hook.tick(sim.time(), std::ceil(limit));
-    });
+    r.result =
+        loop::runCorridor(model, scene, c, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
+          frames.add(sim, mpc);
+          hook.tick(sim.time(), std::ceil(limit));
+        });
     frames.finish();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - frames.seconds();
@@ -74,27 +74,31 @@ void bindResult(pyb::module_& m) {
   pyb::tuple columns(8);
   for (int i = 0; i < 8; ++i) columns[i] = pyb::str(kTraceColumns[i]);
   pyb::class_<DigitRun>(m, "DigitRunResult", "A Digit run (stride.run_digit).")
-      .def_property_readonly("outcome", [](const DigitRun& r) { return std::string(loop::toString(r.result.outcome)); },
-                             "reached | collided | fell | infeasible | timeout")
-      .def_property_readonly("reached", [](const DigitRun& r) {
-        return r.result.outcome == loop::RunOutcome::Reached;
-      })
+      .def_property_readonly(
+          "outcome", [](const DigitRun& r) { return std::string(loop::toString(r.result.outcome)); },
+          "reached | collided | fell | infeasible | timeout")
+      .def_property_readonly("reached", [](const DigitRun& r) { return r.result.outcome == loop::RunOutcome::Reached; })
       .def_property_readonly("reason", [](const DigitRun& r) { return r.result.reason; })
-      .def_property_readonly("time", [](const DigitRun& r) { return r.result.time; }, "s simulated")
+      .def_property_readonly(
+          "time", [](const DigitRun& r) { return r.result.time; }, "s simulated")
       .def_property_readonly("steps", [](const DigitRun& r) { return r.result.steps; })
-      .def_property_readonly("report", [](const DigitRun& r) { return pythonJson(r.report); },
-                             "the run report (sc-run-report/1, `stride run -o`) as a dict")
-      .def_property_readonly("trace", [](const DigitRun& r) { return traceArray(r.result.trace); },
-                             "(T, 8) per control tick (400 Hz): columns trace_columns")
+      .def_property_readonly(
+          "report", [](const DigitRun& r) { return pythonJson(r.report); },
+          "the run report (sc-run-report/1, `stride run -o`) as a dict")
+      .def_property_readonly(
+          "trace", [](const DigitRun& r) { return traceArray(r.result.trace); },
+          "(T, 8) per control tick (400 Hz): columns trace_columns")
       .def_property_readonly_static("trace_columns", [columns](pyb::object) { return columns; })
       .def_property_readonly("pushes", [](const DigitRun& r) { return r.result.pushes; })
-      .def_property_readonly("mpc_times", [](const DigitRun& r) { return seriesArray(r.result.metrics.mpc_times); },
-                             "s, when each MPC solve ran")
+      .def_property_readonly(
+          "mpc_times", [](const DigitRun& r) { return seriesArray(r.result.metrics.mpc_times); },
+          "s, when each MPC solve ran")
       .def_property_readonly("mpc_ms", [](const DigitRun& r) { return seriesArray(r.result.metrics.mpc_ms); })
       .def_property_readonly("qp_us", [](const DigitRun& r) { return seriesArray(r.result.metrics.qp_us); })
-      .def("save_report", [](const DigitRun& r, const std::string& path) {
-        writeFileAtomic(path, r.report.dump(2) + "\n");
-      }, pyb::arg("path"), "Writes the report as `stride run -o` does.")
+      .def(
+          "save_report",
+          [](const DigitRun& r, const std::string& path) { writeFileAtomic(path, r.report.dump(2) + "\n"); },
+          pyb::arg("path"), "Writes the report as `stride run -o` does.")
       .def("__repr__", [](const DigitRun& r) {
         return "DigitRunResult(" + std::string(loop::toString(r.result.outcome)) + " after " +
                std::to_string(r.result.time) + " s)";

@@ -42,8 +42,8 @@ MovingObstacle movingObstacle(const Vec2& semi_axes, const DoubleArray& path, co
 }
 
 void bindMovingObstacle(pyb::module_& m) {
-  pyb::class_<MovingObstacle>(m, "MovingObstacle",
-                              "An elliptical obstacle on a known path (Sec. III-B-2), not inflated by the robot radius.")
+  pyb::class_<MovingObstacle>(
+      m, "MovingObstacle", "An elliptical obstacle on a known path (Sec. III-B-2), not inflated by the robot radius.")
       .def(pyb::init(&movingObstacle), pyb::arg("semi_axes"), pyb::arg("path"), pyb::arg("loop") = "once",
            "semi_axes (m, along its own x and y), path: (n, 4) [t, x, y, yaw] with increasing t, loop: once | "
            "repeat | pingpong.")
@@ -54,24 +54,30 @@ void bindMovingObstacle(pyb::module_& m) {
       .def_property(
           "loop", [](const MovingObstacle& o) { return std::string(toString(o.loop)); },
           [](MovingObstacle& o, const std::string& s) { o.loop = loopMode(s); }, "once | repeat | pingpong")
-      .def("pose_at", [](const MovingObstacle& o, double t) {
-        const ObstaclePose q = o.poseAt(t);
-        return pyb::make_tuple(q.center.x(), q.center.y(), q.yaw);
-      }, pyb::arg("t"), "(x, y, yaw) at time t (s).")
+      .def(
+          "pose_at",
+          [](const MovingObstacle& o, double t) {
+            const ObstaclePose q = o.poseAt(t);
+            return pyb::make_tuple(q.center.x(), q.center.y(), q.yaw);
+          },
+          pyb::arg("t"), "(x, y, yaw) at time t (s).")
       .def("__repr__", [](const MovingObstacle& o) {
-        return "MovingObstacle(semi_axes=(" + std::to_string(o.semi_axes.x()) + ", " +
-               std::to_string(o.semi_axes.y()) + "), " + std::to_string(o.path.size()) + " path points, loop='" +
-               toString(o.loop) + "')";
+        return "MovingObstacle(semi_axes=(" + std::to_string(o.semi_axes.x()) + ", " + std::to_string(o.semi_axes.y()) +
+               "), " + std::to_string(o.path.size()) + " path points, loop='" + toString(o.loop) + "')";
       });
 }
 
 void bindSceneClass(pyb::module_& m) {
-  pyb::class_<Scene>(m, "Scene", "A planning problem (sc-scene/1): workspace, robot radius, start, goal, static "
+  pyb::class_<Scene>(m, "Scene",
+                     "A planning problem (sc-scene/1): workspace, robot radius, start, goal, static "
                      "convex obstacles (counter-clockwise vertex arrays) and moving elliptical ones.")
       .def(pyb::init<>())
       .def_readwrite("name", &Scene::name)
       .def_property(
-          "workspace", [](const Scene& s) { return pointsArray({s.workspace.min, s.workspace.max}); },
+          "workspace",
+          [](const Scene& s) {
+            return pointsArray({s.workspace.min, s.workspace.max});
+          },
           [](Scene& s, const DoubleArray& a) {
             const auto p = arrayPoints(a, "workspace");
             if (p.size() != 2) throw std::invalid_argument("workspace: expected [[xmin, ymin], [xmax, ymax]]");
@@ -79,7 +85,8 @@ void bindSceneClass(pyb::module_& m) {
           },
           "(2, 2) array [[xmin, ymin], [xmax, ymax]], m")
       .def_readwrite("robot_radius", &Scene::robot_radius, "m")
-      .def_readwrite("start", &Scene::start, "m").def_readwrite("goal", &Scene::goal, "m")
+      .def_readwrite("start", &Scene::start, "m")
+      .def_readwrite("goal", &Scene::goal, "m")
       .def_property(
           "static_obstacles",
           [](const Scene& s) {
@@ -93,23 +100,31 @@ void bindSceneClass(pyb::module_& m) {
               s.static_obstacles.push_back({arrayPoints(polys[i], "static_obstacles[" + std::to_string(i) + "]")});
           },
           "list of (n, 2) vertex arrays, convex and counter-clockwise (a copy: assign the list to change it)")
-      .def("add_obstacle", [](Scene& s, const DoubleArray& v) {
-        s.static_obstacles.push_back({arrayPoints(v, "vertices")});
-      }, pyb::arg("vertices"), "Appends a static obstacle, an (n, 2) vertex array (checked by validate()).")
+      .def(
+          "add_obstacle",
+          [](Scene& s, const DoubleArray& v) { s.static_obstacles.push_back({arrayPoints(v, "vertices")}); },
+          pyb::arg("vertices"), "Appends a static obstacle, an (n, 2) vertex array (checked by validate()).")
       .def_readwrite("moving_obstacles", &Scene::moving_obstacles,
                      "list of MovingObstacle (a copy: assign the list to change it)")
-      .def("add_moving_obstacle", [](Scene& s, const Vec2& semi_axes, const DoubleArray& path,
-                                     const std::string& loop) {
-        s.moving_obstacles.push_back(movingObstacle(semi_axes, path, loop));
-      }, pyb::arg("semi_axes"), pyb::arg("path"), pyb::arg("loop") = "once", "Appends a MovingObstacle.")
-      .def("validate", [](const Scene& s, const std::string& file) { validateScene(s, file); },
-           pyb::arg("file") = "<scene>",
-           "The checks of loading a scene file; raises InputError naming `file`, the field and the problem.")
-      .def("save", [](const Scene& s, const std::string& path) {
-        validateScene(s, path);
-        saveScene(s, path);
-      }, pyb::arg("path"), "Validates, then writes the scene file atomically.")
-      .def("to_json", [](const Scene& s) { return sceneToJson(s).dump(1); }, "The sc-scene/1 document as text.")
+      .def(
+          "add_moving_obstacle",
+          [](Scene& s, const Vec2& semi_axes, const DoubleArray& path, const std::string& loop) {
+            s.moving_obstacles.push_back(movingObstacle(semi_axes, path, loop));
+          },
+          pyb::arg("semi_axes"), pyb::arg("path"), pyb::arg("loop") = "once", "Appends a MovingObstacle.")
+      .def(
+          "validate", [](const Scene& s, const std::string& file) { validateScene(s, file); },
+          pyb::arg("file") = "<scene>",
+          "The checks of loading a scene file; raises InputError naming `file`, the field and the problem.")
+      .def(
+          "save",
+          [](const Scene& s, const std::string& path) {
+            validateScene(s, path);
+            saveScene(s, path);
+          },
+          pyb::arg("path"), "Validates, then writes the scene file atomically.")
+      .def(
+          "to_json", [](const Scene& s) { return sceneToJson(s).dump(1); }, "The sc-scene/1 document as text.")
       .def("__eq__", [](const Scene& a, const Scene& b) { return a == b; })
       .def("copy", [](const Scene& s) { return Scene(s); })
       .def("__repr__", [](const Scene& s) {
@@ -127,14 +142,17 @@ void bindScene(pyb::module_& m) {
         "Reads and validates a scene file (sc-scene/1); raises InputError with the CLI's message.");
   m.def("parse_scene", &parseScene, pyb::arg("text"), pyb::arg("file") = "<string>",
         "Parses and validates a scene document; errors name `file`.");
-  m.def("generate_map", [](const std::string& type, int count, int index, unsigned seed, const MapGenOptions& o) {
-    for (MapType t : {MapType::Rect, MapType::RotRect, MapType::Poly})
-      if (type == toString(t)) return generateMap(t, count, index, seed, o);
-    throw std::invalid_argument("type: unknown map type \"" + type + "\" (expected rect, rotrect, poly)");
-  }, pyb::arg("type"), pyb::arg("count"), pyb::arg("index"), pyb::arg("seed") = 1u,
-        pyb::arg("options") = MapGenOptions{},
-        "One of the paper's random maps (`stride gen-maps`): type rect | rotrect | poly, `count` obstacles, "
-        "deterministic in (type, count, index, seed).");
+  m.def(
+      "generate_map",
+      [](const std::string& type, int count, int index, unsigned seed, const MapGenOptions& o) {
+        for (MapType t : {MapType::Rect, MapType::RotRect, MapType::Poly})
+          if (type == toString(t)) return generateMap(t, count, index, seed, o);
+        throw std::invalid_argument("type: unknown map type \"" + type + "\" (expected rect, rotrect, poly)");
+      },
+      pyb::arg("type"), pyb::arg("count"), pyb::arg("index"), pyb::arg("seed") = 1u,
+      pyb::arg("options") = MapGenOptions{},
+      "One of the paper's random maps (`stride gen-maps`): type rect | rotrect | poly, `count` obstacles, "
+      "deterministic in (type, count, index, seed).");
 }
 
 }  // namespace stride::py

@@ -1,4 +1,6 @@
 """The corridor from Python equals `stride corridor -o` field for field (the timing aside)."""
+import csv
+
 import numpy as np
 import pytest
 
@@ -72,3 +74,19 @@ def test_failure_is_a_result_with_its_reason():
     assert not r.ok and r.reason
     with pytest.raises(stride.Error, match="no corridor"):
         r.to_json()
+
+
+def test_per_map_results_equal_the_benchs(cli, tmp_path):
+    """`stride bench corridor`'s per-map row: polytopes, IRIS calls, exact union area, thin overlaps, exact validity."""
+    cli("bench", "corridor", "--maps", SAMPLE_MAPS, "--repeat", 1, "--csv", tmp_path / "b.csv")
+    with open(str(tmp_path / "b.csv")) as f:
+        rows = {r["map"]: r for r in csv.DictReader(f)}
+    for path in sorted(SAMPLE_MAPS.glob("*.json"))[::6]:
+        c = stride.build_corridor(stride.load_scene(str(path)))
+        row = rows[path.stem]
+        assert int(row["polytopes"]) == len(c) and int(row["iris_calls"]) == c.iris_calls
+        assert float(row["union_area_m2"]) == pytest.approx(c.union_area(), abs=5e-4)  # the CSV's %.3f
+        assert float(row["min_overlap_radius_m"]) == pytest.approx(min(c.overlap_radius), abs=5e-5)  # %.4f
+        assert int(row["thin_overlaps"]) == len(c.thin_overlaps)
+        check = c.check_exact()
+        assert check["ok"] and row["exact_valid"] == "1"
