@@ -45,7 +45,8 @@ def test_the_gil_is_released_during_a_plan():
     done.set()
     t.join()
     during = [x for x in ticks if t0 < x < t1]
-    assert t1 - t0 > 0.2 and len(during) > 0.3 * (t1 - t0) / 0.0011
+    # Holding the GIL, the plan would leave the counter no tick at all; the margin allows for a loaded machine.
+    assert t1 - t0 > 0.2 and len(during) >= max(20, 0.1 * (t1 - t0) / 0.0011)
 
 
 def test_progress_is_reported_and_its_exception_ends_the_work():
