@@ -3,9 +3,11 @@
 // sizes and obstacle counts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
+#include "planner/corridor/box_tree.h"
 #include "planner/corridor/iris.h"
 #include "planner/corridor/obstacle_index.h"
 #include "planner/corridor/poly_fs_gen.h"
@@ -105,4 +107,57 @@ TEST(ObstacleIndex, CorridorTheSameWithAndWithoutTheIndex) {
     }
     EXPECT_EQ(a.corridor.waypoints, b.corridor.waypoints) << s.name;
   }
+}
+
+TEST(BoxTree, NearestReturnsEveryBoxInTheOrderOfABruteForceSort) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 100), s(0, 3);
+  for (int n : {1, 15, 17, 300, 5000}) {
+    std::vector<Box2> boxes;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 lo(u(rng), u(rng));
+      boxes.push_back({lo, lo + Vec2(s(rng), s(rng))});
+    }
+    boxes.push_back(boxes.front());  // an exact tie: the lower index comes first
+    const BoxTree tree(boxes);
+    const Vec2 p(u(rng), u(rng));
+    std::vector<int> expected(boxes.size());
+    for (size_t i = 0; i < expected.size(); ++i) expected[i] = static_cast<int>(i);
+    std::sort(expected.begin(), expected.end(), [&](int a, int b) {
+      const double da = BoxTree::distance(p, boxes[a]), db = BoxTree::distance(p, boxes[b]);
+      return da != db ? da < db : a < b;
+    });
+    std::vector<int> got;
+    for (BoxTree::Nearest near(tree, p); !near.done();) {
+      const double gap = near.gap();
+      const int i = near.next();
+      EXPECT_EQ(gap, BoxTree::distance(p, boxes[i]));
+      got.push_back(i);
+    }
+    EXPECT_EQ(got, expected) << n << " boxes";
+  }
+}
+
+TEST(ObstacleIndex, PointAndSegmentTestsAgreeWithTheScan) {
+  const Scene s = test::randomScene(4, 100, 400, 3);
+  const ObstacleSet set = inflateObstacles(s);
+  const ObstacleIndex index(set);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> ux(set.bounds.min.x() - 1, set.bounds.max.x() + 1),
+      uy(set.bounds.min.y() - 1, set.bounds.max.y() + 1), step(-15, 15);
+  int blocked = 0, free = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const Vec2 p(ux(rng), uy(rng)), q = p + Vec2(step(rng), step(rng));
+    ASSERT_EQ(index.pointFree(p), set.pointFree(p)) << k;
+    const bool f = set.segmentFree(p, q);
+    ASSERT_EQ(index.segmentFree(p, q), f) << k;
+    (f ? free : blocked) += 1;
+  }
+  // Segments touching an obstacle at a vertex only: blocked (closed segments) through the index too.
+  for (const auto& poly : set.polygons) {
+    const Vec2 v = poly.vertices[0], out = v + 5 * (v - boundingBox(poly.vertices).min).normalized();
+    EXPECT_EQ(index.segmentFree(v, out), set.segmentFree(v, out));
+  }
+  EXPECT_GT(blocked, 100);
+  EXPECT_GT(free, 100);
 }

@@ -1,8 +1,11 @@
 #include "planner/corridor/grid_seed_path.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <functional>
+#include <new>
 #include <limits>
 #include <queue>
 
@@ -16,7 +19,7 @@ constexpr int kNeighbours[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1,
 constexpr int kTerminalReach = 2;  // start and goal connect to free cells up to this many cells away
 
 // The free cells within kTerminalReach cells of p whose centre p sees exactly (obstacles.segmentFree).
-std::vector<int> terminalCells(const FreeGrid& grid, const ObstacleSet& obstacles, const Vec2& p) {
+std::vector<int> terminalCells(const FreeGrid& grid, const ObstacleIndex& obstacles, const Vec2& p) {
   std::vector<int> out;
   const int c = grid.cellOf(p);
   for (int dj = -kTerminalReach; dj <= kTerminalReach; ++dj)
@@ -28,40 +31,63 @@ std::vector<int> terminalCells(const FreeGrid& grid, const ObstacleSet& obstacle
   return out;
 }
 
+// An array of n zeros whose memory the system provides on first touch (calloc of a large block maps fresh zero
+// pages): a search that visits a part of a big grid pays for that part only, in time and in memory.
+template <class T>
+class ZeroedArray {
+ public:
+  explicit ZeroedArray(size_t n) : p_(static_cast<T*>(std::calloc(std::max<size_t>(n, 1), sizeof(T)))) {
+    if (!p_) throw std::bad_alloc();
+  }
+  ~ZeroedArray() { std::free(p_); }
+  ZeroedArray(const ZeroedArray&) = delete;
+  ZeroedArray& operator=(const ZeroedArray&) = delete;
+  T& operator[](size_t i) { return p_[i]; }
+  const T& operator[](size_t i) const { return p_[i]; }
+
+ private:
+  T* p_;
+};
+
 // Lazy Theta* (A. Nash, S. Koenig and C. Tovey, "Lazy Theta*: Any-Angle Path Planning and Path Length Analysis in
 // 3D", AAAI 2010): a cell takes its predecessor's parent as its own, and the line of sight is checked only when the
 // cell is expanded (one check per expansion instead of one per neighbour). From the cells `sources` (cost: their
 // distance to the start) to the goal, entered from the cells `sinks`.
 struct ThetaStar {
+  enum Flag : std::uint8_t { kHasG = 1, kClosed = 2, kSink = 4 };
   const FreeGrid& grid;
   Vec2 start, goal;
-  std::vector<double> g;
-  std::vector<int> parent;
-  std::vector<std::uint8_t> closed;
+  ZeroedArray<double> g;       // valid where kHasG
+  ZeroedArray<int> parent;     // valid where kHasG
+  ZeroedArray<std::uint8_t> flags;
   long expansions = 0;
 
   using Item = std::pair<double, int>;  // (f, cell): ties broken by the cell index, so the search is deterministic
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
 
+  ThetaStar(const FreeGrid& grid, const Vec2& start, const Vec2& goal)
+      : grid(grid), start(start), goal(goal), g(cells()), parent(cells()), flags(cells()) {}
+  size_t cells() const { return static_cast<size_t>(grid.nx()) * grid.ny(); }
+
+  double gOf(int c) const { return flags[c] & kHasG ? g[c] : kInf; }
+  bool closed(int c) const { return flags[c] & kClosed; }
+  void setG(int c, double v, int p) { g[c] = v, parent[c] = p, flags[c] |= kHasG; }
   double h(int c) const { return (grid.center(c) - goal).norm(); }
-  double dist(int a, int b) const { return (grid.center(a) - grid.center(b)).norm(); }
 
   template <class F>
   void forNeighbours(int s, F f) const {
+    const int si = grid.col(s), sj = grid.row(s);
     for (const auto& d : kNeighbours) {
-      const int i = grid.col(s) + d[0], j = grid.row(s) + d[1];
+      const int i = si + d[0], j = sj + d[1];
       if (grid.free(i, j)) f(grid.index(i, j));
     }
   }
 
   // Returns the last cell before the goal (-1 if none is reached).
   int run(const std::vector<int>& sources, const std::vector<int>& sinks) {
-    const size_t n = static_cast<size_t>(grid.nx()) * grid.ny();
-    g.assign(n, kInf), parent.assign(n, -1), closed.assign(n, 0);
-    std::vector<std::uint8_t> is_sink(n, 0);
-    for (int c : sinks) is_sink[c] = 1;
+    for (int c : sinks) flags[c] |= kSink;
     for (int c : sources) {
-      g[c] = (grid.center(c) - start).norm(), parent[c] = c;
+      setG(c, (grid.center(c) - start).norm(), c);
       open.push({g[c] + h(c), c});
     }
     double best = kInf;
@@ -69,16 +95,17 @@ struct ThetaStar {
     while (!open.empty() && open.top().first < best) {
       const int s = open.top().second;
       open.pop();
-      if (closed[s]) continue;
-      closed[s] = 1;
+      if (closed(s)) continue;
+      flags[s] |= kClosed;
       ++expansions;
       setVertex(s);
-      if (is_sink[s] && g[s] + h(s) < best) best = g[s] + h(s), best_sink = s;
+      if ((flags[s] & kSink) && g[s] + h(s) < best) best = g[s] + h(s), best_sink = s;
       const int p = parent[s];
+      const Vec2 cp = grid.center(p);
       forNeighbours(s, [&](int nb) {
-        const double cost = g[p] + dist(p, nb);  // assumed seen from p; checked when nb is expanded
-        if (!closed[nb] && cost < g[nb]) {
-          g[nb] = cost, parent[nb] = p;
+        const double cost = g[p] + (cp - grid.center(nb)).norm();  // assumed seen from p; checked when nb is expanded
+        if (!closed(nb) && cost < gOf(nb)) {
+          setG(nb, cost, p);
           open.push({cost + h(nb), nb});
         }
       });
@@ -90,8 +117,10 @@ struct ThetaStar {
   void setVertex(int s) {
     if (grid.lineOfSight(parent[s], s)) return;
     g[s] = kInf;
+    const Vec2 cs = grid.center(s);
     forNeighbours(s, [&](int nb) {
-      if (closed[nb] && g[nb] + dist(nb, s) < g[s]) g[s] = g[nb] + dist(nb, s), parent[s] = nb;
+      const double via = g[nb] + (grid.center(nb) - cs).norm();
+      if (closed(nb) && via < g[s]) g[s] = via, parent[s] = nb;
     });
   }
 
@@ -144,18 +173,18 @@ std::string metres(double x) {
 
 }  // namespace
 
-GridSearchResult gridSearch(const ObstacleSet& obstacles, const Vec2& start, const Vec2& goal,
+GridSearchResult gridSearch(const ObstacleIndex& obstacles, const Vec2& start, const Vec2& goal,
                             const GridSearchOptions& opt) {
   GridSearchResult res;
-  const Vec2 size = obstacles.bounds.size();
+  const Vec2 size = obstacles.obstacles().bounds.size();
   for (double cell = opt.grid_cell;; cell *= 0.5) {
     if (std::ceil(size.x() / cell) * std::ceil(size.y() / cell) > static_cast<double>(opt.max_grid_cells)) {
       res.reason += (res.reason.empty() ? "" : "; ") + std::string("a ") + metres(cell) +
                     " grid would exceed max_grid_cells = " + std::to_string(opt.max_grid_cells);
       return res;
     }
-    const FreeGrid grid(obstacles, cell);
-    ThetaStar search{grid, start, goal, {}, {}, {}, 0, {}};
+    const FreeGrid grid(obstacles.obstacles(), cell);
+    ThetaStar search(grid, start, goal);
     const int last = search.run(terminalCells(grid, obstacles, start), terminalCells(grid, obstacles, goal));
     res.expansions += search.expansions;
     if (last >= 0) {

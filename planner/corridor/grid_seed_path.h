@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/corridor/obstacle_set.h"
+#include "planner/corridor/obstacle_index.h"
 
 namespace stride {
 
@@ -20,8 +20,9 @@ struct GridSearchOptions {
   /// Finest cell side (m) tried before reporting that no path was found (passages narrower than about two
   /// cells may be missed; a proof of "no path" does not depend on it).
   double min_grid_cell = 0.025;
-  /// Bound on a grid's cells (memory 14 bytes each): 2^22 cells = a 200 m square at 0.1 m.
-  long max_grid_cells = 1L << 22;
+  /// Bound on a grid's cells: 2^25 cells = a 1 km square at 0.2 m (1 byte each for the grid, and 13 bytes for
+  /// each cell the search reaches; the search's memory is taken on first touch).
+  long max_grid_cells = 1L << 25;
 };
 
 struct GridSearchResult {
@@ -31,8 +32,8 @@ struct GridSearchResult {
   long expansions = 0;     ///< Theta* expansions over all grids
 };
 
-/// Theta* from start to goal (both free in `obstacles`) on successively finer grids.
-GridSearchResult gridSearch(const ObstacleSet& obstacles, const Vec2& start, const Vec2& goal,
+/// Theta* from start to goal (both free in the indexed obstacles) on successively finer grids.
+GridSearchResult gridSearch(const ObstacleIndex& obstacles, const Vec2& start, const Vec2& goal,
                             const GridSearchOptions& options = {});
 
 }  // namespace stride

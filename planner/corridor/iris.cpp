@@ -141,7 +141,8 @@ Step separatingHyperplanes(const ObstacleSet& obs, const ObstacleIndex* index, c
 std::optional<IrisResult> generatePolytope(const ObstacleSet& obs, const Vec2& seed, const IrisOptions& opt,
                                            CorridorObserver* observer, std::string* error,
                                            const ObstacleIndex* index) {
-  if (!obs.pointFree(seed) || !obs.bounds.contains(seed, opt.seed_margin)) {
+  const bool free = index ? index->pointFree(seed) : obs.pointFree(seed);
+  if (!free || !obs.bounds.contains(seed, opt.seed_margin)) {
     if (error) *error = "seed point is not in the free space";
     return std::nullopt;
   }

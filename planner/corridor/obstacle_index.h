@@ -1,7 +1,10 @@
 #pragma once
-// A spatial index (Boost.Geometry's R-tree) over the bounding circles of an ObstacleSet's polygons, so that IRIS
-// (planner/corridor/iris.h) visits only the obstacles near its ellipse: they come out in the order of distance,
-// pulled one at a time, and the search stops pulling when the rest cannot matter.
+// Spatial indexes over an ObstacleSet's polygons. A packed tree over the boxes of their bounding circles
+// (planner/corridor/box_tree.h), so that IRIS (planner/corridor/iris.h) visits only the obstacles near its ellipse:
+// they come out in the order of distance, pulled one at a time, and the search stops pulling when the rest cannot
+// matter. Boost.Geometry's R-tree over their bounding boxes for the point and segment tests of ObstacleSet, which
+// then look only at the obstacles whose box meets the point or segment; the answers are ObstacleSet's, whose
+// per-polygon tests they run.
 #include <memory>
 
 #include "planner/corridor/obstacle_set.h"
@@ -14,6 +17,10 @@ class ObstacleIndex {
   explicit ObstacleIndex(const ObstacleSet& obstacles);
   ~ObstacleIndex();
   const ObstacleSet& obstacles() const { return obstacles_; }
+  /// ObstacleSet::pointFree, through the index.
+  bool pointFree(const Vec2& p) const;
+  /// ObstacleSet::segmentFree, through the index.
+  bool segmentFree(const Vec2& p, const Vec2& q) const;
 
   struct Tree;
   const Tree& tree() const { return *tree_; }

@@ -19,12 +19,15 @@ ObstacleSet inflateObstacles(const Scene& scene, double margin, const InflateOpt
 
 bool ObstacleSet::pointFree(const Vec2& p) const {
   if (!bounds.contains(p)) return false;
-  for (size_t i = 0; i < polygons.size(); ++i) {
-    const Box2& b = boxes[i];
-    if (p.x() < b.min.x() || p.x() > b.max.x() || p.y() < b.min.y() || p.y() > b.max.y()) continue;
-    if (contains(polygons[i], p, -1e-12)) return false;  // strictly inside
-  }
+  for (size_t i = 0; i < polygons.size(); ++i)
+    if (!polygonFree(i, p)) return false;
   return true;
+}
+
+bool ObstacleSet::polygonFree(size_t i, const Vec2& p) const {
+  const Box2& b = boxes[i];
+  if (p.x() < b.min.x() || p.x() > b.max.x() || p.y() < b.min.y() || p.y() > b.max.y()) return true;
+  return !contains(polygons[i], p, -1e-12);  // strictly inside
 }
 
 bool ObstacleSet::segmentFree(const Vec2& p, const Vec2& q) const {

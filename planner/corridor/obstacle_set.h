@@ -17,6 +17,8 @@ struct ObstacleSet {
 
   /// p is inside `bounds` and outside every inflated obstacle (boundary counts as free).
   bool pointFree(const Vec2& p) const;
+  /// p is not strictly inside polygon i (pointFree's test for one obstacle).
+  bool polygonFree(size_t i, const Vec2& p) const;
   /// The closed segment stays in `bounds` and touches no inflated obstacle's interior or boundary.
   bool segmentFree(const Vec2& p, const Vec2& q) const;
 };

@@ -162,8 +162,9 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margi
     res.path = res.raw_path = {scene.start, scene.goal};
     return res;
   }
+  const ObstacleIndex index(obstacles);
   if (opt.method == SeedPathMethod::ThetaStar) {
-    GridSearchResult grid = gridSearch(obstacles, scene.start, scene.goal, opt.grid);
+    GridSearchResult grid = gridSearch(index, scene.start, scene.goal, opt.grid);
     res.iterations = static_cast<int>(std::min<long>(grid.expansions, std::numeric_limits<int>::max()));
     res.raw_path = std::move(grid.path);
     res.reason = grid.reason;
@@ -171,7 +172,7 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margi
     rrtStar(scene, obstacles, opt, res);
   }
   if (res.raw_path.empty()) return res;
-  res.path = shortcut(res.raw_path, obstacles);
+  res.path = shortcut(res.raw_path, index);
   res.found = true;
   return res;
 }
@@ -186,7 +187,7 @@ SeedPathMethod seedPathMethodFromString(const std::string& s) {
 
 const char* toString(SeedPathMethod m) { return m == SeedPathMethod::ThetaStar ? "thetastar" : "rrtstar"; }
 
-std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleSet& obstacles) {
+std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleIndex& obstacles) {
   if (path.size() <= 2) return path;
   std::vector<Vec2> out{path.front()};
   size_t i = 0;

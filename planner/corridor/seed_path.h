@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/corridor/grid_seed_path.h"
+#include "planner/corridor/obstacle_index.h"
 #include "planner/corridor/obstacle_set.h"
 
 namespace stride {
@@ -59,6 +60,6 @@ struct SeedPathResult {
 SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options = {}, double safety_margin = 0);
 
 /// Greedy shortcutting: from each kept point, the farthest later point of `path` it sees (segmentFree).
-std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleSet& obstacles);
+std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleIndex& obstacles);
 
 }  // namespace stride
