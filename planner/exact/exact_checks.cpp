@@ -147,9 +147,18 @@ CorridorCheck checkCorridorExact(const Corridor& c, const std::vector<ConvexPoly
   auto note = [&chk](const std::string& s) {
     if (chk.first_problem.empty()) chk.first_problem = s;
   };
+  std::vector<Box2> boxes;
+  for (const auto& o : obstacles) boxes.push_back(boundingBox(o.vertices));
+  // Boxes more than 1e-6 m apart (the vertices of h in doubles are within rounding of the exact ones): no overlap.
+  auto apart = [](const Box2& a, const Box2& b) {
+    return a.min.x() > b.max.x() + 1e-6 || b.min.x() > a.max.x() + 1e-6 || a.min.y() > b.max.y() + 1e-6 ||
+           b.min.y() > a.max.y() + 1e-6;
+  };
   for (int i = 0; i < c.size(); ++i) {
     const HPolytope& h = c.polytopes[i].polytope;
+    const Box2 hb = boundingBox(vertices(h));
     for (size_t o = 0; o < obstacles.size(); ++o) {
+      if (apart(hb, boxes[o])) continue;
       bool pos = false;
       double a = exactOverlapArea(h, obstacles[o], &pos);
       if (pos) {
