@@ -64,7 +64,7 @@ class SeededSampler : public ob::StateSampler {
 // Exact segment checks against the inflated polygons (no discretization).
 class ExactMotionValidator : public ob::MotionValidator {
  public:
-  ExactMotionValidator(const ob::SpaceInformationPtr& si, const ObstacleSet* obstacles)
+  ExactMotionValidator(const ob::SpaceInformationPtr& si, const ObstacleIndex* obstacles)
       : ob::MotionValidator(si), obstacles_(obstacles) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     bool ok = obstacles_->segmentFree(toVec(s1), toVec(s2));
@@ -80,11 +80,12 @@ class ExactMotionValidator : public ob::MotionValidator {
   }
 
  private:
-  const ObstacleSet* obstacles_;
+  const ObstacleIndex* obstacles_;
 };
 
 // RRT* from start to goal (res.raw_path, res.iterations; res.reason if none).
-void rrtStar(const Scene& scene, const ObstacleSet& obstacles, const SeedPathOptions& opt, SeedPathResult& res) {
+void rrtStar(const Scene& scene, const ObstacleIndex& index, const SeedPathOptions& opt, SeedPathResult& res) {
+  const ObstacleSet& obstacles = index.obstacles();
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, obstacles.bounds.min.x());
@@ -100,8 +101,8 @@ void rrtStar(const Scene& scene, const ObstacleSet& obstacles, const SeedPathOpt
     return std::make_shared<SeededSampler>(s, box, goal, bias, seed);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([&obstacles](const ob::State* s) { return obstacles.pointFree(toVec(s)); });
-  si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, &obstacles));
+  si->setStateValidityChecker([&index](const ob::State* s) { return index.pointFree(toVec(s)); });
+  si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, &index));
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -149,27 +150,27 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margi
   SeedPathResult res;
   res.clearance_used = clearance;
   ObstacleSet obstacles = inflateObstacles(scene, margin, {}, clearance);
-  if (!obstacles.pointFree(scene.start)) {
+  const ObstacleIndex index(obstacles);
+  if (!index.pointFree(scene.start)) {
     res.reason = "start is inside an inflated obstacle";
     return res;
   }
-  if (!obstacles.pointFree(scene.goal)) {
+  if (!index.pointFree(scene.goal)) {
     res.reason = "goal is inside an inflated obstacle";
     return res;
   }
-  if (obstacles.segmentFree(scene.start, scene.goal)) {
+  if (index.segmentFree(scene.start, scene.goal)) {
     res.found = true;
     res.path = res.raw_path = {scene.start, scene.goal};
     return res;
   }
-  const ObstacleIndex index(obstacles);
   if (opt.method == SeedPathMethod::ThetaStar) {
     GridSearchResult grid = gridSearch(index, scene.start, scene.goal, opt.grid);
     res.iterations = static_cast<int>(std::min<long>(grid.expansions, std::numeric_limits<int>::max()));
     res.raw_path = std::move(grid.path);
     res.reason = grid.reason;
   } else {
-    rrtStar(scene, obstacles, opt, res);
+    rrtStar(scene, index, opt, res);
   }
   if (res.raw_path.empty()) return res;
   res.path = shortcut(res.raw_path, index);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <queue>
 
 namespace stride {
 namespace {
@@ -33,29 +35,43 @@ double signedArea(const std::vector<Vec2>& v) {
   return 0.5 * a;
 }
 
+// Repeatedly removes the first vertex (in order) collinear with its neighbours, until none is or three are left:
+// a vertex's collinearity changes only when a neighbour goes, so the candidates are its neighbours, taken
+// smallest position first (O(n log n); the first collinear vertex is always the smallest candidate).
 ConvexPolygon simplified(const ConvexPolygon& poly) {
   const double s = scaleOf(poly.vertices);
   std::vector<Vec2> v;
   for (const auto& p : poly.vertices)
     if (v.empty() || (p - v.back()).norm() > 1e-12 * s) v.push_back(p);
   while (v.size() > 1 && (v.front() - v.back()).norm() <= 1e-12 * s) v.pop_back();
-  bool changed = true;
-  while (changed && v.size() > 3) {
-    changed = false;
-    for (size_t i = 0; i < v.size(); ++i) {
-      const Vec2& a = v[(i + v.size() - 1) % v.size()];
-      const Vec2& c = v[(i + 1) % v.size()];
-      if (std::abs(cross(v[i] - a, c - v[i])) <= 1e-12 * s * s) {
-        v.erase(v.begin() + static_cast<long>(i));
-        changed = true;
-        break;
-      }
-    }
+  const int n = static_cast<int>(v.size());
+  if (n <= 3) return ConvexPolygon{v};
+  std::vector<int> prev(n), next(n);
+  std::vector<char> alive(n, 1);
+  std::priority_queue<int, std::vector<int>, std::greater<int>> candidates;
+  for (int i = 0; i < n; ++i) prev[i] = (i + n - 1) % n, next[i] = (i + 1) % n, candidates.push(i);
+  int left = n;
+  while (left > 3 && !candidates.empty()) {
+    const int i = candidates.top();
+    candidates.pop();
+    if (!alive[i] || std::abs(cross(v[i] - v[prev[i]], v[next[i]] - v[i])) > 1e-12 * s * s) continue;
+    alive[i] = 0, --left;
+    next[prev[i]] = next[i], prev[next[i]] = prev[i];
+    candidates.push(prev[i]), candidates.push(next[i]);
   }
-  return ConvexPolygon{v};
+  std::vector<Vec2> out;
+  for (int i = 0; i < n; ++i)
+    if (alive[i]) out.push_back(v[i]);
+  return ConvexPolygon{out};
 }
 
-std::optional<std::string> polygonProblem(const std::vector<Vec2>& vertices) {
+namespace {
+
+constexpr size_t kPairwiseVertices = 64;   // up to this many vertices: every pair of edges is tested
+constexpr size_t kDiagnoseVertices = 2048; // a larger polygon that fails the linear test is diagnosed by pairs too
+
+// The pairwise test: O(n^2) in the vertices.
+std::optional<std::string> pairwiseProblem(const std::vector<Vec2>& vertices) {
   const double s = scaleOf(vertices);
   const double eps = 1e-12 * s * s;
   // Distinct points, non-collinear.
@@ -97,6 +113,46 @@ std::optional<std::string> polygonProblem(const std::vector<Vec2>& vertices) {
     if (cross(e0, e1) < -eps) return std::string("non-convex polygon: reflex vertex ") + std::to_string(i);
   }
   return std::nullopt;
+}
+
+// The linear test: consecutive repeats removed, every turn to the left or straight (no fold-back), and the turns
+// adding up to one full turn. A closed polyline with these turns is a convex polygon traversed once
+// counter-clockwise (its tangent turns monotonically through 2 pi), so it cannot cross itself.
+std::optional<std::string> linearProblem(const std::vector<Vec2>& vertices) {
+  const double s = scaleOf(vertices);
+  const double eps = 1e-12 * s * s;
+  std::vector<Vec2> v;
+  for (const auto& p : vertices)
+    if (v.empty() || (p - v.back()).norm() > 1e-12 * s) v.push_back(p);
+  while (v.size() > 1 && (v.front() - v.back()).norm() <= 1e-12 * s) v.pop_back();
+  const size_t n = v.size();
+  if (n < 3) return std::string("degenerate polygon: fewer than 3 distinct non-collinear points");
+  if (signedArea(v) < 0) return std::string("clockwise polygon: vertices must be counter-clockwise");
+  double turning = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 e0 = v[i] - v[(i + n - 1) % n], e1 = v[(i + 1) % n] - v[i];
+    const double c = cross(e0, e1);
+    if (c < -eps) return std::string("non-convex polygon: reflex vertex ") + std::to_string(i);
+    if (std::abs(c) <= eps && e0.dot(e1) < 0)
+      return std::string("self-intersecting polygon: edges fold back at vertex ") + std::to_string(i);
+    turning += std::atan2(c, e0.dot(e1));
+  }
+  const double turns = turning / (2 * M_PI);
+  if (std::abs(turns - 1) > 1e-6) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "self-intersecting polygon: its edges turn %.3g times around", turns);
+    return std::string(buf);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> polygonProblem(const std::vector<Vec2>& vertices) {
+  if (vertices.size() <= kPairwiseVertices) return pairwiseProblem(vertices);
+  auto problem = linearProblem(vertices);
+  if (problem && vertices.size() <= kDiagnoseVertices) return pairwiseProblem(vertices);
+  return problem;
 }
 
 std::vector<Vec2> convexHull(std::vector<Vec2> p) {

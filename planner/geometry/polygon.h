@@ -15,6 +15,8 @@ struct ConvexPolygon {
 /// Why `vertices` is not a valid convex counter-clockwise polygon, or nullopt if it is. Checked in this order:
 /// "degenerate" (fewer than 3 distinct non-collinear points), "self-intersecting", "clockwise", "non-convex".
 /// Repeated consecutive points and collinear vertices are allowed (they occur when maps are clipped).
+/// Up to 64 vertices every pair of edges is tested (O(n^2)); above, the test is linear (every turn to the left
+/// and one full turn in all), and a failing polygon of up to 2048 vertices is then diagnosed by pairs.
 std::optional<std::string> polygonProblem(const std::vector<Vec2>& vertices);
 
 /// Signed area (positive for counter-clockwise).
