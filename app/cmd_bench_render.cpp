@@ -28,7 +28,7 @@ Runner addBenchRender(CLI::App& cmd) {
   cmd.add_option("scene", args->scene, "scene file")->required();
   cmd.add_option("--frames", args->frames, "frames to render and encode")->check(CLI::Range(1, 100000));
   addSizeOption(cmd, args->size, "frame");
-  cmd.add_option("--camera", args->camera, "top | follow");
+  cmd.add_option("--camera", args->camera, "top | follow | track (from above, following the robot, 20 m high)");
   return [args]() {
     Scene scene = loadScene(args->scene);
     auto [w, h] = parseSize(args->size);

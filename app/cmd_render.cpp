@@ -26,7 +26,7 @@ Runner addRender(CLI::App& cmd) {
   cmd.add_option("--png", args->png, "output PNG")->required()->check(writableOutput());
   cmd.add_flag("--corridor", args->corridor, "plan and draw the seed path and the safe corridor");
   addSizeOption(cmd, args->size, "image");
-  cmd.add_option("--camera", args->camera, "top | follow");
+  cmd.add_option("--camera", args->camera, "top | follow | track (from above, following the robot, 20 m high)");
   addSeedOption(cmd, args->seed, "RRT* (with --corridor)");
   addSeedPathOption(cmd, args->seed_path);
   cmd.add_option("--plan", args->plan, "draw this plan file (sc-plan/1, from stride plan -o) instead of planning");

@@ -107,7 +107,7 @@ Runner addRun(CLI::App& cmd) {
   cmd.add_option("--video", args->video, "output MP4 (H.264, yuv420p)")->check(writableOutput());
   cmd.add_option("--fps", args->fps, "frames per second")->check(CLI::Range(1, 120));
   addSizeOption(cmd, args->size, "frame");
-  cmd.add_option("--camera", args->camera, "top | follow");
+  cmd.add_option("--camera", args->camera, "top | follow | track (from above, following the robot, 20 m high)");
   addSolverOption(cmd, args->solver);
   cmd.add_option("--png-at", args->png_at, "also write the frame at this time (s) ...");
   cmd.add_option("--png", args->png, "... to this PNG")->check(writableOutput());

@@ -32,7 +32,8 @@ void addPolyline(mjvScene& scn, const std::vector<Vec2>& pts, double z, double w
 CameraPreset cameraFromString(const std::string& s) {
   if (s == "top") return CameraPreset::Top;
   if (s == "follow") return CameraPreset::Follow;
-  throw std::invalid_argument("unknown camera \"" + s + "\" (expected top or follow)");
+  if (s == "track") return CameraPreset::Track;
+  throw std::invalid_argument("unknown camera \"" + s + "\" (expected top, follow or track)");
 }
 
 FrameRenderer::FrameRenderer(SceneModel& model, int width, int height)
@@ -63,10 +64,13 @@ void FrameRenderer::setCamera(const FrameSnapshot& snap, const ViewOptions& opti
     cam_.distance = options.orbit->distance;
     cam_.azimuth = options.orbit->azimuth;
     cam_.elevation = options.orbit->elevation;
-  } else if (options.camera == CameraPreset::Top) {
-    const Vec2 c = 0.5 * (s.workspace.min + s.workspace.max);
+  } else if (options.camera != CameraPreset::Follow) {
+    // From straight above: the workspace's centre and all of it (Top), or the robot and a fixed window (Track).
+    const bool top = options.camera == CameraPreset::Top;
+    const Vec2 c = top ? Vec2(0.5 * (s.workspace.min + s.workspace.max)) : snap.com;
     const double fovy = model_.model()->vis.global.fovy * M_PI / 180.0;
-    const double need_h = std::max(s.workspace.size().y(), s.workspace.size().x() / aspect) * 1.06;
+    const double need_h =
+        top ? std::max(s.workspace.size().y(), s.workspace.size().x() / aspect) * 1.06 : options.track_window;
     cam_.lookat[0] = c.x(), cam_.lookat[1] = c.y(), cam_.lookat[2] = 0;
     cam_.distance = 0.5 * need_h / std::tan(fovy / 2);
     cam_.elevation = -90;

@@ -14,8 +14,10 @@
 
 namespace stride::render {
 
-enum class CameraPreset { Top, Follow };
-CameraPreset cameraFromString(const std::string& s);  ///< "top" | "follow"; throws std::invalid_argument
+/// Top: the whole workspace from above. Follow: behind the robot, looking towards the goal. Track: from above,
+/// centred on the robot, ViewOptions::track_window m high (for maps too big for one frame).
+enum class CameraPreset { Top, Follow, Track };
+CameraPreset cameraFromString(const std::string& s);  ///< "top" | "follow" | "track"; throws std::invalid_argument
 
 /// MuJoCo's free camera: it looks at `lookat` from `distance` m, along the horizontal direction `azimuth` (deg,
 /// from +x) tilted by `elevation` (deg, negative looks down). The GUI's mouse orbit/pan/zoom moves it.
@@ -32,6 +34,7 @@ struct ViewOptions {
   bool hud = true;           ///< text overlay (mjr_overlay)
   bool chart = false;        ///< tracking-error strip chart (mjr_figure)
   double follow_distance = 5.0;  ///< m
+  double track_window = 20.0;    ///< m of ground the Track camera shows from the frame's bottom to its top
 };
 
 class FrameRenderer {

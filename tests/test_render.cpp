@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -77,6 +78,35 @@ TEST(RenderGolden, LipRunMidFrame) {
   for (size_t i = 0; i < snap.hud_left.size(); ++i)
     if (snap.hud_left[i] == "solve") snap.hud_right[i] = "-";  // wall-clock time: not reproducible
   expectMatchesGolden(r.render(snap, view), "fig7_lip_mid_follow");
+}
+
+// The track camera looks straight down at the robot from the height that shows track_window m of ground, wherever
+// the robot is: frames at the start and at the goal differ, and neither is the whole-map top view.
+TEST(RenderGolden, TrackCameraFollowsTheRobotFromAbove) {
+  Gl gl;
+  Scene s = loadScene(sourcePath("scenes/fig7.json"));
+  render::SceneModel model(s, nullptr, small());
+  render::FrameRenderer r(model, kW, kH);
+  render::ViewOptions view;
+  view.camera = render::CameraPreset::Track;
+  view.track_window = 6;
+  std::vector<render::Image> frames;
+  for (const Vec2& p : {s.start, s.goal}) {
+    render::FrameSnapshot snap;
+    snap.com = p;
+    frames.push_back(r.render(snap, view));
+    const render::OrbitCamera cam = r.lastCamera();
+    EXPECT_DOUBLE_EQ(cam.lookat[0], p.x());
+    EXPECT_DOUBLE_EQ(cam.lookat[1], p.y());
+    EXPECT_DOUBLE_EQ(cam.elevation, -90);
+    const double fovy = model.model()->vis.global.fovy * M_PI / 180.0;
+    EXPECT_NEAR(2 * cam.distance * std::tan(fovy / 2), 6.0, 1e-9);
+  }
+  render::FrameSnapshot snap;
+  snap.com = s.start;
+  const render::Image top = r.render(snap, render::ViewOptions{});
+  EXPECT_NE(frames[0].rgb, frames[1].rgb);
+  EXPECT_NE(frames[0].rgb, top.rgb);
 }
 
 // The tolerance catches small real changes: fig7's corridor frame with one obstacle moved by 0.1 m, or with one
