@@ -80,8 +80,6 @@ void FreeGrid::rasterize(const ConvexPolygon& poly, double margin) {
   }
 }
 
-Vec2 FreeGrid::center(int id) const { return origin_ + cell_ * Vec2(col(id) + 0.5, row(id) + 0.5); }
-
 int FreeGrid::cellOf(const Vec2& p) const {
   const int i = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)), 0, nx_ - 1);
   const int j = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / cell_)), 0, ny_ - 1);

@@ -27,7 +27,8 @@ class FreeGrid {
   bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx_ && j < ny_; }
   bool free(int i, int j) const { return inside(i, j) && state_[index(i, j)] == kFree; }
   bool solid(int i, int j) const { return inside(i, j) && state_[index(i, j)] == kSolid; }
-  Vec2 center(int id) const;
+  Vec2 center(int id) const { return center(col(id), row(id)); }
+  Vec2 center(int i, int j) const { return origin_ + cell_ * Vec2(i + 0.5, j + 0.5); }
   /// The cell (i, j) whose half-open square holds p (clamped to the grid).
   int cellOf(const Vec2& p) const;
   /// Whether the closed square of cell id contains p.

@@ -72,14 +72,16 @@ struct ThetaStar {
   double gOf(int c) const { return flags[c] & kHasG ? g[c] : kInf; }
   bool closed(int c) const { return flags[c] & kClosed; }
   void setG(int c, double v, int p) { g[c] = v, parent[c] = p, flags[c] |= kHasG; }
-  double h(int c) const { return (grid.center(c) - goal).norm(); }
+  double h(const Vec2& centre) const { return (centre - goal).norm(); }
+  double h(int c) const { return h(grid.center(c)); }
 
+  // f(cell, its centre) for each free neighbour of s.
   template <class F>
   void forNeighbours(int s, F f) const {
     const int si = grid.col(s), sj = grid.row(s);
     for (const auto& d : kNeighbours) {
       const int i = si + d[0], j = sj + d[1];
-      if (grid.free(i, j)) f(grid.index(i, j));
+      if (grid.free(i, j)) f(grid.index(i, j), grid.center(i, j));
     }
   }
 
@@ -102,11 +104,11 @@ struct ThetaStar {
       if ((flags[s] & kSink) && g[s] + h(s) < best) best = g[s] + h(s), best_sink = s;
       const int p = parent[s];
       const Vec2 cp = grid.center(p);
-      forNeighbours(s, [&](int nb) {
-        const double cost = g[p] + (cp - grid.center(nb)).norm();  // assumed seen from p; checked when nb is expanded
+      forNeighbours(s, [&](int nb, const Vec2& cnb) {
+        const double cost = g[p] + (cp - cnb).norm();  // assumed seen from p; checked when nb is expanded
         if (!closed(nb) && cost < gOf(nb)) {
           setG(nb, cost, p);
-          open.push({cost + h(nb), nb});
+          open.push({cost + h(cnb), nb});
         }
       });
     }
@@ -118,8 +120,8 @@ struct ThetaStar {
     if (grid.lineOfSight(parent[s], s)) return;
     g[s] = kInf;
     const Vec2 cs = grid.center(s);
-    forNeighbours(s, [&](int nb) {
-      const double via = g[nb] + (grid.center(nb) - cs).norm();
+    forNeighbours(s, [&](int nb, const Vec2& cnb) {
+      const double via = g[nb] + (cnb - cs).norm();
       if (closed(nb) && via < g[s]) g[s] = via, parent[s] = nb;
     });
   }
