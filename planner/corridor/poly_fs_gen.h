@@ -24,9 +24,10 @@ struct CorridorOptions {
   int max_polytopes = 1000;
   /// Bound on the bridging polytopes of one Intersecting_Polytopes call.
   int max_bridge_polytopes = 200;
-  /// IRIS takes the obstacles from an R-tree (planner/corridor/obstacle_index.h) when there are at least this many,
-  /// else it scans them all; the polytopes are the same either way. Measured (docs/RESULTS.md): the R-tree costs
-  /// 1.05x the scan's time at 60 obstacles and saves 20% at 240 and 48% at 960.
+  /// IRIS takes the obstacles from the index (planner/corridor/obstacle_index.h) when there are at least this many,
+  /// else it scans them all; the polytopes are the same either way. Measured (docs/RESULTS.md): the index costs
+  /// 1.05x the scan's time at 60 obstacles and saves 20% at 240 and 48% at 960 (with the Boost R-tree nearest
+  /// query the box tree replaced, which halves the corridor time at 960 again).
   int index_min_obstacles = 100;
 };
 
