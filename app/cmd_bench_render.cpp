@@ -104,7 +104,7 @@ Runner addBenchRender(CLI::App& cmd) {
   cmd.add_option("--frames", args->frames, "frames to render and encode per thread count")
       ->check(CLI::Range(1, 100000));
   addSizeOption(cmd, args->size, "frame");
-  cmd.add_option("--camera", args->camera, "top | follow");
+  cmd.add_option("--camera", args->camera, "top | follow | track (from above, following the robot, 20 m high)");
   addJobsOption(cmd, args->jobs, "the most render threads measured (rows for 1, 2, 4, ... up to it)");
   addGlOption(cmd, args->gl);
   addShardOption(cmd, args->shard);
