@@ -44,13 +44,13 @@ def test_videos(tmp_path):
     assert (tmp_path / "plan.mp4").stat().st_size > 1000
 
 
-def test_bad_render_input():
+def test_bad_render_input(tmp_path):
     scene = stride.load_scene(str(REPO / "scenes" / "empty.json"))
     with pytest.raises(stride.InputError, match="size"):
         stride.render_png(scene, render=stride.RenderOptions(width=15))
     with pytest.raises(stride.InputError, match="camera"):
         stride.render_png(scene, render=stride.RenderOptions(camera="side"))
     with pytest.raises(stride.InputError, match="trace"):
-        stride.render_corridor_video(scene, stride.build_corridor(scene), "/tmp/x.mp4")
+        stride.render_corridor_video(scene, stride.build_corridor(scene), str(tmp_path / "x.mp4"))
     with pytest.raises(stride.InputError):
         stride.render_png(scene, "/nonexistent-folder/x.png")
