@@ -168,7 +168,8 @@ TEST(RenderGoldenEgl, TheGoldensPassOnEglToo) {
   const std::string why = render::eglUnavailableReason();
   if (!why.empty()) GTEST_SKIP() << "EGL is unavailable on this machine: " << why;
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::string cmd = "STRIDE_TEST_GL=egl '" + self + "' --gtest_filter='RenderGolden.*:TraceAnimation.MidConstructionGolden' 2>&1";
+  const std::string cmd =
+      "STRIDE_TEST_GL=egl '" + self + "' --gtest_filter='RenderGolden.*:TraceAnimation.MidConstructionGolden' 2>&1";
   std::string out;
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
@@ -177,7 +178,13 @@ TEST(RenderGoldenEgl, TheGoldensPassOnEglToo) {
   const int status = pclose(p);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
   EXPECT_NE(out.find("[ gl ] EGL on"), std::string::npos) << out;
-  EXPECT_NE(out.find("[  PASSED  ] 6 tests"), std::string::npos) << out;
+  auto count = [&out](const std::string& tag) {
+    size_t n = 0;
+    for (size_t at = out.find(tag); at != std::string::npos; at = out.find(tag, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GE(count("[ RUN      ]"), 7u) << out;  // every golden of test_render.cpp and the construction's
+  EXPECT_EQ(count("[       OK ]"), count("[ RUN      ]")) << out;
   EXPECT_EQ(out.find("SKIPPED"), std::string::npos) << out;
 }
 
