@@ -48,10 +48,11 @@ std::pair<int, int> shardOrEnvironment(const std::string& spec) {
   return {k, n};
 }
 
-std::vector<size_t> shardIndices(size_t n, const std::pair<int, int>& shard) {
+std::vector<size_t> pendingItems(const std::vector<std::optional<nlohmann::json>>& done, const std::string& spec) {
+  const auto [k, n] = shardOrEnvironment(spec);
   std::vector<size_t> mine;
-  for (size_t i = 0; i < n; ++i)
-    if (static_cast<int>(i % shard.second) == shard.first - 1) mine.push_back(i);
+  for (size_t i = 0; i < done.size(); ++i)
+    if (static_cast<int>(i % n) == k - 1 && !done[i]) mine.push_back(i);
   return mine;
 }
 

@@ -19,8 +19,9 @@ namespace stride::app {
 /// (K, N) of `--shard K/N` (empty: from the environment as above, else (1, 1)); throws InputError when malformed.
 std::pair<int, int> shardOrEnvironment(const std::string& spec);
 
-/// The indices i < n of shard K of N (i % N == K - 1).
-std::vector<size_t> shardIndices(size_t n, const std::pair<int, int>& shard);
+/// The items this run does: those of shard `spec` (--shard K/N, or the environment's: shardOrEnvironment; item i in
+/// shard i % N + 1) that `done` does not hold.
+std::vector<size_t> pendingItems(const std::vector<std::optional<nlohmann::json>>& done, const std::string& spec);
 
 class BenchItems {
  public:

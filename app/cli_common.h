@@ -59,17 +59,6 @@ inline std::vector<std::string> jsonFilesIn(const std::string& dir, const std::s
   return files;
 }
 
-/// The items i with i % N == K - 1 (K = 1..N) of `items` for `--shard K/N` (addShardOption); without a spec, the
-/// shard of the array job the process runs in (shardOrEnvironment, app/bench_items.h), else all of them. Throws
-/// InputError for a malformed spec.
-inline std::vector<std::string> shardOf(const std::vector<std::string>& items, const std::string& spec) {
-  const auto [k, n] = shardOrEnvironment(spec);
-  std::vector<std::string> mine;
-  for (size_t i = 0; i < items.size(); ++i)
-    if (static_cast<int>(i % n) == k - 1) mine.push_back(items[i]);
-  return mine;
-}
-
 inline SolverKind parseSolverOption(const std::string& s) {
   try {
     return solverKindFromString(s);

@@ -415,9 +415,7 @@ Runner addBenchCorridor(CLI::App& cmd) {
     std::vector<std::optional<nlohmann::json>> done(files.size());
     std::vector<std::string> ids(files.size());
     for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = contentHash(readFile(files[i])));
-    std::vector<size_t> todo;
-    for (size_t i : shardIndices(files.size(), shardOrEnvironment(args->shard)))
-      if (!done[i]) todo.push_back(i);
+    const std::vector<size_t> todo = pendingItems(done, args->shard);
     if (todo.empty() && !items.enabled()) throw InputError(args->maps, "--shard", "no maps in this shard");
     runAll(files, todo, *args, m, items, ids, done);
     reportItemsTaken("bench corridor", "maps", todo.size(), done, args->items, args->quiet);

@@ -55,7 +55,6 @@ struct SceneResult {
   loop::CorridorRunResult digit;
   double wall = 0;  // s
   int pushes = 0;   // pushes that began before the run ended
-  int moving = 0;       // --moving
   int discs_added = 0;  // --moving: the discs that found room (crossingDisc)
 };
 
@@ -76,7 +75,6 @@ double pathLength(const control::DigitTrace& tr) {
 SceneResult runScene(const control::DigitModel& model, const std::string& file, const BenchArgs& a) {
   SceneResult r;
   r.file = file;
-  r.moving = a.moving;
   r.name = std::filesystem::path(file).stem().string();
   try {
     r.scene = loadScene(file);
@@ -147,13 +145,13 @@ nlohmann::ordered_json digitJson(const SceneResult& r) {
 
 /// What a scene's result is stored as (BenchItems) and assembled from: its entry of the results JSON ("run"), the
 /// scene as run (with --moving's discs, for the PNG) and the COM path at 50 Hz / 40.
-nlohmann::json sceneItem(const SceneResult& r) {
+nlohmann::json sceneItem(const SceneResult& r, int moving) {
   nlohmann::ordered_json j = {{"scene", r.name}, {"file", r.file}};
   if (!r.error.empty()) {
     j["error"] = r.error;
     return {{"run", j}};
   }
-  if (r.moving > 0) j["discs_added"] = r.discs_added;
+  if (moving > 0) j["discs_added"] = r.discs_added;
   if (!r.corridor) {
     j["corridor"] = r.corridor_reason;
     return {{"run", j}};
@@ -314,15 +312,13 @@ Runner addBenchDigit(CLI::App& cmd) {
       ids[i] = in ? contentHash(std::string(std::istreambuf_iterator<char>(in), {})) : "unreadable";
       done[i] = items.load(i, ids[i]);
     }
-    std::vector<size_t> todo;
-    for (size_t i : shardIndices(files.size(), shardOrEnvironment(args->shard)))
-      if (!done[i]) todo.push_back(i);
+    const std::vector<size_t> todo = pendingItems(done, args->shard);
     const control::DigitModel model =
         control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
     Progress progress("bench digit: scenes", todo.size(), args->quiet);
     parallelFor(todo.size(), args->jobs, [&](size_t j) {
       const size_t i = todo[j];
-      nlohmann::json item = sceneItem(runScene(model, files[i], *args));
+      nlohmann::json item = sceneItem(runScene(model, files[i], *args), args->moving);
       items.store(i, item, ids[i]);
       done[i] = std::move(item);
       progress.advance();

@@ -250,10 +250,8 @@ Runner addBenchMpc(CLI::App& cmd) {
     if (args->baseline) kinds.push_back(MovingBarriers::Discrete);
     std::vector<std::optional<nlohmann::json>> done(files.size());
     std::vector<std::string> ids(files.size());
-    std::vector<size_t> todo;
     for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = contentHash(readFile(files[i])));
-    for (size_t i : shardIndices(files.size(), shardOrEnvironment(args->shard)))
-      if (!done[i]) todo.push_back(i);
+    const std::vector<size_t> todo = pendingItems(done, args->shard);
     if (todo.empty() && !items.enabled()) throw InputError(args->maps, "--shard", "no maps in this shard");
     Progress progress("bench mpc", todo.size() * args->horizons.size() * kinds.size(), args->quiet);
     for (size_t i : todo) {

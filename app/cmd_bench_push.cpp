@@ -51,12 +51,9 @@ CorridorPipelineOptions keyPipeline(const nlohmann::json& key) {
   return pipeline;
 }
 
-}  // namespace
-
-int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
+/// The bench's report from its items: `scene` as the trials walked it, `corridor` drawn in the PNG.
+int reportPush(const BenchItemSet& set, const BenchOutputs& outputs, const Scene& scene, const Corridor* corridor) {
   const nlohmann::json& key = set.key;
-  Scene scene = parseScene(key["scene"].get<std::string>(), "scene");
-  if (!key["keep_moving"].get<bool>()) scene.moving_obstacles.clear();
   SequentialMpcOptions mpc = loop::digitCorridorMpcOptions();
   applySafetyOptions(safetyArgsFromKey(key["safety"]), mpc);
   int reached = 0, entered = 0, covered = 0;
@@ -86,10 +83,7 @@ int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
                                 {"trials", covered}, {"complete", covered == total}, {"reached", reached},
                                 {"entered", entered}, {"deepest_entry", std::max(0.0, -deepest)}, {"runs", trials}};
   if (!outputs.json.empty()) writeFileAtomic(outputs.json, out.dump(2) + "\n");
-  if (!outputs.png.empty()) {
-    const auto cres = buildCorridorForScene(scene, keyPipeline(key));
-    writeComPathsPng(outputs.png, scene, cres.ok ? &cres.corridor.corridor : nullptr, paths);
-  }
+  if (!outputs.png.empty()) writeComPathsPng(outputs.png, scene, corridor, paths);
   if (!outputs.quiet)
     std::printf("push recovery on %s: %d of %d trials reached the goal; %d entered an obstacle (COM disc at every "
                 "physics step, bounded between them), deepest %.1f mm%s\n",
@@ -97,6 +91,16 @@ int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
                 covered == total ? "" : (" (" + std::to_string(total - covered) +
                                          " trials of other shards not done yet)").c_str());
   return static_cast<int>(kOk);
+}
+
+}  // namespace
+
+int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
+  Scene scene = parseScene(set.key["scene"].get<std::string>(), "scene");
+  if (!set.key["keep_moving"].get<bool>()) scene.moving_obstacles.clear();
+  if (outputs.png.empty()) return reportPush(set, outputs, scene, nullptr);
+  const auto cres = buildCorridorForScene(scene, keyPipeline(set.key));  // only the PNG draws it
+  return reportPush(set, outputs, scene, cres.ok ? &cres.corridor.corridor : nullptr);
 }
 
 Runner addBenchPush(CLI::App& cmd) {
@@ -159,13 +163,9 @@ Runner addBenchPush(CLI::App& cmd) {
     po.first_after = base.sim.stand_time + 1.0;
     const std::vector<std::vector<loop::Push>> schedules = loop::pushSchedules(args->seed, args->trials, po);
 
-    const auto [shard, shards] = shardOrEnvironment(args->shard);
     std::vector<std::optional<nlohmann::json>> done(args->trials);
-    std::vector<size_t> todo;
-    for (int k = 0; k < args->trials; ++k) {
-      done[k] = items.load(k);
-      if (!done[k] && k % shards == shard - 1) todo.push_back(k);
-    }
+    for (int k = 0; k < args->trials; ++k) done[k] = items.load(k);
+    const std::vector<size_t> todo = pendingItems(done, args->shard);
     Progress progress("bench push: trials", todo.size(), args->quiet);
     parallelFor(todo.size(), args->jobs, [&](size_t j) {
       const size_t k = todo[j];
@@ -180,7 +180,7 @@ Runner addBenchPush(CLI::App& cmd) {
 
     reportItemsTaken("bench push", "trials", todo.size(), done, args->items, args->quiet);
     BenchItemSet set{key, std::move(done), {args->items}};
-    return assembleBenchPush(set, BenchOutputs{args->out, args->png, "", args->quiet});
+    return reportPush(set, BenchOutputs{args->out, args->png, "", args->quiet}, scene, &corridor);
   };
 }
 

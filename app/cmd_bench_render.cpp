@@ -124,9 +124,7 @@ Runner addBenchRender(CLI::App& cmd) {
     const BenchItems items(args->items, key);
     std::vector<std::optional<nlohmann::json>> done(counts.size());
     for (size_t i = 0; i < counts.size(); ++i) done[i] = items.load(i);
-    std::vector<size_t> todo;
-    for (size_t i : shardIndices(counts.size(), shardOrEnvironment(args->shard)))
-      if (!done[i]) todo.push_back(i);
+    const std::vector<size_t> todo = pendingItems(done, args->shard);
     if (!todo.empty()) {
       auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
       if (!cres.ok) return static_cast<int>(kNoResult);

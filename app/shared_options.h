@@ -98,7 +98,7 @@ inline CLI::Option* addGlOption(CLI::App& cmd, std::string& gl) {
       ->check(CLI::IsMember({"osmesa", "egl", "auto"}));
 }
 
-/// --shard K/N for the benches: run only the items i with i % N == K - 1 (shardOf in cli_common.h).
+/// --shard K/N for the benches: run only the items i with i % N == K - 1 (pendingItems in app/bench_items.h).
 inline CLI::Option* addShardOption(CLI::App& cmd, std::string& spec) {
   return cmd.add_option("--shard", spec,
                         "K/N: run only the K-th of N shares of the items (K = 1..N; item i in share i % N + 1); "
