@@ -104,8 +104,7 @@ int renderCorridorVideo(const Scene& scene, const CorridorBuild& corridor, const
   WorkHook hook(std::move(progress), "corridor video: frames");
   return withoutGil([&] {
     std::lock_guard<std::mutex> lock(renderMutex());
-    render::OffscreenContext gl(a.width, a.height);
-    render::TraceVideoOptions vopt;
+    render::TraceVideoOptions vopt;  // its render pool makes its own context
     vopt.width = a.width, vopt.height = a.height;
     vopt.animation.fps = a.fps;
     return render::writeTraceVideo(scene, corridor.trace, path, vopt, [&](int f, int n) { hook.tick(f, n); });
