@@ -64,6 +64,7 @@ if(STRIDE_PYTHON)
 endif()
 
 add_subdirectory(planner)
+add_subdirectory(bench)
 add_subdirectory(control)
 add_subdirectory(loop)
 add_subdirectory(render)

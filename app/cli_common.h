@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_items.h"
 #include "app/shared_options.h"
 #include "planner/core/input_error.h"
 #include "planner/corridor/pipeline.h"

@@ -16,7 +16,7 @@
 #include <optional>
 #include <thread>
 
-#include "app/bench_items.h"
+#include "bench/items.h"
 #include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -191,7 +191,7 @@ Methods parseMethods(const std::string& list) {
   return m;
 }
 
-/// What the stored maps depend on (app/bench_items.h): every option of the bench but --jobs, --shard and outputs.
+/// What the stored maps depend on (bench/items.h): every option of the bench but --jobs, --shard and outputs.
 nlohmann::json benchKey(const Args& a, size_t maps) {
   return {{"bench", "corridor"}, {"items", maps}, {"seed", a.seed}, {"seed_path", a.seed_path},
           {"methods", a.methods}, {"liu_bbox", a.liu_bbox}, {"liu_boundary_only", a.liu_boundary_only},
@@ -201,7 +201,7 @@ nlohmann::json benchKey(const Args& a, size_t maps) {
 /// runOne on the maps `todo` of `files`, a.jobs worker threads, each row stored in `items` and `done` when done;
 /// the first exception of any is rethrown after all finished.
 void runAll(const std::vector<std::string>& files, const std::vector<size_t>& todo, const Args& a, const Methods& m,
-            const BenchItems& items, const std::vector<std::string>& ids,
+            const bench::BenchItems& items, const std::vector<std::string>& ids,
             std::vector<std::optional<nlohmann::json>>& done) {
   LiuOptions lopt;
   lopt.local_bbox = Vec2(a.liu_bbox, a.liu_bbox);
@@ -367,7 +367,7 @@ void report(const std::vector<Row>& rows, bool no_exact, const std::string& png,
 
 }  // namespace
 
-int assembleBenchCorridor(const BenchItemSet& set, const BenchOutputs& outputs) {
+int assembleBenchCorridor(const bench::BenchItemSet& set, const BenchOutputs& outputs) {
   const Methods m = parseMethods(set.key["methods"].get<std::string>());
   const bool no_exact = set.key["no_exact"].get<bool>();
   if (!outputs.png.empty() && !(m.iris && m.liu && !no_exact))
@@ -411,15 +411,15 @@ Runner addBenchCorridor(CLI::App& cmd) {
       throw InputError("", "--png", "the Fig. 4 chart needs --methods iris,liu");
     if (!args->png.empty() && args->no_exact) throw InputError("", "--png", "the chart needs the exact union areas");
     const nlohmann::json key = benchKey(*args, files.size());
-    const BenchItems items(args->items, key);
+    const bench::BenchItems items(args->items, key);
     std::vector<std::optional<nlohmann::json>> done(files.size());
     std::vector<std::string> ids(files.size());
-    for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = contentHash(readFile(files[i])));
-    const std::vector<size_t> todo = pendingItems(done, args->shard);
+    for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = bench::contentHash(readFile(files[i])));
+    const std::vector<size_t> todo = bench::pendingItems(done, args->shard);
     if (todo.empty() && !items.enabled()) throw InputError(args->maps, "--shard", "no maps in this shard");
     runAll(files, todo, *args, m, items, ids, done);
-    reportItemsTaken("bench corridor", "maps", todo.size(), done, args->items, args->quiet);
-    return assembleBenchCorridor(BenchItemSet{key, std::move(done), {args->items}},
+    bench::reportItemsTaken("bench corridor", "maps", todo.size(), done, args->items, args->quiet);
+    return assembleBenchCorridor(bench::BenchItemSet{key, std::move(done), {args->items}},
                                  BenchOutputs{"", args->png, args->csv, false});
   };
 }

@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "app/bench_items.h"
+#include "bench/items.h"
 #include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -143,7 +143,7 @@ nlohmann::ordered_json digitJson(const SceneResult& r) {
   return j;
 }
 
-/// What a scene's result is stored as (BenchItems) and assembled from: its entry of the results JSON ("run"), the
+/// What a scene's result is stored as (bench::BenchItems) and assembled from: its entry of the results JSON ("run"), the
 /// scene as run (with --moving's discs, for the PNG) and the COM path at 50 Hz / 40.
 nlohmann::json sceneItem(const SceneResult& r, int moving) {
   nlohmann::ordered_json j = {{"scene", r.name}, {"file", r.file}};
@@ -203,7 +203,7 @@ void printRow(const nlohmann::json& run) {
 
 }  // namespace
 
-int assembleBenchDigit(const BenchItemSet& set, const BenchOutputs& outputs) {
+int assembleBenchDigit(const bench::BenchItemSet& set, const BenchOutputs& outputs) {
   int lip_reached = 0, digit_reached = 0, lip_entered = 0, digit_entered = 0, no_corridor = 0, bad = 0, falls = 0;
   int n = 0;
   double lip_deepest = 0, digit_deepest = 0;
@@ -304,15 +304,15 @@ Runner addBenchDigit(CLI::App& cmd) {
     const nlohmann::json key = {{"bench", "digit"}, {"items", files.size()}, {"seed", args->seed},
                                 {"moving", args->moving}, {"pushes", args->pushes}, {"seed_path", args->seed_path},
                                 {"safety", safetyKey(args->safety)}, {"model", args->model}};
-    const BenchItems items(args->items, key);
+    const bench::BenchItems items(args->items, key);
     std::vector<std::optional<nlohmann::json>> done(files.size());
     std::vector<nlohmann::json> ids(files.size());
     for (size_t i = 0; i < files.size(); ++i) {
       std::ifstream in(files[i], std::ios::binary);
-      ids[i] = in ? contentHash(std::string(std::istreambuf_iterator<char>(in), {})) : "unreadable";
+      ids[i] = in ? bench::contentHash(std::string(std::istreambuf_iterator<char>(in), {})) : "unreadable";
       done[i] = items.load(i, ids[i]);
     }
-    const std::vector<size_t> todo = pendingItems(done, args->shard);
+    const std::vector<size_t> todo = bench::pendingItems(done, args->shard);
     const control::DigitModel model =
         control::loadDigitModel(args->model.empty() ? control::defaultDigitModelPath() : args->model);
     Progress progress("bench digit: scenes", todo.size(), args->quiet);
@@ -324,8 +324,8 @@ Runner addBenchDigit(CLI::App& cmd) {
       progress.advance();
     });
     progress.finish();
-    reportItemsTaken("bench digit", "scenes", todo.size(), done, args->items, args->quiet);
-    return assembleBenchDigit(BenchItemSet{key, std::move(done), {args->items}},
+    bench::reportItemsTaken("bench digit", "scenes", todo.size(), done, args->items, args->quiet);
+    return assembleBenchDigit(bench::BenchItemSet{key, std::move(done), {args->items}},
                               BenchOutputs{args->out, args->png, "", args->quiet});
   };
 }

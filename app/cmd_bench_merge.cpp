@@ -28,7 +28,7 @@ Runner addBenchMerge(CLI::App& cmd) {
   addQuietFlag(cmd, args->out.quiet,
                "no table (bench push and digit; corridor and mpc print theirs always, as they do)");
   return [args]() {
-    const BenchItemSet set = readBenchItems(args->dirs);
+    const bench::BenchItemSet set = bench::readBenchItems(args->dirs);
     const std::vector<size_t> missing = set.missing();
     const std::string bench = set.key["bench"].get<std::string>();
     if (!missing.empty()) {
@@ -39,7 +39,7 @@ Runner addBenchMerge(CLI::App& cmd) {
                    args->partial ? "" : "; rerun their shards, or give --partial");
       if (!args->partial) return static_cast<int>(kNoResult);
     }
-    using Assembler = int (*)(const BenchItemSet&, const BenchOutputs&);
+    using Assembler = int (*)(const bench::BenchItemSet&, const BenchOutputs&);
     const std::map<std::string, Assembler> assemblers = {{"push", assembleBenchPush},
                                                          {"digit", assembleBenchDigit},
                                                          {"mpc", assembleBenchMpc},

@@ -14,7 +14,7 @@
 #include <random>
 #include <tuple>
 
-#include "app/bench_items.h"
+#include "bench/items.h"
 #include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -83,7 +83,7 @@ SolverKind checkArgs(const Args& a) {
   return solver;
 }
 
-/// One run of a map as stored (BenchItems) and counted: barrier kind, horizon, status (null: no corridor), every
+/// One run of a map as stored (bench::BenchItems) and counted: barrier kind, horizon, status (null: no corridor), every
 /// step's solve time, the deepest entry (m, 0: none), the pushes and the re-plans by kind.
 nlohmann::json runJson(MovingBarriers kind, int N, const std::optional<PlanResult>& plan, int pushes) {
   nlohmann::json j = {{"kind", static_cast<int>(kind)}, {"N", N}, {"status", nullptr}, {"pushes", pushes}};
@@ -200,7 +200,7 @@ void printTable(std::map<CellKey, Cell>& cells, const nlohmann::json& key, size_
 
 }  // namespace
 
-int assembleBenchMpc(const BenchItemSet& set, const BenchOutputs& outputs) {
+int assembleBenchMpc(const bench::BenchItemSet& set, const BenchOutputs& outputs) {
   std::map<CellKey, Cell> cells;
   size_t maps = 0;
   for (const auto& item : set.results) {
@@ -244,14 +244,14 @@ Runner addBenchMpc(CLI::App& cmd) {
                                 {"horizons", args->horizons}, {"moving", args->moving}, {"seed", args->seed},
                                 {"seed_path", args->seed_path}, {"safety", safetyKey(args->safety)},
                                 {"baseline", args->baseline}, {"push", args->push}, {"replan", args->replan}};
-    const BenchItems items(args->items, key);
+    const bench::BenchItems items(args->items, key);
     std::vector<MovingBarriers> kinds{args->safety.discrete_moving_barriers ? MovingBarriers::Discrete
                                                                              : MovingBarriers::Swept};
     if (args->baseline) kinds.push_back(MovingBarriers::Discrete);
     std::vector<std::optional<nlohmann::json>> done(files.size());
     std::vector<std::string> ids(files.size());
-    for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = contentHash(readFile(files[i])));
-    const std::vector<size_t> todo = pendingItems(done, args->shard);
+    for (size_t i = 0; i < files.size(); ++i) done[i] = items.load(i, ids[i] = bench::contentHash(readFile(files[i])));
+    const std::vector<size_t> todo = bench::pendingItems(done, args->shard);
     if (todo.empty() && !items.enabled()) throw InputError(args->maps, "--shard", "no maps in this shard");
     Progress progress("bench mpc", todo.size() * args->horizons.size() * kinds.size(), args->quiet);
     for (size_t i : todo) {
@@ -259,8 +259,8 @@ Runner addBenchMpc(CLI::App& cmd) {
       items.store(i, *done[i], ids[i]);
     }
     progress.finish();
-    reportItemsTaken("bench mpc", "maps", todo.size(), done, args->items, args->quiet);
-    return assembleBenchMpc(BenchItemSet{key, std::move(done), {args->items}}, BenchOutputs{"", "", "", args->quiet});
+    bench::reportItemsTaken("bench mpc", "maps", todo.size(), done, args->items, args->quiet);
+    return assembleBenchMpc(bench::BenchItemSet{key, std::move(done), {args->items}}, BenchOutputs{"", "", "", args->quiet});
   };
 }
 

@@ -10,7 +10,7 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "app/bench_items.h"
+#include "bench/items.h"
 #include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -28,7 +28,7 @@ namespace stride::app {
 
 namespace {
 
-/// A trial's result as stored (BenchItems) and reported: its row of the results JSON, the smallest clearance of the
+/// A trial's result as stored (bench::BenchItems) and reported: its row of the results JSON, the smallest clearance of the
 /// COM disc (m, < 0: entered; null without obstacles) and its COM path at 20 Hz (for the PNG).
 nlohmann::json trialJson(int k, const loop::CorridorRunResult& r, const std::vector<loop::Push>& schedule) {
   int pushes_applied = 0;
@@ -52,7 +52,7 @@ CorridorPipelineOptions keyPipeline(const nlohmann::json& key) {
 }
 
 /// The bench's report from its items: `scene` as the trials walked it, `corridor` drawn in the PNG.
-int reportPush(const BenchItemSet& set, const BenchOutputs& outputs, const Scene& scene, const Corridor* corridor) {
+int reportPush(const bench::BenchItemSet& set, const BenchOutputs& outputs, const Scene& scene, const Corridor* corridor) {
   const nlohmann::json& key = set.key;
   SequentialMpcOptions mpc = loop::digitCorridorMpcOptions();
   applySafetyOptions(safetyArgsFromKey(key["safety"]), mpc);
@@ -95,7 +95,7 @@ int reportPush(const BenchItemSet& set, const BenchOutputs& outputs, const Scene
 
 }  // namespace
 
-int assembleBenchPush(const BenchItemSet& set, const BenchOutputs& outputs) {
+int assembleBenchPush(const bench::BenchItemSet& set, const BenchOutputs& outputs) {
   Scene scene = parseScene(set.key["scene"].get<std::string>(), "scene");
   if (!set.key["keep_moving"].get<bool>()) scene.moving_obstacles.clear();
   if (outputs.png.empty()) return reportPush(set, outputs, scene, nullptr);
@@ -142,7 +142,7 @@ Runner addBenchPush(CLI::App& cmd) {
                                 {"step_timing", !args->fixed_step_timing}, {"safety_margin", args->safety_margin},
                                 {"safety", safetyKey(args->safety)}, {"model", args->model},
                                 {"seed_path", args->seed_path}};
-    const BenchItems items(args->items, key);
+    const bench::BenchItems items(args->items, key);
     if (!args->keep_moving) scene.moving_obstacles.clear();
     const CorridorPipelineOptions pipeline = keyPipeline(key);
     auto cres = corridorOrReport(scene, args->scene, pipeline);
@@ -165,7 +165,7 @@ Runner addBenchPush(CLI::App& cmd) {
 
     std::vector<std::optional<nlohmann::json>> done(args->trials);
     for (int k = 0; k < args->trials; ++k) done[k] = items.load(k);
-    const std::vector<size_t> todo = pendingItems(done, args->shard);
+    const std::vector<size_t> todo = bench::pendingItems(done, args->shard);
     Progress progress("bench push: trials", todo.size(), args->quiet);
     parallelFor(todo.size(), args->jobs, [&](size_t j) {
       const size_t k = todo[j];
@@ -178,8 +178,8 @@ Runner addBenchPush(CLI::App& cmd) {
     });
     progress.finish();
 
-    reportItemsTaken("bench push", "trials", todo.size(), done, args->items, args->quiet);
-    BenchItemSet set{key, std::move(done), {args->items}};
+    bench::reportItemsTaken("bench push", "trials", todo.size(), done, args->items, args->quiet);
+    bench::BenchItemSet set{key, std::move(done), {args->items}};
     return reportPush(set, BenchOutputs{args->out, args->png, "", args->quiet}, scene, &corridor);
   };
 }

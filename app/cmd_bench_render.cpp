@@ -3,7 +3,7 @@
 // ms per frame of the headless video path on the LIP run of the scene, through the render pool
 // (render/render_pool.h) with 1, 2, 4, ... up to --jobs render threads: each frame's render time on its thread
 // (MuJoCo scene update + rasterization + read-back), its encode time (RGB->yuv420p + libx264), the wall time per
-// frame and the speed-up over one thread. Each thread count is one item (--shard, --items: app/bench_items.h).
+// frame and the speed-up over one thread. Each thread count is one item (--shard, --items: bench/items.h).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include <optional>
 #include <unistd.h>
 
-#include "app/bench_items.h"
+#include "bench/items.h"
 #include "app/bench_merge.h"
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -87,7 +87,7 @@ void printTable(int w, int h, size_t frames, const std::vector<std::optional<nlo
 
 }  // namespace
 
-int assembleBenchRender(const BenchItemSet& set, const BenchOutputs& outputs) {
+int assembleBenchRender(const bench::BenchItemSet& set, const BenchOutputs& outputs) {
   const auto [w, h] = parseSize(set.key["size"].get<std::string>());
   printTable(w, h, set.key["frames"].get<size_t>(), set.results);  // the table is the bench's output: always printed
   return static_cast<int>(kOk);
@@ -121,10 +121,10 @@ Runner addBenchRender(CLI::App& cmd) {
                                 {"frames", args->frames},
                                 {"size", args->size}, {"camera", args->camera}, {"gl", render::toString(gl.backend)},
                                 {"threads", counts}};
-    const BenchItems items(args->items, key);
+    const bench::BenchItems items(args->items, key);
     std::vector<std::optional<nlohmann::json>> done(counts.size());
     for (size_t i = 0; i < counts.size(); ++i) done[i] = items.load(i);
-    const std::vector<size_t> todo = pendingItems(done, args->shard);
+    const std::vector<size_t> todo = bench::pendingItems(done, args->shard);
     if (!todo.empty()) {
       auto cres = buildCorridorForScene(scene, CorridorPipelineOptions{});
       if (!cres.ok) return static_cast<int>(kNoResult);
@@ -145,8 +145,8 @@ Runner addBenchRender(CLI::App& cmd) {
         done[i] = std::move(item);
       }
     }
-    reportItemsTaken("bench render", "thread counts", todo.size(), done, args->items, args->quiet);
-    return assembleBenchRender(BenchItemSet{key, std::move(done), {args->items}}, BenchOutputs{});
+    bench::reportItemsTaken("bench render", "thread counts", todo.size(), done, args->items, args->quiet);
+    return assembleBenchRender(bench::BenchItemSet{key, std::move(done), {args->items}}, BenchOutputs{});
   };
 }
 

@@ -75,10 +75,8 @@ Runner addCorridor(CLI::App& cmd) {
         render::writePng(renderer.render(anim.snapshotAtFrame(f), render::ViewOptions{}), args->png);
       }
       if (!args->video.empty()) {
-        Progress progress("corridor video: frames", render::TraceAnimation(scene, events, vopt.animation).frames(),
-                          args->quiet);
-        const int frames =
-            render::writeTraceVideo(scene, events, args->video, vopt, [&](int, int) { progress.advance(); });
+        Progress progress(args->quiet);
+        const int frames = render::writeTraceVideo(scene, events, args->video, vopt, &progress);
         progress.finish();
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!args->quiet)

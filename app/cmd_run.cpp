@@ -4,7 +4,6 @@
 // Digit in MuJoCo walking the safe corridor (run_digit.h; the default), or the closed loop of `stride plan` with the
 // LIP as the robot (--robot lip; --plan replays a saved LIP plan), rendered headless and encoded to H.264 MP4.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 
 #include "app/cli_common.h"
@@ -72,10 +71,8 @@ int runLip(const Scene& scene, const Corridor& corridor, const SequentialMpcOpti
   }
   render::LipVideoTimes video;
   if (!a.video.empty()) {
-    Progress progress("run: frames", static_cast<size_t>(std::ceil((render::planDuration(plan, opt.lip) + 1) * a.fps)),
-                      a.quiet);
-    video =
-        render::writeLipVideo(scene, corridor, plan, opt, a.video, a.fps, popt, [&](int, int) { progress.advance(); });
+    Progress progress(a.quiet);
+    video = render::writeLipVideo(scene, corridor, plan, opt, a.video, a.fps, popt, &progress);
     progress.finish();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -1,7 +1,6 @@
 #include "app/run_digit.h"
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -81,16 +80,12 @@ int runDigitScene(const Scene& scene, const Corridor& corridor, const DigitRunAr
       control::loadDigitModel(args.model.empty() ? control::defaultDigitModelPath() : args.model);
   const loop::CorridorRunOptions opt = runOptions(args);
   render::RunVideo video(scene, corridor, model, args.video, args.width, args.height, args.fps, args.view, args.jobs);
-  // Progress in simulated seconds against the time limit (the run usually ends earlier, at the goal).
-  const double limit = loop::runTimeLimit(corridor, opt);
-  Progress progress("run (digit): simulated s", static_cast<size_t>(std::ceil(limit)), args.quiet);
-  double next_tick = 1;
+  Progress progress(args.quiet);
   const auto wall0 = std::chrono::steady_clock::now();
   const loop::CorridorRunResult r = loop::runCorridor(
-      model, scene, corridor, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
-        if (sim.time() >= next_tick) progress.advance(), next_tick += 1;
-        video.add(sim, mpc);
-      });
+      model, scene, corridor, opt,
+      [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) { video.add(sim, mpc); }, {}, {},
+      &progress);
   progress.finish();
   video.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - video.seconds();

@@ -21,7 +21,7 @@ struct SafetyArgs {
   double solve_budget_ms = 0;  ///< SolveOptions::max_time_ms
 };
 
-/// The options as JSON (what a bench's stored items depend on; app/bench_items.h).
+/// The options as JSON (what a bench's stored items depend on; bench/items.h).
 inline nlohmann::json safetyKey(const SafetyArgs& a) {
   auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   return {{"discrete_moving_barriers", a.discrete_moving_barriers}, {"no_path_safety", a.no_path_safety},

@@ -98,14 +98,14 @@ inline CLI::Option* addGlOption(CLI::App& cmd, std::string& gl) {
       ->check(CLI::IsMember({"osmesa", "egl", "auto"}));
 }
 
-/// --shard K/N for the benches: run only the items i with i % N == K - 1 (pendingItems in app/bench_items.h).
+/// --shard K/N for the benches: run only the items i with i % N == K - 1 (bench::pendingItems in bench/items.h).
 inline CLI::Option* addShardOption(CLI::App& cmd, std::string& spec) {
   return cmd.add_option("--shard", spec,
                         "K/N: run only the K-th of N shares of the items (K = 1..N; item i in share i % N + 1); "
                         "default: the Slurm array task or Kubernetes indexed Job (docs/cluster.md), else all");
 }
 
-/// --items DIR for the benches (app/bench_items.h): each `noun` (trial, scene, map) stored when done; a rerun takes
+/// --items DIR for the benches (bench/items.h): each `noun` (trial, scene, map) stored when done; a rerun takes
 /// the stored ones (resume); a run with all stored, or `stride bench merge DIR...`, assembles the shards' report.
 inline CLI::Option* addItemsOption(CLI::App& cmd, std::string& dir, const std::string& noun) {
   return cmd.add_option("--items", dir,

@@ -101,7 +101,7 @@ class CorridorRun {
  public:
   CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
               const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits,
-              const PushRequests& push_requests);
+              const PushRequests& push_requests, ProgressSink* progress);
   CorridorRunResult run();
 
  private:
@@ -117,6 +117,7 @@ class CorridorRun {
   const RunObserver& observer_;
   const SceneEdits& edits_;
   const PushRequests& push_requests_;
+  ProgressSink* progress_;
   std::vector<Push> pushes_;  // scheduled and requested
   const SequentialMpcOptions mpc_opt_;
   const LipDiscrete lip_;
@@ -140,11 +141,12 @@ SequentialMpcOptions CorridorRun::mpcOptions(const CorridorRunOptions& o) {
 
 CorridorRun::CorridorRun(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                          const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits,
-                         const PushRequests& push_requests)
+                         const PushRequests& push_requests, ProgressSink* progress)
     : options_(options),
       observer_(observer),
       edits_(edits),
       push_requests_(push_requests),
+      progress_(progress),
       pushes_(options.pushes),
       mpc_opt_(mpcOptions(options)),
       lip_(discretize(mpc_opt_.lip)),
@@ -272,6 +274,7 @@ CorridorRunResult CorridorRun::run() {
     const double* com = sim_.data()->subtree_com + 3 * torso;
     clearance_.add(scene_, t - dt, Vec2(com[0], com[1]));
     if (observer_) observer_(sim_, mpc_);
+    reportProgress(progress_, "run (digit): simulated s", t, std::ceil(limit_));
     if (ended(t)) break;
     watchProgress(t, y);
     if (stop_at_ >= 0 && t >= stop_at_ + options_.settle) {
@@ -302,8 +305,8 @@ CorridorRunResult CorridorRun::run() {
 
 CorridorRunResult runCorridor(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                               const CorridorRunOptions& options, const RunObserver& observer, const SceneEdits& edits,
-                              const PushRequests& push_requests) {
-  CorridorRun run(model, scene, corridor, options, observer, edits, push_requests);
+                              const PushRequests& push_requests, ProgressSink* progress) {
+  CorridorRun run(model, scene, corridor, options, observer, edits, push_requests, progress);
   return run.run();
 }
 

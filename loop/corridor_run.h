@@ -13,6 +13,7 @@
 
 #include "control/sim/digit_simulation.h"
 #include "loop/step_timing.h"
+#include "planner/core/progress_sink.h"
 #include "planner/corridor/corridor.h"
 #include "planner/mpc/corridor_mpc.h"
 #include "planner/mpc/path_clearance.h"
@@ -139,9 +140,12 @@ using SceneEdits = std::function<std::optional<Scene>()>;
 using PushRequests = std::function<std::vector<Push>(double t)>;
 
 /// Runs Digit from the scene's start (heading toward w_1) until an outcome. `corridor` should be built with
-/// options.mpc.pipeline. Throws std::invalid_argument for an empty corridor.
+/// options.mpc.pipeline. After every physics step, reports "run (digit): simulated s" to `progress`: the simulated
+/// time of the time limit (the run usually ends earlier, at the goal). Throws std::invalid_argument for an empty
+/// corridor; an exception of the observer or the sink ends the run.
 CorridorRunResult runCorridor(const control::DigitModel& model, const Scene& scene, const Corridor& corridor,
                               const CorridorRunOptions& options, const RunObserver& observer = {},
-                              const SceneEdits& edits = {}, const PushRequests& push_requests = {});
+                              const SceneEdits& edits = {}, const PushRequests& push_requests = {},
+                              ProgressSink* progress = nullptr);
 
 }  // namespace stride::loop

@@ -12,5 +12,6 @@ void bindCorridor(pybind11::module_& m);  ///< corridor.cpp: seed path + Algorit
 void bindPlan(pybind11::module_& m);      ///< plan.cpp: the sequential LIP MPC (plan)
 void bindRun(pybind11::module_& m);       ///< run.cpp: Digit on the corridor (run_digit), push schedules
 void bindRender(pybind11::module_& m);    ///< render.cpp: RenderOptions, PNG pictures and MP4 videos
+void bindBenchItems(pybind11::module_& m);  ///< bench_items.cpp: the benches' per-item results (read_bench_items)
 
 }  // namespace stride::py

@@ -26,13 +26,12 @@ void checkScene(const Scene& scene) { validateScene(scene, scene.name.empty() ? 
 
 namespace {
 
-/// Records the trace when asked to and ticks the hook at every IRIS step (done: the polytopes generated so far).
+/// Records the trace when asked to and reports at every IRIS step (done: the polytopes generated so far).
 class HookedRecorder : public TraceRecorder {
  public:
   HookedRecorder(WorkHook& hook, bool record) : hook_(hook), record_(record) {}
   void seedPath(const std::vector<Vec2>& p) override {
     if (record_) TraceRecorder::seedPath(p);
-    hook_.tick(0, 0);
   }
   void seedChosen(const Vec2& s, const std::string& why) override {
     if (record_) TraceRecorder::seedChosen(s, why);
@@ -40,11 +39,11 @@ class HookedRecorder : public TraceRecorder {
   void irisIteration(int i, const Ellipse& e, const HPolytope& h, const std::optional<Ellipse>& next,
                      bool inside) override {
     if (record_) TraceRecorder::irisIteration(i, e, h, next, inside);
-    hook_.tick(polytopes_, 0);
+    hook_.report("corridor: polytopes", polytopes_, 0);
   }
   void polytopeGenerated(int id, const Vec2& s, const HPolytope& h, const Ellipse& e) override {
     if (record_) TraceRecorder::polytopeGenerated(id, s, h, e);
-    hook_.tick(++polytopes_, 0);
+    hook_.report("corridor: polytopes", ++polytopes_, 0);
   }
   void chebyshevCenter(int a, int b, const std::optional<ChebyshevBall>& ball) override {
     if (record_) TraceRecorder::chebyshevCenter(a, b, ball);
@@ -68,12 +67,12 @@ class HookedRecorder : public TraceRecorder {
 CorridorBuild buildCorridor(const Scene& scene, const CorridorPipelineOptions& options, bool trace,
                             pyb::object progress) {
   checkScene(scene);
-  WorkHook hook(std::move(progress), "corridor: polytopes");
+  WorkHook hook(std::move(progress));
   CorridorBuild b;
   b.options = options, b.scene = scene.name, b.traced = trace;
   withoutGil([&] {
     HookedRecorder recorder(hook, trace);
-    b.result = buildCorridorForScene(scene, options, &recorder);
+    b.result = buildCorridorForScene(scene, options, &recorder, &hook);
     if (trace) b.trace = recorder.events();
     return 0;
   });

@@ -1,5 +1,6 @@
 // The compiled part of the Python package `stride` (python/stride/__init__.py re-exports it): scenes, corridors,
-// LIP plans, Digit runs and renders, calling the same library functions as the `stride` CLI (docs/python.md).
+// LIP plans, Digit runs, renders and the benches' items, calling the same library functions as the `stride` CLI
+// (docs/python.md).
 #include "python/bindings.h"
 
 PYBIND11_MODULE(_stride, m) {
@@ -11,4 +12,5 @@ PYBIND11_MODULE(_stride, m) {
   stride::py::bindRender(m);  // before plan and run: they take RenderOptions
   stride::py::bindPlan(m);
   stride::py::bindRun(m);
+  stride::py::bindBenchItems(m);
 }

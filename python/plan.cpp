@@ -41,11 +41,11 @@ PlanRun plan(const Scene& scene, const CorridorBuild& corridor, const Sequential
     r.options.disturb = randomLipPushes(po);
   }
   const Corridor& c = corridor.corridor();
-  WorkHook hook(std::move(progress), "plan: steps");
+  WorkHook hook(std::move(progress));
   SequentialMpcOptions run = r.options;
   run.disturb = [&hook, inner = r.options.disturb](int k, LipState& x) {
     if (inner) inner(k, x);
-    hook.tick(k, 0);
+    hook.report("plan: steps", k, 0);
   };
   r.plan = withoutGil([&] { return runSequentialMpc(scene, c, run); });
   return r;

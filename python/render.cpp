@@ -1,10 +1,10 @@
 // Pictures and videos, headless (OSMesa), through the CLI's render path: stride.render_png (`stride render`, also
 // of a plan at time t), stride.render_plan_video (`stride run --robot lip --video`), stride.render_corridor_video
-// (`stride corridor --video`, from a traced build). Without the GIL; one render at a time in the process.
+// (`stride corridor --video`, from a traced build). Without the GIL; renders on several threads at once each draw in
+// contexts of their own (render/offscreen_context.h), MuJoCo's model loads taking turns (control/digit/mujoco_xml.h).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <mutex>
 #include <optional>
 
 #include "planner/core/atomic_file.h"
@@ -40,11 +40,6 @@ render::ViewOptions RenderArgs::view() const {
 
 namespace {
 
-std::mutex& renderMutex() {
-  static std::mutex m;
-  return m;
-}
-
 /// The picture of `stride render`: the scene (with `corridor`), or the frame of `plan` at time `at` (default: its
 /// end); written to `path` when given; returned as (height, width, 3) uint8.
 pyb::array_t<std::uint8_t> renderPng(const Scene& scene, const std::string& path, const CorridorBuild* corridor,
@@ -55,7 +50,6 @@ pyb::array_t<std::uint8_t> renderPng(const Scene& scene, const std::string& path
   if (!path.empty()) checkWritable(path);
   const Corridor* drawn = plan ? &plan->corridor.corridor() : corridor ? &corridor->corridor() : nullptr;
   const render::Image image = withoutGil([&] {
-    std::lock_guard<std::mutex> lock(renderMutex());
     render::OffscreenContext gl(a.width, a.height);
     render::SceneModelOptions mopt;
     mopt.offscreen_width = a.width, mopt.offscreen_height = a.height;
@@ -83,15 +77,14 @@ pyb::array_t<std::uint8_t> renderPng(const Scene& scene, const std::string& path
 int renderPlanVideo(const PlanRun& plan, const std::string& path, const RenderArgs& a, pyb::object progress) {
   const render::ViewOptions view = a.view();
   checkWritable(path);
-  WorkHook hook(std::move(progress), "run: frames");
+  WorkHook hook(std::move(progress));
   return withoutGil([&] {
-    std::lock_guard<std::mutex> lock(renderMutex());
     render::RenderPoolOptions popt;  // one render thread with its own context
     popt.width = a.width, popt.height = a.height, popt.view = view;
     popt.model.offscreen_width = a.width, popt.model.offscreen_height = a.height;
     popt.model.com_height = plan.options.lip.H;
     return render::writeLipVideo(plan.scene, plan.corridor.corridor(), plan.plan, plan.options, path, a.fps, popt,
-                                 [&](int f, int n) { hook.tick(f, n, f == n); })
+                                 &hook)
         .frames;
   });
 }
@@ -101,13 +94,12 @@ int renderCorridorVideo(const Scene& scene, const CorridorBuild& corridor, const
   a.view();
   if (!corridor.traced) throw InputError("", "corridor", "no trace: build it with build_corridor(..., trace=True)");
   checkWritable(path);
-  WorkHook hook(std::move(progress), "corridor video: frames");
+  WorkHook hook(std::move(progress));
   return withoutGil([&] {
-    std::lock_guard<std::mutex> lock(renderMutex());
     render::TraceVideoOptions vopt;  // its render pool makes its own context
     vopt.width = a.width, vopt.height = a.height;
     vopt.animation.fps = a.fps;
-    return render::writeTraceVideo(scene, corridor.trace, path, vopt, [&](int f, int n) { hook.tick(f, n); });
+    return render::writeTraceVideo(scene, corridor.trace, path, vopt, &hook);
   });
 }
 

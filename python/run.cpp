@@ -5,7 +5,6 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
-#include <cmath>
 
 #include "loop/corridor_run.h"
 #include "loop/push_schedule.h"
@@ -41,19 +40,16 @@ DigitRun runDigit(const Scene& scene, const CorridorBuild& corridor, const loop:
   render::ViewOptions view = render_args.view();
   view.chart = true;  // as `stride run`: the tracking-error strip chart
   if (!video.empty()) checkWritable(video);
-  WorkHook hook(std::move(progress), "run (digit): simulated s");
+  WorkHook hook(std::move(progress));
   return withoutGil([&] {
     const control::DigitModel model =
         control::loadDigitModel(model_path.empty() ? control::defaultDigitModelPath() : model_path);
     render::RunVideo frames(scene, c, model, video, render_args.width, render_args.height, render_args.fps, view, 1);
-    const double limit = loop::runTimeLimit(c, opt);
     const auto wall0 = std::chrono::steady_clock::now();
     DigitRun r;
-    r.result =
-        loop::runCorridor(model, scene, c, opt, [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) {
-          frames.add(sim, mpc);
-          hook.tick(sim.time(), std::ceil(limit));
-        });
+    r.result = loop::runCorridor(
+        model, scene, c, opt,
+        [&](const control::DigitSimulation& sim, const ReplanningMpc& mpc) { frames.add(sim, mpc); }, {}, {}, &hook);
     frames.finish();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - frames.seconds();

@@ -11,8 +11,7 @@ namespace stride::render {
 
 LipVideoTimes writeLipVideo(const Scene& scene, const Corridor& corridor, const PlanResult& plan,
                             const SequentialMpcOptions& options, const std::string& path, int fps,
-                            const RenderPoolOptions& pool_options,
-                            const std::function<void(int frame, int frames)>& on_frame) {
+                            const RenderPoolOptions& pool_options, ProgressSink* progress) {
   LipVideoTimes times;
   VideoOptions vopt;
   vopt.fps = fps;
@@ -23,7 +22,7 @@ LipVideoTimes writeLipVideo(const Scene& scene, const Corridor& corridor, const 
     const auto t0 = std::chrono::steady_clock::now();
     enc.addFrame(frame);
     times.encode_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (on_frame) on_frame(++encoded, times.frames);
+    reportProgress(progress, "run: frames", ++encoded, times.frames);
   });
   const auto shared = std::make_shared<const Corridor>(corridor);
   for (int f = 0; f < times.frames; ++f)

@@ -6,15 +6,6 @@
 #include "render/offscreen_context.h"
 
 namespace stride::render {
-namespace {
-
-/// Held while a render thread builds its scene model: MuJoCo's XML loader keeps the last model in a global.
-std::mutex& modelBuildMutex() {
-  static std::mutex m;
-  return m;
-}
-
-}  // namespace
 
 RenderPool::RenderPool(const Scene& scene, const RenderPoolOptions& options, Sink sink)
     : scene_(scene), options_(options), sink_(std::move(sink)) {
@@ -74,10 +65,7 @@ void RenderPool::work() {
       if (!renderer || job.second.corridor != built) {
         renderer.reset();
         built = job.second.corridor;
-        {
-          std::lock_guard<std::mutex> build(modelBuildMutex());
-          model = std::make_unique<SceneModel>(scene_, built.get(), options_.model);
-        }
+        model = std::make_unique<SceneModel>(scene_, built.get(), options_.model);
         renderer = std::make_unique<FrameRenderer>(*model, options_.width, options_.height);
         if (options_.robot) renderer->setRobotModel(options_.robot);
       }

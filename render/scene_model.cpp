@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/digit/mujoco_xml.h"
 #include "planner/geometry/hpolytope.h"
 
 namespace stride::render {
@@ -131,7 +132,7 @@ SceneModel::SceneModel(const Scene& scene, const Corridor* corridor, const Scene
   const int f = mj_findFileVFS(&vfs, "scene.xml");
   std::copy(xml_.begin(), xml_.end(), static_cast<char*>(vfs.filedata[f]));
   char err[1024] = "";
-  model_ = mj_loadXML("scene.xml", &vfs, err, sizeof err);
+  model_ = control::loadMujocoXml("scene.xml", &vfs, err, sizeof err);
   mj_deleteVFS(&vfs);
   if (!model_) throw std::runtime_error(std::string("MuJoCo: cannot build the scene model: ") + err);
   data_ = mj_makeData(model_);

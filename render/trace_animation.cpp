@@ -339,7 +339,7 @@ FrameSnapshot TraceAnimation::snapshotAtEvent(int k) const {
 }
 
 int writeTraceVideo(const Scene& scene, const std::vector<ordered_json>& events, const std::string& path,
-                    const TraceVideoOptions& options, const std::function<void(int, int)>& on_frame) {
+                    const TraceVideoOptions& options, ProgressSink* progress) {
   TraceAnimation anim(scene, events, options.animation);
   VideoOptions vopt;
   vopt.fps = options.animation.fps;
@@ -350,7 +350,7 @@ int writeTraceVideo(const Scene& scene, const std::vector<ordered_json>& events,
   popt.width = options.width, popt.height = options.height, popt.threads = options.threads;
   RenderPool pool(scene, popt, [&](const Image& frame) {
     enc.addFrame(frame);
-    if (on_frame) on_frame(++written, n);
+    reportProgress(progress, "corridor video: frames", ++written, n);
   });
   for (int f = 0; f < n;) {  // each event's frame is rendered once and held for its frames
     const int e = anim.eventAtFrame(f);

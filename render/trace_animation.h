@@ -6,12 +6,12 @@
 // ellipse, Chebyshev balls and Poly_Line_Intersect points at their events, the waypoints so far, and a HUD naming the
 // step of Algorithm 1. Frames are FrameSnapshots for a SceneModel built without the corridor (the polytopes appear
 // through the overlays).
-#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "planner/core/progress_sink.h"
 #include "planner/scene/scene.h"
 #include "render/snapshot.h"
 
@@ -66,9 +66,9 @@ struct TraceVideoOptions {
 };
 
 /// Renders the animation to an H.264 MP4 (atomically, render/video_encoder.h) with a top camera, on
-/// `options.threads` render threads with their own contexts (render/render_pool.h). `on_frame` is called after each
-/// frame is encoded (progress; from a render thread). Returns the number of frames written.
+/// `options.threads` render threads with their own contexts (render/render_pool.h). Reports "corridor video:
+/// frames" to `progress` after each frame is encoded (from a render thread). Returns the number of frames written.
 int writeTraceVideo(const Scene& scene, const std::vector<nlohmann::ordered_json>& events, const std::string& path,
-                    const TraceVideoOptions& options, const std::function<void(int frame, int frames)>& on_frame = {});
+                    const TraceVideoOptions& options, ProgressSink* progress = nullptr);
 
 }  // namespace stride::render

@@ -1,4 +1,4 @@
-// `--items DIR` and `stride bench merge DIR...` (app/bench_items.h, app/bench_merge.h) for the benches over folders
+// `--items DIR` and `stride bench merge DIR...` (bench/items.h, app/bench_merge.h) for the benches over folders
 // of maps: shards into one folder, or into a folder each, merged, give the single run's per-map results; a rerun
 // over a folder runs only the maps whose result is missing or whose file changed; mixed folders are refused.
 #include <gtest/gtest.h>

@@ -131,7 +131,7 @@ nlohmann::json readJson(const std::string& path) {
 }  // namespace
 
 TEST(CliBenchItems, FourShardsMergedEqualTheSingleRunAndAResumeRunsOnlyWhatIsMissing) {
-  // app/bench_items.h: 4 shards of `bench push`, run side by side by GNU parallel into one --items folder, then the
+  // bench/items.h: 4 shards of `bench push`, run side by side by GNU parallel into one --items folder, then the
   // same command over the folder (it runs nothing) give exactly the single run's results. A run stopped after
   // shard 1 of 2 and resumed without --shard runs only the other trials: the stored ones are not run again.
   if (std::system("command -v parallel > /dev/null") != 0) GTEST_SKIP() << "GNU parallel is not installed";

@@ -130,10 +130,17 @@ TEST(TraceAnimation, VideoDecodesWithTheExpectedFrameCount) {
   vo.animation.fps = 8;  // fewer frames: the test stays quick
   const std::string path = std::filesystem::temp_directory_path().string() + "/stride_trace_video_" +
                            std::to_string(::getpid()) + ".mp4";
-  int calls = 0;
-  const int frames = render::writeTraceVideo(f.scene, f.trace.events(), path, vo, [&](int, int) { ++calls; });
+  struct Frames : ProgressSink {
+    std::vector<std::pair<double, double>> reports;
+    void report(const char* label, double done, double total) override {
+      EXPECT_STREQ(label, "corridor video: frames");
+      reports.emplace_back(done, total);
+    }
+  } sink;
+  const int frames = render::writeTraceVideo(f.scene, f.trace.events(), path, vo, &sink);
   EXPECT_EQ(frames, render::TraceAnimation(f.scene, f.trace.events(), vo.animation).frames());
-  EXPECT_EQ(calls, frames);
+  ASSERT_EQ(sink.reports.size(), static_cast<size_t>(frames));
+  EXPECT_EQ(sink.reports.back(), std::make_pair(double(frames), double(frames)));
   render::VideoInfo info = render::probeVideo(path);
   EXPECT_EQ(info.frames, frames);
   EXPECT_EQ(info.width, kW);

@@ -5,6 +5,7 @@
 #include <new>
 #include <utility>
 
+#include "control/digit/mujoco_xml.h"
 #include "planner/core/input_error.h"
 
 #ifndef STRIDE_ASSETS_DIR
@@ -34,7 +35,7 @@ MjDataPtr DigitModel::makeStandingData() const {
 
 DigitModel loadDigitModel(const std::string& path) {
   char error[1024] = "";
-  MjModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+  MjModelPtr m(loadMujocoXml(path.c_str(), nullptr, error, sizeof error));
   if (!m) {
     std::string text = error;
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();

@@ -57,6 +57,8 @@ struct ThetaStar {
   enum Flag : std::uint8_t { kHasG = 1, kClosed = 2, kSink = 4 };
   const FreeGrid& grid;
   Vec2 start, goal;
+  ProgressSink* progress;
+  long expansions_before;  // on the coarser grids, for the progress reports
   ZeroedArray<double> g;       // valid where kHasG
   ZeroedArray<int> parent;     // valid where kHasG
   ZeroedArray<std::uint8_t> flags;
@@ -65,8 +67,15 @@ struct ThetaStar {
   using Item = std::pair<double, int>;  // (f, cell): ties broken by the cell index, so the search is deterministic
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
 
-  ThetaStar(const FreeGrid& grid, const Vec2& start, const Vec2& goal)
-      : grid(grid), start(start), goal(goal), g(cells()), parent(cells()), flags(cells()) {}
+  ThetaStar(const FreeGrid& grid, const Vec2& start, const Vec2& goal, ProgressSink* progress, long before)
+      : grid(grid),
+        start(start),
+        goal(goal),
+        progress(progress),
+        expansions_before(before),
+        g(cells()),
+        parent(cells()),
+        flags(cells()) {}
   size_t cells() const { return static_cast<size_t>(grid.nx()) * grid.ny(); }
 
   double gOf(int c) const { return flags[c] & kHasG ? g[c] : kInf; }
@@ -99,7 +108,8 @@ struct ThetaStar {
       open.pop();
       if (closed(s)) continue;
       flags[s] |= kClosed;
-      ++expansions;
+      if ((++expansions & 4095) == 0)
+        reportProgress(progress, "corridor: seed path", double(expansions_before + expansions), 0);
       setVertex(s);
       if ((flags[s] & kSink) && g[s] + h(s) < best) best = g[s] + h(s), best_sink = s;
       const int p = parent[s];
@@ -176,7 +186,7 @@ std::string metres(double x) {
 }  // namespace
 
 GridSearchResult gridSearch(const ObstacleIndex& obstacles, const Vec2& start, const Vec2& goal,
-                            const GridSearchOptions& opt) {
+                            const GridSearchOptions& opt, ProgressSink* progress) {
   GridSearchResult res;
   const Vec2 size = obstacles.obstacles().bounds.size();
   for (double cell = opt.grid_cell;; cell *= 0.5) {
@@ -186,7 +196,8 @@ GridSearchResult gridSearch(const ObstacleIndex& obstacles, const Vec2& start, c
       return res;
     }
     const FreeGrid grid(obstacles.obstacles(), cell);
-    ThetaStar search(grid, start, goal);
+    reportProgress(progress, "corridor: seed path", double(res.expansions), 0);
+    ThetaStar search(grid, start, goal, progress, res.expansions);
     const int last = search.run(terminalCells(grid, obstacles, start), terminalCells(grid, obstacles, goal));
     res.expansions += search.expansions;
     if (last >= 0) {

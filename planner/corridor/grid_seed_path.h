@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/core/progress_sink.h"
 #include "planner/corridor/obstacle_index.h"
 
 namespace stride {
@@ -32,8 +33,10 @@ struct GridSearchResult {
   long expansions = 0;     ///< Theta* expansions over all grids
 };
 
-/// Theta* from start to goal (both free in the indexed obstacles) on successively finer grids.
+/// Theta* from start to goal (both free in the indexed obstacles) on successively finer grids. Reports
+/// "corridor: seed path" to `progress` (the expansions so far, total unknown) after each grid is built and every
+/// 4096 expansions; an exception of the sink ends the search.
 GridSearchResult gridSearch(const ObstacleIndex& obstacles, const Vec2& start, const Vec2& goal,
-                            const GridSearchOptions& options = {});
+                            const GridSearchOptions& options = {}, ProgressSink* progress = nullptr);
 
 }  // namespace stride

@@ -5,11 +5,11 @@
 namespace stride {
 
 CorridorPipelineResult buildCorridorForScene(const Scene& scene, const CorridorPipelineOptions& options,
-                                             CorridorObserver* observer) {
+                                             CorridorObserver* observer, ProgressSink* progress) {
   using clock = std::chrono::steady_clock;
   CorridorPipelineResult res;
   auto t0 = clock::now();
-  res.seed_path = planSeedPath(scene, options.seed_path, options.safety_margin);
+  res.seed_path = planSeedPath(scene, options.seed_path, options.safety_margin, progress);
   auto t1 = clock::now();
   res.timing.seed_path_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   res.obstacles = inflateObstacles(scene, options.safety_margin, options.inflate);

@@ -35,7 +35,8 @@ struct CorridorPipelineResult {
   ObstacleSet obstacles;        ///< the obstacles the corridor avoids, inflated by robot_radius + safety_margin
 };
 
+/// The seed path (reporting its search to `progress`, planSeedPath), then the corridor (its steps to `observer`).
 CorridorPipelineResult buildCorridorForScene(const Scene& scene, const CorridorPipelineOptions& options,
-                                             CorridorObserver* observer = nullptr);
+                                             CorridorObserver* observer = nullptr, ProgressSink* progress = nullptr);
 
 }  // namespace stride

@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 
 #include <chrono>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -84,7 +85,8 @@ class ExactMotionValidator : public ob::MotionValidator {
 };
 
 // RRT* from start to goal (res.raw_path, res.iterations; res.reason if none).
-void rrtStar(const Scene& scene, const ObstacleIndex& index, const SeedPathOptions& opt, SeedPathResult& res) {
+void rrtStar(const Scene& scene, const ObstacleIndex& index, const SeedPathOptions& opt, ProgressSink* progress,
+             SeedPathResult& res) {
   const ObstacleSet& obstacles = index.obstacles();
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
@@ -119,19 +121,29 @@ void rrtStar(const Scene& scene, const ObstacleIndex& index, const SeedPathOptio
 
   const auto t0 = std::chrono::steady_clock::now();
   bool timed_out = false;
+  std::exception_ptr stopped;  // what the progress sink threw: OMPL's solve is stopped, not unwound
   int count = 0;
   int budget = std::max(1, opt.iterations);
   auto makePtc = [&] {
     return ob::PlannerTerminationCondition([&] {
+      if (stopped) return true;
       if (++count > budget) return true;
-      if (opt.time_limit > 0 && (count & 63) == 0 &&
+      if ((count & 63) != 0) return false;
+      try {
+        reportProgress(progress, "corridor: seed path", count, 0);
+      } catch (...) {
+        stopped = std::current_exception();
+        return true;
+      }
+      if (opt.time_limit > 0 &&
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > opt.time_limit)
-        return timed_out = true;
-      return false;
+        timed_out = true;
+      return timed_out;
     });
   };
   while (true) {
     planner->solve(makePtc());  // a fresh condition each round: OMPL latches a condition once it fired
+    if (stopped) std::rethrow_exception(stopped);
     if (pdef->hasExactSolution() || timed_out || budget >= opt.max_iterations) break;
     budget = budget > opt.max_iterations / 2 ? opt.max_iterations : budget * 2;  // no overflow
     count = std::min(count, budget);
@@ -146,7 +158,8 @@ void rrtStar(const Scene& scene, const ObstacleIndex& index, const SeedPathOptio
   for (size_t i = 0; i < path->getStateCount(); ++i) res.raw_path.push_back(toVec(path->getState(i)));
 }
 
-SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margin, double clearance) {
+SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margin, double clearance,
+                    ProgressSink* progress) {
   SeedPathResult res;
   res.clearance_used = clearance;
   ObstacleSet obstacles = inflateObstacles(scene, margin, {}, clearance);
@@ -165,12 +178,12 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margi
     return res;
   }
   if (opt.method == SeedPathMethod::ThetaStar) {
-    GridSearchResult grid = gridSearch(index, scene.start, scene.goal, opt.grid);
+    GridSearchResult grid = gridSearch(index, scene.start, scene.goal, opt.grid, progress);
     res.iterations = static_cast<int>(std::min<long>(grid.expansions, std::numeric_limits<int>::max()));
     res.raw_path = std::move(grid.path);
     res.reason = grid.reason;
   } else {
-    rrtStar(scene, index, opt, res);
+    rrtStar(scene, index, opt, progress, res);
   }
   if (res.raw_path.empty()) return res;
   res.path = shortcut(res.raw_path, index);
@@ -207,11 +220,12 @@ double SeedPathResult::length() const {
   return l;
 }
 
-SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options, double safety_margin) {
+SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options, double safety_margin,
+                            ProgressSink* progress) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  SeedPathResult res = plan(scene, options, safety_margin, options.clearance);
+  SeedPathResult res = plan(scene, options, safety_margin, options.clearance, progress);
   if (!res.found && options.clearance > 0 && res.reason.find("inside") != std::string::npos)
-    res = plan(scene, options, safety_margin, 0.0);
+    res = plan(scene, options, safety_margin, 0.0, progress);
   return res;
 }
 

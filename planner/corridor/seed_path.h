@@ -56,8 +56,11 @@ struct SeedPathResult {
 };
 
 /// Plans the seed path in `scene`, its obstacles inflated here by robot_radius + safety_margin + options.clearance
-/// (options.clearance is dropped when start or goal is closer than that, safety_margin never).
-SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options = {}, double safety_margin = 0);
+/// (options.clearance is dropped when start or goal is closer than that, safety_margin never). Reports "corridor:
+/// seed path" to `progress` during the search (RRT* iterations every 64, Theta* expansions every 4096; total
+/// unknown); an exception of the sink stops the search and is rethrown (the way to cancel it).
+SeedPathResult planSeedPath(const Scene& scene, const SeedPathOptions& options = {}, double safety_margin = 0,
+                            ProgressSink* progress = nullptr);
 
 /// Greedy shortcutting: from each kept point, the farthest later point of `path` it sees (segmentFree).
 std::vector<Vec2> shortcut(const std::vector<Vec2>& path, const ObstacleIndex& obstacles);

@@ -1,4 +1,8 @@
 """Renders through the CLI's path: the same PNG as `stride render`, videos of plans and of the construction."""
+import concurrent.futures
+import threading
+
+import numpy as np
 import pytest
 
 import stride
@@ -42,6 +46,31 @@ def test_videos(tmp_path):
                                       progress=lambda label, done, total: seen.append((done, total)))
     assert frames == seen[-1][0] == seen[-1][1]
     assert (tmp_path / "plan.mp4").stat().st_size > 1000
+
+
+def test_threads_render_at_once_and_draw_the_same(tmp_path):
+    # Four pictures and a corridor video on three threads: the same pixels as one at a time; a barrier makes the
+    # pictures' renders start together (each holds a context of its own).
+    scenes = [stride.load_scene(str(SAMPLE_MAPS / n)) for n in ("rect-30-000.json", "poly-30-001.json")] * 2
+    corridors = [stride.build_corridor(s) for s in scenes]
+    alone = [stride.render_png(s, corridor=c, render=SIZE) for s, c in zip(scenes, corridors)]
+    traced = stride.build_corridor(scenes[1], trace=True)
+    small = stride.RenderOptions(width=160, height=120, fps=10)
+    start = threading.Barrier(2)
+
+    def picture(i):
+        if i < 2:
+            start.wait(timeout=30)
+        return stride.render_png(scenes[i], corridor=corridors[i], render=SIZE)
+
+    with concurrent.futures.ThreadPoolExecutor(3) as pool:
+        video = pool.submit(stride.render_corridor_video, scenes[1], traced, str(tmp_path / "v.mp4"), small)
+        together = list(pool.map(picture, range(4)))
+        frames = video.result()
+    for a, b in zip(alone, together):
+        np.testing.assert_array_equal(a, b)
+    assert frames == stride.render_corridor_video(scenes[1], traced, str(tmp_path / "w.mp4"), small)
+    assert (tmp_path / "v.mp4").read_bytes() == (tmp_path / "w.mp4").read_bytes()
 
 
 def test_bad_render_input(tmp_path):

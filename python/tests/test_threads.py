@@ -90,3 +90,53 @@ def test_ctrl_c_ends_a_digit_run_cleanly(tmp_path):
     assert p.returncode == 5, err
     assert "interrupted" in out and time.perf_counter() - t0 < 5
     assert not (tmp_path / "v.mp4").exists()  # the video is written atomically: nothing half-written
+
+
+def long_seed_path_options(method):
+    """Options under which the seed path of a sample map searches for minutes: RRT* with 10^8 iterations, Theta*
+    on a 1 cm grid (25 million cells on the 50 m map)."""
+    o = stride.CorridorPipelineOptions()
+    if method == "rrtstar":
+        o.seed_path.iterations = o.seed_path.max_iterations = 100_000_000
+    else:
+        o.seed_path.method = stride.SeedPathMethod.thetastar
+        o.seed_path.grid.grid_cell = o.seed_path.grid.min_grid_cell = 0.01
+    return o
+
+
+def test_the_seed_path_search_reports_progress():
+    scene = stride.load_scene(str(SAMPLE_MAPS / "rect-30-000.json"))
+    for method in ("rrtstar", "thetastar"):
+        o = long_seed_path_options(method)
+        o.seed_path.iterations = 20_000
+        o.seed_path.grid.grid_cell = o.seed_path.grid.min_grid_cell = 0.05
+        seen = []
+        stride.build_corridor(scene, o, progress=lambda label, done, total: seen.append((label, done)))
+        searched = [done for label, done in seen if label == "corridor: seed path"]
+        assert searched and searched == sorted(searched) and searched[-1] > 0, method
+
+
+@pytest.mark.parametrize("method", ["rrtstar", "thetastar"])
+def test_ctrl_c_ends_a_seed_path_search_cleanly(method):
+    script = textwrap.dedent(f"""
+        import stride, sys, time
+        from test_threads import long_seed_path_options
+        scene = stride.load_scene({str(SAMPLE_MAPS / 'rect-30-000.json')!r})
+        o = long_seed_path_options({method!r})
+        print("running", flush=True)
+        try:
+            stride.build_corridor(scene, o)
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+            sys.exit(5)
+    """)
+    path = [os.path.dirname(__file__), os.environ.get("PYTHONPATH", str(REPO / "build" / "python"))]
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         env=dict(os.environ, PYTHONPATH=os.pathsep.join(path)))
+    assert p.stdout.readline().strip() == "running"
+    time.sleep(1.5)
+    t0 = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 5, err
+    assert "interrupted" in out and time.perf_counter() - t0 < 2

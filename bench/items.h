@@ -3,7 +3,8 @@
 // each item is written atomically when it is done (DIR/item-NNNNN.json), and a run that finds an item's file with
 // the same bench key (the options the results depend on) takes it instead of running the item again. A run over
 // the same DIR with every item done runs nothing: it assembles the shards' results into the tables, JSON and PNG
-// of a single run; `stride bench merge DIR...` does the same from the folders alone (app/bench_merge.h). The shard
+// of a single run; `stride bench merge DIR...` does the same from the folders alone (app/bench_merge.h), and the
+// Python module reads them (stride.read_bench_items). Generic: the item results are the benches' JSON. The shard
 // of an item (`--shard K/N`) is i % N == K - 1; without --shard it defaults from the array-job variables of Slurm
 // (SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1 of SLURM_ARRAY_TASK_COUNT) or of a Kubernetes indexed Job
 // (JOB_COMPLETION_INDEX + 1 of STRIDE_SHARD_COUNT).
@@ -14,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace stride::app {
+namespace stride::bench {
 
 /// (K, N) of `--shard K/N` (empty: from the environment as above, else (1, 1)); throws InputError when malformed.
 std::pair<int, int> shardOrEnvironment(const std::string& spec);
@@ -66,4 +67,4 @@ void reportItemsTaken(const std::string& bench, const std::string& noun, size_t 
 /// The FNV-1a 64-bit hash of `text` as 16 hex digits (an item id for a file's content).
 std::string contentHash(const std::string& text);
 
-}  // namespace stride::app
+}  // namespace stride::bench

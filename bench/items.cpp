@@ -1,4 +1,4 @@
-#include "app/bench_items.h"
+#include "bench/items.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include "planner/core/atomic_file.h"
 #include "planner/core/input_error.h"
 
-namespace stride::app {
+namespace stride::bench {
 namespace {
 
 std::optional<long> envNumber(const char* name) {
@@ -172,4 +172,4 @@ std::string contentHash(const std::string& text) {
   return hex;
 }
 
-}  // namespace stride::app
+}  // namespace stride::bench
