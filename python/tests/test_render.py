@@ -1,6 +1,6 @@
 """Renders through the CLI's path: the same PNG as `stride render`, videos of plans and of the construction."""
 import concurrent.futures
-import threading
+import time
 
 import numpy as np
 import pytest
@@ -49,28 +49,30 @@ def test_videos(tmp_path):
 
 
 def test_threads_render_at_once_and_draw_the_same(tmp_path):
-    # Four pictures and a corridor video on three threads: the same pixels as one at a time; a barrier makes the
-    # pictures' renders start together (each holds a context of its own).
-    scenes = [stride.load_scene(str(SAMPLE_MAPS / n)) for n in ("rect-30-000.json", "poly-30-001.json")] * 2
+    # Pictures on two threads and two corridor videos on two more: the same pixels and bytes as one at a time, and
+    # the videos' frames are drawn at the same time (their progress reports interleave).
+    scenes = [stride.load_scene(str(SAMPLE_MAPS / n)) for n in ("rect-30-000.json", "poly-30-001.json")]
     corridors = [stride.build_corridor(s) for s in scenes]
     alone = [stride.render_png(s, corridor=c, render=SIZE) for s, c in zip(scenes, corridors)]
     traced = stride.build_corridor(scenes[1], trace=True)
     small = stride.RenderOptions(width=160, height=120, fps=10)
-    start = threading.Barrier(2)
+    reports = {0: [], 1: []}
 
-    def picture(i):
-        if i < 2:
-            start.wait(timeout=30)
-        return stride.render_png(scenes[i], corridor=corridors[i], render=SIZE)
+    def video(i):
+        def progress(label, done, total):
+            reports[i].append(time.perf_counter())
+        return stride.render_corridor_video(scenes[1], traced, str(tmp_path / f"v{i}.mp4"), small, progress)
 
-    with concurrent.futures.ThreadPoolExecutor(3) as pool:
-        video = pool.submit(stride.render_corridor_video, scenes[1], traced, str(tmp_path / "v.mp4"), small)
-        together = list(pool.map(picture, range(4)))
-        frames = video.result()
+    with concurrent.futures.ThreadPoolExecutor(4) as pool:
+        videos = [pool.submit(video, i) for i in (0, 1)]
+        together = list(pool.map(lambda i: stride.render_png(scenes[i], corridor=corridors[i], render=SIZE), (0, 1)))
+        frames = [v.result() for v in videos]
     for a, b in zip(alone, together):
         np.testing.assert_array_equal(a, b)
-    assert frames == stride.render_corridor_video(scenes[1], traced, str(tmp_path / "w.mp4"), small)
-    assert (tmp_path / "v.mp4").read_bytes() == (tmp_path / "w.mp4").read_bytes()
+    assert frames[0] == frames[1] == stride.render_corridor_video(scenes[1], traced, str(tmp_path / "w.mp4"), small)
+    assert (tmp_path / "v0.mp4").read_bytes() == (tmp_path / "v1.mp4").read_bytes() == (tmp_path / "w.mp4").read_bytes()
+    first, second = sorted((reports[0], reports[1]))
+    assert len(first) >= 3 and second[0] < first[-1], "the videos were rendered one after the other"
 
 
 def test_bad_render_input(tmp_path):
