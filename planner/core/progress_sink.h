@@ -1,9 +1,9 @@
 #pragma once
-// The one hook long work reports through: after each piece, the work calls report(label, done, total) on the
-// thread doing it. The CLI's progress line on stderr (planner/core/progress.h) is one sink, the Python module's
-// callback (python/work_hook.h) another; both are fed by the same calls in the libraries (the seed-path search,
-// the Digit run, the videos). A sink may throw to stop the work (the Python one does on Ctrl-C): the work unwinds,
-// leaving no half-written output, and the exception reaches the caller.
+// The one hook long work reports through: after each piece, the work (the seed-path search, the Digit run, the
+// videos) calls report(label, done, total) on the thread doing it, whoever passed the sink. The CLI's progress line
+// on stderr (planner/core/progress.h) is one sink, the Python module's callback (python/work_hook.h) another. A
+// sink may throw to stop the work (the Python one does on Ctrl-C): the work unwinds, leaving no half-written
+// output, and the exception reaches the caller.
 namespace stride {
 
 class ProgressSink {
