@@ -4,7 +4,7 @@ add_executable(stride main.cpp cmd_corridor.cpp cmd_gen_maps.cpp cmd_bench_corri
                gui/view_camera.cpp gui/script.cpp gui/gui_app.cpp gui/gui_mouse.cpp gui/gui_panels.cpp gui/script_runner.cpp gui/recent_files.cpp
                gui/polygon_draft.cpp gui/polygon_tool.cpp gui/run_plots.cpp gui/digit_player.cpp gui/digit_run.cpp gui/run_edit.cpp
                gui/file_dialog.cpp gui/file_controller.cpp)
-target_link_libraries(stride PRIVATE stride_bench stride_loop stride_corridor stride_mpc stride_exact stride_mapgen stride_render stride_qp CLI11::CLI11)
+target_link_libraries(stride PRIVATE stride_bench stride_bench_corridor stride_loop stride_corridor stride_mpc stride_exact stride_mapgen stride_render stride_qp CLI11::CLI11)
 # PLplot (Debian libplplot-dev) for the Fig. 4 bar chart of `stride bench corridor --png`.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 target_link_libraries(stride PRIVATE PkgConfig::PLPLOT)

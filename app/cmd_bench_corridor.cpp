@@ -7,7 +7,6 @@
 // obstacles; --png draws it as a bar chart like Fig. 4 (PLplot).
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -16,6 +15,7 @@
 #include <optional>
 #include <thread>
 
+#include "bench/corridor_row.h"
 #include "bench/items.h"
 #include "app/bench_merge.h"
 #include "app/cli_common.h"
@@ -26,139 +26,11 @@
 #include "planner/core/stats.h"
 #include "planner/corridor/liu_corridor.h"
 #include "planner/corridor/pipeline.h"
-#include "planner/exact/exact_checks.h"
-#include "planner/scene/scene_io.h"
 
 namespace stride::app {
 namespace {
 
-struct Row {
-  std::string name;
-  int obstacles = 0;
-  bool ok = false;
-  std::string reason;
-  double seed_ms = 0, corridor_ms = 0;
-  int polytopes = 0, iris_calls = 0;
-  double union_area = 0, min_overlap = 0;
-  int thin_overlaps = 0;  ///< overlaps below CorridorOptions::min_overlap_radius (CorridorResult::thin_overlaps)
-  bool exact_ok = false;
-  std::string exact_problem;
-  // Liu et al. 2017 on the same seed path (--methods ...,liu)
-  bool seed_found = false, liu_run = false, liu_ok = false;
-  std::string liu_reason;
-  double liu_ms = 0, liu_cloud_ms = 0, liu_union_area = 0, liu_min_overlap = 0;
-  int liu_polytopes = 0, liu_cloud_points = 0;
-  int liu_leak_pairs = 0;         ///< (polytope, true inflated obstacle) pairs with exact overlap area > 0
-  double liu_leak_depth = 0;      ///< max penetration depth (m) over those pairs
-  double liu_leak_area = 0;       ///< max overlap area (m^2) over those pairs
-  std::vector<double> liu_pair_depths;  ///< penetration depth (m) of every leaking pair
-};
-
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Row, name, obstacles, ok, reason, seed_ms, corridor_ms, polytopes, iris_calls,
-                                   union_area, min_overlap, thin_overlaps, exact_ok, exact_problem, seed_found, liu_run,
-                                   liu_ok, liu_reason, liu_ms, liu_cloud_ms, liu_union_area, liu_min_overlap,
-                                   liu_polytopes, liu_cloud_points, liu_leak_pairs, liu_leak_depth, liu_leak_area,
-                                   liu_pair_depths)
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Liu et al. on the seed path and obstacles of `res`: cloud sampled once (timed separately), decomposition timed
-// `repeat` times (median), union area and leaks into the true inflated obstacles exactly (CGAL).
-void runLiu(Row& r, const CorridorPipelineResult& res, const LiuOptions& lopt, int repeat, bool exact) {
-  r.liu_run = true;
-  auto t0 = std::chrono::steady_clock::now();
-  const std::vector<Vec2> cloud = liuPointCloud(res.obstacles, lopt);
-  r.liu_cloud_ms = msSince(t0);
-  r.liu_cloud_points = static_cast<int>(cloud.size());
-  std::vector<double> times;
-  CorridorResult liu;
-  for (int k = 0; k < repeat; ++k) {
-    t0 = std::chrono::steady_clock::now();
-    liu = liuCorridor(cloud, res.obstacles.bounds, res.seed_path.path, lopt);
-    times.push_back(msSince(t0));
-  }
-  r.liu_ms = quantile(times, 0.5);
-  r.liu_ok = liu.ok;
-  r.liu_reason = liu.reason;
-  if (!liu.ok) return;
-  const Corridor& c = liu.corridor;
-  r.liu_polytopes = c.size();
-  r.liu_min_overlap =
-      c.overlap_radius.empty() ? 0 : *std::min_element(c.overlap_radius.begin(), c.overlap_radius.end());
-  if (!exact) return;
-  std::vector<HPolytope> hs;
-  for (const auto& p : c.polytopes) hs.push_back(p.polytope);
-  r.liu_union_area = exactUnionArea(hs);
-  for (const HPolytope& h : hs) {
-    const Box2 hb = boundingBox(vertices(h));
-    for (size_t k = 0; k < res.obstacles.polygons.size(); ++k) {
-      const Box2& ob = res.obstacles.boxes[k];
-      if (ob.min.x() > hb.max.x() + 1e-6 || ob.max.x() < hb.min.x() - 1e-6 || ob.min.y() > hb.max.y() + 1e-6 ||
-          ob.max.y() < hb.min.y() - 1e-6)
-        continue;  // bounding boxes apart: no overlap
-      bool positive = false;
-      const double area = exactOverlapArea(h, res.obstacles.polygons[k], &positive);
-      if (!positive) continue;
-      ++r.liu_leak_pairs;
-      r.liu_leak_area = std::max(r.liu_leak_area, area);
-      const double depth = penetrationDepth(h, res.obstacles.polygons[k]);
-      r.liu_pair_depths.push_back(depth);
-      r.liu_leak_depth = std::max(r.liu_leak_depth, depth);
-    }
-  }
-}
-
-Row runOne(const std::string& path, const CorridorPipelineOptions& opt, int repeat, bool exact, bool run_iris,
-           const LiuOptions* liu) {
-  Row r;
-  Scene scene = loadScene(path);
-  r.name = scene.name;
-  r.obstacles = static_cast<int>(scene.static_obstacles.size());
-  CorridorPipelineResult res;
-  if (run_iris) {
-    res = buildCorridorForScene(scene, opt);
-  } else {  // the seed path and obstacles exactly as buildCorridorForScene makes them
-    auto t0 = std::chrono::steady_clock::now();
-    res.seed_path = planSeedPath(scene, opt.seed_path, opt.safety_margin);
-    res.timing.seed_path_ms = msSince(t0);
-    res.obstacles = inflateObstacles(scene, opt.safety_margin, opt.inflate);
-    if (!res.seed_path.found) res.reason = "no seed path: " + res.seed_path.reason;
-  }
-  r.seed_ms = res.timing.seed_path_ms;
-  r.seed_found = res.seed_path.found;
-  if (liu && res.seed_path.found) runLiu(r, res, *liu, repeat, exact);
-  if (!run_iris) {
-    r.reason = res.reason;
-    return r;
-  }
-  r.ok = res.ok;
-  r.reason = res.reason;
-  if (!res.ok) return r;
-  // Corridor time: the median of `repeat` runs of Algorithm 1 on the same seed path (sub-millisecond timings).
-  std::vector<double> times{res.timing.corridor_ms};
-  for (int k = 1; k < repeat; ++k) {
-    auto t0 = std::chrono::steady_clock::now();
-    auto again = polyFsGen(res.obstacles, res.seed_path.path, opt.corridor);
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  r.corridor_ms = quantile(times, 0.5);
-  const Corridor& c = res.corridor.corridor;
-  r.polytopes = c.size();
-  r.iris_calls = res.corridor.iris_calls;
-  r.min_overlap = c.overlap_radius.empty() ? 0 : *std::min_element(c.overlap_radius.begin(), c.overlap_radius.end());
-  r.thin_overlaps = static_cast<int>(res.corridor.thin_overlaps.size());
-  if (exact) {
-    std::vector<HPolytope> hs;
-    for (const auto& p : c.polytopes) hs.push_back(p.polytope);
-    r.union_area = exactUnionArea(hs);
-    auto chk = checkCorridorExact(c, res.obstacles.polygons, scene.start);
-    r.exact_ok = chk.ok();
-    r.exact_problem = chk.first_problem;
-  }
-  return r;
-}
+using Row = bench::CorridorRow;
 
 struct Args {
   std::string maps, csv, shard, methods = "iris", png, items;
@@ -198,7 +70,7 @@ nlohmann::json benchKey(const Args& a, size_t maps) {
           {"no_exact", a.no_exact}, {"keep_thin", a.keep_thin}, {"repeat", a.repeat}};
 }
 
-/// runOne on the maps `todo` of `files`, a.jobs worker threads, each row stored in `items` and `done` when done;
+/// bench::measureCorridor on the maps `todo` of `files`, a.jobs worker threads, each row stored in `items` and `done` when done;
 /// the first exception of any is rethrown after all finished.
 void runAll(const std::vector<std::string>& files, const std::vector<size_t>& todo, const Args& a, const Methods& m,
             const bench::BenchItems& items, const std::vector<std::string>& ids,
@@ -218,8 +90,8 @@ void runAll(const std::vector<std::string>& files, const std::vector<size_t>& to
     for (size_t j; (j = next++) < todo.size();) {
       const size_t i = todo[j];
       try {
-        const nlohmann::json row =
-            runOne(files[i], opt, std::max(1, a.repeat), !a.no_exact, m.iris, m.liu ? &lopt : nullptr);
+        const nlohmann::json row = bench::measureCorridor(files[i], opt, a.repeat, !a.no_exact, m.iris,
+                                                          m.liu ? &lopt : nullptr);
         items.store(i, row, ids[i]);
         done[i] = row;
       } catch (...) {

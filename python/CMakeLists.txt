@@ -4,9 +4,10 @@
 # Debian's dist-packages of the install prefix (/usr/local/lib/python3.11/dist-packages by default, on the path of
 # Debian's python3).
 pybind11_add_module(_stride module.cpp errors.cpp work_hook.cpp options.cpp scene.cpp corridor.cpp plan.cpp run.cpp
-                    render.cpp bench_items.cpp)
+                    render.cpp bench_items.cpp
+                    bench_corridor.cpp)
 target_include_directories(_stride PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(_stride PRIVATE stride_bench stride_loop stride_render stride_corridor stride_exact stride_mpc stride_mapgen)
+target_link_libraries(_stride PRIVATE stride_bench stride_bench_corridor stride_loop stride_render stride_corridor stride_exact stride_mpc stride_mapgen)
 set(STRIDE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/stride)
 set_target_properties(_stride PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${STRIDE_PYTHON_DIR})
 configure_file(stride/__init__.py ${STRIDE_PYTHON_DIR}/__init__.py COPYONLY)

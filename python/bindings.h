@@ -13,5 +13,6 @@ void bindPlan(pybind11::module_& m);      ///< plan.cpp: the sequential LIP MPC 
 void bindRun(pybind11::module_& m);       ///< run.cpp: Digit on the corridor (run_digit), push schedules
 void bindRender(pybind11::module_& m);    ///< render.cpp: RenderOptions, PNG pictures and MP4 videos
 void bindBenchItems(pybind11::module_& m);  ///< bench_items.cpp: the benches' per-item results (read_bench_items)
+void bindBenchCorridor(pybind11::module_& m);  ///< bench_corridor.cpp: one map of `bench corridor` (bench_corridor_map)
 
 }  // namespace stride::py

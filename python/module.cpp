@@ -13,4 +13,5 @@ PYBIND11_MODULE(_stride, m) {
   stride::py::bindPlan(m);
   stride::py::bindRun(m);
   stride::py::bindBenchItems(m);
+  stride::py::bindBenchCorridor(m);
 }

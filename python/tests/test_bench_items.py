@@ -81,3 +81,22 @@ def test_bad_folders_raise_the_clis_message(cli, maps, tmp_path):
         stride.read_bench_items(items_dir).column("name")
     with pytest.raises(stride.InputError, match="no item of bench \"corridor\" has this field"):
         stride.read_bench_items(items_dir).column("no_such_field")
+
+
+def test_a_map_measured_from_python_is_the_clis_item_but_the_timings(cli, maps, tmp_path):
+    timings = ("seed_ms", "corridor_ms", "liu_ms", "liu_cloud_ms")
+    for methods, liu_bbox in (("iris", None), ("iris,liu", 1.5)):
+        items_dir = tmp_path / methods
+        extra = ["--methods", methods, "--seed", "3"] + (["--liu-bbox", liu_bbox] if liu_bbox else [])
+        bench_corridor(cli, maps, items_dir, *extra)
+        o = stride.CorridorPipelineOptions()
+        o.seed_path.seed = 3
+        if liu_bbox:
+            o.liu.local_bbox = [liu_bbox, liu_bbox]
+        for name, want in zip(MAPS, stride.read_bench_items(items_dir).results):
+            got = stride.bench_corridor_map(maps / name, o, liu="liu" in methods, repeat=1)
+            assert {k: v for k, v in got.items() if k not in timings} == \
+                {k: v for k, v in want.items() if k not in timings}, (methods, name)
+            assert got["liu_run"] == ("liu" in methods) and got["seed_ms"] > 0
+    with pytest.raises(stride.InputError):
+        stride.bench_corridor_map(tmp_path / "no-such-map.json")
