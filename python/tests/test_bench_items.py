@@ -1,4 +1,5 @@
 """stride.read_bench_items reads what the CLI benches store with --items, field for field as the CLI reports it."""
+import concurrent.futures
 import csv
 import json
 import math
@@ -8,7 +9,7 @@ import numpy as np
 import pytest
 
 import stride
-from conftest import SAMPLE_MAPS, load_json
+from conftest import SAMPLE_MAPS, load_json, without
 
 MAPS = ["poly-30-000.json", "poly-60-001.json", "rect-30-000.json"]  # the bench sorts them by name
 
@@ -95,8 +96,12 @@ def test_a_map_measured_from_python_is_the_clis_item_but_the_timings(cli, maps, 
             o.liu.local_bbox = [liu_bbox, liu_bbox]
         for name, want in zip(MAPS, stride.read_bench_items(items_dir).results):
             got = stride.bench_corridor_map(maps / name, o, liu="liu" in methods, repeat=1)
-            assert {k: v for k, v in got.items() if k not in timings} == \
-                {k: v for k, v in want.items() if k not in timings}, (methods, name)
+            assert without(got, *timings) == without(want, *timings), (methods, name)
             assert got["liu_run"] == ("liu" in methods) and got["seed_ms"] > 0
+    # Without the GIL: a thread pool measures the same rows.
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        rows = list(pool.map(lambda name: stride.bench_corridor_map(maps / name, repeat=1), MAPS))
+    alone = [stride.bench_corridor_map(maps / name, repeat=1) for name in MAPS]
+    assert [without(r, *timings) for r in rows] == [without(r, *timings) for r in alone]
     with pytest.raises(stride.InputError):
         stride.bench_corridor_map(tmp_path / "no-such-map.json")
