@@ -1,7 +1,7 @@
-"""stride.read_bench_items reads what the CLI benches store with --items, field for field as the CLI reports it."""
+"""stride.read_bench_items reads what the CLI benches store with --items, field for field as the CLI reports it;
+stride.bench_corridor_map measures a map as `stride bench corridor` does."""
 import concurrent.futures
 import csv
-import json
 import math
 import shutil
 
