@@ -14,6 +14,7 @@ struct SafetyArgs {
   bool discrete_moving_barriers = false;  ///< MovingBarriers::Discrete, the paper's (10)
   bool no_path_safety = false;            ///< MpcParams::path_safety off, the paper's program
   bool no_dcm_safety = false;             ///< MpcParams::dcm_safety off
+  bool no_path_timing = false;            ///< SequentialMpcOptions::timing off
   std::optional<double> capture_lookahead;  ///< s; unset: the program's own (the LIP's or Digit's)
   std::optional<double> swept_lookahead;    ///< s; unset: MpcParams::swept_lookahead
   std::optional<double> moving_lead;        ///< s; unset: the program's own
@@ -25,7 +26,7 @@ struct SafetyArgs {
 inline nlohmann::json safetyKey(const SafetyArgs& a) {
   auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   return {{"discrete_moving_barriers", a.discrete_moving_barriers}, {"no_path_safety", a.no_path_safety},
-          {"no_dcm_safety", a.no_dcm_safety}, {"capture_lookahead", opt(a.capture_lookahead)},
+          {"no_dcm_safety", a.no_dcm_safety}, {"no_path_timing", a.no_path_timing}, {"capture_lookahead", opt(a.capture_lookahead)},
           {"swept_lookahead", opt(a.swept_lookahead)}, {"moving_lead", opt(a.moving_lead)},
           {"moving_margin", opt(a.moving_margin)}, {"solve_budget_ms", a.solve_budget_ms}};
 }
@@ -39,6 +40,7 @@ inline SafetyArgs safetyArgsFromKey(const nlohmann::json& j) {
   a.discrete_moving_barriers = j.at("discrete_moving_barriers").get<bool>();
   a.no_path_safety = j.at("no_path_safety").get<bool>();
   a.no_dcm_safety = j.at("no_dcm_safety").get<bool>();
+  a.no_path_timing = j.value("no_path_timing", false);
   a.capture_lookahead = opt("capture_lookahead"), a.swept_lookahead = opt("swept_lookahead");
   a.moving_lead = opt("moving_lead"), a.moving_margin = opt("moving_margin");
   a.solve_budget_ms = j.at("solve_budget_ms").get<double>();
@@ -54,6 +56,9 @@ inline void addSafetyOptions(CLI::App& cmd, SafetyArgs& a) {
                "paper's program)");
   cmd.add_flag("--no-dcm-safety", a.no_dcm_safety,
                "without the rows that keep the DCM inside the polytope (the robot can then not always stop inside it)");
+  cmd.add_flag("--no-path-timing", a.no_path_timing,
+               "without the schedule along the corridor that makes the robot wait before a passage the moving "
+               "obstacles will sweep (docs/mpc.md, the paper's sequential MPC)");
   cmd.add_option("--capture-lookahead", a.capture_lookahead,
                  "s past the horizon that a stop at its end must stay clear of the moving obstacles (0: off) [LIP 1.4, "
                  "Digit 4.2]")
@@ -83,6 +88,7 @@ inline void applySafetyOptions(const SafetyArgs& a, SequentialMpcOptions& o) {
   if (a.discrete_moving_barriers) m.moving_barriers = MovingBarriers::Discrete;
   if (a.no_path_safety) m.path_safety = false;
   if (a.no_dcm_safety) m.dcm_safety = false;
+  if (a.no_path_timing) o.timing.enabled = false;
   if (a.capture_lookahead) m.capture_lookahead = *a.capture_lookahead;
   if (a.swept_lookahead) m.swept_lookahead = *a.swept_lookahead;
   if (a.moving_lead) m.moving_lead = *a.moving_lead;

@@ -68,14 +68,16 @@ const char* toString(RunOutcome o) {
 
 namespace {
 
-/// The stall rule of CorridorRunOptions: progress is MPC(i) advancing or the COM coming closer to w_{i+1}.
+/// The stall rule of CorridorRunOptions: progress is MPC(i) advancing or the COM coming closer to w_{i+1}, or the
+/// schedule holding the robot back.
 struct StallWatch {
   int index = -1;
   double best = 0, since = 0;
   bool stalled(const ReplanningMpc& mpc, const Vec2& y, double t, const CorridorRunOptions& o) {
     const Corridor& c = mpc.corridor();
     const double d = (c.waypoints[std::min<size_t>(mpc.index(), c.waypoints.size() - 1)] - y).norm();
-    if (mpc.index() != index || d < best - o.stall_progress) {
+    // Waiting where the schedule waits (path_timing.h) is not a stall.
+    if (mpc.holding() || mpc.index() != index || d < best - o.stall_progress) {
       index = mpc.index();
       best = d;
       since = t;

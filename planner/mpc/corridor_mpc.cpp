@@ -1,6 +1,7 @@
 #include "planner/mpc/corridor_mpc.h"
 
 #include "planner/geometry/chebyshev.h"
+#include "planner/geometry/polyline.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -16,6 +17,17 @@ bool withinInclusionDistance(const std::vector<SweptObstacle>& pieces, const Vec
     if ((p.c0 + u * e - y).norm() <= d) return true;
   }
   return false;
+}
+
+double timingRadius(const Scene& scene, const SequentialMpcOptions& o) {
+  return scene.robot_radius + o.pipeline.safety_margin;
+}
+
+/// PathTimingOptions::speed, or its fraction of the cruise speed.
+double timingSpeed(const SequentialMpcOptions& o) {
+  if (o.timing.speed > 0) return o.timing.speed;
+  const double cruise = o.mpc.desired_speed > 0 ? o.mpc.desired_speed : o.mpc.delta_max / o.lip.T;
+  return o.timing.speed_fraction * cruise;
 }
 
 }  // namespace
@@ -52,6 +64,31 @@ double CorridorMpc::switchDepth(int i) const {
   return std::min(opt_.switch_depth, 0.5 * std::max(0.0, w_depth));
 }
 
+std::vector<Vec2> CorridorMpc::pursuitPath(const Vec2& y) const {
+  constexpr double kStep = 0.05;  // m
+  std::vector<Vec2> path{y};
+  Vec2 p = y;
+  int i = i_;
+  double walked = 0, bound = (corridor_.waypoints[i] - y).norm();
+  for (size_t k = i + 1; k < corridor_.waypoints.size(); ++k)
+    bound += (corridor_.waypoints[k] - corridor_.waypoints[k - 1]).norm();
+  while (walked <= 2 * bound + 1) {  // the pursuit is never longer than the waypoints' polyline
+    while (i + 1 < corridor_.size() && corridor_.polytopes[i + 1].polytope.margin(p) >= switchDepth(i)) ++i;
+    const Vec2 to = corridor_.waypoints[i] - p;
+    if (to.norm() <= kStep) {
+      p = corridor_.waypoints[i];
+      path.push_back(p);
+      if (i + 1 >= corridor_.size()) break;
+      ++i;  // w_{i+1} is in H_{i+1}, at least switchDepth(i) deep
+      continue;
+    }
+    p += to * (kStep / to.norm());
+    walked += kStep;
+    path.push_back(p);
+  }
+  return simplifyPolyline(path, 0.01);
+}
+
 bool CorridorMpc::atGoal(const Vec2& y) const {
   return i_ == corridor_.size() - 1 && (y - goal()).norm() <= opt_.goal_tolerance;
 }
@@ -69,6 +106,10 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   if (i_ > 0) inst.previous_polytope = corridor_.polytopes[i_ - 1].polytope;
   if (i_ + 1 < corridor_.size()) inst.next_polytope = corridor_.polytopes[i_ + 1].polytope;
   inst.waypoint = corridor_.waypoints[i_];
+  if (opt_.timing.enabled) {
+    if (!timing_) timing_.emplace(scene_, pursuitPath(y), timingRadius(scene_, opt_), timingSpeed(opt_), opt_.timing);
+    inst.waypoint = timing_->waypoint(y, t, inst.waypoint);
+  }
   const Vec2 to_w = inst.waypoint - y;
   if (opt_.waypoint_lead > 0 && to_w.norm() > opt_.waypoint_lead)
     inst.waypoint = y + to_w * (opt_.waypoint_lead / to_w.norm());

@@ -4,6 +4,8 @@
 // moving obstacles within the inclusion distance enter as ellipses at the step instants of the horizon. Any robot
 // drives it: the LIP itself (runSequentialMpc) or Digit, whose x_init is predicted from its measured state and which
 // may re-solve several times within one step.
+#include <optional>
+
 #include "planner/corridor/corridor.h"
 #include "planner/mpc/sequential_mpc.h"
 
@@ -38,8 +40,17 @@ class CorridorMpc {
   const Vec2& goal() const { return corridor_.waypoints.back(); }
   /// The plan in force as outputs: C x_init of the last successful solve, then C x_1 .. C x_N (empty before one).
   const std::vector<Vec2>& prediction() const { return prediction_; }
+  /// True when the last solve's waypoint was held back by the schedule (PathTiming::holding): the robot waits on
+  /// purpose, and no progress is expected of it.
+  bool holding() const { return timing_ && timing_->holding(); }
+  /// The schedule along the corridor (nullopt before the first solve or with SequentialMpcOptions::timing off).
+  const std::optional<PathTiming>& timing() const { return timing_; }
 
  private:
+  /// The way the robot walks from y: toward w_{i+1}, and on to w_{i+2} once inside H_{i+1} by switchDepth(i) (the
+  /// rule of advance() on the output alone), in 0.05 m steps; the schedule's path (path_timing.h).
+  std::vector<Vec2> pursuitPath(const Vec2& y) const;
+
   const Scene& scene_;
   const Corridor& corridor_;
   const SequentialMpcOptions& opt_;
@@ -49,6 +60,7 @@ class CorridorMpc {
   double previous_theta_ = 0;  // the heading it was solved from
   std::vector<Vec2> prediction_;
   std::vector<double> overlap_;  // Chebyshev radius of H_i ∩ H_{i+1}
+  std::optional<PathTiming> timing_;  // along the robot's position at the first solve, w_1 .. w_M
 };
 
 }  // namespace stride

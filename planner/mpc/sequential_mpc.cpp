@@ -91,8 +91,9 @@ class ProgressWatch {
   ProgressWatch(int k0, int steps) : best_k_(k0), steps_(steps) {}
   void restart() { best_ = 1e300; }
   /// False when stuck at step k with the output `dist` from the waypoint of MPC(i).
-  bool progressing(int k, int i, double dist) {
-    if (i != best_i_ || dist < best_ - 0.05) best_ = dist, best_k_ = k, best_i_ = i;
+  /// `holding`: the schedule (path_timing.h) makes the robot wait, which is not being stuck.
+  bool progressing(int k, int i, double dist, bool holding) {
+    if (holding || i != best_i_ || dist < best_ - 0.05) best_ = dist, best_k_ = k, best_i_ = i;
     return k - best_k_ <= steps_;
   }
 
@@ -146,7 +147,7 @@ PlanResult runSequentialMpcFrom(const Scene& scene, const Corridor& corridor, co
       out.reason.clear();
       break;
     }
-    if (!watch.progressing(k, i, (y - mpc.corridor().waypoints[i]).norm())) {
+    if (!watch.progressing(k, i, (y - mpc.corridor().waypoints[i]).norm(), mpc.holding())) {
       out.status = PlanStatus::Stuck;
       out.reason = "no progress toward waypoint " + std::to_string(i + 1) + " for " + std::to_string(opt.stuck_steps) +
                    " steps";

@@ -8,6 +8,7 @@
 #include "planner/corridor/corridor.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/mpc/path_clearance.h"
+#include "planner/mpc/path_timing.h"
 #include "planner/mpc/recovery.h"
 #include "planner/mpc/replan_options.h"
 #include "planner/scene/scene.h"
@@ -44,6 +45,10 @@ struct SequentialMpcOptions {
   /// robot_radius + pipeline.safety_margin + moving_margin, and re-plans (replanning.h) run Algorithm 1 with them.
   /// The caller builds the first corridor with these.
   CorridorPipelineOptions pipeline;
+  /// When to be where along the corridor against the moving obstacles (path_timing.h; beyond the paper): the
+  /// cost's waypoint is held back where the schedule waits. On by default; acts only where a moving obstacle comes
+  /// within reach of the corridor's waypoint path.
+  PathTimingOptions timing;
   /// Online re-planning when the output leaves H_i (replanning.h); off by default, as in the paper.
   ReplanOptions replan;
   /// Called after every step with the step instant k + 1 and the state there; may change the state (pushes in

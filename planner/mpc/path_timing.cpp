@@ -1,0 +1,197 @@
+#include "planner/mpc/path_timing.h"
+
+#include <algorithm>
+#include <cmath>
+
+
+namespace stride {
+
+double PathSchedule::at(double t) const {
+  if (s.empty()) return 0;
+  const double n = (t - t0) / dt;
+  if (n <= 0) return s.front();
+  const size_t k = static_cast<size_t>(n);
+  if (k + 1 >= s.size()) return s.back();
+  const double f = n - static_cast<double>(k);
+  return s[k] + f * (s[k + 1] - s[k]);
+}
+
+SchedulePath::SchedulePath(std::vector<Vec2> points) : points_(std::move(points)) {
+  if (points_.empty()) points_.push_back(Vec2::Zero());
+  if (points_.size() == 1) points_.push_back(points_.front());
+  cum_.push_back(0);
+  for (size_t k = 1; k < points_.size(); ++k) cum_.push_back(cum_.back() + (points_[k] - points_[k - 1]).norm());
+}
+
+Vec2 SchedulePath::pointAt(double s) const {
+  s = std::clamp(s, 0.0, length());
+  const size_t k = std::upper_bound(cum_.begin(), cum_.end(), s) - cum_.begin();
+  if (k >= points_.size()) return points_.back();
+  const double len = cum_[k] - cum_[k - 1];
+  return len > 0 ? points_[k - 1] + (s - cum_[k - 1]) / len * (points_[k] - points_[k - 1]) : points_[k];
+}
+
+double SchedulePath::project(const Vec2& y, double near, double reach) const {
+  double best = 1e300, s = std::clamp(near, 0.0, length());
+  for (int k = 0; k < segments(); ++k) {
+    if (cum_[k + 1] < near - reach || cum_[k] > near + reach) continue;
+    const Vec2 a = points_[k], e = points_[k + 1] - a;
+    const double lo = std::clamp((near - reach - cum_[k]) / std::max(e.norm(), 1e-12), 0.0, 1.0);
+    const double hi = std::clamp((near + reach - cum_[k]) / std::max(e.norm(), 1e-12), 0.0, 1.0);
+    const double u = e.squaredNorm() > 0 ? std::clamp((y - a).dot(e) / e.squaredNorm(), lo, hi) : 0.0;
+    if (const double d = (a + u * e - y).norm(); d < best) best = d, s = cum_[k] + u * e.norm();
+  }
+  return s;
+}
+
+namespace {
+
+/// m/s: the fastest the obstacle's boundary moves (its centre, plus its turn at its largest semi-axis).
+double boundarySpeed(const MovingObstacle& o) {
+  double v = 0;
+  const double r = o.semi_axes.maxCoeff();
+  for (size_t k = 1; k < o.path.size(); ++k) {
+    const double dt = o.path[k].t - o.path[k - 1].t;
+    const double turn = std::abs(std::remainder(o.path[k].yaw - o.path[k - 1].yaw, 2 * M_PI));
+    v = std::max(v, ((o.path[k].p - o.path[k - 1].p).norm() + turn * r) / dt);
+  }
+  return v;
+}
+
+/// The box every pose of o lies in, grown by `grow`.
+Box2 reachBox(const MovingObstacle& o, double grow) {
+  Box2 b{o.path.front().p, o.path.front().p};
+  for (const PathPoint& q : o.path) b.min = b.min.cwiseMin(q.p), b.max = b.max.cwiseMax(q.p);
+  const Vec2 g = Vec2::Constant(grow + o.semi_axes.maxCoeff());
+  return {b.min - g, b.max + g};
+}
+
+/// The grid of one search: cell a at arc length s_lo + a ds (the last at s_hi), layer n at t0 + n dt.
+class ScheduleGrid {
+ public:
+  ScheduleGrid(const Scene& scene, const SchedulePath& path, double radius, double speed, double s0, double t0,
+               const PathTimingOptions& o)
+      : scene_(scene), t0_(t0), dt_(o.dt), ds_(std::max(speed * o.dt, 1e-3)), robot_radius_(radius) {
+    s_lo_ = std::max(0.0, s0 - o.retreat);
+    s_hi_ = std::min(path.length(), s0 + o.window);
+    cells_ = static_cast<int>(std::ceil((s_hi_ - s_lo_) / ds_ - 1e-9)) + 1;
+    layers_ = static_cast<int>(std::ceil(o.horizon / o.dt));
+    start_ = std::clamp(static_cast<int>(std::lround((s0 - s_lo_) / ds_)), 0, cells_ - 1);
+    points_.resize(cells_);
+    near_.resize(cells_);
+    for (int a = 0; a < cells_; ++a) points_[a] = path.pointAt(s(a));
+    for (int j = 0; j < static_cast<int>(scene.moving_obstacles.size()); ++j) {
+      const MovingObstacle& ob = scene.moving_obstacles[j];
+      // Clear over the layer: within dt/2 of a layer the robot moves ds/2 and the obstacle v dt/2.
+      const double r = radius + o.clearance + 0.5 * (ds_ + boundarySpeed(ob) * o.dt);
+      radius_.push_back(r);
+      const Box2 box = reachBox(ob, r);
+      for (int a = 0; a < cells_; ++a)
+        if (box.contains(points_[a])) near_[a].push_back(j);
+    }
+    clear_.assign(static_cast<size_t>(cells_) * (layers_ + 1), -1);
+  }
+  int cells() const { return cells_; }
+  int layers() const { return layers_; }
+  int start() const { return start_; }
+  double s(int a) const { return std::min(s_lo_ + a * ds_, s_hi_); }
+  bool clear(int a, int n) {
+    int8_t& c = clear_[static_cast<size_t>(n) * cells_ + a];
+    if (c < 0) {
+      c = 1;
+      for (int j : near_[a]) {
+        const MovingObstacle& ob = scene_.moving_obstacles[j];
+        const double t = t0_ + n * dt_;
+        // An obstacle at rest for good is the corridor's to avoid (re-plans take it as a static obstacle, and the
+        // path runs in the corridor): only where it covers the path itself is the path blocked.
+        const double r = parkedFrom(ob, t) ? robot_radius_ : radius_[j];
+        if (movingClearance(ob, ob.poseAt(t), r, points_[a]) < 0) c = 0;
+      }
+    }
+    return c == 1;
+  }
+
+ private:
+  const Scene& scene_;
+  double t0_, dt_, ds_, robot_radius_, s_lo_ = 0, s_hi_ = 0;
+  int cells_ = 0, layers_ = 0, start_ = 0;
+  std::vector<Vec2> points_;
+  std::vector<std::vector<int>> near_;  // per cell: the obstacles whose reach box holds it
+  std::vector<double> radius_;          // per obstacle
+  std::vector<int8_t> clear_;           // per layer and cell: -1 unknown, 0 blocked, 1 clear
+};
+
+}  // namespace
+
+PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double radius, double speed, double s0,
+                            double t0, const PathTimingOptions& o) {
+  ScheduleGrid g(scene, path, radius, speed, s0, t0, o);
+  const int C = g.cells(), end = C - 1;
+  // reach[n][a]: cell a at layer n is reachable through clear cells (the start itself whatever it is).
+  std::vector<std::vector<char>> reach(1, std::vector<char>(C, 0));
+  reach[0][g.start()] = 1;
+  int lo = g.start(), hi = g.start(), last = 0;
+  bool arrives = g.start() == end;
+  for (int n = 1; n <= g.layers() && !arrives; ++n) {
+    std::vector<char> next(C, 0);
+    int nlo = C, nhi = -1;
+    const std::vector<char>& prev = reach.back();
+    for (int a = std::max(0, lo - 1); a <= std::min(end, hi + 1); ++a) {
+      const bool from = prev[a] || (a > 0 && prev[a - 1]) || (a < end && prev[a + 1]);
+      if (from && g.clear(a, n)) next[a] = 1, nlo = std::min(nlo, a), nhi = std::max(nhi, a);
+    }
+    if (nhi < 0) break;
+    reach.push_back(std::move(next));
+    lo = nlo, hi = nhi, last = n;
+    arrives = reach.back()[end] != 0;
+  }
+  PathSchedule out;
+  out.t0 = t0, out.dt = o.dt, out.arrives = arrives;
+  if (last == 0 && !arrives) return out;  // nothing to choose: every cell is reached within one layer
+  int a = arrives ? end : hi;             // the end, else the farthest cell of the last clear layer
+  out.s.assign(last + 1, 0.0);
+  for (int n = last; n >= 0; --n) {
+    out.s[n] = g.s(a);
+    if (n == 0) break;
+    // Backwards, an arrival prefers having moved forward into a, then having waited, then having come back: it
+    // waits as early as it can (far from the obstacles' way) and then walks on without stopping. The fallback
+    // prefers having waited: it walks as far as it can first and waits last.
+    const std::vector<char>& prev = reach[n - 1];
+    if (arrives ? !(a > 0 && prev[a - 1]) && !prev[a] : !prev[a] && !(a > 0 && prev[a - 1])) ++a;
+    else if (arrives ? a > 0 && prev[a - 1] : !prev[a]) --a;
+  }
+  out.s.front() = s0;
+  return out;
+}
+
+PathTiming::PathTiming(const Scene& scene, std::vector<Vec2> path, double radius, double speed,
+                       const PathTimingOptions& o)
+    : scene_(scene), path_(std::move(path)), radius_(radius), speed_(speed), opt_(o) {
+  if (!o.enabled) return;
+  for (const MovingObstacle& ob : scene.moving_obstacles) {
+    const double grow = radius + o.clearance + 0.5 * (speed * o.dt + boundarySpeed(ob) * o.dt);
+    const Box2 box = reachBox(ob, grow);
+    for (int k = 0; k < path_.segments() && !active_; ++k) {
+      const Vec2 a = path_.points()[k], b = path_.points()[k + 1];
+      const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+      active_ = (lo.array() <= box.max.array()).all() && (hi.array() >= box.min.array()).all();
+    }
+  }
+}
+
+Vec2 PathTiming::waypoint(const Vec2& y, double t, const Vec2& waypoint) {
+  holding_ = false;
+  if (!active_) return waypoint;
+  s_ = path_.project(y, s_, 2.0);  // m of arc length: within the ~1 m the robot walks between two calls, and more
+  const bool due = schedule_.s.empty() || t - planned_at_ >= opt_.replan_period ||
+                   std::abs(s_ - schedule_.at(t)) > opt_.replan_tolerance;
+  if (due) schedule_ = searchSchedule(scene_, path_, radius_, speed_, s_, t, opt_), planned_at_ = t;
+  if (schedule_.s.empty()) return waypoint;
+  const double ahead = schedule_.at(t + opt_.lead_time), allowed = ahead - s_, d = (waypoint - y).norm();
+  holding_ = schedule_.arrives && ahead - schedule_.at(t) < 0.5 * speed_ * opt_.lead_time;
+  if (allowed >= d) return waypoint;
+  if (allowed < 0) return path_.pointAt(ahead);
+  return y + (waypoint - y) * (allowed / d);
+}
+
+}  // namespace stride

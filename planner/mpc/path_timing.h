@@ -1,0 +1,115 @@
+#pragma once
+// When to be where along the corridor (beyond the paper): a schedule s(t) along the corridor's waypoint path
+// start, w_1, ..., w_M that keeps the robot's disc, grown by a clearance for its deviation from that path, clear of
+// every moving obstacle's known trajectory: the path-velocity decomposition of Kant & Zucker (1986, "Toward
+// efficient trajectory planning: the path-velocity decomposition", IJRR 5(3)).
+//
+// The MPC's barriers keep every step of its horizon off the moving obstacles and look a few seconds past it, but a
+// passage that crossing obstacles sweep in turn needs a decision tens of seconds ahead: wait before it, or go
+// through now. Without one the robot walks into the passage and is cornered there. The schedule is searched on a
+// grid over arc length (cells of speed x dt) and time (layers of dt): each layer the robot moves one cell forward,
+// waits or moves one cell back, onto cells that are clear. Breadth-first over the layers, it finds the earliest
+// arrival at the end of the planned window (complete on the grid); of the schedules that arrive then, it keeps
+// the one that waits earliest (far from the obstacle's way) and then moves on without stopping. With no arrival
+// within the horizon it keeps the one that stays clear longest and then gets farthest, walking first.
+//
+// The schedule does not make a step safe: the MPC's rows do. It only holds back the waypoint of the MPC's cost
+// (CorridorMpc), so that the robot waits where the schedule waits.
+#include <vector>
+
+#include "planner/scene/scene.h"
+
+namespace stride {
+
+struct PathTimingOptions {
+  /// Off: the MPC's cost waypoint is never held back (the paper's sequential MPC).
+  bool enabled = true;
+  /// m/s along the path; 0 (default): 0.85 x the robot's cruise speed, MpcParams::desired_speed or, when that is
+  /// 0, delta_max / T (CorridorMpc): the robot walks the path's corners and sways, so it covers less than its
+  /// cruise speed along it.
+  double speed = 0;
+  double speed_fraction = 0.85;
+  /// s: the time layers; the cells are speed x dt long (0.064 m at 0.255 m/s).
+  double dt = 0.25;
+  /// m beyond the robot radius (and the pipeline's safety margin): a cell is clear when the robot's disc this
+  /// much larger, at the path's point, stays off every moving obstacle over the layer. Room for the robot's
+  /// distance from the path (corners cut toward the next waypoint, the sway) and for the MPC's moving margin. An
+  /// obstacle at rest for good (parkedFrom) blocks only the cells its disc covers: it is the corridor's to avoid.
+  double clearance = 0.25;
+  /// m of path ahead of the robot planned at once (and `retreat` m behind it); re-planned as it walks. Bounds
+  /// the grid on long paths; 15 m is 59 s of walking at 0.255 m/s, half the horizon, so that a schedule that
+  /// waits up to a minute still arrives.
+  double window = 15;
+  double retreat = 5;
+  /// s of time searched ahead.
+  double horizon = 120;
+  /// s: the cost's waypoint is the schedule's point this far ahead (the MPC's desired-speed taper: at 0.3 m/s
+  /// toward a waypoint 2 s of walking ahead, the robot keeps pace with the schedule).
+  double lead_time = 2.0;
+  /// m: the schedule is searched again from where the robot is when it is this far from its scheduled point, and
+  /// at least every `replan_period` s (new obstacles come within the window as the robot walks).
+  double replan_tolerance = 0.3;
+  double replan_period = 5.0;
+};
+
+/// A schedule: s at t0 + n dt for n = 0, 1, ...; held at its last value after that.
+struct PathSchedule {
+  double t0 = 0, dt = 0.25;
+  std::vector<double> s;
+  /// True when it arrives at the end of its window (else it is the longest-clear fallback).
+  bool arrives = false;
+  double at(double t) const;
+};
+
+/// The path the schedule runs along, with arc lengths.
+class SchedulePath {
+ public:
+  explicit SchedulePath(std::vector<Vec2> points);
+  double length() const { return cum_.back(); }
+  /// Arc length of vertex k.
+  double vertexS(int k) const { return cum_[k]; }
+  int segments() const { return static_cast<int>(points_.size()) - 1; }
+  Vec2 pointAt(double s) const;
+  /// Arc length of the point nearest to y among the path's points within `reach` m of arc length from `near`.
+  double project(const Vec2& y, double near, double reach) const;
+  const std::vector<Vec2>& points() const { return points_; }
+
+ private:
+  std::vector<Vec2> points_;
+  std::vector<double> cum_;
+};
+
+/// The search of one schedule from arc length s0 at time t0, on `scene`'s moving obstacles, for a disc of `radius`
+/// (the robot's, plus the safety margin) moving along `path` at `speed` m/s. An empty schedule when the robot is
+/// certain to be reached within one layer whatever it does (nothing to choose).
+PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double radius, double speed, double s0,
+                            double t0, const PathTimingOptions& options);
+
+/// The schedule of one corridor, searched again as the robot walks (PathTimingOptions::replan_*).
+class PathTiming {
+ public:
+  /// `path`: the way the robot will walk the corridor (pursuitPath). `scene` must outlive the object.
+  PathTiming(const Scene& scene, std::vector<Vec2> path, double radius, double speed, const PathTimingOptions& o);
+  /// False when no moving obstacle ever comes within reach of the path (the schedule never holds the robot).
+  bool active() const { return active_; }
+  /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`: that one while the schedule's
+  /// point lead_time ahead is at least as far along the path, else the point toward it as far as the schedule
+  /// allows, or the schedule's point when that is behind the robot. Re-plans first when due.
+  Vec2 waypoint(const Vec2& y, double t, const Vec2& waypoint);
+  /// True after waypoint() when the schedule arrives and makes the robot wait or walk slowly now: no progress is
+  /// then expected of it (the stall and stuck rules).
+  bool holding() const { return holding_; }
+  const PathSchedule& schedule() const { return schedule_; }
+  const SchedulePath& path() const { return path_; }
+
+ private:
+  const Scene& scene_;
+  SchedulePath path_;
+  double radius_, speed_;
+  PathTimingOptions opt_;
+  bool active_ = false, holding_ = false;
+  PathSchedule schedule_;
+  double planned_at_ = -1e300, s_ = 0;  // when it was searched; the robot's arc length at the last call
+};
+
+}  // namespace stride

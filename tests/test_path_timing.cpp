@@ -1,0 +1,184 @@
+// The schedule along the corridor (planner/mpc/path_timing.h): its search on random crossings against an
+// independent sampling of the clearance and against the simplest schedules (wait, then walk), and the LIP and
+// Digit on a room whose passage two discs sweep in turn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "control/digit/digit_model.h"
+#include "loop/corridor_run.h"
+#include "planner/corridor/pipeline.h"
+#include "planner/mpc/path_timing.h"
+#include "planner/mpc/sequential_mpc.h"
+#include "planner/scene/scene_io.h"
+
+using namespace stride;
+
+namespace {
+
+constexpr double kRadius = 0.5, kSpeed = 0.3;
+
+/// A straight path of length L along x and 1-2 discs that cross it (once or back and forth) at 0.2-0.5 m/s.
+Scene randomCrossing(std::mt19937& rng, double L) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Scene s;
+  s.workspace = Box2{{-5, -8}, {L + 5, 8}};
+  s.start = Vec2(0, 0), s.goal = Vec2(L, 0);
+  const int n = 1 + static_cast<int>(u(rng) * 2);
+  for (int j = 0; j < n; ++j) {
+    MovingObstacle o;
+    const double r = 0.3 + 0.4 * u(rng), x = 1.5 + (L - 3) * u(rng), v = 0.2 + 0.3 * u(rng);
+    const double angle = (0.5 + u(rng)) * M_PI / 2, t_cross = 2 + 30 * u(rng);  // when it is on the path
+    o.semi_axes = Vec2(r, r);
+    const Vec2 d(std::cos(angle), std::sin(angle));
+    const double half = 4 + 2 * u(rng);
+    o.path = {{t_cross - half / v, Vec2(x, 0) - half * d, 0}, {t_cross + half / v, Vec2(x, 0) + half * d, 0}};
+    o.loop = u(rng) < 0.5 ? LoopMode::Once : LoopMode::PingPong;
+    s.moving_obstacles.push_back(o);
+  }
+  return s;
+}
+
+/// The smallest clearance (the disc of kRadius at the path's point) of the schedule over [from, to], sampled
+/// every 0.01 s.
+double sampledClearance(const Scene& s, const SchedulePath& path, const PathSchedule& q, double from, double to) {
+  double c = 1e300;
+  for (double t = from; t <= to + 1e-12; t += 0.01)
+    for (const MovingObstacle& o : s.moving_obstacles)
+      c = std::min(c, movingClearance(o, o.poseAt(t), kRadius, path.pointAt(q.at(t))));
+  return c;
+}
+
+/// Whether "wait `wait` layers at s0, then walk at full speed" keeps every layer clear as searchSchedule
+/// defines it (the disc grown by the clearance and half a layer's motion of both), and when it arrives (layer).
+int waitThenWalkArrival(const Scene& s, const SchedulePath& path, double s0, int wait, const PathTimingOptions& o) {
+  const double ds = kSpeed * o.dt;
+  const int walk = static_cast<int>(std::ceil((path.length() - s0) / ds - 1e-9));
+  for (int n = 1; n <= wait + walk; ++n) {
+    const double sn = std::min(path.length(), s0 + std::max(0, n - wait) * ds);
+    for (const MovingObstacle& ob : s.moving_obstacles) {
+      const double v = (ob.path[1].p - ob.path[0].p).norm() / (ob.path[1].t - ob.path[0].t);
+      const double r = kRadius + o.clearance + 0.5 * (ds + v * o.dt);
+      if (movingClearance(ob, ob.poseAt(n * o.dt), r, path.pointAt(sn)) < 0) return -1;
+    }
+  }
+  return wait + walk;
+}
+
+}  // namespace
+
+TEST(PathTiming, SchedulePathPointsAndProjection) {
+  const SchedulePath p({Vec2(0, 0), Vec2(3, 0), Vec2(3, 4)});
+  EXPECT_DOUBLE_EQ(p.length(), 7);
+  EXPECT_TRUE(p.pointAt(5).isApprox(Vec2(3, 2)));
+  EXPECT_TRUE(p.pointAt(-1).isApprox(Vec2(0, 0)));
+  EXPECT_TRUE(p.pointAt(9).isApprox(Vec2(3, 4)));
+  EXPECT_NEAR(p.project(Vec2(3.5, 1), 4, 2), 4, 1e-12);
+  // Only the arc lengths within reach of `near` are candidates: near 0, the second leg is out of reach.
+  EXPECT_NEAR(p.project(Vec2(3.5, 3), 0, 2), 2, 1e-12);
+}
+
+TEST(PathTiming, WithoutObstaclesTheScheduleWalksAtFullSpeed) {
+  Scene s;
+  const SchedulePath path({Vec2(0, 0), Vec2(6, 0)});
+  const PathTimingOptions o;
+  const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 10, o);
+  ASSERT_TRUE(q.arrives);
+  EXPECT_EQ(static_cast<int>(q.s.size()) - 1, static_cast<int>(std::ceil(6 / (kSpeed * o.dt) - 1e-9)));
+  EXPECT_DOUBLE_EQ(q.at(10 + 10), 3);
+  EXPECT_DOUBLE_EQ(q.s.back(), 6);
+}
+
+TEST(PathTiming, SchedulesOnRandomCrossingsStayClearAndArriveNoLaterThanWaitingThenWalking) {
+  // 300 random straight paths with 1-2 crossing discs: every schedule moves at most one cell per layer, keeps
+  // the disc grown by the clearance off every obstacle at every 0.01 s of its span (sampled independently of
+  // the search's cells), and arrives no later than the best "wait, then walk" schedule that is clear.
+  std::mt19937 rng(7);
+  const PathTimingOptions o;
+  const double ds = kSpeed * o.dt;
+  int arrived = 0, waited = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double L = 4 + 8 * std::uniform_real_distribution<double>(0, 1)(rng);
+    const Scene s = randomCrossing(rng, L);
+    const SchedulePath path({s.start, s.goal});
+    const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, o);
+    if (q.s.empty()) continue;  // caught within one layer whatever it does (a disc on the start)
+    for (size_t n = 1; n < q.s.size(); ++n) ASSERT_LE(std::abs(q.s[n] - q.s[n - 1]), ds + 1e-9) << trial;
+    const double end = (q.s.size() - 1) * o.dt;
+    EXPECT_GE(sampledClearance(s, path, q, 0.5 * o.dt, end), o.clearance - 1e-9) << "trial " << trial;
+    int best = -1;
+    for (int wait = 0; wait <= 400 && best < 0; ++wait) best = waitThenWalkArrival(s, path, 0, wait, o);
+    if (best >= 0 && best <= static_cast<int>(std::ceil(o.horizon / o.dt))) {
+      ASSERT_TRUE(q.arrives) << trial;
+      EXPECT_LE(static_cast<int>(q.s.size()) - 1, best) << trial;
+    }
+    arrived += q.arrives;
+    waited += q.arrives && static_cast<int>(q.s.size()) - 1 > static_cast<int>(std::ceil(L / ds - 1e-9));
+  }
+  std::printf("[ timing ] %d of 300 arrive, %d of them after waiting\n", arrived, waited);
+  EXPECT_GT(arrived, 250);
+  EXPECT_GT(waited, 50);  // the crossings are timed to meet the robot: most must be waited for
+}
+
+TEST(PathTiming, ADiscParkedOnThePathGivesTheFallbackThatStaysClear) {
+  Scene s;
+  MovingObstacle o;
+  o.path = {{0, Vec2(3, 3), 0}, {10, Vec2(3, 0), 0}};  // comes to rest on the path at t = 10 s
+  s.moving_obstacles.push_back(o);
+  const SchedulePath path({Vec2(0, 0), Vec2(6, 0)});
+  const PathTimingOptions opt;
+  const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, opt);
+  ASSERT_FALSE(q.s.empty());
+  EXPECT_FALSE(q.arrives);
+  // Clear by the clearance while the disc moves; at rest it blocks only the cells it covers.
+  EXPECT_GE(sampledClearance(s, path, q, 0.5 * opt.dt, 10 - opt.dt), opt.clearance - 1e-9);
+  EXPECT_GE(sampledClearance(s, path, q, 10, (q.s.size() - 1) * opt.dt), -1e-9);
+  EXPECT_LT(q.s.back(), 3 - kRadius - 0.5 + 1e-9);  // waits in front of the disc
+  EXPECT_GT(q.s.back(), 3 - kRadius - 0.5 - 0.2);
+}
+
+namespace {
+
+Scene sweptPassage() {
+  return loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/two_discs_sweep_the_passage.json");
+}
+
+}  // namespace
+
+TEST(PathTiming, TheLipWaitsForTwoDiscsThatSweepItsPassageAndReachesTheGoal) {
+  // A 13 m room whose last passage two discs sweep back and forth (0.24 and 0.39 m/s). With the schedule the LIP
+  // waits before the passage and reaches the goal without touching anything; the paper's sequential MPC walks
+  // into the passage and is cornered there (infeasible).
+  const Scene s = sweptPassage();
+  const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(c.ok) << c.reason;
+  SequentialMpcOptions o;
+  const PlanResult with = runSequentialMpc(s, c.corridor.corridor, o);
+  o.timing.enabled = false;
+  const PlanResult without = runSequentialMpc(s, c.corridor.corridor, o);
+  std::printf("[ passage ] LIP with the schedule: %s at %.1f s, moving clearance %.3f m; without: %s (%s)\n",
+              toString(with.status), with.steps.size() * o.lip.T, with.clearance.moving.value,
+              toString(without.status), without.reason.c_str());
+  EXPECT_EQ(with.status, PlanStatus::Reached) << with.reason;
+  EXPECT_GT(with.clearance.moving.value, 0);
+  EXPECT_GT(with.clearance.statics.value, 0);
+}
+
+TEST(PathTiming, DigitWaitsBeforeThePassageInsteadOfBeingCorneredInIt) {
+  // The same room with Digit for its first 60 s: without the schedule Digit walks into the passage and a disc
+  // touches it at 41.5 s; with it Digit waits in front of the passage, clear of both discs.
+  const Scene s = sweptPassage();
+  const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(c.ok) << c.reason;
+  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
+  o.time_limit = 60;
+  const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
+  const loop::CorridorRunResult r = loop::runCorridor(model, s, c.corridor.corridor, o);
+  std::printf("[ passage ] Digit: %s after %.1f s, moving clearance %.3f m, static %.3f m\n", toString(r.outcome),
+              r.time, r.clearance.moving.value, r.clearance.statics.value);
+  EXPECT_NE(r.outcome, loop::RunOutcome::Collided) << r.reason;
+  EXPECT_NE(r.outcome, loop::RunOutcome::Fell) << r.reason;
+  EXPECT_GT(r.clearance.moving.value, 0.1);
+  EXPECT_GT(r.clearance.statics.value, 0);
+}
