@@ -147,6 +147,22 @@ void bindMpcOptions(pyb::module_& m) {
       .field("enabled", &ReplanOptions::enabled, "re-plan when the output leaves H_i (--replan)")
       .field("outside_tolerance", &ReplanOptions::outside_tolerance, "m outside H_i before a re-plan")
       .field("max_replans", &ReplanOptions::max_replans, "re-plans at most");
+  using PT = PathTimingOptions;
+  OptionClass<PT>(m, "PathTimingOptions",
+                  "When to be where along the corridor against the moving obstacles (beyond the paper): the schedule "
+                  "that holds back the MPC's cost waypoint before a passage the obstacles will sweep.",
+                  "planner/mpc/path_timing.h")
+      .field("enabled", &PT::enabled, "the schedule (--no-path-timing: off)")
+      .field("speed", &PT::speed, "m/s along the path, 0: speed_fraction x the cruise speed")
+      .field("speed_fraction", &PT::speed_fraction, "of the cruise speed, when speed is 0")
+      .field("dt", &PT::dt, "s per time layer of the search")
+      .field("clearance", &PT::clearance, "m beyond the robot radius that the schedule keeps off the obstacles")
+      .field("window", &PT::window, "m of path ahead planned at once")
+      .field("retreat", &PT::retreat, "m of path behind the robot it may walk back")
+      .field("horizon", &PT::horizon, "s searched ahead")
+      .field("lead_time", &PT::lead_time, "s: the cost's waypoint is the schedule's point this far ahead")
+      .field("replan_tolerance", &PT::replan_tolerance, "m off the schedule before it is searched again")
+      .field("replan_period", &PT::replan_period, "s between two searches at most");
   using S = SequentialMpcOptions;
   OptionClass<S>(m, "SequentialMpcOptions",
                  "The sequential MPC (Sec. III-B-3), what `stride plan` runs. `pipeline` is replaced by the corridor's "
@@ -163,6 +179,7 @@ void bindMpcOptions(pyb::module_& m) {
       .field("waypoint_lead", &S::waypoint_lead, "m, the cost's waypoint at most this far ahead, 0: w_{i+1}")
       .field("switch_depth", &S::switch_depth, "m inside H_{i+1} before MPC(i+1) takes over")
       .field("moving_margin", &S::moving_margin, "m added in the moving barriers (--moving-margin)")
+      .field("timing", &S::timing, "the schedule along the corridor (--no-path-timing)")
       .field("pipeline", &S::pipeline, "the corridor's options (set by stride.plan from the corridor)")
       .field("replan", &S::replan, "online re-planning (--replan)");
 }

@@ -50,17 +50,22 @@ double sampledClearance(const Scene& s, const SchedulePath& path, const PathSche
   return c;
 }
 
-/// Whether "wait `wait` layers at s0, then walk at full speed" keeps every layer clear as searchSchedule
-/// defines it (the disc grown by the clearance and half a layer's motion of both), and when it arrives (layer).
+/// Whether "wait `wait` layers at s0, then walk at full speed" keeps every layer open as searchSchedule defines
+/// it (the disc grown by the clearance and half a layer's motion of both, at the layer's time and within the
+/// slack of it), and when it arrives (layer).
 int waitThenWalkArrival(const Scene& s, const SchedulePath& path, double s0, int wait, const PathTimingOptions& o) {
   const double ds = kSpeed * o.dt;
   const int walk = static_cast<int>(std::ceil((path.length() - s0) / ds - 1e-9));
+  const int slack = static_cast<int>(std::lround(o.slack / o.dt));
   for (int n = 1; n <= wait + walk; ++n) {
     const double sn = std::min(path.length(), s0 + std::max(0, n - wait) * ds);
     for (const MovingObstacle& ob : s.moving_obstacles) {
       const double v = (ob.path[1].p - ob.path[0].p).norm() / (ob.path[1].t - ob.path[0].t);
       const double r = kRadius + o.clearance + 0.5 * (ds + v * o.dt);
-      if (movingClearance(ob, ob.poseAt(n * o.dt), r, path.pointAt(sn)) < 0) return -1;
+      for (int m = std::max(0, n - slack); m <= n + slack; ++m) {
+        const double rm = parkedFrom(ob, m * o.dt) ? kRadius : r;  // at rest for good: its disc alone
+        if (movingClearance(ob, ob.poseAt(m * o.dt), rm, path.pointAt(sn)) < 0) return -1;
+      }
     }
   }
   return wait + walk;
@@ -119,6 +124,27 @@ TEST(PathTiming, SchedulesOnRandomCrossingsStayClearAndArriveNoLaterThanWaitingT
   std::printf("[ timing ] %d of 300 arrive, %d of them after waiting\n", arrived, waited);
   EXPECT_GT(arrived, 250);
   EXPECT_GT(waited, 50);  // the crossings are timed to meet the robot: most must be waited for
+}
+
+TEST(PathTiming, OnlyADiscThatCoversThePassagesWholeCrossSectionBlocksIt) {
+  // A disc stands 0.6 m beside the path at its middle from t = 0 to 60 s. In a passage 4 m wide the robot goes
+  // past it (the MPC's barriers take it round); in one 0.6 m wide (for the robot's centre) it waits.
+  Scene s;
+  MovingObstacle o;
+  o.path = {{0, Vec2(5, 0.6), 0}, {60, Vec2(5, 0.6), 0}, {70, Vec2(5, 8), 0}};
+  s.moving_obstacles.push_back(o);
+  const PathTimingOptions opt;
+  const int walk = static_cast<int>(std::ceil(10 / (kSpeed * opt.dt) - 1e-9));
+  for (const double half : {2.0, 0.3}) {
+    const HPolytope passage = boxPolytope(Box2{{-1, -half}, {11, half}});
+    const SchedulePath path({Vec2(0, 0), Vec2(10, 0)}, {passage});
+    const auto [left, right] = path.chordAt(5, opt.half_width);
+    EXPECT_NEAR((left - right).norm(), 2 * half, 1e-12);
+    const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, opt);
+    ASSERT_TRUE(q.arrives) << half;
+    if (half > 1) EXPECT_EQ(static_cast<int>(q.s.size()) - 1, walk);
+    else EXPECT_GT((q.s.size() - 1) * opt.dt, 60);  // after the disc has left
+  }
 }
 
 TEST(PathTiming, ADiscParkedOnThePathGivesTheFallbackThatStaysClear) {

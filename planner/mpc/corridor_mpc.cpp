@@ -1,7 +1,6 @@
 #include "planner/mpc/corridor_mpc.h"
 
 #include "planner/geometry/chebyshev.h"
-#include "planner/geometry/polyline.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -64,9 +63,10 @@ double CorridorMpc::switchDepth(int i) const {
   return std::min(opt_.switch_depth, 0.5 * std::max(0.0, w_depth));
 }
 
-std::vector<Vec2> CorridorMpc::pursuitPath(const Vec2& y) const {
+SchedulePath CorridorMpc::pursuitPath(const Vec2& y) const {
   constexpr double kStep = 0.05;  // m
   std::vector<Vec2> path{y};
+  std::vector<HPolytope> passages;
   Vec2 p = y;
   int i = i_;
   double walked = 0, bound = (corridor_.waypoints[i] - y).norm();
@@ -75,18 +75,14 @@ std::vector<Vec2> CorridorMpc::pursuitPath(const Vec2& y) const {
   while (walked <= 2 * bound + 1) {  // the pursuit is never longer than the waypoints' polyline
     while (i + 1 < corridor_.size() && corridor_.polytopes[i + 1].polytope.margin(p) >= switchDepth(i)) ++i;
     const Vec2 to = corridor_.waypoints[i] - p;
-    if (to.norm() <= kStep) {
-      p = corridor_.waypoints[i];
-      path.push_back(p);
-      if (i + 1 >= corridor_.size()) break;
-      ++i;  // w_{i+1} is in H_{i+1}, at least switchDepth(i) deep
-      continue;
-    }
-    p += to * (kStep / to.norm());
+    const bool last = to.norm() <= kStep;
+    p = last ? corridor_.waypoints[i] : Vec2(p + to * (kStep / to.norm()));
     walked += kStep;
     path.push_back(p);
+    passages.push_back(corridor_.polytopes[i].polytope);  // MPC(i) keeps the robot in H_i on this step
+    if (last && ++i >= corridor_.size()) break;  // w_{i+1} is in H_{i+1}, at least switchDepth(i) deep
   }
-  return simplifyPolyline(path, 0.01);
+  return SchedulePath(std::move(path), std::move(passages));
 }
 
 bool CorridorMpc::atGoal(const Vec2& y) const {

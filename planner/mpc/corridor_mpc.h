@@ -48,8 +48,9 @@ class CorridorMpc {
 
  private:
   /// The way the robot walks from y: toward w_{i+1}, and on to w_{i+2} once inside H_{i+1} by switchDepth(i) (the
-  /// rule of advance() on the output alone), in 0.05 m steps; the schedule's path (path_timing.h).
-  std::vector<Vec2> pursuitPath(const Vec2& y) const;
+  /// rule of advance() on the output alone), in 0.05 m steps, each in the H_i it is walked in; the schedule's
+  /// path (path_timing.h).
+  SchedulePath pursuitPath(const Vec2& y) const;
 
   const Scene& scene_;
   const Corridor& corridor_;

@@ -16,19 +16,45 @@ double PathSchedule::at(double t) const {
   return s[k] + f * (s[k + 1] - s[k]);
 }
 
-SchedulePath::SchedulePath(std::vector<Vec2> points) : points_(std::move(points)) {
+SchedulePath::SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> passages)
+    : points_(std::move(points)), passages_(std::move(passages)) {
   if (points_.empty()) points_.push_back(Vec2::Zero());
   if (points_.size() == 1) points_.push_back(points_.front());
+  if (static_cast<int>(passages_.size()) != segments()) passages_.clear();
   cum_.push_back(0);
   for (size_t k = 1; k < points_.size(); ++k) cum_.push_back(cum_.back() + (points_[k] - points_[k - 1]).norm());
 }
 
+int SchedulePath::segmentAt(double s) const {
+  const int k = static_cast<int>(std::upper_bound(cum_.begin(), cum_.end(), s) - cum_.begin()) - 1;
+  return std::clamp(k, 0, segments() - 1);
+}
+
 Vec2 SchedulePath::pointAt(double s) const {
   s = std::clamp(s, 0.0, length());
-  const size_t k = std::upper_bound(cum_.begin(), cum_.end(), s) - cum_.begin();
-  if (k >= points_.size()) return points_.back();
-  const double len = cum_[k] - cum_[k - 1];
-  return len > 0 ? points_[k - 1] + (s - cum_[k - 1]) / len * (points_[k] - points_[k - 1]) : points_[k];
+  const int k = segmentAt(s);
+  const double len = cum_[k + 1] - cum_[k];
+  return len > 0 ? points_[k] + (s - cum_[k]) / len * (points_[k + 1] - points_[k]) : points_[k];
+}
+
+std::pair<Vec2, Vec2> SchedulePath::chordAt(double s, double half_width) const {
+  const Vec2 p = pointAt(s);
+  if (passages_.empty()) return {p, p};
+  const int k = segmentAt(std::clamp(s, 0.0, length()));
+  const Vec2 e = points_[k + 1] - points_[k];
+  if (e.norm() <= 0) return {p, p};
+  const Vec2 n(-e.y() / e.norm(), e.x() / e.norm());
+  // p + lambda n in {P y <= b}: lambda in [lo, hi], within the half width.
+  const HPolytope& h = passages_[k];
+  double lo = -half_width, hi = half_width;
+  for (int j = 0; j < h.faces(); ++j) {
+    const double a = h.P.row(j).dot(n), room = h.b(j) - h.P.row(j).dot(p);
+    if (std::abs(a) < 1e-12) continue;
+    if (a > 0) hi = std::min(hi, room / a);
+    else lo = std::max(lo, room / a);
+  }
+  if (lo > 0 || hi < 0) return {p, p};  // p outside its passage (a corner cut): the point alone
+  return {p + lo * n, p + hi * n};
 }
 
 double SchedulePath::project(const Vec2& y, double near, double reach) const {
@@ -76,10 +102,11 @@ class ScheduleGrid {
     s_hi_ = std::min(path.length(), s0 + o.window);
     cells_ = static_cast<int>(std::ceil((s_hi_ - s_lo_) / ds_ - 1e-9)) + 1;
     layers_ = static_cast<int>(std::ceil(o.horizon / o.dt));
+    slack_ = static_cast<int>(std::lround(o.slack / o.dt));
     start_ = std::clamp(static_cast<int>(std::lround((s0 - s_lo_) / ds_)), 0, cells_ - 1);
-    points_.resize(cells_);
+    chords_.resize(cells_);
     near_.resize(cells_);
-    for (int a = 0; a < cells_; ++a) points_[a] = path.pointAt(s(a));
+    for (int a = 0; a < cells_; ++a) chords_[a] = path.chordAt(s(a), o.half_width);
     for (int j = 0; j < static_cast<int>(scene.moving_obstacles.size()); ++j) {
       const MovingObstacle& ob = scene.moving_obstacles[j];
       // Clear over the layer: within dt/2 of a layer the robot moves ds/2 and the obstacle v dt/2.
@@ -87,7 +114,7 @@ class ScheduleGrid {
       radius_.push_back(r);
       const Box2 box = reachBox(ob, r);
       for (int a = 0; a < cells_; ++a)
-        if (box.contains(points_[a])) near_[a].push_back(j);
+        if (box.contains(chords_[a].first) && box.contains(chords_[a].second)) near_[a].push_back(j);
     }
     clear_.assign(static_cast<size_t>(cells_) * (layers_ + 1), -1);
   }
@@ -95,7 +122,15 @@ class ScheduleGrid {
   int layers() const { return layers_; }
   int start() const { return start_; }
   double s(int a) const { return std::min(s_lo_ + a * ds_, s_hi_); }
+  /// Open at every layer within `slack_` of n: a robot up to that late or early on the schedule finds it open too.
   bool clear(int a, int n) {
+    for (int m = std::max(0, n - slack_); m <= std::min(layers_, n + slack_); ++m)
+      if (!open(a, m)) return false;
+    return true;
+  }
+
+ private:
+  bool open(int a, int n) {
     int8_t& c = clear_[static_cast<size_t>(n) * cells_ + a];
     if (c < 0) {
       c = 1;
@@ -105,17 +140,18 @@ class ScheduleGrid {
         // An obstacle at rest for good is the corridor's to avoid (re-plans take it as a static obstacle, and the
         // path runs in the corridor): only where it covers the path itself is the path blocked.
         const double r = parkedFrom(ob, t) ? robot_radius_ : radius_[j];
-        if (movingClearance(ob, ob.poseAt(t), r, points_[a]) < 0) c = 0;
+        const ObstaclePose q = ob.poseAt(t);
+        // The grown obstacle is convex: it covers the chord when it covers both ends.
+        if (movingClearance(ob, q, r, chords_[a].first) < 0 && movingClearance(ob, q, r, chords_[a].second) < 0) c = 0;
       }
     }
     return c == 1;
   }
 
- private:
   const Scene& scene_;
   double t0_, dt_, ds_, robot_radius_, s_lo_ = 0, s_hi_ = 0;
-  int cells_ = 0, layers_ = 0, start_ = 0;
-  std::vector<Vec2> points_;
+  int cells_ = 0, layers_ = 0, start_ = 0, slack_ = 0;
+  std::vector<std::pair<Vec2, Vec2>> chords_;  // per cell: the passage's cross-section
   std::vector<std::vector<int>> near_;  // per cell: the obstacles whose reach box holds it
   std::vector<double> radius_;          // per obstacle
   std::vector<int8_t> clear_;           // per layer and cell: -1 unknown, 0 blocked, 1 clear
@@ -153,18 +189,17 @@ PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double
   for (int n = last; n >= 0; --n) {
     out.s[n] = g.s(a);
     if (n == 0) break;
-    // Backwards, an arrival prefers having moved forward into a, then having waited, then having come back: it
-    // waits as early as it can (far from the obstacles' way) and then walks on without stopping. The fallback
-    // prefers having waited: it walks as far as it can first and waits last.
+    // Backwards, prefer having waited, then having moved forward into a, then having come back: the schedule
+    // walks as far as it can first and waits last, in front of the blocked passage, from where it goes through
+    // as soon as the passage opens.
     const std::vector<char>& prev = reach[n - 1];
-    if (arrives ? !(a > 0 && prev[a - 1]) && !prev[a] : !prev[a] && !(a > 0 && prev[a - 1])) ++a;
-    else if (arrives ? a > 0 && prev[a - 1] : !prev[a]) --a;
+    if (!prev[a]) a += a > 0 && prev[a - 1] ? -1 : 1;
   }
   out.s.front() = s0;
   return out;
 }
 
-PathTiming::PathTiming(const Scene& scene, std::vector<Vec2> path, double radius, double speed,
+PathTiming::PathTiming(const Scene& scene, SchedulePath path, double radius, double speed,
                        const PathTimingOptions& o)
     : scene_(scene), path_(std::move(path)), radius_(radius), speed_(speed), opt_(o) {
   if (!o.enabled) return;

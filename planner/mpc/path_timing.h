@@ -8,15 +8,19 @@
 // passage that crossing obstacles sweep in turn needs a decision tens of seconds ahead: wait before it, or go
 // through now. Without one the robot walks into the passage and is cornered there. The schedule is searched on a
 // grid over arc length (cells of speed x dt) and time (layers of dt): each layer the robot moves one cell forward,
-// waits or moves one cell back, onto cells that are clear. Breadth-first over the layers, it finds the earliest
+// waits or moves one cell back, onto cells whose passage is open: no obstacle covers the whole cross-section of
+// the corridor there (where one covers only part of it, the MPC's barriers take the robot past it). Breadth-first over the layers, it finds the earliest
 // arrival at the end of the planned window (complete on the grid); of the schedules that arrive then, it keeps
-// the one that waits earliest (far from the obstacle's way) and then moves on without stopping. With no arrival
-// within the horizon it keeps the one that stays clear longest and then gets farthest, walking first.
+// the one that walks first and waits last, in front of the blocked passage. With no arrival within the horizon
+// it keeps the one that stays clear longest and then gets farthest, walking first too.
 //
 // The schedule does not make a step safe: the MPC's rows do. It only holds back the waypoint of the MPC's cost
 // (CorridorMpc), so that the robot waits where the schedule waits.
 #include <vector>
 
+#include <utility>
+
+#include "planner/geometry/hpolytope.h"
 #include "planner/scene/scene.h"
 
 namespace stride {
@@ -31,11 +35,18 @@ struct PathTimingOptions {
   double speed_fraction = 0.85;
   /// s: the time layers; the cells are speed x dt long (0.064 m at 0.255 m/s).
   double dt = 0.25;
-  /// m beyond the robot radius (and the pipeline's safety margin): a cell is clear when the robot's disc this
-  /// much larger, at the path's point, stays off every moving obstacle over the layer. Room for the robot's
-  /// distance from the path (corners cut toward the next waypoint, the sway) and for the MPC's moving margin. An
-  /// obstacle at rest for good (parkedFrom) blocks only the cells its disc covers: it is the corridor's to avoid.
+  /// m beyond the robot radius (and the pipeline's safety margin): a cell is blocked when a moving obstacle grown
+  /// by the robot's disc this much larger covers the passage's whole cross-section there (both ends of its chord,
+  /// the grown obstacle being convex) at some time of the layer. Room for the robot's sway and for the MPC's
+  /// moving margin. An obstacle at rest for good (parkedFrom) is the corridor's to avoid (re-plans take it as a
+  /// static obstacle): it blocks only where its disc covers the passage without the clearance.
   double clearance = 0.25;
+  /// s: a cell counts as open only when it is open over this much time before and after its layer too, so that
+  /// the robot, which starts and stops with a lag behind the schedule, finds the passage open when it gets there
+  /// late (or early) by up to this.
+  double slack = 1.5;
+  /// m: the chord of a cross-section is taken at most this far to each side of the path.
+  double half_width = 3.0;
   /// m of path ahead of the robot planned at once (and `retreat` m behind it); re-planned as it walks. Bounds
   /// the grid on long paths; 15 m is 59 s of walking at 0.255 m/s, half the horizon, so that a schedule that
   /// waits up to a minute still arrives.
@@ -61,21 +72,25 @@ struct PathSchedule {
   double at(double t) const;
 };
 
-/// The path the schedule runs along, with arc lengths.
+/// The path the schedule runs along, with arc lengths, and for each segment the passage it runs in: the corridor
+/// polytope the robot is kept in there (none: the path alone).
 class SchedulePath {
  public:
-  explicit SchedulePath(std::vector<Vec2> points);
+  explicit SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> passages = {});
   double length() const { return cum_.back(); }
-  /// Arc length of vertex k.
-  double vertexS(int k) const { return cum_[k]; }
   int segments() const { return static_cast<int>(points_.size()) - 1; }
   Vec2 pointAt(double s) const;
+  /// The passage's cross-section at s: the chord through pointAt(s), normal to the path, inside the segment's
+  /// polytope, at most `half_width` m to each side (the point twice without passages).
+  std::pair<Vec2, Vec2> chordAt(double s, double half_width) const;
   /// Arc length of the point nearest to y among the path's points within `reach` m of arc length from `near`.
   double project(const Vec2& y, double near, double reach) const;
   const std::vector<Vec2>& points() const { return points_; }
 
  private:
+  int segmentAt(double s) const;
   std::vector<Vec2> points_;
+  std::vector<HPolytope> passages_;  // per segment, or empty
   std::vector<double> cum_;
 };
 
@@ -88,8 +103,9 @@ PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double
 /// The schedule of one corridor, searched again as the robot walks (PathTimingOptions::replan_*).
 class PathTiming {
  public:
-  /// `path`: the way the robot will walk the corridor (pursuitPath). `scene` must outlive the object.
-  PathTiming(const Scene& scene, std::vector<Vec2> path, double radius, double speed, const PathTimingOptions& o);
+  /// `path`: the way the robot will walk the corridor (CorridorMpc's pursuit of the waypoints) in its passages.
+  /// `scene` must outlive the object.
+  PathTiming(const Scene& scene, SchedulePath path, double radius, double speed, const PathTimingOptions& o);
   /// False when no moving obstacle ever comes within reach of the path (the schedule never holds the robot).
   bool active() const { return active_; }
   /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`: that one while the schedule's
