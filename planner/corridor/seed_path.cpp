@@ -174,6 +174,7 @@ SeedPathResult plan(const Scene& scene, const SeedPathOptions& opt, double margi
   }
   if (res.raw_path.empty()) return res;
   res.path = shortcut(res.raw_path, index);
+  if (opt.method == SeedPathMethod::ThetaStar) res.path = withClearanceMaxima(res.path, index, opt.clearance_seeds);
   res.found = true;
   return res;
 }

@@ -12,6 +12,7 @@
 #include "planner/corridor/grid_seed_path.h"
 #include "planner/corridor/obstacle_index.h"
 #include "planner/corridor/obstacle_set.h"
+#include "planner/corridor/seed_clearance.h"
 
 namespace stride {
 
@@ -26,6 +27,8 @@ struct SeedPathOptions {
   SeedPathMethod method = SeedPathMethod::RrtStar;
   /// Theta*'s grids.
   GridSearchOptions grid;
+  /// Theta*: seed points at the clearance maxima of the shortcut path (planner/corridor/seed_clearance.h).
+  ClearanceSeedOptions clearance_seeds;
   /// RRT* iterations (samples). The tree keeps improving after the first solution; 3000 iterations on the
   /// 50 m x 50 m benchmark maps give paths within a few percent of the best found with 20000 (docs/RESULTS.md).
   int iterations = 3000;
