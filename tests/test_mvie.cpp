@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planner/geometry/hpolytope.h"
+#include "planner/corridor/iris.h"
 #include "planner/geometry/mvie.h"
 #include "tests/reference/ipopt_mvie.h"
 
@@ -311,6 +312,41 @@ TEST(MvieKnown, WarmStartGivesSameAnswer) {
     EXPECT_NEAR(logDet(fallback->ellipse.C), logDet(cold->ellipse.C),
                 1e-8 * std::max(1.0, std::abs(logDet(cold->ellipse.C))));
   }
+}
+
+// The result is the centre of the last centering step, whatever the path to it: IRIS's options (first centering
+// at t = 50, loose intermediate centres) give the ellipse of the t = 1 sequence with every centre found to
+// round-off, on random polytopes from warm starts as IRIS gives them (an inner ellipse shrunk towards its centre),
+// in fewer Newton iterations.
+TEST(MvieKnown, IrisOptionsGiveTheEllipseOfTightCenteringFromTOne) {
+  Rng rng(11);
+  const MvieOptions fast = IrisOptions{}.mvie;
+  MvieOptions tight = fast;
+  tight.initial_t = 1;
+  tight.centering = tight.final_centering;
+  long iterations_fast = 0, iterations_tight = 0;
+  double worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    const HPolytope h = i % 3 == 0 ? randomHullPolytope(rng) : i % 3 == 1 ? randomNormalsPolytope(rng)
+                                                                         : randomManyFacesPolytope(rng);
+    auto cold = maximumVolumeInscribedEllipse(h);
+    ASSERT_TRUE(cold.has_value());
+    Ellipse start = cold->ellipse;
+    start.C *= uniform(rng, 0.05, 0.9);
+    auto a = maximumVolumeInscribedEllipse(h, start, fast);
+    auto b = maximumVolumeInscribedEllipse(h, start, tight);
+    ASSERT_TRUE(a && b);
+    EXPECT_TRUE(a->converged && b->converged);
+    const double size = b->ellipse.C.norm();
+    const double diff = ((a->ellipse.C - b->ellipse.C).norm() + (a->ellipse.d - b->ellipse.d).norm()) / size;
+    EXPECT_LE(diff, 1e-6) << "polytope " << i << ", " << h.faces() << " faces";
+    worst = std::max(worst, diff);
+    iterations_fast += a->newton_iterations;
+    iterations_tight += b->newton_iterations;
+  }
+  std::printf("[ MVIE ] IRIS options: %.1f Newton iterations per ellipse, tight centering from t = 1: %.1f; "
+              "largest difference %.3g of |C|\n", iterations_fast / 300.0, iterations_tight / 300.0, worst);
+  EXPECT_LT(iterations_fast, iterations_tight);
 }
 
 TEST(MvieKnown, EmptyOrUnboundedPolytopeHasNoEllipse) {

@@ -33,8 +33,10 @@ struct IrisOptions {
   double face_margin = 1e-6;
   /// The seed must keep at least this distance (m) to every face of the returned polytope (paper: strictly inside).
   double seed_margin = 1e-4;
-  /// Accuracy of the ellipse step; 1e-6 on log det C is far below the 2% termination threshold.
-  MvieOptions mvie{1e-5, 50, 300};
+  /// Accuracy of the ellipse step: a gap of 1e-5 on log det C is far below the 2% termination threshold. The first
+  /// centering at t = 50 (the cold start's t = 1 centre is never used: warm starts are already near the optimum)
+  /// keeps the centering sequence t = 50^k, hence the same ellipses, as from t = 1 (tests/test_mvie.cpp).
+  MvieOptions mvie{1e-5, 50, 300, 50};
 };
 
 struct IrisResult {

@@ -14,21 +14,26 @@ using Mat5 = Eigen::Matrix<double, 5, 5>;
 
 // v = (C11, C12, C22, d1, d2). The barrier of face j is the standard second-order-cone barrier
 // -log((b_j - a_j.d)^2 - |C a_j|^2) on b_j - a_j.d > 0 (self-concordant, parameter 2), and -log det C is
-// self-concordant, so t f0 + barrier is minimized by damped Newton steps without a line search (Nesterov &
-// Nemirovski; Boyd & Vandenberghe Sec. 9.6.4).
+// self-concordant, so t f0 + barrier is minimized by Newton's method with a backtracking line search, whose
+// iterations are bounded independently of the data (Nesterov & Nemirovski; Boyd & Vandenberghe Sec. 9.6.4).
 struct Barrier {
   const HPolytope& h;
   double t = 1;
 
-  bool feasible(const Vec5& v) const {
-    if (v(0) <= 0 || v(0) * v(2) - v(1) * v(1) <= 0) return false;
+  // t (-log det C) - sum_j log((b_j - a_j.d)^2 - |C a_j|^2); +infinity outside the domain.
+  double value(const Vec5& v) const {
+    const double D = v(0) * v(2) - v(1) * v(1);
+    if (v(0) <= 0 || D <= 0) return std::numeric_limits<double>::infinity();
+    double f = -t * std::log(D);
     for (int j = 0; j < h.faces(); ++j) {
       const double a1 = h.P(j, 0), a2 = h.P(j, 1);
       const double g1 = v(0) * a1 + v(1) * a2, g2 = v(1) * a1 + v(2) * a2;
       const double r = h.b(j) - a1 * v(3) - a2 * v(4);
-      if (r <= 0 || r * r - g1 * g1 - g2 * g2 <= 0) return false;
+      const double q = r * r - g1 * g1 - g2 * g2;
+      if (r <= 0 || q <= 0) return std::numeric_limits<double>::infinity();
+      f -= std::log(q);
     }
-    return true;
+    return f;
   }
 
   void derivatives(const Vec5& v, Vec5& grad, Mat5& hess) const {
@@ -45,31 +50,25 @@ struct Barrier {
       const double g1 = v(0) * a1 + v(1) * a2, g2 = v(1) * a1 + v(2) * a2;  // g = C a = M (C11, C12, C22)
       const double r = h.b(j) - a1 * v(3) - a2 * v(4);
       const double q = r * r - g1 * g1 - g2 * g2;
-      Vec5 dq;  // gradient of q
-      dq << -2 * a1 * g1, -2 * (a2 * g1 + a1 * g2), -2 * a2 * g2, -2 * r * a1, -2 * r * a2;
-      grad -= dq / q;
-      // hess += dq dq^T / q^2 on the upper triangle, mirrored: the same rounded values in half the operations.
-      const double q2 = q * q;
-      for (int r1 = 0; r1 < 5; ++r1)
-        for (int c1 = r1; c1 < 5; ++c1) {
-          const double term = dq(r1) * dq(c1) / q2;
-          hess(r1, c1) += term;
-          if (c1 != r1) hess(c1, r1) += term;
-        }
+      const double s = -2 / q;  // w = grad(q) / q
+      const double w[5] = {s * a1 * g1, s * (a2 * g1 + a1 * g2), s * a2 * g2, s * r * a1, s * r * a2};
+      for (int r1 = 0; r1 < 5; ++r1) {
+        grad(r1) -= w[r1];
+        for (int c1 = r1; c1 < 5; ++c1) hess(r1, c1) += w[r1] * w[c1];  // upper triangle, mirrored below
+      }
       // -hess(q) / q: hess(q) = diag(-2 M^T M, 2 a a^T).
       const double k = 2.0 / q;
       hess(0, 0) += k * a1 * a1;
       hess(0, 1) += k * a1 * a2;
-      hess(1, 0) += k * a1 * a2;
       hess(1, 1) += k * (a1 * a1 + a2 * a2);
       hess(1, 2) += k * a1 * a2;
-      hess(2, 1) += k * a1 * a2;
       hess(2, 2) += k * a2 * a2;
       hess(3, 3) -= k * a1 * a1;
       hess(3, 4) -= k * a1 * a2;
-      hess(4, 3) -= k * a1 * a2;
       hess(4, 4) -= k * a2 * a2;
     }
+    for (int r1 = 0; r1 < 5; ++r1)
+      for (int c1 = r1 + 1; c1 < 5; ++c1) hess(c1, r1) = hess(r1, c1);
   }
 };
 
@@ -100,8 +99,10 @@ std::optional<MvieResult> solveFrom(const HPolytope& h, const Ellipse& start, co
   Vec5 v = pack(start);
   MvieResult res;
   const double theta = 2.0 * std::max(1, h.faces());  // barrier parameter: duality gap = theta / t
-  bar.t = 1.0;
+  bar.t = options.initial_t;
+  double phi = bar.value(v);
   while (true) {
+    const bool last = theta / bar.t < options.gap_tolerance;
     for (;;) {  // centering
       if (res.newton_iterations >= options.max_newton_iterations) {
         res.ellipse = unpack(v);
@@ -116,22 +117,24 @@ std::optional<MvieResult> solveFrom(const HPolytope& h, const Ellipse& start, co
       const double lambda2 = -g.dot(dv);
       ++res.newton_iterations;
       if (!(lambda2 > 1e-18)) break;
-      // Damped Newton: 1 / (1 + lambda) keeps the iterate in the Dikin ellipsoid, hence feasible.
-      double alpha = lambda2 > 0.0625 ? 1.0 / (1.0 + std::sqrt(lambda2)) : 1.0;
-      Vec5 next = v + alpha * dv;
-      while (!bar.feasible(next) && alpha > 1e-12) {  // guards rounding only
+      if (0.5 * lambda2 <= (last ? options.final_centering : options.centering)) break;
+      // Backtracking line search on the barrier (Boyd & Vandenberghe Alg. 9.2, alpha = 0.25, beta = 0.5), from the
+      // full Newton step.
+      double alpha = 1.0, next_phi = 0;
+      Vec5 next = v + dv;
+      while (alpha > 1e-12 && !((next_phi = bar.value(next)) <= phi - 0.25 * alpha * lambda2)) {
         alpha *= 0.5;
         next = v + alpha * dv;
       }
-      if (!bar.feasible(next)) break;
-      // A step below 1e-12 |v| is round-off (the centre is found to far better than the gap needs): further
-      // steps cycle at the round-off floor of lambda^2, which can stay above 1e-12 at large t.
+      if (!(alpha > 1e-12)) break;  // round-off: the centre is found to far better than the gap needs
       const bool negligible = (next - v).norm() <= 1e-12 * v.norm();
       v = next;
-      if (lambda2 < 1e-12 || negligible) break;
+      phi = next_phi;
+      if (negligible) break;
     }
-    if (theta / bar.t < options.gap_tolerance) break;
+    if (last) break;
     bar.t *= options.t_growth;
+    phi = bar.value(v);
   }
   res.ellipse = unpack(v);
   res.converged = true;
