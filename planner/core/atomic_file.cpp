@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "planner/core/input_error.h"
@@ -89,13 +88,20 @@ void checkWritable(const std::string& path) {
   ::unlink(tmp.c_str());
 }
 
-std::string readFile(const std::string& path) {
+std::string readFile(const std::string& path, std::uintmax_t max_bytes, const char* limit_name) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", std::string("cannot open file: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read in blocks rather than asking the file's size, so that pipes and growing files are bounded too.
+  std::string out;
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    out.append(block, static_cast<size_t>(in.gcount()));
+    if (out.size() > max_bytes)
+      throw InputError(path, "", "the file has more than " + std::to_string(max_bytes) + " bytes, the limit " +
+                                     limit_name);
+  }
   if (in.bad()) throw InputError(path, "", "read error");
-  return ss.str();
+  return out;
 }
 
 }  // namespace stride

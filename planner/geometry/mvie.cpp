@@ -20,6 +20,17 @@ struct Barrier {
   const HPolytope& h;
   double t = 1;
 
+  bool feasible(const Vec5& v) const {
+    if (v(0) <= 0 || v(0) * v(2) - v(1) * v(1) <= 0) return false;
+    for (int j = 0; j < h.faces(); ++j) {
+      const double a1 = h.P(j, 0), a2 = h.P(j, 1);
+      const double g1 = v(0) * a1 + v(1) * a2, g2 = v(1) * a1 + v(2) * a2;
+      const double r = h.b(j) - a1 * v(3) - a2 * v(4);
+      if (r <= 0 || r * r - g1 * g1 - g2 * g2 <= 0) return false;
+    }
+    return true;
+  }
+
   // t (-log det C) - sum_j log((b_j - a_j.d)^2 - |C a_j|^2); +infinity outside the domain.
   double value(const Vec5& v) const {
     const double D = v(0) * v(2) - v(1) * v(1);
@@ -94,13 +105,40 @@ bool strictlyInside(const HPolytope& h, const Ellipse& e) {
   return true;
 }
 
+// Solves H x = -g for the symmetric positive definite 5 x 5 H by Cholesky factorization; false if H is not
+// (numerically) positive definite.
+bool choleskySolve(Mat5 H, const Vec5& g, Vec5& x) {
+  for (int k = 0; k < 5; ++k) {
+    double dkk = H(k, k);
+    for (int p = 0; p < k; ++p) dkk -= H(k, p) * H(k, p);
+    if (!(dkk > 0)) return false;
+    const double lkk = std::sqrt(dkk);
+    H(k, k) = lkk;
+    for (int i = k + 1; i < 5; ++i) {
+      double s = H(i, k);
+      for (int p = 0; p < k; ++p) s -= H(i, p) * H(k, p);
+      H(i, k) = s / lkk;
+    }
+  }
+  for (int i = 0; i < 5; ++i) {  // L y = -g
+    double s = -g(i);
+    for (int p = 0; p < i; ++p) s -= H(i, p) * x(p);
+    x(i) = s / H(i, i);
+  }
+  for (int i = 4; i >= 0; --i) {  // L^T x = y
+    double s = x(i);
+    for (int p = i + 1; p < 5; ++p) s -= H(p, i) * x(p);
+    x(i) = s / H(i, i);
+  }
+  return true;
+}
+
 std::optional<MvieResult> solveFrom(const HPolytope& h, const Ellipse& start, const MvieOptions& options) {
   Barrier bar{h};
   Vec5 v = pack(start);
   MvieResult res;
   const double theta = 2.0 * std::max(1, h.faces());  // barrier parameter: duality gap = theta / t
   bar.t = options.initial_t;
-  double phi = bar.value(v);
   while (true) {
     const bool last = theta / bar.t < options.gap_tolerance;
     for (;;) {  // centering
@@ -109,32 +147,32 @@ std::optional<MvieResult> solveFrom(const HPolytope& h, const Ellipse& start, co
         res.gap = theta / bar.t;
         return res;
       }
-      Vec5 g;
+      Vec5 g, dv;
       Mat5 H;
       bar.derivatives(v, g, H);
-      Eigen::LLT<Mat5> llt(H);
-      const Vec5 dv = llt.info() == Eigen::Success ? Vec5(llt.solve(-g)) : Vec5(H.ldlt().solve(-g));
+      if (!choleskySolve(H, g, dv)) dv = H.ldlt().solve(-g);
       const double lambda2 = -g.dot(dv);
       ++res.newton_iterations;
       if (!(lambda2 > 1e-18)) break;
       if (0.5 * lambda2 <= (last ? options.final_centering : options.centering)) break;
-      // Backtracking line search on the barrier (Boyd & Vandenberghe Alg. 9.2, alpha = 0.25, beta = 0.5), from the
-      // full Newton step.
-      double alpha = 1.0, next_phi = 0;
+      // Within lambda < 1/4 the full Newton step stays in the Dikin ellipsoid (feasible) and converges
+      // quadratically; beyond it, a backtracking line search on the barrier (Boyd & Vandenberghe Alg. 9.2,
+      // alpha = 0.25, beta = 0.5) from the full step. Both guard against rounding.
+      double alpha = 1.0;
       Vec5 next = v + dv;
-      while (alpha > 1e-12 && !((next_phi = bar.value(next)) <= phi - 0.25 * alpha * lambda2)) {
-        alpha *= 0.5;
-        next = v + alpha * dv;
+      if (lambda2 < 0.0625) {
+        while (!bar.feasible(next) && alpha > 1e-12) next = v + (alpha *= 0.5) * dv;
+      } else {
+        const double phi = bar.value(v);
+        while (alpha > 1e-12 && !(bar.value(next) <= phi - 0.25 * alpha * lambda2)) next = v + (alpha *= 0.5) * dv;
       }
       if (!(alpha > 1e-12)) break;  // round-off: the centre is found to far better than the gap needs
       const bool negligible = (next - v).norm() <= 1e-12 * v.norm();
       v = next;
-      phi = next_phi;
       if (negligible) break;
     }
     if (last) break;
     bar.t *= options.t_growth;
-    phi = bar.value(v);
   }
   res.ellipse = unpack(v);
   res.converged = true;

@@ -62,9 +62,14 @@ void checkMovingPlacement(const Scene& s, const std::string& file) {
   }
 }
 
+std::string vertexLimitProblem(const SceneLimits& limits) {
+  return "more than " + std::to_string(limits.max_total_vertices) +
+         " vertices in all static obstacles, the limit SceneLimits::max_total_vertices";
+}
+
 }  // namespace
 
-void validateScene(const Scene& s, const std::string& file) {
+void validateScene(const Scene& s, const std::string& file, const SceneLimits& limits) {
   auto finite = [](const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
   if (!finite(s.workspace.min) || !finite(s.workspace.max)) throw InputError(file, "workspace", "number is not finite");
   if (!(s.workspace.max.x() > s.workspace.min.x() && s.workspace.max.y() > s.workspace.min.y()))
@@ -73,9 +78,12 @@ void validateScene(const Scene& s, const std::string& file) {
     throw InputError(file, "robot.radius", "must be a finite number >= 0");
   if (2 * s.robot_radius >= std::min(s.workspace.size().x(), s.workspace.size().y()))
     throw InputError(file, "robot.radius", "the robot does not fit in the workspace");
+  size_t total_vertices = 0;
   for (size_t i = 0; i < s.static_obstacles.size(); ++i) {
     const auto& v = s.static_obstacles[i].vertices;
     std::string path = "static_obstacles[" + std::to_string(i) + "].vertices";
+    if ((total_vertices += v.size()) > limits.max_total_vertices)
+      throw InputError(file, path, vertexLimitProblem(limits));
     for (size_t k = 0; k < v.size(); ++k)
       if (!finite(v[k])) throw InputError(file, path + "[" + std::to_string(k) + "]", "number is not finite");
     if (auto problem = polygonProblem(v)) throw InputError(file, path, *problem);
@@ -103,7 +111,7 @@ void validateScene(const Scene& s, const std::string& file) {
   checkMovingPlacement(s, file);
 }
 
-Scene parseScene(const std::string& text, const std::string& file) {
+Scene parseScene(const std::string& text, const std::string& file, const SceneLimits& limits) {
   nlohmann::json j = JsonField::parse(text, file);
   JsonField root(j, file, "");
   if (!j.is_object()) root.fail("expected a JSON object at the top level");
@@ -119,8 +127,11 @@ Scene parseScene(const std::string& text, const std::string& file) {
   s.start = root["start"].point();
   s.goal = root["goal"].point();
   JsonField obs = root["static_obstacles"];
+  size_t total_vertices = 0;
   for (size_t i = 0, n = obs.arraySize(); i < n; ++i) {
     JsonField verts = obs[i]["vertices"];
+    if ((total_vertices += verts.arraySize()) > limits.max_total_vertices)
+      throw InputError(file, "static_obstacles[" + std::to_string(i) + "].vertices", vertexLimitProblem(limits));
     ConvexPolygon poly;
     for (size_t k = 0, nv = verts.arraySize(); k < nv; ++k) poly.vertices.push_back(verts[k].point());
     s.static_obstacles.push_back(std::move(poly));
@@ -140,11 +151,13 @@ Scene parseScene(const std::string& text, const std::string& file) {
     m.loop = mov[i].has("loop") ? parseLoop(mov[i]["loop"]) : LoopMode::Once;
     s.moving_obstacles.push_back(std::move(m));
   }
-  validateScene(s, file);
+  validateScene(s, file, limits);
   return s;
 }
 
-Scene loadScene(const std::string& path) { return parseScene(readFile(path), path); }
+Scene loadScene(const std::string& path, const SceneLimits& limits) {
+  return parseScene(readFile(path, limits.max_file_bytes, "SceneLimits::max_file_bytes"), path, limits);
+}
 
 nlohmann::ordered_json sceneToJson(const Scene& s) {
   using nlohmann::ordered_json;
