@@ -1,16 +1,22 @@
 // Bad or big input at scale, generated here: obstacles of many vertices are checked and simplified in (near)
-// linear time, refused with the field and the problem when invalid, and a map of 100,000 obstacles gets its seed
-// path and corridor in seconds. Each test has a wall-clock bound that a quadratic stage would exceed by far.
+// linear time, refused with the field and the problem when invalid, a map of 100,000 obstacles gets its seed
+// path and corridor in seconds, and scenes above the size limits (SceneLimits) are refused naming the limit.
+// Each test has a wall-clock bound that a quadratic stage would exceed by far.
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "planner/core/input_error.h"
 #include "planner/corridor/pipeline.h"
 #include "planner/exact/exact_checks.h"
 #include "planner/geometry/polygon.h"
 #include "planner/scene/scene_io.h"
+#include "tests/run_stride.h"
 
 using namespace stride;
 
@@ -111,4 +117,81 @@ TEST(InputScale, AMapOf100000ObstaclesGetsItsSeedPathAndCorridorInSeconds) {
   EXPECT_TRUE(exact.ok()) << exact.first_problem;
   std::printf("100,001 obstacles: seed path %.0f ms, corridor %.0f ms (%d polytopes), %.1f s in all\n",
               res.timing.seed_path_ms, res.timing.corridor_ms, res.corridor.corridor.size(), seconds);
+}
+
+namespace {
+
+std::string sceneText(int obstacles) {
+  nlohmann::ordered_json j = sceneToJson([&] {
+    Scene s;
+    s.name = "squares";
+    s.workspace = {{0, 0}, {100, 100}};
+    s.robot_radius = 0.5;
+    s.start = {1, 1}, s.goal = {99, 99};
+    for (int i = 0; i < obstacles; ++i) {
+      const Vec2 c(10 + 8 * (i % 10), 10 + 8 * (i / 10));
+      s.static_obstacles.push_back(ConvexPolygon{{c, c + Vec2(1, 0), c + Vec2(1, 1), c + Vec2(0, 1)}});
+    }
+    return s;
+  }());
+  return j.dump();
+}
+
+}  // namespace
+
+// The vertex bound counts all static obstacles together, is checked while reading (before the polygons are
+// built) and by validateScene, and names the obstacle that crosses it and the limit; at the bound it is accepted.
+TEST(InputScale, TheTotalVertexLimitNamesTheFieldAndTheLimit) {
+  const std::string text = sceneText(5);  // 20 vertices
+  EXPECT_EQ(parseScene(text, "a.json", SceneLimits{1u << 20, 20}).static_obstacles.size(), 5u);
+  for (size_t limit : {19, 13, 3}) {
+    try {
+      parseScene(text, "a.json", SceneLimits{1u << 20, limit});
+      ADD_FAILURE() << "accepted with max_total_vertices = " << limit;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "a.json");
+      EXPECT_EQ(e.field(), "static_obstacles[" + std::to_string(limit / 4) + "].vertices");
+      EXPECT_NE(e.problem().find("more than " + std::to_string(limit) + " vertices"), std::string::npos) << e.what();
+      EXPECT_NE(e.problem().find("SceneLimits::max_total_vertices"), std::string::npos) << e.what();
+    }
+  }
+  const Scene s = parseScene(text, "a.json");
+  EXPECT_THROW(validateScene(s, "a.json", SceneLimits{1u << 20, 19}), InputError);
+  EXPECT_NO_THROW(validateScene(s, "a.json", SceneLimits{1u << 20, 20}));
+}
+
+// A file above the byte limit is refused while it is read: by the library at a given limit, and by the CLI at the
+// default 64 MiB (exit code 2, the file and the limit named, no output written).
+TEST(InputScale, AFileAboveTheByteLimitIsRefusedWithExitCode2) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("stride_input_scale_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string small = (dir / "small.json").string(), big = (dir / "big.json").string();
+  const std::string text = sceneText(5);
+  {
+    std::ofstream(small) << text;
+  }
+  EXPECT_EQ(loadScene(small, SceneLimits{text.size(), 1000}).static_obstacles.size(), 5u);
+  try {
+    loadScene(small, SceneLimits{text.size() - 1, 1000});
+    ADD_FAILURE() << "accepted above max_file_bytes";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), small);
+    EXPECT_NE(e.problem().find("more than " + std::to_string(text.size() - 1) + " bytes"), std::string::npos);
+    EXPECT_NE(e.problem().find("SceneLimits::max_file_bytes"), std::string::npos);
+  }
+  {
+    std::ofstream out(big);
+    out << text;
+    const std::string spaces(1 << 20, ' ');  // JSON whitespace: a valid scene, only too long
+    for (int k = 0; k < 64; ++k) out << spaces;
+  }
+  const std::string output = (dir / "corridor.json").string();
+  const test::StrideResult r = test::runStride("corridor '" + big + "' -q -o '" + output + "'");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(big), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("more than 67108864 bytes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("SceneLimits::max_file_bytes"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(output));
+  std::filesystem::remove_all(dir);
 }

@@ -11,13 +11,12 @@ namespace stride {
 namespace {
 
 // An obstacle waiting in the queue of (a): its key is a lower bound on its squared distance to the ellipse
-// centre in ellipse coordinates until `exact`, then the exact value.
+// centre in ellipse coordinates until it is exact (closest >= 0), then the exact value.
 struct Entry {
   double key;
   int index;
-  bool exact;
   int planes_checked;  // hyperplanes this obstacle is known not to be cut off by
-  Vec2 closest;        // world closest point (exact entries)
+  int closest;         // exact entries: their world closest point's index in `closest_points`, else -1
   bool operator>(const Entry& o) const { return key > o.key; }
 };
 
@@ -73,7 +72,7 @@ enum class Step { Done, CentreInObstacle, Tie };
 // as without, in the same order, unless two obstacles are exactly as far: the queue over all obstacles orders
 // them by its layout, which the index does not reproduce, so that case is reported (Tie) and redone without.
 Step separatingHyperplanes(const ObstacleSet& obs, const ObstacleIndex* index, const Box2& bounds, const Ellipse& e,
-                           double face_margin, HPolytope& out) {
+                           double face_margin, std::vector<std::pair<Vec2, double>>& out) {
   const Eigen::Matrix2d Cinv = e.C.inverse();
   const Eigen::Matrix2d CinvTCinv = Cinv.transpose() * Cinv;
   const double half_trace = 0.5 * e.C.trace();
@@ -82,7 +81,7 @@ Step separatingHyperplanes(const ObstacleSet& obs, const ObstacleIndex* index, c
   std::vector<Entry> heap;
   auto entry = [&](int i) {
     double gap = std::max(0.0, (obs.circle_centers[i] - e.d).norm() - obs.circle_radii[i]) / sigma_max;
-    return Entry{gap * gap, i, false, 0, Vec2::Zero()};
+    return Entry{gap * gap, i, 0, -1};
   };
   Unqueued rest{std::nullopt, sigma_max};
   if (index) {
@@ -94,6 +93,7 @@ Step separatingHyperplanes(const ObstacleSet& obs, const ObstacleIndex* index, c
   StopRule stop;
   stop.q = {bounds.min, Vec2(bounds.max.x(), bounds.min.y()), bounds.max, Vec2(bounds.min.x(), bounds.max.y())};
   std::vector<std::pair<Vec2, double>> planes;  // a.x >= b cuts an obstacle off (b without the margin)
+  std::vector<Vec2> closest_points;
   ConvexPolygon local;
   while (true) {
     const double rest_bound = rest.bound();
@@ -113,14 +113,14 @@ Step separatingHyperplanes(const ObstacleSet& obs, const ObstacleIndex* index, c
       excluded = cutOff(obs, en.index, planes[k].first, planes[k].second);
     if (excluded) continue;
     en.planes_checked = static_cast<int>(planes.size());
-    if (!en.exact) {
+    if (en.closest < 0) {
       const auto& v = obs.polygons[en.index].vertices;
       local.vertices.resize(v.size());
       for (size_t k = 0; k < v.size(); ++k) local.vertices[k] = Cinv * (v[k] - e.d);
       const Vec2 u = closestPoint(local, Vec2::Zero());
       en.key = u.squaredNorm();
-      en.exact = true;
-      en.closest = e.C * u + e.d;
+      en.closest = static_cast<int>(closest_points.size());
+      closest_points.push_back(e.C * u + e.d);
       heap.push_back(en);
       std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
       continue;
@@ -128,9 +128,10 @@ Step separatingHyperplanes(const ObstacleSet& obs, const ObstacleIndex* index, c
     if (en.key <= 0) return Step::CentreInObstacle;
     if (index && !heap.empty() && heap.front().key <= en.key) return Step::Tie;
     // Normal: gradient of |C^-1 (x - d)|^2 at the closest point x*, i.e. C^-T C^-1 (x* - d).
-    const Vec2 a = (CinvTCinv * (en.closest - e.d)).normalized();
-    const double b = a.dot(en.closest);
-    out.addFace(a, b - face_margin);
+    const Vec2& x = closest_points[en.closest];
+    const Vec2 a = (CinvTCinv * (x - e.d)).normalized();
+    const double b = a.dot(x);
+    out.push_back({a, b - face_margin});
     planes.push_back({a, b});
   }
   return Step::Done;
@@ -153,19 +154,22 @@ std::optional<IrisResult> generatePolytope(const ObstacleSet& obs, const Vec2& s
   IrisResult best;
   bool have_best = false;
   double best_det = e.C.determinant();
+  std::vector<std::pair<Vec2, double>> faces;  // of one alternation, before redundant ones are removed
   for (int iter = 0; iter < opt.max_iterations; ++iter) {
-    HPolytope h;
-    Step step = separatingHyperplanes(obs, index, obs.bounds, e, opt.face_margin, h);
+    faces.clear();
+    Step step = separatingHyperplanes(obs, index, obs.bounds, e, opt.face_margin, faces);
     if (step == Step::Tie) {
-      h = HPolytope{};
-      step = separatingHyperplanes(obs, nullptr, obs.bounds, e, opt.face_margin, h);
+      faces.clear();
+      step = separatingHyperplanes(obs, nullptr, obs.bounds, e, opt.face_margin, faces);
     }
     if (step == Step::CentreInObstacle) {
       if (error) *error = "an obstacle contains the ellipse centre";
       if (have_best) return best;
       return std::nullopt;
     }
-    for (int f = 0; f < bounds.faces(); ++f) h.addFace(bounds.P.row(f).transpose(), bounds.b(f));
+    for (int f = 0; f < bounds.faces(); ++f) faces.push_back({bounds.P.row(f).transpose(), bounds.b(f)});
+    HPolytope h;
+    h.addFaces(faces);
     h = withoutRedundantFaces(h);
     const bool contains_seed = h.margin(seed) > opt.seed_margin;
     if (!contains_seed && have_best) {

@@ -13,6 +13,17 @@ void HPolytope::addFace(const Vec2& a, double c) {
   addUnitFace(a / n, c / n);
 }
 
+void HPolytope::addFaces(const std::vector<std::pair<Vec2, double>>& faces) {
+  const int l = this->faces();
+  P.conservativeResize(l + static_cast<int>(faces.size()), 2);
+  b.conservativeResize(l + static_cast<int>(faces.size()));
+  for (size_t k = 0; k < faces.size(); ++k) {
+    const double n = faces[k].first.norm();
+    P.row(l + k) = (faces[k].first / n).transpose();
+    b(l + k) = faces[k].second / n;
+  }
+}
+
 void HPolytope::addUnitFace(const Vec2& a, double c) {
   const int l = faces();
   P.conservativeResize(l + 1, 2);
@@ -47,10 +58,12 @@ TaggedPolygon clipAll(const HPolytope& h, double extent) {
   TaggedPolygon poly;
   poly.v = {Vec2(-extent, -extent), Vec2(extent, -extent), Vec2(extent, extent), Vec2(-extent, extent)};
   poly.edge_face = {-1, -1, -1, -1};
+  TaggedPolygon out;  // reused: one allocation per vector, not per face
   for (int f = 0; f < h.faces() && !poly.v.empty(); ++f) {
     const Vec2 a = h.P.row(f).transpose();
     const double c = h.b(f);
-    TaggedPolygon out;
+    out.v.clear();
+    out.edge_face.clear();
     const size_t n = poly.v.size();
     for (size_t i = 0; i < n; ++i) {
       const Vec2& p = poly.v[i];
@@ -67,7 +80,7 @@ TaggedPolygon clipAll(const HPolytope& h, double extent) {
         out.edge_face.push_back(sp < 0 ? f : poly.edge_face[i]);
       }
     }
-    poly = std::move(out);
+    std::swap(poly, out);
     if (poly.v.size() < 3) poly.v.clear(), poly.edge_face.clear();
   }
   // The clipped points carry errors of order eps * extent (they are interpolated along edges of the big box);
@@ -100,9 +113,11 @@ HPolytope withoutRedundantFaces(const HPolytope& h, double extent) {
     int f = poly.edge_face[i];
     if (f >= 0 && (poly.v[(i + 1) % n] - poly.v[i]).norm() > 1e-12 * scale) keep[f] = true;
   }
-  HPolytope out;
+  std::vector<std::pair<Vec2, double>> kept;
   for (int f = 0; f < h.faces(); ++f)
-    if (keep[f]) out.addFace(h.P.row(f).transpose(), h.b(f));
+    if (keep[f]) kept.push_back({h.P.row(f).transpose(), h.b(f)});
+  HPolytope out;
+  out.addFaces(kept);
   return out;
 }
 

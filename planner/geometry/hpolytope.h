@@ -2,6 +2,7 @@
 // 2-D H-polytopes H = {y | P y <= b} (the paper's H_i, Sec. III-B-1). Rows of P are unit normals, so b - P y is the
 // Euclidean distance of y to each face line.
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "planner/geometry/vec2.h"
@@ -15,6 +16,8 @@ struct HPolytope {
   int faces() const { return static_cast<int>(b.size()); }
   /// Adds the face a.y <= c (a need not be unit; it is normalized).
   void addFace(const Vec2& a, double c);
+  /// addFace for each (a, c), in order, with one allocation.
+  void addFaces(const std::vector<std::pair<Vec2, double>>& faces);
   /// Appends the row {y : a . y <= c} as given; `a` must already be a unit normal (e.g. read back from a file).
   void addUnitFace(const Vec2& a, double c);
   /// min_j (b_j - P_j y): positive inside, the distance to the nearest face line.

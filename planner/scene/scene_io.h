@@ -14,12 +14,13 @@ inline constexpr const char* kSceneFormat = "sc-scene/1";
 /// larger input is refused with an InputError naming the file, the field and the limit, not left to exhaust the
 /// memory or the time of the planner.
 struct SceneLimits {
-  /// Bytes of a scene file: 64 MiB. Parsing holds the JSON document, about 10 times the text (measured: 1.3 GB
-  /// peak for a 110 MB file), so 64 MiB keeps parsing within the 1 GB that a 1 km map of 24,000 obstacles may
-  /// use in all; such a map is 9 MB, and a map of 100,000 paper-like obstacles 36 MB.
+  /// Bytes of a scene file: 64 MiB. Parsing holds the JSON document, 3-6 times the text (measured: 330 MB peak for
+  /// a 107 MB indented file, 277 MB for the same scene written compactly, 51 MB), so a file at the limit is parsed
+  /// within about 400 MB of the 1 GB a big map may take in all. A 1 km map of 24,000 paper-like obstacles is 9 MB.
   std::uintmax_t max_file_bytes = 64u << 20;
-  /// Vertices of all static obstacles together: 1,000,000. The planner's cost and memory grow with them
-  /// (inflation, the seed path's rasterization, the exact checks); a 1 km map of 24,000 obstacles has 150,000.
+  /// Vertices of all static obstacles together: 1,000,000. The planner's time and memory grow with them (inflation
+  /// multiplies them, the seed path rasterizes them, the exact checks read them); a 1 km map of 24,000 paper-like
+  /// obstacles has about 135,000 (5.5 per polygon, 4 per rectangle), a map of 100,000 squares 400,000.
   size_t max_total_vertices = 1000000;
 };
 
