@@ -35,10 +35,16 @@ void bindCorridorOptions(pyb::module_& m) {
       .field("grid_cell", &GridSearchOptions::grid_cell, "m, the first grid's cell")
       .field("min_grid_cell", &GridSearchOptions::min_grid_cell, "m, the finest cell tried before 'no path'")
       .field("max_grid_cells", &GridSearchOptions::max_grid_cells, "bound on one grid's cells");
+  OptionClass<ClearanceSeedOptions>(m, "ClearanceSeedOptions", "Theta*'s seed points at the clearance maxima.",
+                                    "planner/corridor/seed_clearance.h")
+      .field("enabled", &ClearanceSeedOptions::enabled, "add the clearance maxima to the Theta* seed path")
+      .field("spacing", &ClearanceSeedOptions::spacing, "m between clearance samples along a segment")
+      .field("prominence", &ClearanceSeedOptions::prominence, "m a maximum stands above its sides");
   OptionClass<SeedPathOptions>(m, "SeedPathOptions", "The seed path of Algorithm 1 (RRT* or Theta*).",
                                "planner/corridor/seed_path.h")
       .field("method", &SeedPathOptions::method, "search (--seed-path)")
       .field("grid", &SeedPathOptions::grid, "Theta*'s grids")
+      .field("clearance_seeds", &SeedPathOptions::clearance_seeds, "Theta*'s seed points at the clearance maxima")
       .field("iterations", &SeedPathOptions::iterations, "RRT* iterations (--rrt-iterations)")
       .field("max_iterations", &SeedPathOptions::max_iterations, "RRT* iterations in all before 'no path'")
       .field("time_limit", &SeedPathOptions::time_limit, "s of wall clock for RRT*, 0: none")
@@ -50,7 +56,10 @@ void bindCorridorOptions(pyb::module_& m) {
                            "planner/geometry/mvie.h")
       .field("gap_tolerance", &MvieOptions::gap_tolerance, "duality gap of -log det C at termination")
       .field("t_growth", &MvieOptions::t_growth, "barrier parameter growth per centering step")
-      .field("max_newton_iterations", &MvieOptions::max_newton_iterations, "Newton iterations at most");
+      .field("max_newton_iterations", &MvieOptions::max_newton_iterations, "Newton iterations at most")
+      .field("initial_t", &MvieOptions::initial_t, "t of the first centering step")
+      .field("centering", &MvieOptions::centering, "half the squared Newton decrement ending a centering step")
+      .field("final_centering", &MvieOptions::final_centering, "the same for the last centering step");
   OptionClass<IrisOptions>(m, "IrisOptions", "IRIS (Deits & Tedrake 2015), Generate_Polytopes of Algorithm 1.",
                            "planner/corridor/iris.h")
       .field("termination_threshold", &IrisOptions::termination_threshold,

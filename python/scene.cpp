@@ -138,9 +138,11 @@ void bindSceneClass(pyb::module_& m) {
 void bindScene(pyb::module_& m) {
   bindMovingObstacle(m);
   bindSceneClass(m);
-  m.def("load_scene", &loadScene, pyb::arg("path"),
-        "Reads and validates a scene file (sc-scene/1); raises InputError with the CLI's message.");
-  m.def("parse_scene", &parseScene, pyb::arg("text"), pyb::arg("file") = "<string>",
+  m.def("load_scene", [](const std::string& path) { return loadScene(path); }, pyb::arg("path"),
+        "Reads and validates a scene file (sc-scene/1, within the CLI's size limits); raises InputError with the "
+        "CLI's message.");
+  m.def("parse_scene", [](const std::string& text, const std::string& file) { return parseScene(text, file); },
+        pyb::arg("text"), pyb::arg("file") = "<string>",
         "Parses and validates a scene document; errors name `file`.");
   m.def(
       "generate_map",

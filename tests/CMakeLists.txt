@@ -5,7 +5,7 @@ add_executable(stride_tests test_geometry.cpp test_corridor.cpp test_mvie.cpp te
                test_bounds.cpp test_atomic_write.cpp test_regressions.cpp test_plan_io.cpp test_trace_io.cpp test_safest_step.cpp
                test_qp.cpp test_osc_qp.cpp test_support_polygon.cpp test_cli.cpp test_bench_merge.cpp test_digit_model.cpp test_control.cpp test_gui.cpp test_path_safety.cpp test_swept_safety.cpp
                test_step_timing.cpp test_scene_sets.cpp test_escape.cpp test_grid_seed_path.cpp test_obstacle_index.cpp
-               test_cli_seed_path.cpp test_input_scale.cpp
+               test_cli_seed_path.cpp test_input_scale.cpp test_seed_clearance.cpp
                test_render_pool.cpp test_cli_render.cpp)
 target_link_libraries(stride_tests PRIVATE stride_mpc stride_corridor stride_exact stride_mapgen GTest::gtest_main)
 target_link_libraries(stride_tests PRIVATE PkgConfig::IPOPT CGAL::CGAL stride_render)
