@@ -2,29 +2,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace stride::render {
 namespace {
 
-void addGeom(mjvScene& scn, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
+// Each adder counts in `dropped` what does not fit in the scene.
+void addGeom(mjvScene& scn, int& dropped, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
              const float rgba[4]) {
-  if (scn.ngeom >= scn.maxgeom) return;
+  if (scn.ngeom >= scn.maxgeom) {
+    ++dropped;
+    return;
+  }
   mjvGeom* g = scn.geoms + scn.ngeom++;
   mjv_initGeom(g, type, size, pos, mat, rgba);
   g->category = mjCAT_DECOR;
 }
 
-void addSegment(mjvScene& scn, const Vec2& a, double za, const Vec2& b, double zb, double width, const float rgba[4]) {
-  if (scn.ngeom >= scn.maxgeom || (a - b).norm() < 1e-9) return;
+void addSegment(mjvScene& scn, int& dropped, const Vec2& a, double za, const Vec2& b, double zb, double width,
+                const float rgba[4]) {
+  if ((a - b).norm() < 1e-9) return;
+  if (scn.ngeom >= scn.maxgeom) {
+    ++dropped;
+    return;
+  }
   mjvGeom* g = scn.geoms + scn.ngeom++;
   mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
   mjv_makeConnector(g, mjGEOM_CAPSULE, width, a.x(), a.y(), za, b.x(), b.y(), zb);
   g->category = mjCAT_DECOR;
 }
 
-void addPolyline(mjvScene& scn, const std::vector<Vec2>& pts, double z, double width, const float rgba[4]) {
-  for (size_t i = 1; i < pts.size(); ++i) addSegment(scn, pts[i - 1], z, pts[i], z, width, rgba);
+void addPolyline(mjvScene& scn, int& dropped, const std::vector<Vec2>& pts, double z, double width,
+                 const float rgba[4]) {
+  for (size_t i = 1; i < pts.size(); ++i) addSegment(scn, dropped, pts[i - 1], z, pts[i], z, width, rgba);
 }
 
 }  // namespace
@@ -44,7 +55,7 @@ FrameRenderer::FrameRenderer(SceneModel& model, int width, int height)
   mjv_defaultCamera(&cam_);
   mjv_defaultOption(&opt_);
   mjr_defaultContext(&con_);
-  mjv_makeScene(model.model(), &scn_, 4000);
+  mjv_makeScene(model.model(), &scn_, model.model()->ngeom + kOverlayGeoms);
   mjr_makeContext(model.model(), &con_, mjFONTSCALE_150);
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: no offscreen framebuffer");
@@ -86,39 +97,47 @@ void FrameRenderer::setCamera(const FrameSnapshot& snap, const ViewOptions& opti
 }
 
 void FrameRenderer::addOverlays(const FrameSnapshot& snap) {
+  dropped_ = 0;
   const float exec_rgba[4] = {0.1f, 0.3f, 0.9f, 1.0f};
   const float pred_rgba[4] = {0.95f, 0.15f, 0.6f, 1.0f};
   const float leg_rgba[4] = {0.15f, 0.15f, 0.15f, 1.0f};
   const float moving_rgba[4] = {0.85f, 0.22f, 0.2f, 0.35f};
   for (const auto& pl : snap.polylines) {
-    addPolyline(scn_, pl.points, pl.z, pl.width, pl.rgba.data());
+    addPolyline(scn_, dropped_, pl.points, pl.z, pl.width, pl.rgba.data());
     if (pl.closed && pl.points.size() > 2)
-      addSegment(scn_, pl.points.back(), pl.z, pl.points.front(), pl.z, pl.width, pl.rgba.data());
+      addSegment(scn_, dropped_, pl.points.back(), pl.z, pl.points.front(), pl.z, pl.width, pl.rgba.data());
   }
   for (const auto& d : snap.discs) {
     const mjtNum size[3] = {d.radius, d.flat ? 0.002 : 0.0, 0}, pos[3] = {d.center.x(), d.center.y(), d.z};
-    addGeom(scn_, d.flat ? mjGEOM_CYLINDER : mjGEOM_SPHERE, size, pos, nullptr, d.rgba.data());
+    addGeom(scn_, dropped_, d.flat ? mjGEOM_CYLINDER : mjGEOM_SPHERE, size, pos, nullptr, d.rgba.data());
   }
-  addPolyline(scn_, snap.executed_path, 0.04, 0.03, exec_rgba);
-  addPolyline(scn_, snap.predicted_path, 0.05, 0.035, pred_rgba);
+  addPolyline(scn_, dropped_, snap.executed_path, 0.04, 0.03, exec_rgba);
+  addPolyline(scn_, dropped_, snap.predicted_path, 0.05, 0.035, pred_rgba);
   for (const auto& pred : snap.moving_predictions)
     for (const auto& p : pred) {
       const mjtNum size[3] = {0.06, 0, 0}, pos[3] = {p.x(), p.y(), 0.06};
-      addGeom(scn_, mjGEOM_SPHERE, size, pos, nullptr, moving_rgba);
+      addGeom(scn_, dropped_, mjGEOM_SPHERE, size, pos, nullptr, moving_rgba);
     }
   for (const auto& f : snap.footsteps) {
     const float rgba[4] = {f.left ? 0.2f : 0.9f, f.left ? 0.7f : 0.75f, f.left ? 0.3f : 0.1f, 0.9f};
     const mjtNum size[3] = {0.12, 0.04, 0.008}, pos[3] = {f.position.x(), f.position.y(), 0.012};
     const double c = std::cos(f.yaw), s = std::sin(f.yaw);
     const mjtNum mat[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
-    addGeom(scn_, mjGEOM_BOX, size, pos, mat, rgba);
+    addGeom(scn_, dropped_, mjGEOM_BOX, size, pos, mat, rgba);
   }
   if (snap.has_stance && snap.show_robot)
-    addSegment(scn_, snap.com, 0.95, snap.stance_foot, 0.0, 0.02, leg_rgba);
+    addSegment(scn_, dropped_, snap.com, 0.95, snap.stance_foot, 0.0, 0.02, leg_rgba);
+  if (dropped_ > 0 && !warned_) {
+    std::fprintf(stderr, "warning: render: %d overlay geoms of a frame did not fit in the %d the renderer keeps for "
+                 "overlays and were not drawn (reported once)\n", dropped_, kOverlayGeoms);
+    warned_ = true;
+  }
 }
 
 void FrameRenderer::setRobotModel(const mjModel* robot) {
   if (robot_data_) mj_deleteData(robot_data_);
+  mjv_freeScene(&scn_);  // room for the robot's geoms too
+  mjv_makeScene(model_.model(), &scn_, model_.model()->ngeom + (robot ? robot->ngeom : 0) + kOverlayGeoms);
   robot_ = robot;
   robot_data_ = robot ? mj_makeData(robot) : nullptr;
 }

@@ -58,6 +58,13 @@ class FrameRenderer {
   void setRobotModel(const mjModel* robot);
   int width() const { return width_; }
   int height() const { return height_; }
+  /// Geoms a frame may add beyond the model's own (obstacles, polytopes, moving obstacles) and the robot's, which
+  /// always fit: paths, footsteps, predictions, discs. 4000, the renderer's whole budget when the model's geoms
+  /// counted in it too (a map of more than 4000 obstacles then lost every overlay); overlays beyond it are counted
+  /// in droppedGeoms() and reported once on stderr, not dropped silently.
+  static constexpr int kOverlayGeoms = 4000;
+  /// Overlay geoms of the last frame that did not fit (0: all drawn).
+  int droppedGeoms() const { return dropped_; }
 
  private:
   void setCamera(const FrameSnapshot& snap, const ViewOptions& options, double aspect);
@@ -66,6 +73,8 @@ class FrameRenderer {
   SceneModel& model_;
   int width_, height_;
   mjvScene scn_;
+  int dropped_ = 0;
+  bool warned_ = false;
   mjvCamera cam_;
   mjvOption opt_;
   mjrContext con_;

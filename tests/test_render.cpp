@@ -114,6 +114,36 @@ TEST(RenderGolden, TrackCameraFollowsTheRobotFromAbove) {
   EXPECT_NE(frames[0].rgb, top.rgb);
 }
 
+// On a map of more geoms than the overlay budget the model's geoms and the overlays all fit (a 4500-obstacle map
+// used to fill the renderer's 4000 geoms before any overlay); overlays beyond the budget are counted, not drawn.
+TEST(RenderGolden, OverlaysOfAMapOfManyObstaclesAreDrawnOrCounted) {
+  Gl gl;
+  Scene s;
+  s.name = "many";
+  s.workspace = {{0, 0}, {100, 100}};
+  s.robot_radius = 0.5;
+  s.start = {0.75, 0.75}, s.goal = {99, 99};
+  for (int i = 0; i < 4500; ++i) {
+    const Vec2 c(2 + 1.4 * (i % 68), 2 + 1.4 * (i / 68));
+    s.static_obstacles.push_back(ConvexPolygon{{c, c + Vec2(0.3, 0), c + Vec2(0.3, 0.3), c + Vec2(0, 0.3)}});
+  }
+  render::SceneModel model(s, nullptr, small());
+  ASSERT_GE(model.model()->ngeom, 4500);
+  render::FrameRenderer r(model, kW, kH);
+  render::FrameSnapshot snap;
+  snap.com = s.start;
+  for (int k = 0; k <= 100; ++k) snap.executed_path.push_back(Vec2(1 + 0.9 * k, 1 + 0.9 * k));
+  const render::Image with_path = r.render(snap, render::ViewOptions{});
+  EXPECT_EQ(r.droppedGeoms(), 0);
+  const render::Image without = r.render(render::FrameSnapshot{}, render::ViewOptions{});
+  EXPECT_NE(with_path.rgb, without.rgb);  // the path is drawn
+  snap.executed_path.clear();
+  for (int k = 0; k <= render::FrameRenderer::kOverlayGeoms + 50; ++k)
+    snap.executed_path.push_back(Vec2(1 + 0.01 * k, 1 + 0.01 * (k % 2)));
+  r.render(snap, render::ViewOptions{});
+  EXPECT_EQ(r.droppedGeoms(), 50);
+}
+
 // The tolerance catches small real changes: fig7's corridor frame with one obstacle moved by 0.1 m, or with one
 // polytope face moved out by 0.05 m, must fail against the golden.
 TEST(RenderGolden, AnObstacleMovedByATenthOfAMetreOrAFaceByFiveCentimetresFails) {
