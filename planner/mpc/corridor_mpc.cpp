@@ -63,6 +63,24 @@ double CorridorMpc::switchDepth(int i) const {
   return std::min(opt_.switch_depth, 0.5 * std::max(0.0, w_depth));
 }
 
+namespace {
+
+/// Where the pursuit comes back within kLoopGap of where it was at least kLoopLength before (toward a waypoint
+/// behind an overlap's far side, then back), the robot, which switches when its own state allows, does not walk
+/// the loop: the path is cut back to that point.
+void cutLoop(std::vector<Vec2>& path, std::vector<HPolytope>& passages, const Vec2& p) {
+  constexpr double kLoopGap = 0.5, kLoopLength = 2.0, kStep = 0.05;  // m
+  const int skip = static_cast<int>(kLoopLength / kStep);
+  for (int j = 0; j + skip < static_cast<int>(path.size()); ++j)
+    if ((path[j] - p).norm() < kLoopGap) {
+      path.resize(j + 1);
+      passages.resize(j);
+      return;
+    }
+}
+
+}  // namespace
+
 SchedulePath CorridorMpc::pursuitPath(const Vec2& y) const {
   constexpr double kStep = 0.05;  // m
   std::vector<Vec2> path{y};
@@ -78,6 +96,7 @@ SchedulePath CorridorMpc::pursuitPath(const Vec2& y) const {
     const bool last = to.norm() <= kStep;
     p = last ? corridor_.waypoints[i] : Vec2(p + to * (kStep / to.norm()));
     walked += kStep;
+    cutLoop(path, passages, p);
     path.push_back(p);
     passages.push_back(corridor_.polytopes[i].polytope);  // MPC(i) keeps the robot in H_i on this step
     if (last && ++i >= corridor_.size()) break;  // w_{i+1} is in H_{i+1}, at least switchDepth(i) deep

@@ -217,13 +217,19 @@ PathTiming::PathTiming(const Scene& scene, SchedulePath path, double radius, dou
 Vec2 PathTiming::waypoint(const Vec2& y, double t, const Vec2& waypoint) {
   holding_ = false;
   if (!active_) return waypoint;
-  s_ = path_.project(y, s_, 2.0);  // m of arc length: within the ~1 m the robot walks between two calls, and more
+  // Within the window: the robot may have left out a bend of the path (a corner cut toward the next waypoint).
+  s_ = path_.project(y, s_, opt_.window);
   const bool due = schedule_.s.empty() || t - planned_at_ >= opt_.replan_period ||
                    std::abs(s_ - schedule_.at(t)) > opt_.replan_tolerance;
   if (due) schedule_ = searchSchedule(scene_, path_, radius_, speed_, s_, t, opt_), planned_at_ = t;
   if (schedule_.s.empty()) return waypoint;
-  const double ahead = schedule_.at(t + opt_.lead_time), allowed = ahead - s_, d = (waypoint - y).norm();
-  holding_ = schedule_.arrives && ahead - schedule_.at(t) < 0.5 * speed_ * opt_.lead_time;
+  // The schedule holds the robot back only where it waits (or walks back) within the lead time; where it walks
+  // on at its speed the robot walks at its own, which may be faster: it is then searched again from further on.
+  const double now = schedule_.at(t), ahead = schedule_.at(t + opt_.lead_time), allowed = ahead - s_;
+  const bool waits = ahead < now + 0.9 * speed_ * opt_.lead_time;
+  holding_ = schedule_.arrives && waits;
+  const double d = (waypoint - y).norm();
+  if (!waits && allowed >= 0) return waypoint;
   if (allowed >= d) return waypoint;
   if (allowed < 0) return path_.pointAt(ahead);
   return y + (waypoint - y) * (allowed / d);

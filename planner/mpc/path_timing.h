@@ -108,9 +108,10 @@ class PathTiming {
   PathTiming(const Scene& scene, SchedulePath path, double radius, double speed, const PathTimingOptions& o);
   /// False when no moving obstacle ever comes within reach of the path (the schedule never holds the robot).
   bool active() const { return active_; }
-  /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`: that one while the schedule's
-  /// point lead_time ahead is at least as far along the path, else the point toward it as far as the schedule
-  /// allows, or the schedule's point when that is behind the robot. Re-plans first when due.
+  /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`: that one while the schedule
+  /// walks on at its speed over the next lead_time, or its point lead_time ahead is at least as far along the
+  /// path; else the point toward it as far as the schedule allows, or the schedule's point when that is behind
+  /// the robot. Re-plans first when due.
   Vec2 waypoint(const Vec2& y, double t, const Vec2& waypoint);
   /// True after waypoint() when the schedule arrives and makes the robot wait or walk slowly now: no progress is
   /// then expected of it (the stall and stuck rules).
