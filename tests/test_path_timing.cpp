@@ -191,20 +191,18 @@ TEST(PathTiming, TheLipWaitsForTwoDiscsThatSweepItsPassageAndReachesTheGoal) {
   EXPECT_GT(with.clearance.statics.value, 0);
 }
 
-TEST(PathTiming, DigitWaitsBeforeThePassageInsteadOfBeingCorneredInIt) {
-  // The same room with Digit for its first 60 s: without the schedule Digit walks into the passage and a disc
-  // touches it at 41.5 s; with it Digit waits in front of the passage, clear of both discs.
+TEST(PathTiming, DigitWaitsBeforeThePassageAndReachesTheGoal) {
+  // The same room with Digit: without the schedule Digit walks into the passage and a disc touches it at 41.5 s;
+  // with it Digit waits in front of the passage and goes through when it opens, clear of both discs.
   const Scene s = sweptPassage();
   const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
   ASSERT_TRUE(c.ok) << c.reason;
-  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
-  o.time_limit = 60;
+  const loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
   const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
   const loop::CorridorRunResult r = loop::runCorridor(model, s, c.corridor.corridor, o);
   std::printf("[ passage ] Digit: %s after %.1f s, moving clearance %.3f m, static %.3f m\n", toString(r.outcome),
               r.time, r.clearance.moving.value, r.clearance.statics.value);
-  EXPECT_NE(r.outcome, loop::RunOutcome::Collided) << r.reason;
-  EXPECT_NE(r.outcome, loop::RunOutcome::Fell) << r.reason;
+  EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
   EXPECT_GT(r.clearance.moving.value, 0.1);
   EXPECT_GT(r.clearance.statics.value, 0);
 }
