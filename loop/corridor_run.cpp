@@ -38,6 +38,9 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   // Digit needs at 0.3 m/s to leave a disc's track from its middle ((0.5 + 0.5 + 0.2) m / 0.3 m/s = 4 s), and Digit
   // starts each plan a step later than the LIP (x_init is predicted for the step end) (docs/RESULTS.md).
   o.mpc.capture_lookahead = 4.2;
+  // The path timing's held waypoint never behind Digit: turning round to walk back, Digit took failed solves and
+  // capture steps, and touched a static obstacle on 3 of 63 crossing rooms (docs/RESULTS.md).
+  o.timing.retreat = 0;
   return o;
 }
 

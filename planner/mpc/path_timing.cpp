@@ -6,6 +6,10 @@
 
 namespace stride {
 
+namespace {
+constexpr double kStandDistance = 0.02;  // m: the held waypoint's least distance ahead, which keeps its direction
+}  // namespace
+
 double PathSchedule::at(double t) const {
   if (s.empty()) return 0;
   const double n = (t - t0) / dt;
@@ -230,9 +234,10 @@ Vec2 PathTiming::waypoint(const Vec2& y, double t, const Vec2& waypoint) {
   holding_ = schedule_.arrives && waits;
   const double d = (waypoint - y).norm();
   if (!waits && allowed >= 0) return waypoint;
-  if (allowed >= d) return waypoint;
-  if (allowed < 0) return path_.pointAt(ahead);
-  return y + (waypoint - y) * (allowed / d);
+  if (allowed >= d || d <= 0) return waypoint;
+  if (allowed < 0 && opt_.retreat > 0) return path_.pointAt(ahead);  // back along the path
+  // Toward the MPC's own waypoint: the heading of (12) stays the way's, and the robot steps in place.
+  return y + (waypoint - y) * (std::max(allowed, kStandDistance) / d);
 }
 
 }  // namespace stride

@@ -49,7 +49,9 @@ struct PathTimingOptions {
   double half_width = 3.0;
   /// m of path ahead of the robot planned at once (and `retreat` m behind it); re-planned as it walks. Bounds
   /// the grid on long paths; 15 m is 59 s of walking at 0.255 m/s, half the horizon, so that a schedule that
-  /// waits up to a minute still arrives.
+  /// waits up to a minute still arrives. Digit (digitCorridorMpcOptions): 0 m back, the held waypoint never
+  /// behind it (turning round to walk back, Digit took failed solves and capture steps, and touched a static
+  /// obstacle on 3 of 63 crossing rooms, measured).
   double window = 15;
   double retreat = 5;
   /// s of time searched ahead.
@@ -110,8 +112,9 @@ class PathTiming {
   bool active() const { return active_; }
   /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`: that one while the schedule
   /// walks on at its speed over the next lead_time, or its point lead_time ahead is at least as far along the
-  /// path; else the point toward it as far as the schedule allows, or the schedule's point when that is behind
-  /// the robot. Re-plans first when due.
+  /// path; else the point toward it as far as the schedule allows, at least 0.02 m ahead (the robot stands,
+  /// facing the way), or with `retreat` the schedule's point when that is behind the robot. Re-plans first when
+  /// due.
   Vec2 waypoint(const Vec2& y, double t, const Vec2& waypoint);
   /// True after waypoint() when the schedule arrives and makes the robot wait or walk slowly now: no progress is
   /// then expected of it (the stall and stuck rules).
