@@ -39,7 +39,7 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   // starts each plan a step later than the LIP (x_init is predicted for the step end) (docs/RESULTS.md).
   o.mpc.capture_lookahead = 4.2;
   // The path timing's held waypoint never behind Digit: turning round to walk back, Digit took failed solves and
-  // capture steps, and touched a static obstacle on 3 of 63 crossing rooms (docs/RESULTS.md).
+  // capture steps, and touched an obstacle on 3 of 43 crossing rooms (docs/RESULTS.md).
   o.timing.retreat = 0;
   return o;
 }

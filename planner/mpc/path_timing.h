@@ -51,7 +51,7 @@ struct PathTimingOptions {
   /// the grid on long paths; 15 m is 59 s of walking at 0.255 m/s, half the horizon, so that a schedule that
   /// waits up to a minute still arrives. Digit (digitCorridorMpcOptions): 0 m back, the held waypoint never
   /// behind it (turning round to walk back, Digit took failed solves and capture steps, and touched a static
-  /// obstacle on 3 of 63 crossing rooms, measured).
+  /// obstacle on 3 of 43 crossing rooms, measured).
   double window = 15;
   double retreat = 5;
   /// s of time searched ahead.
