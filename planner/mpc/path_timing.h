@@ -50,7 +50,7 @@ struct PathTimingOptions {
   /// m of path ahead of the robot planned at once (and `retreat` m behind it); re-planned as it walks. Bounds
   /// the grid on long paths; 15 m is 59 s of walking at 0.255 m/s, half the horizon, so that a schedule that
   /// waits up to a minute still arrives. Digit (digitCorridorMpcOptions): 0 m back, the held waypoint never
-  /// behind it (turning round to walk back, Digit took failed solves and capture steps, and touched a static
+  /// behind it (turning round to walk back, Digit took failed solves and capture steps, and touched an
   /// obstacle on 3 of 43 crossing rooms, measured).
   double window = 15;
   double retreat = 5;
