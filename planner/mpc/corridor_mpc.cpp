@@ -121,7 +121,7 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   if (i_ > 0) inst.previous_polytope = corridor_.polytopes[i_ - 1].polytope;
   if (i_ + 1 < corridor_.size()) inst.next_polytope = corridor_.polytopes[i_ + 1].polytope;
   inst.waypoint = corridor_.waypoints[i_];
-  if (opt_.timing.enabled) {
+  if (opt_.timing.enabled && !scene_.moving_obstacles.empty()) {  // nothing to time without moving obstacles
     if (!timing_) timing_.emplace(scene_, pursuitPath(y), timingRadius(scene_, opt_), timingSpeed(opt_), opt_.timing);
     inst.waypoint = timing_->waypoint(y, t, inst.waypoint);
   }

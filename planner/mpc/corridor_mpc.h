@@ -43,8 +43,6 @@ class CorridorMpc {
   /// True when the last solve's waypoint was held back by the schedule (PathTiming::holding): the robot waits on
   /// purpose, and no progress is expected of it.
   bool holding() const { return timing_ && timing_->holding(); }
-  /// The schedule along the corridor (nullopt before the first solve or with SequentialMpcOptions::timing off).
-  const std::optional<PathTiming>& timing() const { return timing_; }
 
  private:
   /// The way the robot walks from y: toward w_{i+1}, and on to w_{i+2} once inside H_{i+1} by switchDepth(i) (the

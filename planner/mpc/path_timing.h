@@ -108,8 +108,6 @@ class PathTiming {
   /// `path`: the way the robot will walk the corridor (CorridorMpc's pursuit of the waypoints) in its passages.
   /// `scene` must outlive the object.
   PathTiming(const Scene& scene, SchedulePath path, double radius, double speed, const PathTimingOptions& o);
-  /// False when no moving obstacle ever comes within reach of the path (the schedule never holds the robot).
-  bool active() const { return active_; }
   /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`: that one while the schedule
   /// walks on at its speed over the next lead_time, or its point lead_time ahead is at least as far along the
   /// path; else the point toward it as far as the schedule allows, at least 0.02 m ahead (the robot stands,
@@ -119,15 +117,14 @@ class PathTiming {
   /// True after waypoint() when the schedule arrives and makes the robot wait or walk slowly now: no progress is
   /// then expected of it (the stall and stuck rules).
   bool holding() const { return holding_; }
-  const PathSchedule& schedule() const { return schedule_; }
-  const SchedulePath& path() const { return path_; }
 
  private:
   const Scene& scene_;
   SchedulePath path_;
   double radius_, speed_;
   PathTimingOptions opt_;
-  bool active_ = false, holding_ = false;
+  bool active_ = false;  // some moving obstacle comes within reach of the path (else nothing is ever held)
+  bool holding_ = false;
   PathSchedule schedule_;
   double planned_at_ = -1e300, s_ = 0;  // when it was searched; the robot's arc length at the last call
 };

@@ -46,7 +46,6 @@ class ReplanningMpc {
   const Vec2& goal() const { return mpc_->goal(); }
   const std::vector<Vec2>& prediction() const { return mpc_->prediction(); }
   bool holding() const { return mpc_->holding(); }
-  const CorridorMpc& mpc() const { return *mpc_; }
   /// The corridor in force (replaced by each successful re-plan).
   const Corridor& corridor() const { return *corridor_; }
   const std::vector<ReplanEvent>& events() const { return events_; }
