@@ -15,6 +15,7 @@ struct SafetyArgs {
   bool no_path_safety = false;            ///< MpcParams::path_safety off, the paper's program
   bool no_dcm_safety = false;             ///< MpcParams::dcm_safety off
   bool no_path_timing = false;            ///< SequentialMpcOptions::timing off
+  bool no_parked_replan = false;          ///< ReplanOptions::on_parked off
   std::optional<double> capture_lookahead;  ///< s; unset: the program's own (the LIP's or Digit's)
   std::optional<double> swept_lookahead;    ///< s; unset: MpcParams::swept_lookahead
   std::optional<double> moving_lead;        ///< s; unset: the program's own
@@ -26,7 +27,8 @@ struct SafetyArgs {
 inline nlohmann::json safetyKey(const SafetyArgs& a) {
   auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   return {{"discrete_moving_barriers", a.discrete_moving_barriers}, {"no_path_safety", a.no_path_safety},
-          {"no_dcm_safety", a.no_dcm_safety}, {"no_path_timing", a.no_path_timing}, {"capture_lookahead", opt(a.capture_lookahead)},
+          {"no_dcm_safety", a.no_dcm_safety}, {"no_path_timing", a.no_path_timing},
+          {"no_parked_replan", a.no_parked_replan}, {"capture_lookahead", opt(a.capture_lookahead)},
           {"swept_lookahead", opt(a.swept_lookahead)}, {"moving_lead", opt(a.moving_lead)},
           {"moving_margin", opt(a.moving_margin)}, {"solve_budget_ms", a.solve_budget_ms}};
 }
@@ -41,6 +43,7 @@ inline SafetyArgs safetyArgsFromKey(const nlohmann::json& j) {
   a.no_path_safety = j.at("no_path_safety").get<bool>();
   a.no_dcm_safety = j.at("no_dcm_safety").get<bool>();
   a.no_path_timing = j.value("no_path_timing", false);
+  a.no_parked_replan = j.value("no_parked_replan", false);
   a.capture_lookahead = opt("capture_lookahead"), a.swept_lookahead = opt("swept_lookahead");
   a.moving_lead = opt("moving_lead"), a.moving_margin = opt("moving_margin");
   a.solve_budget_ms = j.at("solve_budget_ms").get<double>();
@@ -59,6 +62,9 @@ inline void addSafetyOptions(CLI::App& cmd, SafetyArgs& a) {
   cmd.add_flag("--no-path-timing", a.no_path_timing,
                "without the schedule along the corridor that makes the robot wait before a passage the moving "
                "obstacles will sweep (docs/mpc.md, the paper's sequential MPC)");
+  cmd.add_flag("--no-parked-replan", a.no_parked_replan,
+               "without the corridor re-plan when a moving obstacle comes to rest for good on the corridor ahead "
+               "(docs/mpc.md, the paper's corridor planned once)");
   cmd.add_option("--capture-lookahead", a.capture_lookahead,
                  "s past the horizon that a stop at its end must stay clear of the moving obstacles (0: off) [LIP 1.4, "
                  "Digit 4.2]")
@@ -89,6 +95,7 @@ inline void applySafetyOptions(const SafetyArgs& a, SequentialMpcOptions& o) {
   if (a.no_path_safety) m.path_safety = false;
   if (a.no_dcm_safety) m.dcm_safety = false;
   if (a.no_path_timing) o.timing.enabled = false;
+  if (a.no_parked_replan) o.replan.on_parked = false;
   if (a.capture_lookahead) m.capture_lookahead = *a.capture_lookahead;
   if (a.swept_lookahead) m.swept_lookahead = *a.swept_lookahead;
   if (a.moving_lead) m.moving_lead = *a.moving_lead;

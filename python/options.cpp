@@ -154,6 +154,8 @@ void bindMpcOptions(pyb::module_& m) {
   OptionClass<ReplanOptions>(m, "ReplanOptions", "Online re-planning (beyond the paper).",
                              "planner/mpc/replan_options.h")
       .field("enabled", &ReplanOptions::enabled, "re-plan when the output leaves H_i (--replan)")
+      .field("on_parked", &ReplanOptions::on_parked,
+             "re-plan when a moving obstacle parks on the corridor ahead (--no-parked-replan: off)")
       .field("outside_tolerance", &ReplanOptions::outside_tolerance, "m outside H_i before a re-plan")
       .field("max_replans", &ReplanOptions::max_replans, "re-plans at most");
   using PT = PathTimingOptions;

@@ -749,6 +749,28 @@ TEST(ControlCorridorRun, ADiscParkedInTheOnlyPassageStopsTheRobotAsBlocked) {
   EXPECT_LT(r.time, 0.5 * runTimeLimit(cres.corridor.corridor, o));
 }
 
+TEST(ControlCorridorRun, ADiscParkedOnTheCorridorAheadIsGoneRoundByANewCorridor) {
+  // A generated crossing room (gen-maps --family crossing --seed 41, crossing-003): one disc comes to rest for good
+  // at t = 50.5 s inside the last polytope, where the corridor planned at t = 0 leaves the robot a 0.28 m gap
+  // between the grown disc and the wall. Without the re-plan Digit is squeezed into that gap, the MPC needs escape
+  // steps and Digit falls at 99 s (docs/RESULTS.md). With it Algorithm 1 runs again when the disc parks, round
+  // the disc, and Digit reaches the goal clear of everything.
+  const Scene s = loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/disc_parks_on_the_corridor.json");
+  const auto cres = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(cres.ok) << cres.reason;
+  const CorridorRunResult r = runCorridor(digitModel(), s, cres.corridor.corridor, digitCorridorRunOptions());
+  std::printf("[ parked ] %s after %.1f s, %zu re-plans, %d capture steps; clearances %.3f / %.3f m\n",
+              toString(r.outcome), r.time, r.replans.size(), r.capture_steps, r.clearance.statics.value,
+              r.clearance.moving.value);
+  EXPECT_EQ(r.outcome, RunOutcome::Reached) << r.reason;
+  ASSERT_FALSE(r.replans.empty());
+  EXPECT_EQ(r.replans.front().cause, "obstacle 1 parked");
+  EXPECT_EQ(r.replans.front().kind, ReplanKind::Rebuilt);
+  EXPECT_NEAR(r.replans.front().t, 50.5, 0.5);
+  EXPECT_GT(r.clearance.statics.value, 0);
+  EXPECT_GT(r.clearance.moving.value, 0.1);
+}
+
 TEST(ControlCorridorRun, TheReportDoesNotDependOnTheMachinesLoad) {
   // The short scene with a crossing disc, run twice: alone and beside a thread that keeps a core busy (and, on a
   // 2-core machine, contends with the run). No wall-clock budget by default, so every number of the report is the

@@ -13,6 +13,7 @@
 #include "planner/mpc/lip_pushes.h"
 #include "planner/mpc/replanning.h"
 #include "planner/mpc/sequential_mpc.h"
+#include "planner/scene/crossing_scenes.h"
 #include "planner/scene/scene_io.h"
 #include "sample_maps.h"
 
@@ -216,4 +217,70 @@ TEST(Replanning, AStallRebuildsWithTheLargerMinimumOverlap) {
       EXPECT_EQ(c.overlap_radius[i] < 0.15, std::count(thin.begin(), thin.end(), static_cast<int>(i)) == 1) << i;
     }
   }
+}
+
+namespace {
+
+/// True when no point of the disc (centre c, radius r) lies inside a polytope of `corridor` from H_first on
+/// (sampled: 48 directions at 6 radii up to r - 1 mm, and the centre).
+bool avoids(const Corridor& corridor, const Vec2& c, double r, int first = 0) {
+  for (int i = first; i < corridor.size(); ++i) {
+    const CorridorPolytope& h = corridor.polytopes[i];
+    if (h.polytope.contains(c)) return false;
+    for (int k = 1; k <= 6; ++k)
+      for (int a = 0; a < 48; ++a) {
+        const double d = (r - 1e-3) * k / 6, phi = 2 * M_PI * a / 48;
+        if (h.polytope.contains(c + d * Vec2(std::cos(phi), std::sin(phi)))) return false;
+      }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(Replanning, AnObstacleParkedOnTheCorridorIsGoneRoundByANewOne) {
+  // Generated crossing rooms, the robot at the start: each disc that comes to rest for good is looked at once,
+  // just after it parks. When its disc grown by the robot radius reaches into the corridor ahead (H_i on, i the
+  // last polytope that contains the start), Algorithm 1 runs again and the whole new corridor keeps the robot's
+  // disc off it; when it does not, nothing is re-planned.
+  int rebuilt = 0, ignored = 0;
+  for (int index = 0; index < 24; ++index) {
+    const Scene scene = generateCrossingScene(index, 17);
+    auto r = buildCorridorForScene(scene, {});
+    ASSERT_TRUE(r.ok) << r.reason;
+    const SequentialMpcOptions opt;
+    ReplanningMpc mpc(scene, r.corridor.corridor, opt, ReplanOptions{});
+    ReplanOptions no_parked;
+    no_parked.on_parked = false;
+    ReplanningMpc off(scene, r.corridor.corridor, opt, no_parked);
+    const LipState x0 = (LipState() << scene.start.x(), 0, scene.start.y(), 0, 0).finished();
+    std::vector<size_t> once;  // in the order they come to rest
+    for (size_t j = 0; j < scene.moving_obstacles.size(); ++j)
+      if (scene.moving_obstacles[j].loop == LoopMode::Once) once.push_back(j);
+    std::sort(once.begin(), once.end(), [&](size_t a, size_t b) {
+      return scene.moving_obstacles[a].path.back().t < scene.moving_obstacles[b].path.back().t;
+    });
+    for (const size_t j : once) {
+      const MovingObstacle& o = scene.moving_obstacles[j];
+      const double t = o.path.back().t + 0.1;
+      const Corridor before = mpc.corridor();
+      const double reach = o.semi_axes.maxCoeff() + scene.robot_radius;
+      const std::optional<ReplanEvent> e = mpc.check(x0, t);
+      EXPECT_FALSE(mpc.check(x0, t + 1)) << "looked at twice";
+      const Vec2 c = o.poseAt(t).center;
+      if (!e) {
+        ++ignored;
+        EXPECT_TRUE(avoids(before, c, reach, mpc.index())) << scene.name << " obstacle " << j;  // the corridor ahead
+        continue;
+      }
+      EXPECT_EQ(e->cause, "obstacle " + std::to_string(j) + " parked");
+      EXPECT_FALSE(off.check(x0, t)) << "on_parked = false";
+      ASSERT_EQ(e->kind, ReplanKind::Rebuilt) << scene.name << ": " << e->reason;
+      ++rebuilt;
+      EXPECT_TRUE(avoids(mpc.corridor(), c, reach)) << scene.name << " obstacle " << j;
+    }
+  }
+  std::printf("parked discs: %d re-planned round, %d off the corridor\n", rebuilt, ignored);
+  EXPECT_GT(rebuilt, 3);
+  EXPECT_GT(ignored, 3);
 }

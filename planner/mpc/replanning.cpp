@@ -29,10 +29,30 @@ void ReplanningMpc::install(Corridor corridor) {
   corridor_ = std::move(c);
 }
 
+int ReplanningMpc::parkedOnCorridor(double t) {
+  parked_seen_.resize(scene_.moving_obstacles.size(), false);
+  for (size_t j = 0; j < scene_.moving_obstacles.size(); ++j) {
+    const MovingObstacle& o = scene_.moving_obstacles[j];
+    if (parked_seen_[j] || !parkedFrom(o, t)) continue;
+    parked_seen_[j] = true;
+    const Vec2 c = o.poseAt(t).center;
+    const double reach = o.semi_axes.maxCoeff() + scene_.robot_radius + opt_.pipeline.safety_margin;
+    for (int i = mpc_->index(); i < corridor_->size(); ++i)
+      if (corridor_->polytopes[i].polytope.margin(c) > -reach) return static_cast<int>(j);
+  }
+  return -1;
+}
+
 std::optional<ReplanEvent> ReplanningMpc::check(const LipState& x, double t) {
-  if (!replan_.enabled || attempts_ >= replan_.max_replans) return std::nullopt;
+  if (attempts_ >= replan_.max_replans) return std::nullopt;
   const Vec2 y = outputOf(x);
   mpc_->advance(x);
+  if (replan_.on_parked)
+    if (const int j = parkedOnCorridor(t); j >= 0) {
+      ++attempts_;
+      return rebuild(y, goal(), t, "obstacle " + std::to_string(j) + " parked", opt_.pipeline);
+    }
+  if (!replan_.enabled) return std::nullopt;
   if (corridor_->polytopes[mpc_->index()].polytope.contains(y, replan_.outside_tolerance)) return std::nullopt;
   ++attempts_;
   auto t0 = std::chrono::steady_clock::now();
@@ -71,6 +91,9 @@ ReplanEvent ReplanningMpc::rebuild(const Vec2& y, const Vec2& goal, double t, co
   e.from = y;
   e.cause = cause;
   Scene from_here = withParkedObstacles(scene_, t);  // a disc at rest on the old corridor's passage blocks it
+  parked_seen_.assign(scene_.moving_obstacles.size(), false);
+  for (size_t j = 0; j < scene_.moving_obstacles.size(); ++j)
+    parked_seen_[j] = parkedFrom(scene_.moving_obstacles[j], t);  // looked at, whether or not the rebuild succeeds
   from_here.start = y;
   from_here.goal = goal;
   CorridorPipelineResult r = buildCorridorForScene(from_here, pipeline);

@@ -26,7 +26,8 @@ class ReplanningMpc {
   /// Throws std::invalid_argument like CorridorMpc.
   ReplanningMpc(const Scene& scene, Corridor corridor, const SequentialMpcOptions& options, ReplanOptions replan);
 
-  /// Re-plans if the output of x (time t) is more than the tolerance outside H_i and re-planning is enabled.
+  /// Re-plans if a moving obstacle has come to rest on the corridor ahead (ReplanOptions::on_parked), or if the
+  /// output of x (time t) is more than the tolerance outside H_i and re-planning is enabled.
   std::optional<ReplanEvent> check(const LipState& x, double t);
   /// The scene changed (an obstacle moved, was added or deleted, the goal moved): Algorithm 1 again from y to the
   /// scene's goal, on the scene as it is now. Runs whether or not `enabled` is set (the caller asked for it).
@@ -54,6 +55,10 @@ class ReplanningMpc {
   ReplanEvent rebuild(const Vec2& y, const Vec2& goal, double t, const std::string& cause,
                       const CorridorPipelineOptions& pipeline);
   void install(Corridor corridor);
+  /// The first moving obstacle parked at time t that the corridor in force was not built around and whose
+  /// enclosing disc, grown by the robot radius, reaches into one of H_i .. H_M (by its centre's distance to their
+  /// face lines: conservative at a polytope's corners); -1 when none. Each parked obstacle is looked at once.
+  int parkedOnCorridor(double t);
 
   const Scene& scene_;
   const SequentialMpcOptions& opt_;
@@ -63,6 +68,7 @@ class ReplanningMpc {
   std::unique_ptr<CorridorMpc> mpc_;
   std::vector<ReplanEvent> events_;
   int attempts_ = 0;
+  std::vector<bool> parked_seen_;  // per moving obstacle: parked and looked at, or avoided by the corridor in force
 };
 
 }  // namespace stride

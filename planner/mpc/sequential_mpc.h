@@ -49,7 +49,8 @@ struct SequentialMpcOptions {
   /// cost's waypoint is held back where the schedule waits. On by default; acts only where a moving obstacle comes
   /// within reach of the corridor's waypoint path.
   PathTimingOptions timing;
-  /// Online re-planning when the output leaves H_i (replanning.h); off by default, as in the paper.
+  /// Online re-planning (replanning.h): when the output leaves H_i (off by default, as in the paper) and when a
+  /// moving obstacle parks on the corridor ahead (on by default).
   ReplanOptions replan;
   /// Called after every step with the step instant k + 1 and the state there; may change the state (pushes in
   /// tests and benchmarks: a velocity change).
@@ -85,7 +86,7 @@ struct PlanResult {
   /// The smallest clearances of the robot's disc along the continuous LIP path of every walked step
   /// (path_clearance.h): < 0 is an entry, and the run is then `collided` at that step.
   PathClearance clearance;
-  std::vector<ReplanEvent> replans;  ///< re-plans in order (only with SequentialMpcOptions::replan)
+  std::vector<ReplanEvent> replans;  ///< re-plans in order (SequentialMpcOptions::replan)
   Corridor final_corridor;           ///< the corridor in force at the end (the input one without re-plans)
 };
 
