@@ -38,7 +38,7 @@ struct Args {
   bool liu_boundary_only = false;
   int jobs = 1, repeat = 5;
   unsigned seed = 1;
-  std::string seed_path = "rrtstar";
+  std::string seed_path;  // addSeedPathOption sets the default
   bool quiet = false, no_exact = false, keep_thin = false;
 };
 

@@ -41,7 +41,7 @@ struct BenchArgs {
   std::vector<std::string> scenes;
   int limit = 0, jobs = 2, moving = 0;
   unsigned seed = 1;
-  std::string seed_path = "rrtstar";
+  std::string seed_path;  // addSeedPathOption sets the default
   bool pushes = false, quiet = false;
   SafetyArgs safety;
 };

@@ -36,7 +36,7 @@ struct Args {
   std::vector<int> horizons{2, 3, 4};
   int moving = 0, limit = 0;
   unsigned seed = 1;
-  std::string seed_path = "rrtstar";
+  std::string seed_path;  // addSeedPathOption sets the default
   bool quiet = false, replan = false, baseline = false;
   SafetyArgs safety;
   double push = 0;

@@ -108,7 +108,7 @@ Runner addBenchPush(CLI::App& cmd) {
     std::string scene, png, out, model, items, shard;
     int trials = 30, jobs = 2;
     unsigned seed = 1;
-    std::string seed_path = "rrtstar";
+    std::string seed_path;  // addSeedPathOption sets the default
     double max_force = 50, duration = 0.1, max_gap = 2.0, safety_margin = CorridorPipelineOptions{}.safety_margin;
     bool keep_moving = false, replan = false, quiet = false, fixed_step_timing = false;
     SafetyArgs safety;

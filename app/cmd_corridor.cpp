@@ -22,7 +22,7 @@ namespace stride::app {
 
 Runner addCorridor(CLI::App& cmd) {
   struct Args {
-    std::string scene, out, trace, video, png, size = "1280x720", method = "iris", from_trace, seed_path = "rrtstar";
+    std::string scene, out, trace, video, png, size = "1280x720", method = "iris", from_trace, seed_path;
     std::string gl = "auto";
     int fps = 30, jobs = 1;
     double png_at = -1;

@@ -19,7 +19,7 @@ Runner addPlan(CLI::App& cmd) {
     std::string scene, out, solver = "fast";
     int horizon = MpcParams{}.N;
     unsigned seed = 1;
-    std::string seed_path = "rrtstar";
+    std::string seed_path;  // addSeedPathOption sets the default
     bool quiet = false, replan = false;
     SafetyArgs safety;
     double push = 0;

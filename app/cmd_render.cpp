@@ -19,7 +19,7 @@ Runner addRender(CLI::App& cmd) {
     double at = -1;
     bool corridor = false, quiet = false;
     unsigned seed = 1;
-    std::string seed_path = "rrtstar";
+    std::string seed_path;  // addSeedPathOption sets the default
   };
   auto args = std::make_shared<Args>();
   cmd.add_option("scene", args->scene, "scene file (sc-scene/1)")->required();

@@ -31,7 +31,7 @@ struct Args {
   int fps = 30, jobs = 1;
   double png_at = -1, safety_margin = CorridorPipelineOptions{}.safety_margin;
   unsigned seed = 1;
-  std::string seed_path = "rrtstar";
+  std::string seed_path;  // addSeedPathOption sets the default
   bool quiet = false, replan = false, fixed_step_timing = false;
   SafetyArgs safety;
 };

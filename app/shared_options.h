@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "planner/core/atomic_file.h"
+#include "planner/corridor/seed_path.h"
 #include "planner/core/input_error.h"
 
 namespace stride::app {
@@ -24,11 +25,13 @@ inline CLI::Option* addSeedOption(CLI::App& cmd, unsigned& seed, const std::stri
 }
 
 /// --seed-path rrtstar|thetastar: the seed path's search (SeedPathOptions::method, docs/corridor.md); parsed by
-/// parseSeedPathOption.
+/// parseSeedPathOption. Sets `method` to the library's default first.
 inline CLI::Option* addSeedPathOption(CLI::App& cmd, std::string& method) {
+  method = toString(SeedPathOptions{}.method);
   return cmd.add_option("--seed-path", method, "seed path search: rrtstar (OMPL's RRT*, the paper's) or thetastar "
                         "(Theta* on a grid: complete, proves an unreachable goal)")
-      ->check(CLI::IsMember({"rrtstar", "thetastar"}));
+      ->check(CLI::IsMember({"rrtstar", "thetastar"}))
+      ->capture_default_str();
 }
 
 /// --jobs N (1..64): worker threads; `what` says what runs in parallel and whether the results depend on it.

@@ -62,23 +62,27 @@ constexpr double kBoundSeconds = 15.0;
 TEST(Bounds, UnreachableGoalIsAReportedFailureWithinTheIterationBound) {
   const Scene s = unreachableScene();
   validateScene(s, "unreachable");
-  const CorridorPipelineOptions opt;  // default bounds
-  const auto t0 = std::chrono::steady_clock::now();
-  auto res = buildCorridorForScene(s, opt);
-  const double t = seconds(t0);
-  EXPECT_FALSE(res.ok);
-  EXPECT_FALSE(res.seed_path.found);
-  EXPECT_NE(res.reason.find("no seed path"), std::string::npos) << res.reason;
-  EXPECT_LE(res.seed_path.iterations, opt.seed_path.max_iterations);
-  EXPECT_LT(t, kBoundSeconds) << "took " << t << " s";
-  std::printf("[ bounds ] unreachable goal: %.3f s, %d RRT* iterations: %s\n", t, res.seed_path.iterations,
-              res.reason.c_str());
+  for (const SeedPathMethod method : {SeedPathMethod::RrtStar, SeedPathMethod::ThetaStar}) {
+    CorridorPipelineOptions opt;  // default bounds
+    opt.seed_path.method = method;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto res = buildCorridorForScene(s, opt);
+    const double t = seconds(t0);
+    EXPECT_FALSE(res.ok);
+    EXPECT_FALSE(res.seed_path.found);
+    EXPECT_NE(res.reason.find("no seed path"), std::string::npos) << res.reason;
+    if (method == SeedPathMethod::RrtStar) EXPECT_LE(res.seed_path.iterations, opt.seed_path.max_iterations);
+    EXPECT_LT(t, kBoundSeconds) << "took " << t << " s";
+    std::printf("[ bounds ] unreachable goal, %s: %.3f s, %d iterations: %s\n", toString(method), t,
+                res.seed_path.iterations, res.reason.c_str());
+  }
 }
 
 TEST(Bounds, UnreachableGoalHitsTheWallClockLimitWhenIterationsAreUnbounded) {
   // The opt-in wall-clock bound: with an iteration budget that cannot be used up in time, time_limit stops RRT*.
   const Scene s = unreachableScene();
   CorridorPipelineOptions opt;
+  opt.seed_path.method = SeedPathMethod::RrtStar;
   opt.seed_path.iterations = 1 << 30;
   opt.seed_path.max_iterations = 1 << 30;
   opt.seed_path.time_limit = 0.5;

@@ -185,12 +185,17 @@ TEST(SeedPath, UnreachableGoalIsReportedWithinTheBound) {
   s.static_obstacles = {ConvexPolygon{{{6, 6}, {10, 6}, {10, 6.3}, {6, 6.3}}},
                         ConvexPolygon{{{6, 6}, {6.3, 6}, {6.3, 10}, {6, 10}}}};
   SeedPathOptions opt;
+  opt.method = SeedPathMethod::RrtStar;  // gives up after its iterations
   opt.iterations = 500;
   opt.max_iterations = 2000;
   auto res = planSeedPath(s, opt);
   EXPECT_FALSE(res.found);
   EXPECT_NE(res.reason.find("no path"), std::string::npos) << res.reason;
   EXPECT_LE(res.iterations, 2001);
+  opt.method = SeedPathMethod::ThetaStar;  // proves it
+  res = planSeedPath(s, opt);
+  EXPECT_FALSE(res.found);
+  EXPECT_NE(res.reason.find("the goal is unreachable"), std::string::npos) << res.reason;
 }
 
 TEST(Iris, SeedStrictlyInsideAndObstacleFree) {

@@ -484,7 +484,10 @@ TEST_F(Gui, MovingObstacleEditsDuringARunReplanWithTheNewObstacles) {
   EXPECT_LT(barrierValue(barrierAt(o, scene.robot_radius, k_cross * T), p), 0);  // the run without it: inside
   const nlohmann::json b = readJson(plan_file);
   ASSERT_NE(b["status"], "collided") << b.value("reason", "");
-  ASSERT_EQ(b["replans"].size(), 1u);
+  ASSERT_GE(b["replans"].size(), 1u);
+  EXPECT_EQ(b["replans"][0]["cause"], "scene changed");
+  for (size_t j = 1; j < b["replans"].size(); ++j)  // the disc ("once") comes to rest on the corridor ahead
+    EXPECT_EQ(b["replans"][j]["cause"], "obstacle 0 parked") << j;
   for (size_t j = 0; j <= 8; ++j) EXPECT_TRUE(sameSteps(b["steps"][j]["x"], a["steps"][j]["x"])) << "step " << j;
   for (size_t j = 8; j < b["steps"].size(); ++j)
     EXPECT_GE(barrierValue(barrierAt(o, scene.robot_radius, j * T), stepOutput(b["steps"][j])), 0) << "step " << j;

@@ -25,8 +25,10 @@ using stride::test::sampleMaps;
 
 namespace {
 
-Corridor corridorOf(const Scene& s) {
-  auto r = buildCorridorForScene(s, {});
+Corridor corridorOf(const Scene& s, SeedPathMethod method = SeedPathOptions{}.method) {
+  CorridorPipelineOptions o;
+  o.seed_path.method = method;
+  auto r = buildCorridorForScene(s, o);
   EXPECT_TRUE(r.ok) << r.reason;
   return r.corridor.corridor;
 }
@@ -107,7 +109,8 @@ std::vector<std::pair<MpcInstance, Eigen::VectorXd>> agreementInstances(size_t c
   auto maps = sampleMaps();
   for (size_t m = 0; out.size() < count; ++m) {
     Scene s = loadScene(maps[m % maps.size()]);
-    Corridor c = corridorOf(s);
+    // The instances of the measurement in docs/mpc.md ("Agreement"): corridors on RRT* seed paths.
+    Corridor c = corridorOf(s, SeedPathMethod::RrtStar);
     addCrossingObstacles(s, c.seed_path, 2, rng);
     SequentialMpcOptions opt = base;
     int k = 0;

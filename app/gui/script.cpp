@@ -8,6 +8,7 @@
 
 #include "app/gui/scene_edits.h"
 #include "planner/core/input_error.h"
+#include "planner/corridor/seed_path.h"
 #include "planner/scene/json_reader.h"
 
 namespace stride::app::gui {
@@ -251,7 +252,7 @@ const NamedSyntax kCorridorActions[] = {
    {K::BuildCorridor,
     [](F f, Action& a) {
       if (f.has("seed")) a.seed = static_cast<unsigned>(index(f["seed"]));
-      a.mode = f.has("seed_path") ? f["seed_path"].string() : "rrtstar";
+      a.mode = f.has("seed_path") ? f["seed_path"].string() : toString(SeedPathOptions{}.method);
       if (a.mode != "rrtstar" && a.mode != "thetastar") f["seed_path"].fail("expected rrtstar or thetastar");
     }}},
   {"step", {K::Step, [](F f, Action& a) { a.count = f.has("n") ? integer(f["n"], -(1 << 30), 1 << 30) : 1; }}},

@@ -40,7 +40,7 @@ struct Action {
   int index = 0;             ///< obstacle index (static or moving), open_recent: list index
   int count = 1;             ///< sides (polygon), n (step, step_run), vertex (drag_vertex), point (moving path point)
   std::string mode;          ///< set_moving_loop: "once" | "repeat" | "pingpong"; robot: "lip" | "digit";
-                             ///< build_corridor: "rrtstar" | "thetastar";
+                             ///< build_corridor: "rrtstar" (default) | "thetastar";
                              ///< open_dialog: "open" | "save_as"
   bool discard = false;      ///< confirm_discard; confirm_overwrite: replace
   double margin = -1;        ///< robot: the Digit run's safety margin (m); < 0: unchanged

@@ -97,6 +97,7 @@ def long_seed_path_options(method):
     on a 1 cm grid (25 million cells on the 50 m map)."""
     o = stride.CorridorPipelineOptions()
     if method == "rrtstar":
+        o.seed_path.method = stride.SeedPathMethod.rrtstar
         o.seed_path.iterations = o.seed_path.max_iterations = 100_000_000
     else:
         o.seed_path.method = stride.SeedPathMethod.thetastar
