@@ -90,6 +90,26 @@ TEST(Cli, EveryCommandOfTheTableIsListedAndTheSharedOptionsShowTheirDefaults) {
   EXPECT_EQ(bad.code, 2) << bad.output;
 }
 
+TEST(Cli, ThePlanReplansRoundAParkedDiscUnlessToldNotTo) {
+  // The room whose disc comes to rest on the corridor ahead at t = 50.5 s (docs/mpc.md): `stride plan` records
+  // the re-plan in the plan file; --no-parked-replan plans the corridor once, as the paper does.
+  const std::string scene = std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/disc_parks_on_the_corridor.json";
+  const std::string dir = ::testing::TempDir() + "stride_parked_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  auto replans = [&](const std::string& flags) {
+    const Result r = runStride("plan " + scene + " -q -o " + dir + "/plan.json" + flags);
+    EXPECT_EQ(r.code, 0) << r.output;
+    std::ifstream in(dir + "/plan.json");
+    return nlohmann::json::parse(in).value("replans", nlohmann::json::array());  // absent when none
+  };
+  const nlohmann::json with = replans(""), without = replans(" --no-parked-replan");
+  ASSERT_EQ(with.size(), 1u) << with.dump();
+  EXPECT_EQ(with[0].at("cause"), "obstacle 1 parked");
+  EXPECT_EQ(with[0].at("kind"), "rebuilt");
+  EXPECT_TRUE(without.empty()) << without.dump();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 TEST(CliRunVideo, TheDigitRunsVideoHasAFrameForEveryFrameTimeOfTheRun) {
