@@ -9,8 +9,8 @@
 #include <utility>
 
 #include "planner/core/atomic_file.h"
-#include "planner/corridor/seed_path.h"
 #include "planner/core/input_error.h"
+#include "planner/corridor/seed_path.h"
 
 namespace stride::app {
 
