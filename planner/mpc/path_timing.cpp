@@ -20,11 +20,14 @@ double PathSchedule::at(double t) const {
   return s[k] + f * (s[k + 1] - s[k]);
 }
 
-SchedulePath::SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> passages)
-    : points_(std::move(points)), passages_(std::move(passages)) {
+SchedulePath::SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> polytopes, std::vector<int> passage)
+    : points_(std::move(points)), polytopes_(std::move(polytopes)), passage_(std::move(passage)) {
   if (points_.empty()) points_.push_back(Vec2::Zero());
   if (points_.size() == 1) points_.push_back(points_.front());
-  if (static_cast<int>(passages_.size()) != segments()) passages_.clear();
+  const int m = static_cast<int>(polytopes_.size());
+  if (static_cast<int>(passage_.size()) != segments() ||
+      std::any_of(passage_.begin(), passage_.end(), [m](int i) { return i < 0 || i >= m; }))
+    passage_.clear();
   cum_.push_back(0);
   for (size_t k = 1; k < points_.size(); ++k) cum_.push_back(cum_.back() + (points_[k] - points_[k - 1]).norm());
 }
@@ -43,13 +46,13 @@ Vec2 SchedulePath::pointAt(double s) const {
 
 std::pair<Vec2, Vec2> SchedulePath::chordAt(double s, double half_width) const {
   const Vec2 p = pointAt(s);
-  if (passages_.empty()) return {p, p};
+  if (passage_.empty()) return {p, p};
   const int k = segmentAt(std::clamp(s, 0.0, length()));
   const Vec2 e = points_[k + 1] - points_[k];
   if (e.norm() <= 0) return {p, p};
   const Vec2 n(-e.y() / e.norm(), e.x() / e.norm());
   // p + lambda n in {P y <= b}: lambda in [lo, hi], within the half width.
-  const HPolytope& h = passages_[k];
+  const HPolytope& h = polytopes_[passage_[k]];
   double lo = -half_width, hi = half_width;
   for (int j = 0; j < h.faces(); ++j) {
     const double a = h.P.row(j).dot(n), room = h.b(j) - h.P.row(j).dot(p);

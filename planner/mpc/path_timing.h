@@ -78,7 +78,9 @@ struct PathSchedule {
 /// polytope the robot is kept in there (none: the path alone).
 class SchedulePath {
  public:
-  explicit SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> passages = {});
+  /// `passage[k]`: the index in `polytopes` of segment k's passage; without one per segment (or with an index out
+  /// of range), the path has no passages.
+  explicit SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> polytopes = {}, std::vector<int> passage = {});
   double length() const { return cum_.back(); }
   int segments() const { return static_cast<int>(points_.size()) - 1; }
   Vec2 pointAt(double s) const;
@@ -92,7 +94,8 @@ class SchedulePath {
  private:
   int segmentAt(double s) const;
   std::vector<Vec2> points_;
-  std::vector<HPolytope> passages_;  // per segment, or empty
+  std::vector<HPolytope> polytopes_;
+  std::vector<int> passage_;  // per segment: its index in polytopes_, or empty
   std::vector<double> cum_;
 };
 
