@@ -94,7 +94,7 @@ CorridorRow measureCorridor(const std::string& path, const CorridorPipelineOptio
   for (int k = 1; k < repeat; ++k) {
     auto t0 = std::chrono::steady_clock::now();
     auto again = polyFsGen(res.obstacles, res.seed_path.path, opt.corridor);
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    times.push_back(msSince(t0));
   }
   r.corridor_ms = quantile(times, 0.5);
   const Corridor& c = res.corridor.corridor;

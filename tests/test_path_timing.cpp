@@ -137,7 +137,7 @@ TEST(PathTiming, OnlyADiscThatCoversThePassagesWholeCrossSectionBlocksIt) {
   const int walk = static_cast<int>(std::ceil(10 / (kSpeed * opt.dt) - 1e-9));
   for (const double half : {2.0, 0.3}) {
     const HPolytope passage = boxPolytope(Box2{{-1, -half}, {11, half}});
-    const SchedulePath path({Vec2(0, 0), Vec2(10, 0)}, {passage}, {0});
+    const SchedulePath path({Vec2(0, 0), Vec2(10, 0)}, {&passage});
     const auto [left, right] = path.chordAt(5, opt.half_width);
     EXPECT_NEAR((left - right).norm(), 2 * half, 1e-12);
     const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, opt);

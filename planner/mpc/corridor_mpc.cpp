@@ -68,7 +68,7 @@ namespace {
 /// Where the pursuit comes back within kLoopGap of where it was at least kLoopLength before (toward a waypoint
 /// behind an overlap's far side, then back), the robot, which switches when its own state allows, does not walk
 /// the loop: the path is cut back to that point.
-void cutLoop(std::vector<Vec2>& path, std::vector<int>& passages, const Vec2& p) {
+void cutLoop(std::vector<Vec2>& path, std::vector<const HPolytope*>& passages, const Vec2& p) {
   constexpr double kLoopGap = 0.5, kLoopLength = 2.0, kStep = 0.05;  // m
   const int skip = static_cast<int>(kLoopLength / kStep);
   for (int j = 0; j + skip < static_cast<int>(path.size()); ++j)
@@ -84,7 +84,7 @@ void cutLoop(std::vector<Vec2>& path, std::vector<int>& passages, const Vec2& p)
 SchedulePath CorridorMpc::pursuitPath(const Vec2& y) const {
   constexpr double kStep = 0.05;  // m
   std::vector<Vec2> path{y};
-  std::vector<int> passages;  // per segment: the i of the H_i it runs in
+  std::vector<const HPolytope*> passages;  // per segment: the H_i it runs in
   Vec2 p = y;
   int i = i_;
   double walked = 0, bound = (corridor_.waypoints[i] - y).norm();
@@ -98,12 +98,10 @@ SchedulePath CorridorMpc::pursuitPath(const Vec2& y) const {
     walked += kStep;
     cutLoop(path, passages, p);
     path.push_back(p);
-    passages.push_back(i);  // MPC(i) keeps the robot in H_i on this step
+    passages.push_back(&corridor_.polytopes[i].polytope);  // MPC(i) keeps the robot in H_i on this step
     if (last && ++i >= corridor_.size()) break;  // w_{i+1} is in H_{i+1}, at least switchDepth(i) deep
   }
-  std::vector<HPolytope> polytopes;
-  for (const CorridorPolytope& h : corridor_.polytopes) polytopes.push_back(h.polytope);
-  return SchedulePath(std::move(path), std::move(polytopes), std::move(passages));
+  return SchedulePath(std::move(path), std::move(passages));
 }
 
 bool CorridorMpc::atGoal(const Vec2& y) const {

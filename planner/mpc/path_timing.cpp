@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace stride {
 
 namespace {
@@ -20,14 +19,11 @@ double PathSchedule::at(double t) const {
   return s[k] + f * (s[k + 1] - s[k]);
 }
 
-SchedulePath::SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> polytopes, std::vector<int> passage)
-    : points_(std::move(points)), polytopes_(std::move(polytopes)), passage_(std::move(passage)) {
+SchedulePath::SchedulePath(std::vector<Vec2> points, std::vector<const HPolytope*> passages)
+    : points_(std::move(points)), passages_(std::move(passages)) {
   if (points_.empty()) points_.push_back(Vec2::Zero());
   if (points_.size() == 1) points_.push_back(points_.front());
-  const int m = static_cast<int>(polytopes_.size());
-  if (static_cast<int>(passage_.size()) != segments() ||
-      std::any_of(passage_.begin(), passage_.end(), [m](int i) { return i < 0 || i >= m; }))
-    passage_.clear();
+  if (static_cast<int>(passages_.size()) != segments()) passages_.clear();
   cum_.push_back(0);
   for (size_t k = 1; k < points_.size(); ++k) cum_.push_back(cum_.back() + (points_[k] - points_[k - 1]).norm());
 }
@@ -46,13 +42,13 @@ Vec2 SchedulePath::pointAt(double s) const {
 
 std::pair<Vec2, Vec2> SchedulePath::chordAt(double s, double half_width) const {
   const Vec2 p = pointAt(s);
-  if (passage_.empty()) return {p, p};
+  if (passages_.empty()) return {p, p};
   const int k = segmentAt(std::clamp(s, 0.0, length()));
   const Vec2 e = points_[k + 1] - points_[k];
   if (e.norm() <= 0) return {p, p};
   const Vec2 n(-e.y() / e.norm(), e.x() / e.norm());
   // p + lambda n in {P y <= b}: lambda in [lo, hi], within the half width.
-  const HPolytope& h = polytopes_[passage_[k]];
+  const HPolytope& h = *passages_[k];
   double lo = -half_width, hi = half_width;
   for (int j = 0; j < h.faces(); ++j) {
     const double a = h.P.row(j).dot(n), room = h.b(j) - h.P.row(j).dot(p);
@@ -91,6 +87,12 @@ double boundarySpeed(const MovingObstacle& o) {
   return v;
 }
 
+/// m: the robot's disc grown by the clearance and by half a layer's motion of the robot (ds) and of the obstacle:
+/// the obstacle grown by this covering a chord at a layer's instant keeps the disc clear over the layer.
+double blockingRadius(const MovingObstacle& o, double radius, double ds, const PathTimingOptions& opt) {
+  return radius + opt.clearance + 0.5 * (ds + boundarySpeed(o) * opt.dt);
+}
+
 /// The box every pose of o lies in, grown by `grow`.
 Box2 reachBox(const MovingObstacle& o, double grow) {
   Box2 b{o.path.front().p, o.path.front().p};
@@ -116,8 +118,7 @@ class ScheduleGrid {
     for (int a = 0; a < cells_; ++a) chords_[a] = path.chordAt(s(a), o.half_width);
     for (int j = 0; j < static_cast<int>(scene.moving_obstacles.size()); ++j) {
       const MovingObstacle& ob = scene.moving_obstacles[j];
-      // Clear over the layer: within dt/2 of a layer the robot moves ds/2 and the obstacle v dt/2.
-      const double r = radius + o.clearance + 0.5 * (ds_ + boundarySpeed(ob) * o.dt);
+      const double r = blockingRadius(ob, radius, ds_, o);
       radius_.push_back(r);
       const Box2 box = reachBox(ob, r);
       for (int a = 0; a < cells_; ++a)
@@ -211,8 +212,7 @@ PathTiming::PathTiming(const Scene& scene, SchedulePath path, double radius, dou
     : scene_(scene), path_(std::move(path)), radius_(radius), speed_(speed), opt_(o) {
   if (!o.enabled) return;
   for (const MovingObstacle& ob : scene.moving_obstacles) {
-    const double grow = radius + o.clearance + 0.5 * (speed * o.dt + boundarySpeed(ob) * o.dt);
-    const Box2 box = reachBox(ob, grow);
+    const Box2 box = reachBox(ob, blockingRadius(ob, radius, speed * o.dt, o));
     for (int k = 0; k < path_.segments() && !active_; ++k) {
       const Vec2 a = path_.points()[k], b = path_.points()[k + 1];
       const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);

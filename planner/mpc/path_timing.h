@@ -16,9 +16,8 @@
 //
 // The schedule does not make a step safe: the MPC's rows do. It only holds back the waypoint of the MPC's cost
 // (CorridorMpc), so that the robot waits where the schedule waits.
-#include <vector>
-
 #include <utility>
+#include <vector>
 
 #include "planner/geometry/hpolytope.h"
 #include "planner/scene/scene.h"
@@ -78,9 +77,9 @@ struct PathSchedule {
 /// polytope the robot is kept in there (none: the path alone).
 class SchedulePath {
  public:
-  /// `passage[k]`: the index in `polytopes` of segment k's passage; without one per segment (or with an index out
-  /// of range), the path has no passages.
-  explicit SchedulePath(std::vector<Vec2> points, std::vector<HPolytope> polytopes = {}, std::vector<int> passage = {});
+  /// `passages[k]`: segment k's passage, which must outlive the path (the corridor's polytopes); without one per
+  /// segment, the path has no passages.
+  explicit SchedulePath(std::vector<Vec2> points, std::vector<const HPolytope*> passages = {});
   double length() const { return cum_.back(); }
   int segments() const { return static_cast<int>(points_.size()) - 1; }
   Vec2 pointAt(double s) const;
@@ -94,8 +93,7 @@ class SchedulePath {
  private:
   int segmentAt(double s) const;
   std::vector<Vec2> points_;
-  std::vector<HPolytope> polytopes_;
-  std::vector<int> passage_;  // per segment: its index in polytopes_, or empty
+  std::vector<const HPolytope*> passages_;  // per segment, or empty
   std::vector<double> cum_;
 };
 
