@@ -436,3 +436,30 @@ TEST(Mpc, HeadingFrameInputWeightsMakeThePlanIndependentOfTheWorldsOrientation) 
       EXPECT_GT(worst, 1e-3);  // the world-frame weights do depend on the orientation: the check can fail
   }
 }
+
+TEST(Mpc, AFacingPointKeepsTheHeadingWhileTheWaypointIsBehind) {
+  // A robot facing +x with its waypoint 0.3 m behind it: aimed at the waypoint, (12)'s theta_des turns the robot
+  // round; with the way ahead as its facing point it steps back with its heading kept.
+  MpcInstance inst;
+  inst.x0 << 0, 0, 0, 0, 0;
+  inst.first_foot = Foot::Right;
+  inst.polytope.addFace(Vec2(1, 0), 3), inst.polytope.addFace(Vec2(-1, 0), 3);
+  inst.polytope.addFace(Vec2(0, 1), 1), inst.polytope.addFace(Vec2(0, -1), 1);
+  inst.waypoint = Vec2(-0.3, 0);
+  const LipDiscrete lip = discretize(LipParams{});
+  const MpcParams params;
+  auto finalHeading = [&](const MpcInstance& i) {
+    const MpcProblem p(i, lip, params);
+    const SolveResult r = solveIpopt(p, p.nominalInputs(), SolveOptions{});
+    EXPECT_TRUE(r.ok()) << toString(r.status);
+    double th = i.x0(4);
+    for (int k = 0; k < params.N; ++k) th += r.u(3 * k + 2);
+    return std::pair{th, predictedOutputs(lip, i.x0, r.u).back()};
+  };
+  const auto [turned, turned_at] = finalHeading(inst);
+  inst.facing = Vec2(5, 0);
+  const auto [kept, kept_at] = finalHeading(inst);
+  EXPECT_GT(std::abs(turned), 0.5);  // aimed at the waypoint it turns round (the check can fail)
+  EXPECT_LT(std::abs(kept), 0.02);
+  EXPECT_LT(kept_at.x(), -0.1);  // and still goes back toward the waypoint
+}

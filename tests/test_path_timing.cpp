@@ -164,6 +164,41 @@ TEST(PathTiming, ADiscParkedOnThePathGivesTheFallbackThatStaysClear) {
   EXPECT_GT(q.s.back(), 3 - kRadius - 0.5 - 0.2);
 }
 
+TEST(PathTiming, TheHeldWaypointIsAnchoredAlongThePathFacingTheWay) {
+  // A disc stands across a 0.6 m passage (for the robot's centre) until t = 60 s. While the schedule waits in
+  // front of it, the cost's waypoint is at the schedule's arc length, wherever the robot sways or creeps within
+  // the replan tolerance (also just past it: the robot steps back), at the robot's own offset across the path,
+  // and the heading faces the way, not that point.
+  Scene s;
+  MovingObstacle o;
+  o.path = {{0, Vec2(5, 0.6), 0}, {60, Vec2(5, 0.6), 0}, {70, Vec2(5, 8), 0}};
+  s.moving_obstacles.push_back(o);
+  PathTimingOptions opt;
+  opt.replan_period = 1e9;  // searched once, at t = 0
+  const HPolytope passage = boxPolytope(Box2{{-1, -0.3}, {11, 0.3}});
+  const SchedulePath path({Vec2(0, 0), Vec2(10, 0)}, {&passage});
+  const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, opt);
+  ASSERT_TRUE(q.arrives);
+  const double hold = q.at(30);
+  ASSERT_NEAR(q.at(30 + opt.lead_time), hold, 1e-12);  // waiting at t = 30 s
+  ASSERT_LT(hold, 5 - 2 * kRadius);
+  PathTiming timing(s, path, kRadius, kSpeed, opt);
+  const Vec2 way(10, 0);
+  (void)timing.waypoint(Vec2(0, 0), 0, way);
+  for (const double ahead : {-0.2, 0.0, 0.1, 0.25}) {
+    const PathTiming::Target target = timing.waypoint(Vec2(hold + ahead, 0.05), 30, way);
+    EXPECT_TRUE(target.waypoint.isApprox(Vec2(hold, 0.05), 1e-12)) << ahead << ": " << target.waypoint.transpose();
+    ASSERT_TRUE(target.facing.has_value()) << ahead;
+    EXPECT_TRUE(target.facing->isApprox(way)) << ahead;
+    EXPECT_TRUE(timing.holding());
+  }
+  // Walking on at its speed, the schedule leaves the MPC's own waypoint in place.
+  PathTiming early(s, path, kRadius, kSpeed, opt);
+  const PathTiming::Target walk = early.waypoint(Vec2(0, 0), 0, way);
+  EXPECT_TRUE(walk.waypoint.isApprox(way));
+  EXPECT_FALSE(walk.facing.has_value());
+}
+
 namespace {
 
 Scene sweptPassage() {
@@ -205,4 +240,27 @@ TEST(PathTiming, DigitWaitsBeforeThePassageAndReachesTheGoal) {
   EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
   EXPECT_GT(r.clearance.moving.value, 0.1);
   EXPECT_GT(r.clearance.statics.value, 0);
+}
+
+TEST(PathTiming, DigitWaitingForTwoCrossingDiscsIsNotCreptIntoTheirWay) {
+  // A generated crossing room (seed 31, crossing-022) on a Theta* corridor: the schedule holds Digit at the foot of
+  // a passage that two discs walk down, one of them past the holding point about 1 m away (its disc grown by the
+  // robot's touches the held point's). A hold that crept toward the MPC's waypoint with the sway (0.02 m ahead of
+  // the robot at every solve) took Digit 0.3 m on into the discs' way, where escape steps ran out and a disc
+  // touched it (0.1 mm deep at 22.0 s); anchored along the path, Digit waits clear of both and goes on after.
+  const Scene s = loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/disc_walks_at_the_waiting_robot.json");
+  CorridorPipelineOptions pipeline;
+  pipeline.seed_path.method = SeedPathMethod::ThetaStar;
+  const auto c = buildCorridorForScene(s, pipeline);
+  ASSERT_TRUE(c.ok) << c.reason;
+  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
+  o.mpc.pipeline = pipeline;
+  const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
+  const loop::CorridorRunResult r = loop::runCorridor(model, s, c.corridor.corridor, o);
+  std::printf("[ crossing ] Digit: %s after %.1f s, moving clearance %.3f m at %.1f s, %d capture steps\n",
+              toString(r.outcome), r.time, r.clearance.moving.value, r.clearance.moving.t, r.capture_steps);
+  EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
+  EXPECT_GT(r.clearance.moving.value, 0.1);
+  EXPECT_GT(r.clearance.statics.value, 0);
+  EXPECT_EQ(r.capture_steps, 0);
 }

@@ -123,7 +123,8 @@ CorridorMpc::Solve CorridorMpc::solve(const LipState& x, Foot placed, double t, 
   inst.waypoint = corridor_.waypoints[i_];
   if (opt_.timing.enabled && !scene_.moving_obstacles.empty()) {  // nothing to time without moving obstacles
     if (!timing_) timing_.emplace(scene_, pursuitPath(y), timingRadius(scene_, opt_), timingSpeed(opt_), opt_.timing);
-    inst.waypoint = timing_->waypoint(y, t, inst.waypoint);
+    const PathTiming::Target target = timing_->waypoint(y, t, inst.waypoint);
+    inst.waypoint = target.waypoint, inst.facing = target.facing;
   }
   const Vec2 to_w = inst.waypoint - y;
   if (opt_.waypoint_lead > 0 && to_w.norm() > opt_.waypoint_lead)

@@ -39,7 +39,7 @@ MpcProblem::MpcProblem(const MpcInstance& inst, const LipDiscrete& lip, const Mp
   }
   // (12)-(14): x_des in state order [wx, 0, wy, 0, theta_des]; S^T W S is diagonal in state order.
   LipState xdes;
-  xdes << inst.waypoint.x(), 0, inst.waypoint.y(), 0, desiredHeading(inst.x0, inst.waypoint);
+  xdes << inst.waypoint.x(), 0, inst.waypoint.y(), 0, desiredHeading(inst.x0, inst.facing.value_or(inst.waypoint));
   if (params.desired_speed > 0) {  // x_des moving toward the waypoint (MpcParams::desired_speed)
     const Vec2 to_w = inst.waypoint - Vec2(inst.x0(0), inst.x0(2));
     const double d = to_w.norm();

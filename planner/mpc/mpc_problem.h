@@ -3,6 +3,7 @@
 // u = [u_0; ...; u_{N-1}] (3N), the states x_kappa = xbar_kappa + G_kappa u follow from (3). Every constraint is
 // written c(u) <= 0. Both solvers (Ipopt, SQP) evaluate this one object, so they solve the same program.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "planner/geometry/hpolytope.h"
@@ -24,6 +25,10 @@ struct MpcInstance {
   /// H_{i+1} (no faces for the last MPC): not in the program; the escape step (escape_step.h) may step into it.
   HPolytope next_polytope;
   Vec2 waypoint{0, 0};             ///< w_{i+1}
+  /// The point theta_des of (12) faces; nullopt: the waypoint. The path timing (path_timing.h) holds the waypoint
+  /// at a fixed point of the path, which may be just behind the robot: the heading stays the way's (the robot steps
+  /// back a little instead of turning round).
+  std::optional<Vec2> facing;
   /// Included moving obstacles, MovingBarriers::Discrete: for each, its inflated ellipse at the step instants
   /// kappa = 0..N of the horizon, rows (10).
   std::vector<std::vector<BarrierEllipse>> moving;

@@ -6,7 +6,6 @@
 namespace stride {
 
 namespace {
-constexpr double kStandDistance = 0.02;  // m: the held waypoint's least distance ahead, which keeps its direction
 }  // namespace
 
 double PathSchedule::at(double t) const {
@@ -221,26 +220,26 @@ PathTiming::PathTiming(const Scene& scene, SchedulePath path, double radius, dou
   }
 }
 
-Vec2 PathTiming::waypoint(const Vec2& y, double t, const Vec2& waypoint) {
+PathTiming::Target PathTiming::waypoint(const Vec2& y, double t, const Vec2& waypoint) {
   holding_ = false;
-  if (!active_) return waypoint;
+  if (!active_) return {waypoint, std::nullopt};
   // Within the window: the robot may have left out a bend of the path (a corner cut toward the next waypoint).
   s_ = path_.project(y, s_, opt_.window);
   const bool due = schedule_.s.empty() || t - planned_at_ >= opt_.replan_period ||
                    std::abs(s_ - schedule_.at(t)) > opt_.replan_tolerance;
   if (due) schedule_ = searchSchedule(scene_, path_, radius_, speed_, s_, t, opt_), planned_at_ = t;
-  if (schedule_.s.empty()) return waypoint;
+  if (schedule_.s.empty()) return {waypoint, std::nullopt};
   // The schedule holds the robot back only where it waits (or walks back) within the lead time; where it walks
   // on at its speed the robot walks at its own, which may be faster: it is then searched again from further on.
   const double now = schedule_.at(t), ahead = schedule_.at(t + opt_.lead_time), allowed = ahead - s_;
   const bool waits = ahead < now + 0.9 * speed_ * opt_.lead_time;
   holding_ = schedule_.arrives && waits;
-  const double d = (waypoint - y).norm();
-  if (!waits && allowed >= 0) return waypoint;
-  if (allowed >= d || d <= 0) return waypoint;
-  if (allowed < 0 && opt_.retreat > 0) return path_.pointAt(ahead);  // back along the path
-  // Toward the MPC's own waypoint: the heading of (12) stays the way's, and the robot steps in place.
-  return y + (waypoint - y) * (std::max(allowed, kStandDistance) / d);
+  if ((!waits && allowed >= 0) || allowed >= (waypoint - y).norm()) return {waypoint, std::nullopt};
+  // Held: the robot's own position moved along the path by the schedule's lead over it (back when it has walked
+  // past), facing the way. Anchored along the path, so that the sway does not creep the robot into the passage it
+  // waits before; free across it, so that the cost does not pull the robot back against a barrier that pushes it
+  // aside.
+  return {y + path_.pointAt(ahead) - path_.pointAt(s_), waypoint};
 }
 
 }  // namespace stride

@@ -16,6 +16,7 @@
 //
 // The schedule does not make a step safe: the MPC's rows do. It only holds back the waypoint of the MPC's cost
 // (CorridorMpc), so that the robot waits where the schedule waits.
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -109,12 +110,18 @@ class PathTiming {
   /// `path`: the way the robot will walk the corridor (CorridorMpc's pursuit of the waypoints) in its passages.
   /// `scene` must outlive the object.
   PathTiming(const Scene& scene, SchedulePath path, double radius, double speed, const PathTimingOptions& o);
-  /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`: that one while the schedule
-  /// walks on at its speed over the next lead_time, or its point lead_time ahead is at least as far along the
-  /// path; else the point toward it as far as the schedule allows, at least 0.02 m ahead (the robot stands,
-  /// facing the way), or with `retreat` the schedule's point when that is behind the robot. Re-plans first when
-  /// due.
-  Vec2 waypoint(const Vec2& y, double t, const Vec2& waypoint);
+  /// The cost's waypoint for a robot at y at time t whose MPC aims at `waypoint`.
+  struct Target {
+    Vec2 waypoint;
+    std::optional<Vec2> facing;  ///< MpcInstance::facing: set where the schedule holds the robot
+  };
+  /// `waypoint` itself while the schedule walks on at its speed over the next lead_time, or when its point
+  /// lead_time ahead is at least as far along the path; else y moved along the path to that point's arc length
+  /// (y + p(s_ahead) - p(s_y)), facing `waypoint`: the robot stands facing the way, or steps back when it has
+  /// walked past. Anchored along the path, so that the robot's sway does not creep it forward into the passage it
+  /// waits before; free across it, so that the cost does not pull it back against a barrier that pushes it
+  /// aside. Re-plans first when due.
+  Target waypoint(const Vec2& y, double t, const Vec2& waypoint);
   /// True after waypoint() when the schedule arrives and makes the robot wait or walk slowly now: no progress is
   /// then expected of it (the stall and stuck rules).
   bool holding() const { return holding_; }
