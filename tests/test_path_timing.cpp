@@ -164,6 +164,36 @@ TEST(PathTiming, ADiscParkedOnThePathGivesTheFallbackThatStaysClear) {
   EXPECT_GT(q.s.back(), 3 - kRadius - 0.5 - 0.2);
 }
 
+TEST(PathTiming, TheScheduleWaitsOnlyWhereNoDiscComesNearThePathsOwnPoint) {
+  // Disc B stands across a narrow passage (x in [7, 9], 0.6 m for the robot's centre) until t = 60 s, so the
+  // robot must wait in the wide part before it; disc A stands 0.6 m beside the path at x = 6 there, covering the
+  // path's point (grown) up to B's but not the wide passage's cross-section. The schedule walks past A (the barriers take a
+  // walking robot round it) but waits, and steps back, only where A's grown disc leaves the path's point clear:
+  // a robot waiting in its way could only be pushed.
+  Scene s;
+  MovingObstacle a, b;
+  a.path = {{0, Vec2(6, 0.6), 0}, {60, Vec2(6, 0.6), 0}, {70, Vec2(6, 8), 0}};
+  b.path = {{0, Vec2(8, 0.4), 0}, {60, Vec2(8, 0.4), 0}, {70, Vec2(8, 8), 0}};
+  s.moving_obstacles = {a, b};
+  const PathTimingOptions opt;
+  const HPolytope wide = boxPolytope(Box2{{-1, -2}, {7.5, 2}}), narrow = boxPolytope(Box2{{6.5, -0.3}, {9.5, 0.3}});
+  const HPolytope after = boxPolytope(Box2{{8.5, -2}, {13, 2}});
+  const SchedulePath path({Vec2(0, 0), Vec2(7, 0), Vec2(9, 0), Vec2(12, 0)}, {&wide, &narrow, &after});
+  const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, opt);
+  ASSERT_TRUE(q.arrives);
+  EXPECT_GT((q.s.size() - 1) * opt.dt, 60);  // after B has left
+  const double r = kRadius + opt.clearance, grown = a.semi_axes.x() + r;
+  int waits = 0;
+  for (size_t n = 1; n < q.s.size(); ++n) {
+    if (q.s[n] > q.s[n - 1]) continue;  // walking on
+    ++waits;
+    const double t = n * opt.dt;
+    EXPECT_GE(movingClearance(a, a.poseAt(t), r, path.pointAt(q.s[n])), 0) << "t = " << t << ", s = " << q.s[n];
+  }
+  EXPECT_GT(waits, 100);
+  EXPECT_LT(q.at(30), 6 - std::sqrt(grown * grown - 0.36));  // before A, not in A's way in front of B
+}
+
 TEST(PathTiming, TheHeldWaypointIsAnchoredAlongThePathFacingTheWay) {
   // A disc stands across a 0.6 m passage (for the robot's centre) until t = 60 s. While the schedule waits in
   // front of it, the cost's waypoint is at the schedule's arc length, wherever the robot sways or creeps within
@@ -239,6 +269,26 @@ TEST(PathTiming, DigitWaitsBeforeThePassageAndReachesTheGoal) {
               r.time, r.clearance.moving.value, r.clearance.statics.value);
   EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
   EXPECT_GT(r.clearance.moving.value, 0.1);
+  EXPECT_GT(r.clearance.statics.value, 0);
+}
+
+TEST(PathTiming, TheLipWaitsOutOfTheWayOfADiscThatWalksDownItsPath) {
+  // A generated crossing room (seed 31, crossing-025) on a Theta* corridor: a disc walks down the robot's path at
+  // 0.4 m/s, beside the passage's middle where the LIP plan waits for it. Waiting in its way, the LIP plan was
+  // chased into a corner (`infeasible` at 24.9 s); standing only where the disc leaves the path's point clear, it
+  // reaches the goal.
+  const Scene s = loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/disc_walks_down_the_path.json");
+  CorridorPipelineOptions pipeline;
+  pipeline.seed_path.method = SeedPathMethod::ThetaStar;
+  const auto c = buildCorridorForScene(s, pipeline);
+  ASSERT_TRUE(c.ok) << c.reason;
+  SequentialMpcOptions o;
+  o.pipeline = pipeline;
+  const PlanResult r = runSequentialMpc(s, c.corridor.corridor, o);
+  std::printf("[ crossing ] LIP: %s after %zu steps, moving clearance %.3f m\n", toString(r.status), r.steps.size(),
+              r.clearance.moving.value);
+  EXPECT_EQ(r.status, PlanStatus::Reached) << r.reason;
+  EXPECT_GT(r.clearance.moving.value, 0);
   EXPECT_GT(r.clearance.statics.value, 0);
 }
 

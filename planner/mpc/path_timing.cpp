@@ -113,17 +113,22 @@ class ScheduleGrid {
     slack_ = static_cast<int>(std::lround(o.slack / o.dt));
     start_ = std::clamp(static_cast<int>(std::lround((s0 - s_lo_) / ds_)), 0, cells_ - 1);
     chords_.resize(cells_);
+    points_.resize(cells_);
     near_.resize(cells_);
-    for (int a = 0; a < cells_; ++a) chords_[a] = path.chordAt(s(a), o.half_width);
+    near_point_.resize(cells_);
+    for (int a = 0; a < cells_; ++a) chords_[a] = path.chordAt(s(a), o.half_width), points_[a] = path.pointAt(s(a));
     for (int j = 0; j < static_cast<int>(scene.moving_obstacles.size()); ++j) {
       const MovingObstacle& ob = scene.moving_obstacles[j];
       const double r = blockingRadius(ob, radius, ds_, o);
       radius_.push_back(r);
       const Box2 box = reachBox(ob, r);
-      for (int a = 0; a < cells_; ++a)
+      for (int a = 0; a < cells_; ++a) {
         if (box.contains(chords_[a].first) && box.contains(chords_[a].second)) near_[a].push_back(j);
+        if (box.contains(points_[a])) near_point_[a].push_back(j);
+      }
     }
     clear_.assign(static_cast<size_t>(cells_) * (layers_ + 1), -1);
+    free_point_ = clear_;
   }
   int cells() const { return cells_; }
   int layers() const { return layers_; }
@@ -135,8 +140,31 @@ class ScheduleGrid {
       if (!open(a, m)) return false;
     return true;
   }
+  /// Clear, and the path's own point there clear of every grown obstacle at every layer within `slack_` of n: where
+  /// the robot may stand (wait, or step back). A disc that passes beside the path without covering the passage
+  /// takes a walking robot past it through the barriers, but comes at a robot that waits in its way.
+  bool standable(int a, int n) {
+    if (!clear(a, n)) return false;
+    for (int m = std::max(0, n - slack_); m <= std::min(layers_, n + slack_); ++m)
+      if (!pointFree(a, m)) return false;
+    return true;
+  }
 
  private:
+  bool pointFree(int a, int n) {
+    int8_t& c = free_point_[static_cast<size_t>(n) * cells_ + a];
+    if (c < 0) {
+      c = 1;
+      const double t = t0_ + n * dt_;
+      for (int j : near_point_[a]) {
+        const MovingObstacle& ob = scene_.moving_obstacles[j];
+        const double r = parkedFrom(ob, t) ? robot_radius_ : radius_[j];
+        if (movingClearance(ob, ob.poseAt(t), r, points_[a]) < 0) c = 0;
+      }
+    }
+    return c == 1;
+  }
+
   bool open(int a, int n) {
     int8_t& c = clear_[static_cast<size_t>(n) * cells_ + a];
     if (c < 0) {
@@ -159,9 +187,11 @@ class ScheduleGrid {
   double t0_, dt_, ds_, robot_radius_, s_lo_ = 0, s_hi_ = 0;
   int cells_ = 0, layers_ = 0, start_ = 0, slack_ = 0;
   std::vector<std::pair<Vec2, Vec2>> chords_;  // per cell: the passage's cross-section
-  std::vector<std::vector<int>> near_;  // per cell: the obstacles whose reach box holds it
-  std::vector<double> radius_;          // per obstacle
-  std::vector<int8_t> clear_;           // per layer and cell: -1 unknown, 0 blocked, 1 clear
+  std::vector<Vec2> points_;                   // per cell: the path's point
+  std::vector<std::vector<int>> near_;         // per cell: the obstacles whose reach box holds its chord
+  std::vector<std::vector<int>> near_point_;   // per cell: the obstacles whose reach box holds its point
+  std::vector<double> radius_;                 // per obstacle
+  std::vector<int8_t> clear_, free_point_;     // per layer and cell: -1 unknown, 0 blocked, 1 clear
 };
 
 }  // namespace
@@ -180,8 +210,10 @@ PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double
     int nlo = C, nhi = -1;
     const std::vector<char>& prev = reach.back();
     for (int a = std::max(0, lo - 1); a <= std::min(end, hi + 1); ++a) {
-      const bool from = prev[a] || (a > 0 && prev[a - 1]) || (a < end && prev[a + 1]);
-      if (from && g.clear(a, n)) next[a] = 1, nlo = std::min(nlo, a), nhi = std::max(nhi, a);
+      // Forward into an open cell; waiting or stepping back only onto one the robot may stand on.
+      const bool forward = a > 0 && prev[a - 1], stand = prev[a] || (a < end && prev[a + 1]);
+      if ((forward && g.clear(a, n)) || (stand && g.standable(a, n)))
+        next[a] = 1, nlo = std::min(nlo, a), nhi = std::max(nhi, a);
     }
     if (nhi < 0) break;
     reach.push_back(std::move(next));
@@ -200,7 +232,9 @@ PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double
     // walks as far as it can first and waits last, in front of the blocked passage, from where it goes through
     // as soon as the passage opens.
     const std::vector<char>& prev = reach[n - 1];
-    if (!prev[a]) a += a > 0 && prev[a - 1] ? -1 : 1;
+    const bool stand = g.standable(a, n);
+    if (prev[a] && stand) continue;
+    a += a > 0 && prev[a - 1] && g.clear(a, n) ? -1 : 1;
   }
   out.s.front() = s0;
   return out;

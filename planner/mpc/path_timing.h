@@ -7,9 +7,11 @@
 // The MPC's barriers keep every step of its horizon off the moving obstacles and look a few seconds past it, but a
 // passage that crossing obstacles sweep in turn needs a decision tens of seconds ahead: wait before it, or go
 // through now. Without one the robot walks into the passage and is cornered there. The schedule is searched on a
-// grid over arc length (cells of speed x dt) and time (layers of dt): each layer the robot moves one cell forward,
-// waits or moves one cell back, onto cells whose passage is open: no obstacle covers the whole cross-section of
-// the corridor there (where one covers only part of it, the MPC's barriers take the robot past it). Breadth-first over the layers, it finds the earliest
+// grid over arc length (cells of speed x dt) and time (layers of dt): each layer the robot moves one cell forward
+// onto a cell whose passage is open: no obstacle covers the whole cross-section of the corridor there (where one
+// covers only part of it, the MPC's barriers take the walking robot past it); or it waits or moves one cell back
+// onto a cell where it may stand: open, and no obstacle covers the path's own point (a disc that passes beside
+// the path comes at a robot that waits in its way). Breadth-first over the layers, it finds the earliest
 // arrival at the end of the planned window (complete on the grid); of the schedules that arrive then, it keeps
 // the one that walks first and waits last, in front of the blocked passage. With no arrival within the horizon
 // it keeps the one that stays clear longest and then gets farthest, walking first too.
@@ -37,8 +39,9 @@ struct PathTimingOptions {
   double dt = 0.25;
   /// m beyond the robot radius (and the pipeline's safety margin): a cell is blocked when a moving obstacle grown
   /// by the robot's disc this much larger covers the passage's whole cross-section there (both ends of its chord,
-  /// the grown obstacle being convex) at some time of the layer. Room for the robot's sway and for the MPC's
-  /// moving margin. An obstacle at rest for good (parkedFrom) is the corridor's to avoid (re-plans take it as a
+  /// the grown obstacle being convex) at some time of the layer, and the robot may not stand on it (wait or step
+  /// back onto it) when the grown obstacle covers the path's point there. Room for the robot's sway and for the
+  /// MPC's moving margin. An obstacle at rest for good (parkedFrom) is the corridor's to avoid (re-plans take it as a
   /// static obstacle): it blocks only where its disc covers the passage without the clearance.
   double clearance = 0.25;
   /// s: a cell counts as open only when it is open over this much time before and after its layer too, so that
