@@ -38,9 +38,10 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   // Digit needs at 0.3 m/s to leave a disc's track from its middle ((0.5 + 0.5 + 0.2) m / 0.3 m/s = 4 s), and Digit
   // starts each plan a step later than the LIP (x_init is predicted for the step end) (docs/RESULTS.md).
   o.mpc.capture_lookahead = 4.2;
-  // The path timing's held waypoint never behind Digit: turning round to walk back, Digit took failed solves and
-  // capture steps, and touched an obstacle on 3 of 43 crossing rooms (docs/RESULTS.md).
-  o.timing.retreat = 0;
+  // The path timing's schedule 1 m back at most (the LIP's 5 m): Digit steps back facing the way
+  // (MpcInstance::facing), and turning round to walk further back took failed solves and capture steps. On the
+  // 42 development crossing rooms, 20 capture steps and 3 stalls against 42 and 9 with none back (docs/RESULTS.md).
+  o.timing.retreat = 1;
   return o;
 }
 

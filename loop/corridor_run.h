@@ -89,8 +89,8 @@ struct CorridorRunOptions {
 /// that cancels the sway before a foot lands makes the next step drift toward a face), the cost's waypoint at most
 /// `waypoint_lead` = 1 m ahead toward w_{i+1}, MPC(i+1) taking over only 0.1 m inside H_{i+1} (`switch_depth`), and
 /// x_des moving toward the waypoint at 0.3 m/s (MpcParams::desired_speed), so that Digit walks at its plan's speed,
-/// a capture look-ahead of 4.2 s (MpcParams::capture_lookahead; the LIP's 1.4 s), and the path timing's held
-/// waypoint never behind it (PathTimingOptions::retreat 0).
+/// a capture look-ahead of 4.2 s (MpcParams::capture_lookahead; the LIP's 1.4 s), and the path timing's schedule
+/// at most 1 m behind it (PathTimingOptions::retreat; the LIP's 5 m).
 SequentialMpcOptions digitCorridorMpcOptions();
 
 /// The options of a Digit run on the corridor as `stride run` starts from them (and the Python module's

@@ -5,9 +5,6 @@
 
 namespace stride {
 
-namespace {
-}  // namespace
-
 double PathSchedule::at(double t) const {
   if (s.empty()) return 0;
   const double n = (t - t0) / dt;
@@ -232,8 +229,7 @@ PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double
     // walks as far as it can first and waits last, in front of the blocked passage, from where it goes through
     // as soon as the passage opens.
     const std::vector<char>& prev = reach[n - 1];
-    const bool stand = g.standable(a, n);
-    if (prev[a] && stand) continue;
+    if (prev[a] && g.standable(a, n)) continue;
     a += a > 0 && prev[a - 1] && g.clear(a, n) ? -1 : 1;
   }
   out.s.front() = s0;
