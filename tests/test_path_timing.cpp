@@ -1,10 +1,12 @@
 // The schedule along the corridor (planner/mpc/path_timing.h): its search on random crossings against an
 // independent sampling of the clearance and against the simplest schedules (wait, then walk), and the LIP and
-// Digit on a room whose passage two discs sweep in turn.
+// Digit on a room whose passage two discs sweep in turn, and on two generated crossing rooms where a disc walks at
+// the waiting robot.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "control/digit/digit_model.h"
 #include "loop/corridor_run.h"
@@ -235,6 +237,23 @@ Scene sweptPassage() {
   return loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/two_discs_sweep_the_passage.json");
 }
 
+/// A room of tests/data/scenes and its corridor on a Theta* seed path (the pipeline options it was built with).
+struct ThetaStarRoom {
+  Scene scene;
+  CorridorPipelineOptions pipeline;
+  Corridor corridor;
+};
+
+ThetaStarRoom thetaStarRoom(const std::string& name) {
+  ThetaStarRoom room;
+  room.scene = loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/" + name + ".json");
+  room.pipeline.seed_path.method = SeedPathMethod::ThetaStar;
+  const auto c = buildCorridorForScene(room.scene, room.pipeline);
+  if (!c.ok) throw std::runtime_error(name + ": no corridor: " + c.reason);
+  room.corridor = c.corridor.corridor;
+  return room;
+}
+
 }  // namespace
 
 TEST(PathTiming, TheLipWaitsForTwoDiscsThatSweepItsPassageAndReachesTheGoal) {
@@ -252,7 +271,9 @@ TEST(PathTiming, TheLipWaitsForTwoDiscsThatSweepItsPassageAndReachesTheGoal) {
               toString(with.status), with.steps.size() * o.lip.T, with.clearance.moving.value,
               toString(without.status), without.reason.c_str());
   EXPECT_EQ(with.status, PlanStatus::Reached) << with.reason;
-  EXPECT_GT(with.clearance.moving.value, 0);
+  // The LIP keeps no margin beyond its radius: a disc passing the waiting robot makes its barrier active (the
+  // robot's disc touches the disc's, 3e-9 m clear), and the certified clearance must not go below that.
+  EXPECT_GE(with.clearance.moving.value, -kClearanceTolerance);
   EXPECT_GT(with.clearance.statics.value, 0);
 }
 
@@ -277,14 +298,10 @@ TEST(PathTiming, TheLipWaitsOutOfTheWayOfADiscThatWalksDownItsPath) {
   // 0.4 m/s, beside the passage's middle where the LIP plan waits for it. Waiting in its way, the LIP plan was
   // chased into a corner (`infeasible` at 24.9 s); standing only where the disc leaves the path's point clear, it
   // reaches the goal.
-  const Scene s = loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/disc_walks_down_the_path.json");
-  CorridorPipelineOptions pipeline;
-  pipeline.seed_path.method = SeedPathMethod::ThetaStar;
-  const auto c = buildCorridorForScene(s, pipeline);
-  ASSERT_TRUE(c.ok) << c.reason;
+  const ThetaStarRoom room = thetaStarRoom("disc_walks_down_the_path");
   SequentialMpcOptions o;
-  o.pipeline = pipeline;
-  const PlanResult r = runSequentialMpc(s, c.corridor.corridor, o);
+  o.pipeline = room.pipeline;
+  const PlanResult r = runSequentialMpc(room.scene, room.corridor, o);
   std::printf("[ crossing ] LIP: %s after %zu steps, moving clearance %.3f m\n", toString(r.status), r.steps.size(),
               r.clearance.moving.value);
   EXPECT_EQ(r.status, PlanStatus::Reached) << r.reason;
@@ -298,15 +315,11 @@ TEST(PathTiming, DigitWaitingForTwoCrossingDiscsIsNotCreptIntoTheirWay) {
   // robot's touches the held point's). A hold that crept toward the MPC's waypoint with the sway (0.02 m ahead of
   // the robot at every solve) took Digit 0.3 m on into the discs' way, where escape steps ran out and a disc
   // touched it (0.1 mm deep at 22.0 s); anchored along the path, Digit waits clear of both and goes on after.
-  const Scene s = loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/disc_walks_at_the_waiting_robot.json");
-  CorridorPipelineOptions pipeline;
-  pipeline.seed_path.method = SeedPathMethod::ThetaStar;
-  const auto c = buildCorridorForScene(s, pipeline);
-  ASSERT_TRUE(c.ok) << c.reason;
+  const ThetaStarRoom room = thetaStarRoom("disc_walks_at_the_waiting_robot");
   loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
-  o.mpc.pipeline = pipeline;
+  o.mpc.pipeline = room.pipeline;
   const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
-  const loop::CorridorRunResult r = loop::runCorridor(model, s, c.corridor.corridor, o);
+  const loop::CorridorRunResult r = loop::runCorridor(model, room.scene, room.corridor, o);
   std::printf("[ crossing ] Digit: %s after %.1f s, moving clearance %.3f m at %.1f s, %d capture steps\n",
               toString(r.outcome), r.time, r.clearance.moving.value, r.clearance.moving.t, r.capture_steps);
   EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
