@@ -26,7 +26,7 @@ struct MpcInstance {
   HPolytope next_polytope;
   Vec2 waypoint{0, 0};             ///< w_{i+1}
   /// The point theta_des of (12) faces; nullopt: the waypoint. The path timing (path_timing.h) holds the waypoint
-  /// at a fixed point of the path, which may be just behind the robot: the heading stays the way's (the robot steps
+  /// at the schedule's arc length, which may be just behind the robot: the heading stays the way's (the robot steps
   /// back a little instead of turning round).
   std::optional<Vec2> facing;
   /// Included moving obstacles, MovingBarriers::Discrete: for each, its inflated ellipse at the step instants

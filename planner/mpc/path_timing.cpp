@@ -133,51 +133,51 @@ class ScheduleGrid {
   double s(int a) const { return std::min(s_lo_ + a * ds_, s_hi_); }
   /// Open at every layer within `slack_` of n: a robot up to that late or early on the schedule finds it open too.
   bool clear(int a, int n) {
-    for (int m = std::max(0, n - slack_); m <= std::min(layers_, n + slack_); ++m)
-      if (!open(a, m)) return false;
-    return true;
+    return overSlack(n, [&](int m) { return open(a, m); });
   }
   /// Clear, and the path's own point there clear of every grown obstacle at every layer within `slack_` of n: where
   /// the robot may stand (wait, or step back). A disc that passes beside the path without covering the passage
   /// takes a walking robot past it through the barriers, but comes at a robot that waits in its way.
   bool standable(int a, int n) {
-    if (!clear(a, n)) return false;
-    for (int m = std::max(0, n - slack_); m <= std::min(layers_, n + slack_); ++m)
-      if (!pointFree(a, m)) return false;
-    return true;
+    return clear(a, n) && overSlack(n, [&](int m) { return pointFree(a, m); });
   }
 
  private:
-  bool pointFree(int a, int n) {
-    int8_t& c = free_point_[static_cast<size_t>(n) * cells_ + a];
-    if (c < 0) {
-      c = 1;
-      const double t = t0_ + n * dt_;
-      for (int j : near_point_[a]) {
-        const MovingObstacle& ob = scene_.moving_obstacles[j];
-        const double r = parkedFrom(ob, t) ? robot_radius_ : radius_[j];
-        if (movingClearance(ob, ob.poseAt(t), r, points_[a]) < 0) c = 0;
-      }
-    }
+  template <class LayerTest>
+  bool overSlack(int n, LayerTest test) const {
+    for (int m = std::max(0, n - slack_); m <= std::min(layers_, n + slack_); ++m)
+      if (!test(m)) return false;
+    return true;
+  }
+  /// memo[n][a], computed once: -1 unknown, 0 false, 1 true.
+  template <class CellTest>
+  bool cached(std::vector<int8_t>& memo, int a, int n, CellTest test) const {
+    int8_t& c = memo[static_cast<size_t>(n) * cells_ + a];
+    if (c < 0) c = test(t0_ + n * dt_) ? 1 : 0;
     return c == 1;
   }
-
+  /// Whether obstacle j, grown, covers p at t. An obstacle at rest for good is the corridor's to avoid (re-plans
+  /// take it as a static obstacle, and the path runs in the corridor): grown by the robot's disc alone.
+  bool covers(int j, const ObstaclePose& q, double t, const Vec2& p) const {
+    const MovingObstacle& ob = scene_.moving_obstacles[j];
+    return movingClearance(ob, q, parkedFrom(ob, t) ? robot_radius_ : radius_[j], p) < 0;
+  }
   bool open(int a, int n) {
-    int8_t& c = clear_[static_cast<size_t>(n) * cells_ + a];
-    if (c < 0) {
-      c = 1;
+    return cached(clear_, a, n, [&](double t) {
       for (int j : near_[a]) {
-        const MovingObstacle& ob = scene_.moving_obstacles[j];
-        const double t = t0_ + n * dt_;
-        // An obstacle at rest for good is the corridor's to avoid (re-plans take it as a static obstacle, and the
-        // path runs in the corridor): only where it covers the path itself is the path blocked.
-        const double r = parkedFrom(ob, t) ? robot_radius_ : radius_[j];
-        const ObstaclePose q = ob.poseAt(t);
+        const ObstaclePose q = scene_.moving_obstacles[j].poseAt(t);
         // The grown obstacle is convex: it covers the chord when it covers both ends.
-        if (movingClearance(ob, q, r, chords_[a].first) < 0 && movingClearance(ob, q, r, chords_[a].second) < 0) c = 0;
+        if (covers(j, q, t, chords_[a].first) && covers(j, q, t, chords_[a].second)) return false;
       }
-    }
-    return c == 1;
+      return true;
+    });
+  }
+  bool pointFree(int a, int n) {
+    return cached(free_point_, a, n, [&](double t) {
+      for (int j : near_point_[a])
+        if (covers(j, scene_.moving_obstacles[j].poseAt(t), t, points_[a])) return false;
+      return true;
+    });
   }
 
   const Scene& scene_;
