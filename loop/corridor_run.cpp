@@ -42,6 +42,10 @@ SequentialMpcOptions digitCorridorMpcOptions() {
   // (MpcInstance::facing), and turning round to walk further back took failed solves and capture steps. On the
   // 42 development crossing rooms, 20 capture steps and 3 stalls against 42 and 9 with none back (docs/RESULTS.md).
   o.timing.retreat = 1;
+  // The path timing's walk rule (PathTimingOptions::walk_slack): Digit's slow lateral steps lose a dodge against a
+  // disc that comes at the path's point as it gets there; on the 42 development crossing rooms with Theta*
+  // corridors, 3 contacts and 42 capture steps without it, none and 5 with it (docs/RESULTS.md).
+  o.timing.walk_slack = 0.5;
   return o;
 }
 

@@ -149,6 +149,56 @@ TEST(PathTiming, OnlyADiscThatCoversThePassagesWholeCrossSectionBlocksIt) {
   }
 }
 
+TEST(PathTiming, TwoDiscsThatTogetherCoverTheCrossSectionBlockIt) {
+  // Two discs stand 1.2 m to either side of the path at its middle until t = 40 s, in a passage 4 m wide: the
+  // robot's disc with its clearance (1.5 m) does not fit between them (1.4 m), though each alone leaves most of
+  // the cross-section open. The schedule waits until they have gone; with one of them it walks past at once.
+  MovingObstacle a, b;
+  a.path = {{0, Vec2(5, 1.2), 0}, {40, Vec2(5, 1.2), 0}, {50, Vec2(5, 8), 0}};
+  b.path = {{0, Vec2(5, -1.2), 0}, {40, Vec2(5, -1.2), 0}, {50, Vec2(5, -8), 0}};
+  const PathTimingOptions opt;
+  const HPolytope passage = boxPolytope(Box2{{-1, -2}, {11, 2}});
+  const SchedulePath path({Vec2(0, 0), Vec2(10, 0)}, {&passage});
+  const int walk = static_cast<int>(std::ceil(10 / (kSpeed * opt.dt) - 1e-9));
+  Scene both, one;
+  both.moving_obstacles = {a, b};
+  one.moving_obstacles = {a};
+  const PathSchedule q2 = searchSchedule(both, path, kRadius, kSpeed, 0, 0, opt);
+  ASSERT_TRUE(q2.arrives);
+  // Waits close before them: the chords they cover together are those within 0.44 m of x = 5 (their grown discs,
+  // 1.28 m, reach past y = 0 there).
+  EXPECT_GT(q2.at(40), 5 - 1.5);
+  EXPECT_LT(q2.at(40), 5 - 0.44);
+  EXPECT_GT((q2.s.size() - 1) * opt.dt, 40);
+  const PathSchedule q1 = searchSchedule(one, path, kRadius, kSpeed, 0, 0, opt);
+  ASSERT_TRUE(q1.arrives);
+  EXPECT_EQ(static_cast<int>(q1.s.size()) - 1, walk);
+}
+
+TEST(PathTiming, WithTheWalkRuleTheScheduleKeepsThePathsPointClearOfMovingDiscsInAWidePassage) {
+  // The random crossings of the test above in a passage 6 m wide, which no disc covers alone: with the walk rule
+  // (Digit's) the schedule may not walk on into a moving disc's way (the MPC would have to dodge it), so its
+  // point keeps the clearance from every disc at every 0.01 s, as on a path without a passage.
+  std::mt19937 rng(11);
+  PathTimingOptions o;
+  o.walk_slack = loop::digitCorridorMpcOptions().timing.walk_slack;
+  ASSERT_GE(o.walk_slack, 0);
+  int arrived = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double L = 4 + 8 * std::uniform_real_distribution<double>(0, 1)(rng);
+    const Scene s = randomCrossing(rng, L);
+    const HPolytope passage = boxPolytope(Box2{{-1, -3}, {L + 1, 3}});
+    const SchedulePath path({s.start, s.goal}, {&passage});
+    const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, o);
+    if (q.s.empty()) continue;
+    EXPECT_GE(sampledClearance(s, path, q, 0.5 * o.dt, (q.s.size() - 1) * o.dt), o.clearance - 1e-9)
+        << "trial " << trial;
+    arrived += q.arrives;
+  }
+  std::printf("[ timing ] %d of 200 arrive\n", arrived);
+  EXPECT_GT(arrived, 150);
+}
+
 TEST(PathTiming, ADiscParkedOnThePathGivesTheFallbackThatStaysClear) {
   Scene s;
   MovingObstacle o;

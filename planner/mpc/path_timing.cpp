@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace stride {
 
@@ -97,6 +98,31 @@ Box2 reachBox(const MovingObstacle& o, double grow) {
   return {b.min - g, b.max + g};
 }
 
+/// The part of [0, 1] where the convex function f is negative (an interval): by bisection from an end where f < 0,
+/// else around f's minimum (golden section). Taken up to its outer bisection bounds: a point in doubt is inside.
+template <class F>
+std::optional<std::pair<double, double>> negativeSpan(F f) {
+  const auto edge = [&](double in, double out) {  // f(in) < 0 <= f(out): the crossing, on out's side
+    for (int it = 0; it < 24; ++it) {
+      const double mid = 0.5 * (in + out);
+      (f(mid) < 0 ? in : out) = mid;
+    }
+    return out;
+  };
+  if (f(0.0) < 0) return std::pair(0.0, f(1.0) < 0 ? 1.0 : edge(0, 1));
+  if (f(1.0) < 0) return std::pair(edge(1, 0), 1.0);
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 30; ++it) {
+    const double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+    if (f(x1) < f(x2)) hi = x2;
+    else lo = x1;
+  }
+  const double m = 0.5 * (lo + hi);
+  if (!(f(m) < 0)) return std::nullopt;
+  return std::pair(edge(m, 0), edge(m, 1));
+}
+
 /// The grid of one search: cell a at arc length s_lo + a ds (the last at s_hi), layer n at t0 + n dt.
 class ScheduleGrid {
  public:
@@ -108,6 +134,7 @@ class ScheduleGrid {
     cells_ = static_cast<int>(std::ceil((s_hi_ - s_lo_) / ds_ - 1e-9)) + 1;
     layers_ = static_cast<int>(std::ceil(o.horizon / o.dt));
     slack_ = static_cast<int>(std::lround(o.slack / o.dt));
+    walk_slack_ = o.walk_slack < 0 ? -1 : static_cast<int>(std::lround(o.walk_slack / o.dt));
     start_ = std::clamp(static_cast<int>(std::lround((s0 - s_lo_) / ds_)), 0, cells_ - 1);
     chords_.resize(cells_);
     points_.resize(cells_);
@@ -120,12 +147,15 @@ class ScheduleGrid {
       radius_.push_back(r);
       const Box2 box = reachBox(ob, r);
       for (int a = 0; a < cells_; ++a) {
-        if (box.contains(chords_[a].first) && box.contains(chords_[a].second)) near_[a].push_back(j);
+        const auto& [c0, c1] = chords_[a];
+        const Vec2 lo = c0.cwiseMin(c1), hi = c0.cwiseMax(c1);
+        if ((lo.array() <= box.max.array()).all() && (hi.array() >= box.min.array()).all()) near_[a].push_back(j);
         if (box.contains(points_[a])) near_point_[a].push_back(j);
       }
     }
     clear_.assign(static_cast<size_t>(cells_) * (layers_ + 1), -1);
     free_point_ = clear_;
+    free_moving_ = clear_;
   }
   int cells() const { return cells_; }
   int layers() const { return layers_; }
@@ -133,19 +163,28 @@ class ScheduleGrid {
   double s(int a) const { return std::min(s_lo_ + a * ds_, s_hi_); }
   /// Open at every layer within `slack_` of n: a robot up to that late or early on the schedule finds it open too.
   bool clear(int a, int n) {
-    return overSlack(n, [&](int m) { return open(a, m); });
+    return overWindow(n, slack_, [&](int m) { return open(a, m); });
   }
   /// Clear, and the path's own point there clear of every grown obstacle at every layer within `slack_` of n: where
   /// the robot may stand (wait, or step back). A disc that passes beside the path without covering the passage
   /// takes a walking robot past it through the barriers, but comes at a robot that waits in its way.
   bool standable(int a, int n) {
-    return clear(a, n) && overSlack(n, [&](int m) { return pointFree(a, m); });
+    return clear(a, n) && overWindow(n, slack_, [&](int m) { return pointFree(a, m); });
+  }
+  /// Clear, and (with the walk rule on) the path's own point there clear of every grown obstacle that moves at
+  /// every layer within `walk_slack_` of n: where the robot may walk on. A disc that comes at the path's point as the robot gets there
+  /// leaves the MPC's barriers a dodge sideways, which Digit's slow lateral steps lose against a disc as fast as it;
+  /// one that stands beside the path, or has come to rest for good (the corridor's), it walks past.
+  bool walkable(int a, int n) {
+    if (walk_slack_ < 0) return clear(a, n);
+    return clear(a, n) && overWindow(n, walk_slack_, [&](int m) { return pointFreeOfMoving(a, m); });
   }
 
  private:
+  /// Whether test(m) holds at every layer m within k of n.
   template <class LayerTest>
-  bool overSlack(int n, LayerTest test) const {
-    for (int m = std::max(0, n - slack_); m <= std::min(layers_, n + slack_); ++m)
+  bool overWindow(int n, int k, LayerTest test) const {
+    for (int m = std::max(0, n - k); m <= std::min(layers_, n + k); ++m)
       if (!test(m)) return false;
     return true;
   }
@@ -156,21 +195,45 @@ class ScheduleGrid {
     if (c < 0) c = test(t0_ + n * dt_) ? 1 : 0;
     return c == 1;
   }
-  /// Whether obstacle j, grown, covers p at t. An obstacle at rest for good is the corridor's to avoid (re-plans
-  /// take it as a static obstacle, and the path runs in the corridor): grown by the robot's disc alone.
-  bool covers(int j, const ObstaclePose& q, double t, const Vec2& p) const {
+  /// Clearance at p from obstacle j at pose q, grown. An obstacle at rest for good is the corridor's to avoid
+  /// (re-plans take it as a static obstacle, and the path runs in the corridor): grown by the robot's disc alone.
+  double clearance(int j, const ObstaclePose& q, double t, const Vec2& p) const {
     const MovingObstacle& ob = scene_.moving_obstacles[j];
-    return movingClearance(ob, q, parkedFrom(ob, t) ? robot_radius_ : radius_[j], p) < 0;
+    return movingClearance(ob, q, parkedFrom(ob, t) ? robot_radius_ : radius_[j], p);
   }
+  bool covers(int j, const ObstaclePose& q, double t, const Vec2& p) const { return clearance(j, q, t, p) < 0; }
+  /// Open: some point of the chord is outside every grown obstacle. One obstacle covers the chord when it covers
+  /// both ends (it is convex); several together when their intervals on it join from end to end.
   bool open(int a, int n) {
     return cached(clear_, a, n, [&](double t) {
+      const auto& [c0, c1] = chords_[a];
+      bool end0 = false, end1 = false;
+      std::vector<std::pair<int, ObstaclePose>> near;
       for (int j : near_[a]) {
         const ObstaclePose q = scene_.moving_obstacles[j].poseAt(t);
-        // The grown obstacle is convex: it covers the chord when it covers both ends.
-        if (covers(j, q, t, chords_[a].first) && covers(j, q, t, chords_[a].second)) return false;
+        const bool in0 = covers(j, q, t, c0), in1 = covers(j, q, t, c1);
+        if (in0 && in1) return false;
+        end0 = end0 || in0, end1 = end1 || in1;
+        near.emplace_back(j, q);
       }
-      return true;
+      if (!end0 || !end1) return true;
+      return !coveredTogether(c0, c1, t, near);
     });
+  }
+  /// Whether the obstacles' intervals on the chord c0-c1 (none of them covering both ends) join from end to end.
+  bool coveredTogether(const Vec2& c0, const Vec2& c1, double t,
+                       const std::vector<std::pair<int, ObstaclePose>>& near) const {
+    std::vector<std::pair<double, double>> spans;
+    for (const auto& [j, q] : near)
+      if (const auto span = negativeSpan([&](double u) { return clearance(j, q, t, c0 + u * (c1 - c0)); }))
+        spans.push_back(*span);
+    std::sort(spans.begin(), spans.end());
+    double reach = 0;
+    for (const auto& [lo, hi] : spans) {
+      if (lo > reach) return false;
+      reach = std::max(reach, hi);
+    }
+    return reach >= 1;
   }
   bool pointFree(int a, int n) {
     return cached(free_point_, a, n, [&](double t) {
@@ -179,16 +242,28 @@ class ScheduleGrid {
       return true;
     });
   }
+  bool pointFreeOfMoving(int a, int n) {
+    return cached(free_moving_, a, n, [&](double t) {
+      for (int j : near_point_[a]) {
+        const MovingObstacle& ob = scene_.moving_obstacles[j];
+        // Standing over the layer (e.g. before its first key pose): walked past like one at rest.
+        const ObstaclePose q = ob.poseAt(t), before = ob.poseAt(t - 0.5 * dt_), after = ob.poseAt(t + 0.5 * dt_);
+        const bool stands = before.center == after.center && before.yaw == after.yaw;
+        if (!stands && !parkedFrom(ob, t) && covers(j, q, t, points_[a])) return false;
+      }
+      return true;
+    });
+  }
 
   const Scene& scene_;
   double t0_, dt_, ds_, robot_radius_, s_lo_ = 0, s_hi_ = 0;
-  int cells_ = 0, layers_ = 0, start_ = 0, slack_ = 0;
+  int cells_ = 0, layers_ = 0, start_ = 0, slack_ = 0, walk_slack_ = 0;
   std::vector<std::pair<Vec2, Vec2>> chords_;  // per cell: the passage's cross-section
   std::vector<Vec2> points_;                   // per cell: the path's point
-  std::vector<std::vector<int>> near_;         // per cell: the obstacles whose reach box holds its chord
+  std::vector<std::vector<int>> near_;         // per cell: the obstacles whose reach box meets its chord
   std::vector<std::vector<int>> near_point_;   // per cell: the obstacles whose reach box holds its point
   std::vector<double> radius_;                 // per obstacle
-  std::vector<int8_t> clear_, free_point_;     // per layer and cell: -1 unknown, 0 blocked, 1 clear
+  std::vector<int8_t> clear_, free_point_, free_moving_;  // per layer and cell: -1 unknown, 0 blocked, 1 clear
 };
 
 }  // namespace
@@ -209,7 +284,7 @@ PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double
     for (int a = std::max(0, lo - 1); a <= std::min(end, hi + 1); ++a) {
       // Forward into an open cell; waiting or stepping back only onto one the robot may stand on.
       const bool forward = a > 0 && prev[a - 1], stand = prev[a] || (a < end && prev[a + 1]);
-      if ((forward && g.clear(a, n)) || (stand && g.standable(a, n)))
+      if ((forward && g.walkable(a, n)) || (stand && g.standable(a, n)))
         next[a] = 1, nlo = std::min(nlo, a), nhi = std::max(nhi, a);
     }
     if (nhi < 0) break;
@@ -230,7 +305,7 @@ PathSchedule searchSchedule(const Scene& scene, const SchedulePath& path, double
     // as soon as the passage opens.
     const std::vector<char>& prev = reach[n - 1];
     if (prev[a] && g.standable(a, n)) continue;
-    a += a > 0 && prev[a - 1] && g.clear(a, n) ? -1 : 1;
+    a += a > 0 && prev[a - 1] && g.walkable(a, n) ? -1 : 1;
   }
   out.s.front() = s0;
   return out;

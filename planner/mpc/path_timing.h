@@ -8,10 +8,11 @@
 // passage that crossing obstacles sweep in turn needs a decision tens of seconds ahead: wait before it, or go
 // through now. Without one the robot walks into the passage and is cornered there. The schedule is searched on a
 // grid over arc length (cells of speed x dt) and time (layers of dt): each layer the robot moves one cell forward
-// onto a cell whose passage is open: no obstacle covers the whole cross-section of the corridor there (where one
-// covers only part of it, the MPC's barriers take the walking robot past it); or it waits or moves one cell back
-// onto a cell where it may stand: open, and no obstacle covers the path's own point (a disc that passes beside
-// the path comes at a robot that waits in its way). Breadth-first over the layers, it finds the earliest
+// onto a cell where it may walk: its passage is open (the obstacles, alone or together, do not cover the whole
+// cross-section of the corridor there) and no moving obstacle covers the path's own point as the robot gets there
+// (the barriers would have to dodge it sideways; one that stands beside the path they take the robot round); or it
+// waits or moves one cell back onto a cell where it may stand: open, and no obstacle covers the path's own point
+// (a disc that passes beside the path comes at a robot that waits in its way). Breadth-first over the layers, it finds the earliest
 // arrival at the end of the planned window (complete on the grid); of the schedules that arrive then, it keeps
 // the one that walks first and waits last, in front of the blocked passage. With no arrival within the horizon
 // it keeps the one that stays clear longest and then gets farthest, walking first too.
@@ -48,6 +49,13 @@ struct PathTimingOptions {
   /// the robot, which starts and stops with a lag behind the schedule, finds the passage open when it gets there
   /// late (or early) by up to this.
   double slack = 1.5;
+  /// s: the robot walks on onto a cell only if no moving obstacle, grown as above, covers the path's point there
+  /// within this much time of its layer (one that stands or has come to rest for good it walks past); < 0: the
+  /// walk rule is off. Off (-1) for the LIP, whose barriers dodge a disc on its way (on the 24 sample maps with
+  /// crossing discs the rule at 0.5 s left one LIP plan `stuck`). Digit 0.5 s (digitCorridorMpcOptions): on the 42
+  /// development crossing rooms with Theta* corridors, Digit had 3 contacts and 42 capture steps without the rule,
+  /// 1 and 13 with the layer's instant alone, none and 5 with 0.5 s (docs/RESULTS.md).
+  double walk_slack = -1;
   /// m: the chord of a cross-section is taken at most this far to each side of the path.
   double half_width = 3.0;
   /// m of path ahead of the robot planned at once (and `retreat` m behind it); re-planned as it walks. Bounds
