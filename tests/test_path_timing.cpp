@@ -1,7 +1,7 @@
 // The schedule along the corridor (planner/mpc/path_timing.h): its search on random crossings against an
 // independent sampling of the clearance and against the simplest schedules (wait, then walk), and the LIP and
-// Digit on a room whose passage two discs sweep in turn, and on two generated crossing rooms where a disc walks at
-// the waiting robot.
+// Digit on a room whose passage two discs sweep in turn, and on three generated crossing rooms where a disc walks
+// at the waiting robot or comes along the passage at the walking one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -376,4 +376,22 @@ TEST(PathTiming, DigitWaitingForTwoCrossingDiscsIsNotCreptIntoTheirWay) {
   EXPECT_GT(r.clearance.moving.value, 0.1);
   EXPECT_GT(r.clearance.statics.value, 0);
   EXPECT_EQ(r.capture_steps, 0);
+}
+
+TEST(PathTiming, DigitDoesNotWalkOntoTheTrackOfADiscThatComesAlongThePassage) {
+  // A generated crossing room (seed 31, crossing-030) on a Theta* corridor: Digit's way turns into a passage along
+  // which a disc comes at it (0.37 m/s) while a second one crosses behind it. Neither covers the passage's
+  // cross-section, so without the walk rule the schedule walked Digit on onto the disc's track and left the
+  // barriers to dodge it sideways: 14 failed solves, capture steps and a contact at 22.2 s. With it Digit waits
+  // until the disc has passed the path's point and reaches the goal.
+  const ThetaStarRoom room = thetaStarRoom("disc_comes_along_the_passage");
+  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
+  o.mpc.pipeline = room.pipeline;
+  const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
+  const loop::CorridorRunResult r = loop::runCorridor(model, room.scene, room.corridor, o);
+  std::printf("[ crossing ] Digit: %s after %.1f s, moving clearance %.3f m at %.1f s, %d capture steps\n",
+              toString(r.outcome), r.time, r.clearance.moving.value, r.clearance.moving.t, r.capture_steps);
+  EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
+  EXPECT_GT(r.clearance.moving.value, 0.1);
+  EXPECT_GT(r.clearance.statics.value, 0);
 }
