@@ -304,6 +304,17 @@ ThetaStarRoom thetaStarRoom(const std::string& name) {
   return room;
 }
 
+/// Digit with its default run options on the room's corridor; the outcome printed.
+loop::CorridorRunResult runDigit(const ThetaStarRoom& room) {
+  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
+  o.mpc.pipeline = room.pipeline;
+  const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
+  const loop::CorridorRunResult r = loop::runCorridor(model, room.scene, room.corridor, o);
+  std::printf("[ crossing ] Digit: %s after %.1f s, moving clearance %.3f m at %.1f s, %d capture steps\n",
+              toString(r.outcome), r.time, r.clearance.moving.value, r.clearance.moving.t, r.capture_steps);
+  return r;
+}
+
 }  // namespace
 
 TEST(PathTiming, TheLipWaitsForTwoDiscsThatSweepItsPassageAndReachesTheGoal) {
@@ -365,13 +376,7 @@ TEST(PathTiming, DigitWaitingForTwoCrossingDiscsIsNotCreptIntoTheirWay) {
   // robot's touches the held point's). A hold that crept toward the MPC's waypoint with the sway (0.02 m ahead of
   // the robot at every solve) took Digit 0.3 m on into the discs' way, where escape steps ran out and a disc
   // touched it (0.1 mm deep at 22.0 s); anchored along the path, Digit waits clear of both and goes on after.
-  const ThetaStarRoom room = thetaStarRoom("disc_walks_at_the_waiting_robot");
-  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
-  o.mpc.pipeline = room.pipeline;
-  const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
-  const loop::CorridorRunResult r = loop::runCorridor(model, room.scene, room.corridor, o);
-  std::printf("[ crossing ] Digit: %s after %.1f s, moving clearance %.3f m at %.1f s, %d capture steps\n",
-              toString(r.outcome), r.time, r.clearance.moving.value, r.clearance.moving.t, r.capture_steps);
+  const loop::CorridorRunResult r = runDigit(thetaStarRoom("disc_walks_at_the_waiting_robot"));
   EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
   EXPECT_GT(r.clearance.moving.value, 0.1);
   EXPECT_GT(r.clearance.statics.value, 0);
@@ -384,13 +389,7 @@ TEST(PathTiming, DigitDoesNotWalkOntoTheTrackOfADiscThatComesAlongThePassage) {
   // cross-section, so without the walk rule the schedule walked Digit on onto the disc's track and left the
   // barriers to dodge it sideways: 14 failed solves, capture steps and a contact at 22.2 s. With it Digit waits
   // until the disc has passed the path's point and reaches the goal.
-  const ThetaStarRoom room = thetaStarRoom("disc_comes_along_the_passage");
-  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
-  o.mpc.pipeline = room.pipeline;
-  const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
-  const loop::CorridorRunResult r = loop::runCorridor(model, room.scene, room.corridor, o);
-  std::printf("[ crossing ] Digit: %s after %.1f s, moving clearance %.3f m at %.1f s, %d capture steps\n",
-              toString(r.outcome), r.time, r.clearance.moving.value, r.clearance.moving.t, r.capture_steps);
+  const loop::CorridorRunResult r = runDigit(thetaStarRoom("disc_comes_along_the_passage"));
   EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
   EXPECT_GT(r.clearance.moving.value, 0.1);
   EXPECT_GT(r.clearance.statics.value, 0);
