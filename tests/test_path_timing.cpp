@@ -219,9 +219,9 @@ TEST(PathTiming, ADiscParkedOnThePathGivesTheFallbackThatStaysClear) {
 TEST(PathTiming, TheScheduleWaitsOnlyWhereNoDiscComesNearThePathsOwnPoint) {
   // Disc B stands across a narrow passage (x in [7, 9], 0.6 m for the robot's centre) until t = 60 s, so the
   // robot must wait in the wide part before it; disc A stands 0.6 m beside the path at x = 6 there, covering the
-  // path's point (grown) up to B's but not the wide passage's cross-section. The schedule walks past A (the barriers take a
-  // walking robot round it) but waits, and steps back, only where A's grown disc leaves the path's point clear:
-  // a robot waiting in its way could only be pushed.
+  // path's point (grown) up to B's but not the wide passage's cross-section. The schedule walks past A (the
+  // barriers take a walking robot round it) but waits, and steps back, only where A's grown disc leaves the path's
+  // point clear: a robot waiting in its way could only be pushed.
   Scene s;
   MovingObstacle a, b;
   a.path = {{0, Vec2(6, 0.6), 0}, {60, Vec2(6, 0.6), 0}, {70, Vec2(6, 8), 0}};

@@ -98,6 +98,12 @@ Box2 reachBox(const MovingObstacle& o, double grow) {
   return {b.min - g, b.max + g};
 }
 
+/// Whether the bounding box of the segment a-b meets `box`.
+bool segmentBoxMeets(const Vec2& a, const Vec2& b, const Box2& box) {
+  const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  return (lo.array() <= box.max.array()).all() && (hi.array() >= box.min.array()).all();
+}
+
 /// The part of [0, 1] where the convex function f is negative (an interval): by bisection from an end where f < 0,
 /// else around f's minimum (golden section). Taken up to its outer bisection bounds: a point in doubt is inside.
 template <class F>
@@ -147,9 +153,7 @@ class ScheduleGrid {
       radius_.push_back(r);
       const Box2 box = reachBox(ob, r);
       for (int a = 0; a < cells_; ++a) {
-        const auto& [c0, c1] = chords_[a];
-        const Vec2 lo = c0.cwiseMin(c1), hi = c0.cwiseMax(c1);
-        if ((lo.array() <= box.max.array()).all() && (hi.array() >= box.min.array()).all()) near_[a].push_back(j);
+        if (segmentBoxMeets(chords_[a].first, chords_[a].second, box)) near_[a].push_back(j);
         if (box.contains(points_[a])) near_point_[a].push_back(j);
       }
     }
@@ -172,12 +176,13 @@ class ScheduleGrid {
     return clear(a, n) && overWindow(n, slack_, [&](int m) { return pointFree(a, m); });
   }
   /// Clear, and (with the walk rule on) the path's own point there clear of every grown obstacle that moves at
-  /// every layer within `walk_slack_` of n: where the robot may walk on. A disc that comes at the path's point as the robot gets there
-  /// leaves the MPC's barriers a dodge sideways, which Digit's slow lateral steps lose against a disc as fast as it;
-  /// one that stands beside the path, or has come to rest for good (the corridor's), it walks past.
+  /// every layer within `walk_slack_` of n: where the robot may walk on. A disc that comes at the path's point as
+  /// the robot gets there leaves the MPC's barriers a dodge sideways, which Digit's slow lateral steps lose against
+  /// a disc as fast as it; one that stands beside the path, or has come to rest for good (the corridor's), it
+  /// walks past.
   bool walkable(int a, int n) {
-    if (walk_slack_ < 0) return clear(a, n);
-    return clear(a, n) && overWindow(n, walk_slack_, [&](int m) { return pointFreeOfMoving(a, m); });
+    return clear(a, n) &&
+           (walk_slack_ < 0 || overWindow(n, walk_slack_, [&](int m) { return pointFreeOfMoving(a, m); }));
   }
 
  private:
@@ -208,25 +213,24 @@ class ScheduleGrid {
     return cached(clear_, a, n, [&](double t) {
       const auto& [c0, c1] = chords_[a];
       bool end0 = false, end1 = false;
-      std::vector<std::pair<int, ObstaclePose>> near;
       for (int j : near_[a]) {
         const ObstaclePose q = scene_.moving_obstacles[j].poseAt(t);
         const bool in0 = covers(j, q, t, c0), in1 = covers(j, q, t, c1);
         if (in0 && in1) return false;
         end0 = end0 || in0, end1 = end1 || in1;
-        near.emplace_back(j, q);
       }
-      if (!end0 || !end1) return true;
-      return !coveredTogether(c0, c1, t, near);
+      return !end0 || !end1 || !coveredTogether(a, t);
     });
   }
-  /// Whether the obstacles' intervals on the chord c0-c1 (none of them covering both ends) join from end to end.
-  bool coveredTogether(const Vec2& c0, const Vec2& c1, double t,
-                       const std::vector<std::pair<int, ObstaclePose>>& near) const {
+  /// Whether the obstacles' intervals on cell a's chord (none of them covering both ends) join from end to end.
+  bool coveredTogether(int a, double t) const {
+    const auto& [c0, c1] = chords_[a];
     std::vector<std::pair<double, double>> spans;
-    for (const auto& [j, q] : near)
+    for (int j : near_[a]) {
+      const ObstaclePose q = scene_.moving_obstacles[j].poseAt(t);
       if (const auto span = negativeSpan([&](double u) { return clearance(j, q, t, c0 + u * (c1 - c0)); }))
         spans.push_back(*span);
+    }
     std::sort(spans.begin(), spans.end());
     double reach = 0;
     for (const auto& [lo, hi] : spans) {
@@ -246,10 +250,10 @@ class ScheduleGrid {
     return cached(free_moving_, a, n, [&](double t) {
       for (int j : near_point_[a]) {
         const MovingObstacle& ob = scene_.moving_obstacles[j];
+        if (parkedFrom(ob, t) || !covers(j, ob.poseAt(t), t, points_[a])) continue;
         // Standing over the layer (e.g. before its first key pose): walked past like one at rest.
-        const ObstaclePose q = ob.poseAt(t), before = ob.poseAt(t - 0.5 * dt_), after = ob.poseAt(t + 0.5 * dt_);
-        const bool stands = before.center == after.center && before.yaw == after.yaw;
-        if (!stands && !parkedFrom(ob, t) && covers(j, q, t, points_[a])) return false;
+        const ObstaclePose before = ob.poseAt(t - 0.5 * dt_), after = ob.poseAt(t + 0.5 * dt_);
+        if (before.center != after.center || before.yaw != after.yaw) return false;
       }
       return true;
     });
@@ -317,11 +321,8 @@ PathTiming::PathTiming(const Scene& scene, SchedulePath path, double radius, dou
   if (!o.enabled) return;
   for (const MovingObstacle& ob : scene.moving_obstacles) {
     const Box2 box = reachBox(ob, blockingRadius(ob, radius, speed * o.dt, o));
-    for (int k = 0; k < path_.segments() && !active_; ++k) {
-      const Vec2 a = path_.points()[k], b = path_.points()[k + 1];
-      const Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-      active_ = (lo.array() <= box.max.array()).all() && (hi.array() >= box.min.array()).all();
-    }
+    for (int k = 0; k < path_.segments() && !active_; ++k)
+      active_ = segmentBoxMeets(path_.points()[k], path_.points()[k + 1], box);
   }
 }
 

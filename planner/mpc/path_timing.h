@@ -12,10 +12,10 @@
 // cross-section of the corridor there) and no moving obstacle covers the path's own point as the robot gets there
 // (the barriers would have to dodge it sideways; one that stands beside the path they take the robot round); or it
 // waits or moves one cell back onto a cell where it may stand: open, and no obstacle covers the path's own point
-// (a disc that passes beside the path comes at a robot that waits in its way). Breadth-first over the layers, it finds the earliest
-// arrival at the end of the planned window (complete on the grid); of the schedules that arrive then, it keeps
-// the one that walks first and waits last, in front of the blocked passage. With no arrival within the horizon
-// it keeps the one that stays clear longest and then gets farthest, walking first too.
+// (a disc that passes beside the path comes at a robot that waits in its way). Breadth-first over the layers, it
+// finds the earliest arrival at the end of the planned window (complete on the grid); of the schedules that arrive
+// then, it keeps the one that walks first and waits last, in front of the blocked passage. With no arrival within
+// the horizon it keeps the one that stays clear longest and then gets farthest, walking first too.
 //
 // The schedule does not make a step safe: the MPC's rows do. It only holds back the waypoint of the MPC's cost
 // (CorridorMpc), so that the robot waits where the schedule waits.
