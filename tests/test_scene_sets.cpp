@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "planner/scene/crossing_scenes.h"
 #include "planner/scene/map_generator.h"
 #include "planner/scene/scene_io.h"
+#include "planner/scene/traffic_scenes.h"
 
 namespace fs = std::filesystem;
 using namespace stride;
@@ -183,4 +185,90 @@ TEST(GenMaps, ADiscThatPassesOnceComesToRestWhereTheRoomStaysPassable) {
     EXPECT_TRUE(passable(withParkedObstacles(s, end), MapGenOptions{}.passage_clearance)) << s.name;
   }
   EXPECT_GE(once, 20);
+}
+
+namespace {
+
+/// Points on the boundary of o's ellipse at pose q.
+std::vector<Vec2> ellipseBoundary(const MovingObstacle& o, const ObstaclePose& q, int n = 48) {
+  std::vector<Vec2> pts;
+  const Vec2 ex(std::cos(q.yaw), std::sin(q.yaw)), ey(-ex.y(), ex.x());
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    pts.push_back(q.center + o.semi_axes.x() * std::cos(a) * ex + o.semi_axes.y() * std::sin(a) * ey);
+  }
+  return pts;
+}
+
+}  // namespace
+
+TEST(GenMaps, TrafficObstaclesMoveSmoothlyClearOfWallsObstaclesStartAndGoal) {
+  // 80 traffic rooms, 20 of each motion, every obstacle sampled every 0.05 s over two of its periods: its ellipse
+  // stays inside the room and out of every static obstacle, never jumps (also where a repeated loop starts over),
+  // faces its way of motion while it moves, starts clear of the robot at the start and never comes within 1 m of
+  // the robot's disc at the goal; with those at rest that come to rest, the room stays passable.
+  const TrafficMotion motions[] = {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow,
+                                   TrafficMotion::Patrol};
+  for (TrafficMotion motion : motions) {
+    TrafficSceneOptions opt;
+    opt.motion = motion;
+    int placed = 0;
+    for (int i = 0; i < 20; ++i) {
+      const Scene s = generateTrafficScene(i, 61, opt);
+      placed += !s.moving_obstacles.empty();
+      for (size_t j = 0; j < s.moving_obstacles.size(); ++j) {
+        const MovingObstacle& o = s.moving_obstacles[j];
+        const std::string what = s.name + " obstacle " + std::to_string(j) + " (" + toString(motion) + ")";
+        EXPECT_GE(o.semi_axes.x(), opt.min_semi_axis);
+        EXPECT_LE(o.semi_axes.x(), opt.max_semi_axis);
+        EXPECT_LE(o.semi_axes.y(), o.semi_axes.x());
+        EXPECT_GT(movingClearance(s, static_cast<int>(j), s.start, 0), 1.0 - 1e-9) << what;
+        const double t0 = o.path.front().t, period = o.path.back().t - t0, dt = 0.05;
+        ObstaclePose last = o.poseAt(0);
+        for (double t = dt; t < t0 + 2 * period + 1; t += dt) {
+          const ObstaclePose q = o.poseAt(t);
+          ASSERT_LE((q.center - last.center).norm(), opt.max_speed * dt + 1e-9) << what << " at " << t;
+          ASSERT_LE(std::abs(std::remainder(q.yaw - last.yaw, M_PI)), 1.0 * dt + 1e-9) << what << " at " << t;
+          if ((q.center - last.center).norm() > 1e-6 && std::abs(q.yaw - last.yaw) < 1e-9) {  // moved, no turn
+            const Vec2 v = q.center - last.center;
+            ASSERT_NEAR(std::remainder(std::atan2(v.y(), v.x()) - q.yaw, M_PI), 0, 1e-6) << what << " at " << t;
+          }
+          for (const Vec2& b : ellipseBoundary(o, q)) {
+            ASSERT_TRUE(s.workspace.contains(b)) << what << " leaves the room at " << t;
+            for (const auto& poly : s.static_obstacles)
+              ASSERT_GT(polygonSignedDistance(poly, b), 0) << what << " enters a static obstacle at " << t;
+          }
+          ASSERT_GT(movingClearance(s, static_cast<int>(j), s.goal, t), 1.0 - 1e-9) << what << " at " << t;
+          last = q;
+        }
+      }
+      EXPECT_TRUE(passable(withParkedObstacles(s, std::numeric_limits<double>::infinity()),
+                           MapGenOptions{}.passage_clearance)) << s.name;
+    }
+    EXPECT_GE(placed, 18) << toString(motion);
+  }
+}
+
+TEST(GenMaps, TrafficRoomsThroughTheCliAreTheGeneratorsAndBadMotionsAreRefused) {
+  const fs::path d = freshDir("genmaps-traffic");
+  ASSERT_EQ(rc("gen-maps --family traffic --out " + d.string() + " --types random --per-type 3 --seed 5 -q"), 0);
+  for (int i = 0; i < 3; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "traffic-%03d.json", i);
+    EXPECT_TRUE(loadScene((d / name).string()) == generateTrafficScene(i, 5)) << name;
+  }
+  const fs::path p = freshDir("genmaps-patrol");
+  ASSERT_EQ(rc("gen-maps --family traffic --out " + p.string() + " --motion patrol --moving 2 -q"), 0);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(p)) {
+    const Scene s = loadScene(e.path().string());
+    ++files;
+    EXPECT_LE(s.moving_obstacles.size(), 2u);
+    for (const auto& o : s.moving_obstacles) EXPECT_EQ(o.loop, LoopMode::Repeat) << s.name;
+  }
+  EXPECT_EQ(files, 3);  // one room per map type
+  EXPECT_EQ(rc("gen-maps --family traffic --out " + d.string() + " --motion zigzag"), 2);
+  EXPECT_EQ(rc("gen-maps --family crossing --out " + d.string() + " --motion patrol"), 2);
+  fs::remove_all(d);
+  fs::remove_all(p);
 }

@@ -5,14 +5,10 @@
 #include <cstdio>
 #include <limits>
 
+#include "planner/geometry/polyline.h"
+
 namespace stride {
 namespace {
-
-double segmentDistance(const Vec2& a, const Vec2& b, const Vec2& p) {
-  const Vec2 e = b - a;
-  const double u = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + u * e - p).norm();
-}
 
 /// A disc crossing the segment start-goal at a random fraction of it, or nothing after 100 tries.
 std::optional<MovingObstacle> crossingDisc(const Scene& s, const CrossingSceneOptions& opt, std::mt19937_64& rng) {
@@ -28,7 +24,7 @@ std::optional<MovingObstacle> crossingDisc(const Scene& s, const CrossingSceneOp
     const double half = 3 + 2 * U(rng), sign = U(rng) < 0.5 ? 1 : -1;
     const Vec2 a = cross - sign * half * dir, b = cross + sign * half * dir;
     if (!s.workspace.contains(a, opt.disc_radius) || !s.workspace.contains(b, opt.disc_radius)) continue;
-    if (segmentDistance(a, b, s.start) < keep || segmentDistance(a, b, s.goal) < keep) continue;
+    if (segmentDistance(s.start, a, b) < keep || segmentDistance(s.goal, a, b) < keep) continue;
     const double meet = f * L / opt.robot_speed + (2 * U(rng) - 1) * opt.timing_jitter;  // at the crossing
     const double t0 = std::max(0.0, meet - half / speed), t1 = t0 + 2 * half / speed;
     MovingObstacle o;
@@ -52,18 +48,9 @@ Scene generateCrossingScene(int index, unsigned seed, const CrossingSceneOptions
   std::seed_seq seq{seed, 7u, static_cast<unsigned>(index)};
   std::mt19937_64 rng(seq);
   std::uniform_real_distribution<double> U(0, 1);
-  MapGenOptions m;
-  m.size = std::round(10 * (opt.min_size + (opt.max_size - opt.min_size) * U(rng))) / 10;
-  m.coverage = opt.coverage;
-  m.start = Vec2(1, 1);
-  m.goal = Vec2(m.size - 1, m.size - 1);
-  const int count = opt.min_obstacles + static_cast<int>(U(rng) * (opt.max_obstacles - opt.min_obstacles + 1));
-  const MapType drawn = static_cast<MapType>(static_cast<int>(U(rng) * 3) % 3);
-  const MapType type = opt.type.value_or(drawn);
-  Scene s = generateMap(type, count, index, seed, m);
   char name[64];
   std::snprintf(name, sizeof name, "crossing-%03d", index);
-  s.name = name;
+  Scene s = generateRoom(index, seed, opt.room, rng, name);
   const int discs = opt.min_discs + static_cast<int>(U(rng) * (opt.max_discs - opt.min_discs + 1));
   addCrossingDiscs(s, discs, opt, rng);
   return s;

@@ -129,7 +129,7 @@ double coverageFraction(const Scene& s, double cell) {
   return static_cast<double>(covered) / g.marks.size();
 }
 
-bool passable(const Scene& s, double clearance, double cell) {
+std::vector<Vec2> passageRoute(const Scene& s, double clearance, double cell) {
   Grid g(s.workspace, cell);
   for (const auto& o : s.static_obstacles) g.fill(inflate(o, clearance));
   auto idx = [&](const Vec2& p) {
@@ -144,25 +144,35 @@ bool passable(const Scene& s, double clearance, double cell) {
   };
   auto [si, sj] = idx(s.start);
   auto [gi, gj] = idx(s.goal);
-  if (!free(si, sj) || !free(gi, gj)) return false;
-  std::vector<unsigned char> seen(g.marks.size(), 0);
+  if (!free(si, sj) || !free(gi, gj)) return {};
+  const size_t none = g.marks.size(), source = static_cast<size_t>(si) * g.n + sj;
+  std::vector<size_t> parent(g.marks.size(), none);  // breadth-first tree; the source is its own parent
   std::queue<std::pair<int, int>> q;
   q.push({si, sj});
-  seen[static_cast<size_t>(si) * g.n + sj] = 1;
+  parent[source] = source;
   while (!q.empty()) {
     auto [i, j] = q.front();
     q.pop();
-    if (i == gi && j == gj) return true;
+    if (i == gi && j == gj) {
+      std::vector<Vec2> route{s.goal};
+      for (size_t c = parent[static_cast<size_t>(i) * g.n + j]; c != source; c = parent[c])
+        route.push_back(g.centre(static_cast<int>(c / g.n), static_cast<int>(c % g.n)));
+      route.push_back(s.start);
+      std::reverse(route.begin(), route.end());
+      return route;
+    }
     const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
     for (int k = 0; k < 4; ++k) {
       int a = i + di[k], b = j + dj[k];
-      if (!free(a, b) || seen[static_cast<size_t>(a) * g.n + b]) continue;
-      seen[static_cast<size_t>(a) * g.n + b] = 1;
+      if (!free(a, b) || parent[static_cast<size_t>(a) * g.n + b] != none) continue;
+      parent[static_cast<size_t>(a) * g.n + b] = static_cast<size_t>(i) * g.n + j;
       q.push({a, b});
     }
   }
-  return false;
+  return {};
 }
+
+bool passable(const Scene& s, double clearance, double cell) { return !passageRoute(s, clearance, cell).empty(); }
 
 Scene generateMap(MapType type, int count, int index, unsigned seed, const MapGenOptions& opt) {
   std::seed_seq seq{seed, static_cast<unsigned>(type), static_cast<unsigned>(count), static_cast<unsigned>(index)};

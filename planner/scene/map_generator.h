@@ -34,4 +34,7 @@ double coverageFraction(const Scene& scene, double cell = 0.1);
 /// Whether a start-to-goal path with the given clearance from obstacles and walls exists on a `cell` m grid.
 bool passable(const Scene& scene, double clearance, double cell = 0.1);
 
+/// A shortest such path on the grid (4-connected, breadth first): start, the cell centres, goal; empty if none.
+std::vector<Vec2> passageRoute(const Scene& scene, double clearance, double cell = 0.1);
+
 }  // namespace stride
