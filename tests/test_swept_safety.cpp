@@ -21,6 +21,7 @@
 #include "planner/mpc/sequential_mpc.h"
 #include "planner/mpc/swept_barrier.h"
 #include "planner/scene/crossing_scenes.h"
+#include "planner/scene/traffic_scenes.h"
 #include "planner/scene/scene_io.h"
 #include "planner/scene/trajectory_pieces.h"
 #include "tests/free_box.h"
@@ -341,6 +342,33 @@ TEST(SweptSafety, NoEntriesOnGeneratedCrossingScenes) {
     if (plan.status != PlanStatus::Reached) std::printf("%s: %s\n", s.name.c_str(), plan.reason.c_str());
   }
   std::printf("crossing scenes (seed 11): %d of %d reached, none entered an obstacle\n", reached, scenes);
+  EXPECT_GE(reached, scenes * 8 / 10);
+}
+
+TEST(SweptSafety, NoEntriesOnGeneratedTrafficScenes) {
+  // 20 traffic rooms (traffic_scenes.h, seed 17, not a development set), 5 of each motion: ellipses that turn in
+  // place, come head-on down the route, walk ahead of the robot or patrol a loop. No run's continuous path enters
+  // an obstacle, static or moving (with the paper's discrete barriers (10), 13 of these 20 plans enter a moving
+  // ellipse between step instants, measured); most reach the goal (on the 40 rooms of seed 201: 37 reached, 1
+  // stuck, 2 infeasible).
+  int reached = 0, scenes = 0;
+  for (TrafficMotion motion : {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow,
+                               TrafficMotion::Patrol}) {
+    TrafficSceneOptions opt;
+    opt.motion = motion;
+    for (int i = 0; i < 5; ++i, ++scenes) {
+      const Scene s = generateTrafficScene(i, 17, opt);
+      auto cr = buildCorridorForScene(s, {});
+      ASSERT_TRUE(cr.ok) << s.name << ": " << cr.reason;
+      const PlanResult plan = runSequentialMpc(s, cr.corridor.corridor, {});
+      EXPECT_FALSE(plan.clearance.entered()) << s.name << " (" << toString(motion) << "): " << plan.reason;
+      EXPECT_NE(plan.status, PlanStatus::Collided) << s.name << ": " << plan.reason;
+      reached += plan.status == PlanStatus::Reached;
+      if (plan.status != PlanStatus::Reached)
+        std::printf("%s (%s): %s\n", s.name.c_str(), toString(motion), plan.reason.c_str());
+    }
+  }
+  std::printf("traffic scenes (seed 17): %d of %d reached, none entered an obstacle\n", reached, scenes);
   EXPECT_GE(reached, scenes * 8 / 10);
 }
 
