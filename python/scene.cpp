@@ -1,10 +1,12 @@
 // stride.Scene (sc-scene/1, docs/scene-format.md): load, save, validate, build in code; obstacles as (n, 2)
-// vertex arrays, moving obstacles with their paths as (n, 4) arrays [t, x, y, yaw]; the paper's random maps.
+// vertex arrays, moving obstacles with their paths as (n, 4) arrays [t, x, y, yaw]; the generated scene sets.
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "planner/scene/crossing_scenes.h"
 #include "planner/scene/map_generator.h"
 #include "planner/scene/scene_io.h"
+#include "planner/scene/traffic_scenes.h"
 #include "python/arrays.h"
 #include "python/bindings.h"
 
@@ -155,6 +157,25 @@ void bindScene(pyb::module_& m) {
       pyb::arg("options") = MapGenOptions{},
       "One of the paper's random maps (`stride gen-maps`): type rect | rotrect | poly, `count` obstacles, "
       "deterministic in (type, count, index, seed).");
+  m.def("generate_crossing_scene", [](int index, unsigned seed) { return generateCrossingScene(index, seed); },
+        pyb::arg("index"), pyb::arg("seed") = 1u,
+        "Room `index` of `stride gen-maps --family crossing --types random` (crossing discs), deterministic in "
+        "(index, seed).");
+  m.def(
+      "generate_traffic_scene",
+      [](int index, unsigned seed, const std::string& motion) {
+        TrafficSceneOptions o;
+        for (TrafficMotion k : {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow,
+                                TrafficMotion::Patrol})
+          if (motion == toString(k)) o.motion = k;
+        if (!o.motion && motion != "random")
+          throw std::invalid_argument("motion: unknown motion \"" + motion +
+                                      "\" (expected bend, headon, follow, patrol, random)");
+        return generateTrafficScene(index, seed, o);
+      },
+      pyb::arg("index"), pyb::arg("seed") = 1u, pyb::arg("motion") = "random",
+      "Room `index` of `stride gen-maps --family traffic --types random --motion M` (moving ellipses on varied "
+      "paths), deterministic in (index, seed, motion).");
 }
 
 }  // namespace stride::py

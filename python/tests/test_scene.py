@@ -65,3 +65,19 @@ def test_generated_map_is_the_gen_maps_one(cli, tmp_path):
     files = sorted(tmp_path.glob("*.json"))
     assert len(files) == 1
     assert stride.generate_map("rect", 30, 0, 3) == stride.load_scene(str(files[0]))
+
+
+@pytest.mark.parametrize("family,motion", [("crossing", None), ("traffic", None), ("traffic", "headon")])
+def test_generated_rooms_are_the_gen_maps_ones(cli, tmp_path, family, motion):
+    extra = ["--motion", motion] if motion else []
+    cli("gen-maps", "--out", tmp_path, "--family", family, "--types", "random", "--per-type", "2", "--seed", "4",
+        *extra)
+    files = sorted(tmp_path.glob("*.json"))
+    assert len(files) == 2
+    for i, f in enumerate(files):
+        if family == "crossing":
+            assert stride.generate_crossing_scene(i, 4) == stride.load_scene(str(f))
+        else:
+            assert stride.generate_traffic_scene(i, 4, motion or "random") == stride.load_scene(str(f))
+    with pytest.raises(ValueError, match="motion"):
+        stride.generate_traffic_scene(0, 4, "zigzag")
