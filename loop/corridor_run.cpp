@@ -294,7 +294,8 @@ CorridorRunResult CorridorRun::run() {
     }
     if (t >= limit_) {
       out_.outcome = RunOutcome::Timeout;
-      out_.reason = "no goal after " + std::to_string(limit_) + " s (MPC(" + std::to_string(mpc_.index()) + "))";
+      out_.reason = "no goal after " + std::to_string(limit_) + " s (MPC(" + std::to_string(mpc_.index()) + "))" +
+                    mpc_.unscheduledNote();
       break;
     }
   }

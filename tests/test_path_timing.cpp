@@ -394,3 +394,58 @@ TEST(PathTiming, DigitDoesNotWalkOntoTheTrackOfADiscThatComesAlongThePassage) {
   EXPECT_GT(r.clearance.moving.value, 0.1);
   EXPECT_GT(r.clearance.statics.value, 0);
 }
+
+namespace {
+
+/// A 4 m long passage (2 m wide: 1 m of room for the robot's centre) that a disc walks back and forth for good at
+/// 0.5 m/s, faster than the robot: no schedule along it ever clears the disc.
+Scene passageADiscWalksForGood() {
+  Scene s;
+  s.name = "disc walks the passage for good";
+  s.workspace = Box2{{0, 0}, {12, 6}};
+  s.start = Vec2(1, 3), s.goal = Vec2(11, 3);
+  s.static_obstacles = {ConvexPolygon{{{4, 0}, {8, 0}, {8, 2}, {4, 2}}},
+                        ConvexPolygon{{{4, 4}, {8, 4}, {8, 6}, {4, 6}}}};
+  MovingObstacle o;
+  o.semi_axes = Vec2(0.45, 0.45);
+  o.path = {{0, Vec2(4.5, 3), 0}, {6, Vec2(7.5, 3), 0}};
+  o.loop = LoopMode::PingPong;
+  s.moving_obstacles = {o};
+  return s;
+}
+
+}  // namespace
+
+TEST(PathTiming, AnOutcomeWithoutAScheduleSaysSoAndSinceWhen) {
+  // Where no schedule along the corridor clears the moving obstacles, the robot is left to the barriers: the LIP
+  // plan and Digit end without the goal, and the reason says that the path timing found no schedule, and since
+  // when. A corridor the disc never comes near gets no such note.
+  const Scene s = passageADiscWalksForGood();
+  const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
+  ASSERT_TRUE(c.ok) << c.reason;
+  const PlanResult lip = runSequentialMpc(s, c.corridor.corridor, SequentialMpcOptions{});
+  std::printf("[ passage ] LIP: %s (%s)\n", toString(lip.status), lip.reason.c_str());
+  EXPECT_NE(lip.status, PlanStatus::Reached);
+  EXPECT_FALSE(lip.clearance.entered()) << lip.reason;
+  EXPECT_NE(lip.reason.find("no schedule along the corridor clears the moving obstacles since t = "),
+            std::string::npos) << lip.reason;
+
+  loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
+  o.time_limit = 30;
+  const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
+  const loop::CorridorRunResult digit = loop::runCorridor(model, s, c.corridor.corridor, o);
+  std::printf("[ passage ] Digit: %s (%s)\n", toString(digit.outcome), digit.reason.c_str());
+  EXPECT_EQ(digit.outcome, loop::RunOutcome::Timeout) << digit.reason;
+  EXPECT_NE(digit.reason.find("no schedule along the corridor clears the moving obstacles since t = "),
+            std::string::npos) << digit.reason;
+
+  Scene away = s;
+  away.moving_obstacles[0].path = {{0, Vec2(6, 5.5), 0}, {6, Vec2(6.5, 5.5), 0}};  // over the wall, far off
+  away.moving_obstacles[0].semi_axes = Vec2(0.2, 0.2);
+  const PlanResult free = runSequentialMpc(away, c.corridor.corridor, SequentialMpcOptions{});
+  EXPECT_EQ(free.status, PlanStatus::Reached) << free.reason;
+  o.time_limit = 8;
+  const loop::CorridorRunResult short_run = loop::runCorridor(model, away, c.corridor.corridor, o);
+  EXPECT_EQ(short_run.outcome, loop::RunOutcome::Timeout);
+  EXPECT_EQ(short_run.reason.find("no schedule"), std::string::npos) << short_run.reason;
+}

@@ -43,6 +43,8 @@ class CorridorMpc {
   /// True when the last solve's waypoint was held back by the schedule (PathTiming::holding): the robot waits on
   /// purpose, and no progress is expected of it.
   bool holding() const { return timing_ && timing_->holding(); }
+  /// PathTiming::arrives of the last solve (true without path timing).
+  bool scheduleArrives() const { return !timing_ || timing_->arrives(); }
 
  private:
   /// The way the robot walks from y: toward w_{i+1}, and on to w_{i+2} once inside H_{i+1} by switchDepth(i) (the

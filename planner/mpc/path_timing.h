@@ -136,6 +136,10 @@ class PathTiming {
   /// True after waypoint() when the schedule arrives and makes the robot wait or walk slowly now: no progress is
   /// then expected of it (the stall and stuck rules).
   bool holding() const { return holding_; }
+  /// True when the last schedule searched arrives at the end of its window, or no moving obstacle comes near the
+  /// path (nothing to schedule); false when the robot is left to the barriers (the longest-clear fallback, or
+  /// nothing to choose).
+  bool arrives() const { return !active_ || schedule_.arrives; }
 
  private:
   const Scene& scene_;

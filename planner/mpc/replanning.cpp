@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "planner/corridor/rewire.h"
 
@@ -109,6 +110,14 @@ ReplanEvent ReplanningMpc::rebuild(const Vec2& y, const Vec2& goal, double t, co
   e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   events_.push_back(e);
   return e;
+}
+
+std::string ReplanningMpc::unscheduledNote() const {
+  if (unscheduled_since_ < 0) return "";
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "; no schedule along the corridor clears the moving obstacles since t = %.1f s "
+                "(path timing)", unscheduled_since_);
+  return buf;
 }
 
 }  // namespace stride

@@ -39,8 +39,17 @@ class ReplanningMpc {
   ReplanEvent stalled(const Vec2& y, double t, double min_overlap);
 
   CorridorMpc::Solve solve(const LipState& x, Foot placed, double t, bool new_step) {
-    return mpc_->solve(x, placed, t, new_step);
+    CorridorMpc::Solve s = mpc_->solve(x, placed, t, new_step);
+    if (mpc_->scheduleArrives()) unscheduled_since_ = -1;
+    else if (unscheduled_since_ < 0) unscheduled_since_ = t;
+    return s;
   }
+  /// s: the time of the first of the solves since which the path timing has found no schedule that arrives
+  /// (CorridorMpc::scheduleArrives), over re-plans; -1 while it has one or needs none.
+  double unscheduledSince() const { return unscheduled_since_; }
+  /// For an outcome's reason: "; no schedule along the corridor clears the moving obstacles since t = X s (path
+  /// timing)" when unscheduledSince() >= 0, else empty.
+  std::string unscheduledNote() const;
   int advance(const LipState& x) { return mpc_->advance(x); }
   int index() const { return mpc_->index(); }
   bool atGoal(const Vec2& y) const { return mpc_->atGoal(y); }
@@ -67,6 +76,7 @@ class ReplanningMpc {
   std::unique_ptr<Corridor> corridor_;
   std::unique_ptr<CorridorMpc> mpc_;
   std::vector<ReplanEvent> events_;
+  double unscheduled_since_ = -1;
   int attempts_ = 0;
   std::vector<bool> parked_seen_;  // per moving obstacle: parked and looked at, or avoided by the corridor in force
 };

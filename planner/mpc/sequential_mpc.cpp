@@ -190,7 +190,7 @@ PlanResult runSequentialMpcFrom(const Scene& scene, const Corridor& corridor, co
   if (out.status == PlanStatus::Stuck || out.status == PlanStatus::Infeasible) {
     const bool last_walked = out.steps.empty() || out.steps.back().recovery != Recovery::Failed;
     const int walked = static_cast<int>(out.steps.size()) - (last_walked ? 0 : 1);
-    out.reason += movingObstacleNote(scene, outputOf(x), goal, (k0 + walked) * T);
+    out.reason += movingObstacleNote(scene, outputOf(x), goal, (k0 + walked) * T) + mpc.unscheduledNote();
   }
   out.final_state = x;
   out.replans = mpc.events();
