@@ -54,7 +54,9 @@ struct PathTimingOptions {
   /// walk rule is off. Off (-1) for the LIP, whose barriers dodge a disc on its way (on the 24 sample maps with
   /// crossing discs the rule at 0.5 s left one LIP plan `stuck`). Digit 0.5 s (digitCorridorMpcOptions): on the 42
   /// development crossing rooms with Theta* corridors, Digit had 3 contacts and 42 capture steps without the rule,
-  /// 1 and 13 with the layer's instant alone, none and 5 with 0.5 s (docs/RESULTS.md).
+  /// 1 and 13 with the layer's instant alone, none and 5 with 0.5 s (docs/RESULTS.md). Where no schedule with the
+  /// rule arrives, PathTiming takes one without it that does, with the slack or else without it: a schedule that
+  /// may have to dodge beats none, which leaves the robot to the barriers (docs/RESULTS.md, traffic rooms).
   double walk_slack = -1;
   /// m: the chord of a cross-section is taken at most this far to each side of the path.
   double half_width = 3.0;
@@ -142,6 +144,10 @@ class PathTiming {
   bool arrives() const { return !active_ || schedule_.arrives; }
 
  private:
+  /// The schedule from s_ at t: with the walk rule; where that one does not arrive, the first that does without
+  /// the rule, with the slack and then without it; else the one with the rule (its longest-clear fallback).
+  PathSchedule search(double t) const;
+
   const Scene& scene_;
   SchedulePath path_;
   double radius_, speed_;
