@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "planner/geometry/polyline.h"
@@ -45,15 +44,11 @@ std::optional<MovingObstacle> crossingDisc(const Scene& s, const CrossingSceneOp
 }  // namespace
 
 Scene generateCrossingScene(int index, unsigned seed, const CrossingSceneOptions& opt) {
-  std::seed_seq seq{seed, 7u, static_cast<unsigned>(index)};
-  std::mt19937_64 rng(seq);
+  RoomDraw d = drawRoom("crossing", 7u, index, seed, opt.room);
   std::uniform_real_distribution<double> U(0, 1);
-  char name[64];
-  std::snprintf(name, sizeof name, "crossing-%03d", index);
-  Scene s = generateRoom(index, seed, opt.room, rng, name);
-  const int discs = opt.min_discs + static_cast<int>(U(rng) * (opt.max_discs - opt.min_discs + 1));
-  addCrossingDiscs(s, discs, opt, rng);
-  return s;
+  const int discs = opt.min_discs + static_cast<int>(U(d.rng) * (opt.max_discs - opt.min_discs + 1));
+  addCrossingDiscs(d.scene, discs, opt, d.rng);
+  return d.scene;
 }
 
 int addCrossingDiscs(Scene& s, int count, const CrossingSceneOptions& opt, std::mt19937_64& rng) {

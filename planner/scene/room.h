@@ -17,9 +17,16 @@ struct RoomOptions {
   std::optional<MapType> type;          ///< the obstacles' type; unset: drawn per room
 };
 
-/// Room `index` named `name`: its side, obstacle count and (unset) type are drawn from rng, its obstacles by
-/// generateMap(type, count, index, seed). Throws std::runtime_error if no passable room is found.
-Scene generateRoom(int index, unsigned seed, const RoomOptions& options, std::mt19937_64& rng,
-                   const std::string& name);
+/// A room of a scene family and the random engine that drew it, to draw the family's moving obstacles on.
+struct RoomDraw {
+  Scene scene;
+  std::mt19937_64 rng;
+};
+
+/// Room `index` of the family `family` ("crossing", "traffic"), named "<family>-<index, 3 digits>": the engine is
+/// seeded by (seed, salt, index), the family's own salt keeping the families' draws apart; the room's side,
+/// obstacle count and (unset) type are drawn from it, its obstacles by generateMap(type, count, index, seed).
+/// Throws std::runtime_error if no passable room is found.
+RoomDraw drawRoom(const std::string& family, unsigned salt, int index, unsigned seed, const RoomOptions& options);
 
 }  // namespace stride

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "planner/geometry/ellipse_distance.h"
@@ -210,12 +209,10 @@ const char* toString(TrafficMotion m) {
 }
 
 Scene generateTrafficScene(int index, unsigned seed, const TrafficSceneOptions& opt) {
-  std::seed_seq seq{seed, 13u, static_cast<unsigned>(index)};
-  std::mt19937_64 rng(seq);
+  RoomDraw d = drawRoom("traffic", 13u, index, seed, opt.room);
+  Scene& s = d.scene;
+  std::mt19937_64& rng = d.rng;
   std::uniform_real_distribution<double> U(0, 1);
-  char name[64];
-  std::snprintf(name, sizeof name, "traffic-%03d", index);
-  Scene s = generateRoom(index, seed, opt.room, rng, name);
   const Route route(tautRoute(s, passageRoute(s, kRouteClearance)));
   const int movers = opt.min_movers + static_cast<int>(U(rng) * (opt.max_movers - opt.min_movers + 1));
   for (int q = 0; q < movers; ++q) {
@@ -233,7 +230,7 @@ Scene generateTrafficScene(int index, unsigned seed, const TrafficSceneOptions& 
       break;
     }
   }
-  return s;
+  return d.scene;
 }
 
 }  // namespace stride
