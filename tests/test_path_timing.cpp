@@ -283,6 +283,13 @@ TEST(PathTiming, TheHeldWaypointIsAnchoredAlongThePathFacingTheWay) {
 
 namespace {
 
+/// The corridor of the default pipeline (RRT* seed path); throws when there is none.
+Corridor defaultCorridor(const Scene& s) {
+  const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
+  if (!c.ok) throw std::runtime_error(s.name + ": no corridor: " + c.reason);
+  return c.corridor.corridor;
+}
+
 Scene sweptPassage() {
   return loadScene(std::string(STRIDE_SOURCE_DIR) + "/tests/data/scenes/two_discs_sweep_the_passage.json");
 }
@@ -322,12 +329,11 @@ TEST(PathTiming, TheLipWaitsForTwoDiscsThatSweepItsPassageAndReachesTheGoal) {
   // waits before the passage and reaches the goal without touching anything; the paper's sequential MPC walks
   // into the passage and is cornered there (infeasible).
   const Scene s = sweptPassage();
-  const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
-  ASSERT_TRUE(c.ok) << c.reason;
+  const Corridor c = defaultCorridor(s);
   SequentialMpcOptions o;
-  const PlanResult with = runSequentialMpc(s, c.corridor.corridor, o);
+  const PlanResult with = runSequentialMpc(s, c, o);
   o.timing.enabled = false;
-  const PlanResult without = runSequentialMpc(s, c.corridor.corridor, o);
+  const PlanResult without = runSequentialMpc(s, c, o);
   std::printf("[ passage ] LIP with the schedule: %s at %.1f s, moving clearance %.3f m; without: %s (%s)\n",
               toString(with.status), with.steps.size() * o.lip.T, with.clearance.moving.value,
               toString(without.status), without.reason.c_str());
@@ -342,11 +348,10 @@ TEST(PathTiming, DigitWaitsBeforeThePassageAndReachesTheGoal) {
   // The same room with Digit: without the schedule Digit walks into the passage and a disc touches it at 41.5 s;
   // with it Digit waits in front of the passage and goes through when it opens, clear of both discs.
   const Scene s = sweptPassage();
-  const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
-  ASSERT_TRUE(c.ok) << c.reason;
+  const Corridor c = defaultCorridor(s);
   const loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
   const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
-  const loop::CorridorRunResult r = loop::runCorridor(model, s, c.corridor.corridor, o);
+  const loop::CorridorRunResult r = loop::runCorridor(model, s, c, o);
   std::printf("[ passage ] Digit: %s after %.1f s, moving clearance %.3f m, static %.3f m\n", toString(r.outcome),
               r.time, r.clearance.moving.value, r.clearance.statics.value);
   EXPECT_EQ(r.outcome, loop::RunOutcome::Reached) << r.reason;
@@ -397,6 +402,15 @@ TEST(PathTiming, DigitDoesNotWalkOntoTheTrackOfADiscThatComesAlongThePassage) {
 
 namespace {
 
+/// A disc of radius r walking from a to b in `period` s and back, for good, from t = 0.
+MovingObstacle backAndForth(double r, const Vec2& a, const Vec2& b, double period) {
+  MovingObstacle o;
+  o.semi_axes = Vec2(r, r);
+  o.path = {{0, a, 0}, {period, b, 0}};
+  o.loop = LoopMode::PingPong;
+  return o;
+}
+
 /// A 4 m long passage (2 m wide: 1 m of room for the robot's centre) that a disc walks back and forth for good at
 /// 0.5 m/s, faster than the robot: no schedule along it ever clears the disc.
 Scene passageADiscWalksForGood() {
@@ -406,11 +420,7 @@ Scene passageADiscWalksForGood() {
   s.start = Vec2(1, 3), s.goal = Vec2(11, 3);
   s.static_obstacles = {ConvexPolygon{{{4, 0}, {8, 0}, {8, 2}, {4, 2}}},
                         ConvexPolygon{{{4, 4}, {8, 4}, {8, 6}, {4, 6}}}};
-  MovingObstacle o;
-  o.semi_axes = Vec2(0.45, 0.45);
-  o.path = {{0, Vec2(4.5, 3), 0}, {6, Vec2(7.5, 3), 0}};
-  o.loop = LoopMode::PingPong;
-  s.moving_obstacles = {o};
+  s.moving_obstacles = {backAndForth(0.45, Vec2(4.5, 3), Vec2(7.5, 3), 6)};
   return s;
 }
 
@@ -421,9 +431,8 @@ TEST(PathTiming, AnOutcomeWithoutAScheduleSaysSoAndSinceWhen) {
   // plan and Digit end without the goal, and the reason says that the path timing found no schedule, and since
   // when. A corridor the disc never comes near gets no such note.
   const Scene s = passageADiscWalksForGood();
-  const auto c = buildCorridorForScene(s, CorridorPipelineOptions{});
-  ASSERT_TRUE(c.ok) << c.reason;
-  const PlanResult lip = runSequentialMpc(s, c.corridor.corridor, SequentialMpcOptions{});
+  const Corridor c = defaultCorridor(s);
+  const PlanResult lip = runSequentialMpc(s, c, SequentialMpcOptions{});
   std::printf("[ passage ] LIP: %s (%s)\n", toString(lip.status), lip.reason.c_str());
   EXPECT_NE(lip.status, PlanStatus::Reached);
   EXPECT_FALSE(lip.clearance.entered()) << lip.reason;
@@ -433,7 +442,7 @@ TEST(PathTiming, AnOutcomeWithoutAScheduleSaysSoAndSinceWhen) {
   loop::CorridorRunOptions o = loop::digitCorridorRunOptions();
   o.time_limit = 30;
   const control::DigitModel model = control::loadDigitModel(control::defaultDigitModelPath());
-  const loop::CorridorRunResult digit = loop::runCorridor(model, s, c.corridor.corridor, o);
+  const loop::CorridorRunResult digit = loop::runCorridor(model, s, c, o);
   std::printf("[ passage ] Digit: %s (%s)\n", toString(digit.outcome), digit.reason.c_str());
   EXPECT_EQ(digit.outcome, loop::RunOutcome::Timeout) << digit.reason;
   EXPECT_NE(digit.reason.find("no schedule along the corridor clears the moving obstacles since t = "),
@@ -442,10 +451,10 @@ TEST(PathTiming, AnOutcomeWithoutAScheduleSaysSoAndSinceWhen) {
   Scene away = s;
   away.moving_obstacles[0].path = {{0, Vec2(6, 5.5), 0}, {6, Vec2(6.5, 5.5), 0}};  // over the wall, far off
   away.moving_obstacles[0].semi_axes = Vec2(0.2, 0.2);
-  const PlanResult free = runSequentialMpc(away, c.corridor.corridor, SequentialMpcOptions{});
+  const PlanResult free = runSequentialMpc(away, c, SequentialMpcOptions{});
   EXPECT_EQ(free.status, PlanStatus::Reached) << free.reason;
   o.time_limit = 8;
-  const loop::CorridorRunResult short_run = loop::runCorridor(model, away, c.corridor.corridor, o);
+  const loop::CorridorRunResult short_run = loop::runCorridor(model, away, c, o);
   EXPECT_EQ(short_run.outcome, loop::RunOutcome::Timeout);
   EXPECT_EQ(short_run.reason.find("no schedule"), std::string::npos) << short_run.reason;
 }
@@ -457,11 +466,7 @@ TEST(PathTiming, WhereTheWalkRuleLeavesNoScheduleOneWithoutItIsTaken) {
   // covers the cross-section, and no schedule arrives either way.
   Scene s;
   s.start = Vec2(0, 0), s.goal = Vec2(12, 0);
-  MovingObstacle o;
-  o.semi_axes = Vec2(0.4, 0.4);
-  o.path = {{0, Vec2(2, 0), 0}, {20, Vec2(10, 0), 0}};
-  o.loop = LoopMode::PingPong;
-  s.moving_obstacles = {o};
+  s.moving_obstacles = {backAndForth(0.4, Vec2(2, 0), Vec2(10, 0), 20)};
   PathTimingOptions rule;
   rule.walk_slack = loop::digitCorridorMpcOptions().timing.walk_slack;
   PathTimingOptions none = rule;
