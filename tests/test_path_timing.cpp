@@ -462,7 +462,8 @@ TEST(PathTiming, AnOutcomeWithoutAScheduleSaysSoAndSinceWhen) {
 TEST(PathTiming, WhereTheWalkRuleLeavesNoScheduleOneWithoutItIsTaken) {
   // A disc walks back and forth along the path for good (0.4 m/s, faster than the robot) in a passage 6 m wide.
   // With the walk rule no schedule arrives (every way on meets the disc on the path's point); without it one does
-  // (the barriers take the robot round the disc), and PathTiming takes that one. In a passage 1 m wide the disc
+  // (the barriers take the robot round the disc), and PathTiming takes that one once none with the rule has
+  // arrived for walk_patience. In a passage 1 m wide the disc
   // covers the cross-section, and no schedule arrives either way.
   Scene s;
   s.start = Vec2(0, 0), s.goal = Vec2(12, 0);
@@ -478,7 +479,11 @@ TEST(PathTiming, WhereTheWalkRuleLeavesNoScheduleOneWithoutItIsTaken) {
     EXPECT_FALSE(searchSchedule(s, path, kRadius, kSpeed, 0, 0, rule).arrives);
     EXPECT_EQ(searchSchedule(s, path, kRadius, kSpeed, 0, 0, none).arrives, wide);
     PathTiming timing(s, path, kRadius, kSpeed, rule);
-    timing.waypoint(s.start, 0, s.goal);
+    for (const double t : {0.0, 10.0}) {  // within walk_patience (20 s) of the first search without an arrival
+      timing.waypoint(s.start, t, s.goal);
+      EXPECT_FALSE(timing.arrives()) << "half width " << half_width << " at " << t;
+    }
+    timing.waypoint(s.start, 21, s.goal);
     EXPECT_EQ(timing.arrives(), wide) << "half width " << half_width;
   }
 }

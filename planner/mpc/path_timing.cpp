@@ -326,9 +326,11 @@ PathTiming::PathTiming(const Scene& scene, SchedulePath path, double radius, dou
   }
 }
 
-PathSchedule PathTiming::search(double t) const {
+PathSchedule PathTiming::search(double t) {
   PathSchedule strict = searchSchedule(scene_, path_, radius_, speed_, s_, t, opt_);
-  if (strict.arrives || opt_.walk_slack < 0) return strict;
+  if (strict.arrives || opt_.walk_slack < 0) return unruled_since_ = -1, strict;
+  if (unruled_since_ < 0) unruled_since_ = t;
+  if (t - unruled_since_ < opt_.walk_patience) return strict;
   PathTimingOptions relaxed = opt_;
   relaxed.walk_slack = -1;  // the robot may then have to dodge a disc on its way
   for (double slack : {opt_.slack, 0.0}) {  // and then to be on time to the layer

@@ -54,10 +54,12 @@ struct PathTimingOptions {
   /// walk rule is off. Off (-1) for the LIP, whose barriers dodge a disc on its way (on the 24 sample maps with
   /// crossing discs the rule at 0.5 s left one LIP plan `stuck`). Digit 0.5 s (digitCorridorMpcOptions): on the 42
   /// development crossing rooms with Theta* corridors, Digit had 3 contacts and 42 capture steps without the rule,
-  /// 1 and 13 with the layer's instant alone, none and 5 with 0.5 s (docs/RESULTS.md). Where no schedule with the
-  /// rule arrives, PathTiming takes one without it that does, with the slack or else without it: a schedule that
-  /// may have to dodge beats none, which leaves the robot to the barriers (docs/RESULTS.md, traffic rooms).
+  /// 1 and 13 with the layer's instant alone, none and 5 with 0.5 s (docs/RESULTS.md).
   double walk_slack = -1;
+  /// s: where no schedule with the walk rule has arrived for this long, PathTiming takes one without the rule that
+  /// does, with the slack or else without it: a schedule that may have to dodge beats none, which leaves the robot
+  /// to the barriers; before that the robot waits for one with the rule (docs/RESULTS.md, traffic rooms).
+  double walk_patience = 20;
   /// m: the chord of a cross-section is taken at most this far to each side of the path.
   double half_width = 3.0;
   /// m of path ahead of the robot planned at once (and `retreat` m behind it); re-planned as it walks. Bounds
@@ -144,9 +146,10 @@ class PathTiming {
   bool arrives() const { return !active_ || schedule_.arrives; }
 
  private:
-  /// The schedule from s_ at t: with the walk rule; where that one does not arrive, the first that does without
-  /// the rule, with the slack and then without it; else the one with the rule (its longest-clear fallback).
-  PathSchedule search(double t) const;
+  /// The schedule from s_ at t: with the walk rule; where none with it has arrived for walk_patience, the first
+  /// that arrives without the rule, with the slack and then without it; else the one with the rule (its
+  /// longest-clear fallback).
+  PathSchedule search(double t);
 
   const Scene& scene_;
   SchedulePath path_;
@@ -156,6 +159,7 @@ class PathTiming {
   bool holding_ = false;
   PathSchedule schedule_;
   double planned_at_ = -1e300, s_ = 0;  // when it was searched; the robot's arc length at the last call
+  double unruled_since_ = -1;  // the first of the searches since which none with the walk rule arrives, or -1
 };
 
 }  // namespace stride
