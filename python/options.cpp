@@ -172,8 +172,6 @@ void bindMpcOptions(pyb::module_& m) {
       .field("retreat", &PT::retreat, "m of path behind the robot it may walk back")
       .field("walk_slack", &PT::walk_slack,
              "s: walk on only where no moving obstacle covers the path's point within this of the layer (< 0: off)")
-      .field("walk_patience", &PT::walk_patience,
-             "s without a schedule under the walk rule before one without it is taken")
       .field("horizon", &PT::horizon, "s searched ahead")
       .field("lead_time", &PT::lead_time, "s: the cost's waypoint is the schedule's point this far ahead")
       .field("replan_tolerance", &PT::replan_tolerance, "m off the schedule before it is searched again")

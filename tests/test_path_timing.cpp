@@ -458,32 +458,3 @@ TEST(PathTiming, AnOutcomeWithoutAScheduleSaysSoAndSinceWhen) {
   EXPECT_EQ(short_run.outcome, loop::RunOutcome::Timeout);
   EXPECT_EQ(short_run.reason.find("no schedule"), std::string::npos) << short_run.reason;
 }
-
-TEST(PathTiming, WhereTheWalkRuleLeavesNoScheduleOneWithoutItIsTaken) {
-  // A disc walks back and forth along the path for good (0.4 m/s, faster than the robot) in a passage 6 m wide.
-  // With the walk rule no schedule arrives (every way on meets the disc on the path's point); without it one does
-  // (the barriers take the robot round the disc), and PathTiming takes that one once none with the rule has
-  // arrived for walk_patience. In a passage 1 m wide the disc
-  // covers the cross-section, and no schedule arrives either way.
-  Scene s;
-  s.start = Vec2(0, 0), s.goal = Vec2(12, 0);
-  s.moving_obstacles = {backAndForth(0.4, Vec2(2, 0), Vec2(10, 0), 20)};
-  PathTimingOptions rule;
-  rule.walk_slack = loop::digitCorridorMpcOptions().timing.walk_slack;
-  PathTimingOptions none = rule;
-  none.walk_slack = -1;
-  for (const double half_width : {3.0, 0.5}) {
-    const HPolytope passage = boxPolytope(Box2{{-1, -half_width}, {13, half_width}});
-    const SchedulePath path({s.start, s.goal}, {&passage});
-    const bool wide = half_width > 1;
-    EXPECT_FALSE(searchSchedule(s, path, kRadius, kSpeed, 0, 0, rule).arrives);
-    EXPECT_EQ(searchSchedule(s, path, kRadius, kSpeed, 0, 0, none).arrives, wide);
-    PathTiming timing(s, path, kRadius, kSpeed, rule);
-    for (const double t : {0.0, 10.0}) {  // within walk_patience (20 s) of the first search without an arrival
-      timing.waypoint(s.start, t, s.goal);
-      EXPECT_FALSE(timing.arrives()) << "half width " << half_width << " at " << t;
-    }
-    timing.waypoint(s.start, 21, s.goal);
-    EXPECT_EQ(timing.arrives(), wide) << "half width " << half_width;
-  }
-}

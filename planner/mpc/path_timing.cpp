@@ -326,21 +326,6 @@ PathTiming::PathTiming(const Scene& scene, SchedulePath path, double radius, dou
   }
 }
 
-PathSchedule PathTiming::search(double t) {
-  PathSchedule strict = searchSchedule(scene_, path_, radius_, speed_, s_, t, opt_);
-  if (strict.arrives || opt_.walk_slack < 0) return unruled_since_ = -1, strict;
-  if (unruled_since_ < 0) unruled_since_ = t;
-  if (t - unruled_since_ < opt_.walk_patience) return strict;
-  PathTimingOptions relaxed = opt_;
-  relaxed.walk_slack = -1;  // the robot may then have to dodge a disc on its way
-  for (double slack : {opt_.slack, 0.0}) {  // and then to be on time to the layer
-    relaxed.slack = slack;
-    PathSchedule r = searchSchedule(scene_, path_, radius_, speed_, s_, t, relaxed);
-    if (r.arrives) return r;
-  }
-  return strict;
-}
-
 PathTiming::Target PathTiming::waypoint(const Vec2& y, double t, const Vec2& waypoint) {
   holding_ = false;
   if (!active_) return {waypoint, std::nullopt};
@@ -348,7 +333,7 @@ PathTiming::Target PathTiming::waypoint(const Vec2& y, double t, const Vec2& way
   s_ = path_.project(y, s_, opt_.window);
   const bool due = schedule_.s.empty() || t - planned_at_ >= opt_.replan_period ||
                    std::abs(s_ - schedule_.at(t)) > opt_.replan_tolerance;
-  if (due) schedule_ = search(t), planned_at_ = t;
+  if (due) schedule_ = searchSchedule(scene_, path_, radius_, speed_, s_, t, opt_), planned_at_ = t;
   if (schedule_.s.empty()) return {waypoint, std::nullopt};
   // The schedule holds the robot back only where it waits (or walks back) within the lead time; where it walks
   // on at its speed the robot walks at its own, which may be faster: it is then searched again from further on.

@@ -56,10 +56,6 @@ struct PathTimingOptions {
   /// development crossing rooms with Theta* corridors, Digit had 3 contacts and 42 capture steps without the rule,
   /// 1 and 13 with the layer's instant alone, none and 5 with 0.5 s (docs/RESULTS.md).
   double walk_slack = -1;
-  /// s: where no schedule with the walk rule has arrived for this long, PathTiming takes one without the rule that
-  /// does, with the slack or else without it: a schedule that may have to dodge beats none, which leaves the robot
-  /// to the barriers; before that the robot waits for one with the rule (docs/RESULTS.md, traffic rooms).
-  double walk_patience = 20;
   /// m: the chord of a cross-section is taken at most this far to each side of the path.
   double half_width = 3.0;
   /// m of path ahead of the robot planned at once (and `retreat` m behind it); re-planned as it walks. Bounds
@@ -146,11 +142,6 @@ class PathTiming {
   bool arrives() const { return !active_ || schedule_.arrives; }
 
  private:
-  /// The schedule from s_ at t: with the walk rule; where none with it has arrived for walk_patience, the first
-  /// that arrives without the rule, with the slack and then without it; else the one with the rule (its
-  /// longest-clear fallback).
-  PathSchedule search(double t);
-
   const Scene& scene_;
   SchedulePath path_;
   double radius_, speed_;
@@ -159,7 +150,6 @@ class PathTiming {
   bool holding_ = false;
   PathSchedule schedule_;
   double planned_at_ = -1e300, s_ = 0;  // when it was searched; the robot's arc length at the last call
-  double unruled_since_ = -1;  // the first of the searches since which none with the walk rule arrives, or -1
 };
 
 }  // namespace stride
