@@ -3,10 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace stride::render {
 namespace {
+
+/// The next geom of the scene, every field set: mjv_initGeom leaves camdist, transparent, objtype, objid and segid
+/// as they were, and a value left from an earlier use of the memory would change the transparent geoms' drawing
+/// order from one process to another.
+mjvGeom* nextGeom(mjvScene& scn) {
+  mjvGeom* g = scn.geoms + scn.ngeom;
+  std::memset(g, 0, sizeof(mjvGeom));
+  g->objtype = mjOBJ_UNKNOWN;
+  g->objid = -1;
+  g->segid = scn.ngeom++;
+  g->category = mjCAT_DECOR;
+  return g;
+}
 
 // Each adder counts in `dropped` what does not fit in the scene.
 void addGeom(mjvScene& scn, int& dropped, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
@@ -15,9 +29,7 @@ void addGeom(mjvScene& scn, int& dropped, int type, const mjtNum size[3], const 
     ++dropped;
     return;
   }
-  mjvGeom* g = scn.geoms + scn.ngeom++;
-  mjv_initGeom(g, type, size, pos, mat, rgba);
-  g->category = mjCAT_DECOR;
+  mjv_initGeom(nextGeom(scn), type, size, pos, mat, rgba);
 }
 
 void addSegment(mjvScene& scn, int& dropped, const Vec2& a, double za, const Vec2& b, double zb, double width,
@@ -27,10 +39,9 @@ void addSegment(mjvScene& scn, int& dropped, const Vec2& a, double za, const Vec
     ++dropped;
     return;
   }
-  mjvGeom* g = scn.geoms + scn.ngeom++;
+  mjvGeom* g = nextGeom(scn);
   mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
   mjv_makeConnector(g, mjGEOM_CAPSULE, width, a.x(), a.y(), za, b.x(), b.y(), zb);
-  g->category = mjCAT_DECOR;
 }
 
 void addPolyline(mjvScene& scn, int& dropped, const std::vector<Vec2>& pts, double z, double width,
