@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <stdexcept>
 
 #include "app/commands.h"
 #include "app/shared_options.h"
@@ -74,10 +75,11 @@ std::optional<MapType> roomType(const std::string& name) {
 }
 
 std::optional<TrafficMotion> trafficMotion(const std::string& name) {
-  for (TrafficMotion m : {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow, TrafficMotion::Patrol})
-    if (name == toString(m)) return m;
-  if (name == "random") return std::nullopt;
-  throw InputError("", "--motion", "unknown motion \"" + name + "\" (expected bend, headon, follow, patrol, random)");
+  try {
+    return trafficMotionNamed(name);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", "--motion", e.what());
+  }
 }
 
 RoomOptions roomOptions(const GenArgs& a) {

@@ -165,12 +165,7 @@ void bindScene(pyb::module_& m) {
       "generate_traffic_scene",
       [](int index, unsigned seed, const std::string& motion) {
         TrafficSceneOptions o;
-        for (TrafficMotion k : {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow,
-                                TrafficMotion::Patrol})
-          if (motion == toString(k)) o.motion = k;
-        if (!o.motion && motion != "random")
-          throw std::invalid_argument("motion: unknown motion \"" + motion +
-                                      "\" (expected bend, headon, follow, patrol, random)");
+        o.motion = trafficMotionNamed(motion);
         return generateTrafficScene(index, seed, o);
       },
       pyb::arg("index"), pyb::arg("seed") = 1u, pyb::arg("motion") = "random",

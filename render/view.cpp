@@ -9,10 +9,14 @@
 namespace stride::render {
 namespace {
 
-/// The next geom of the scene, every field set: mjv_initGeom leaves camdist, transparent, objtype, objid and segid
+/// The next geom of the scene, every field set (mjv_initGeom leaves camdist, transparent, objtype, objid and segid
 /// as they were, and a value left from an earlier use of the memory would change the transparent geoms' drawing
-/// order from one process to another.
-mjvGeom* nextGeom(mjvScene& scn) {
+/// order from one process to another); nullptr, counted in `dropped`, when the scene is full.
+mjvGeom* nextGeom(mjvScene& scn, int& dropped) {
+  if (scn.ngeom >= scn.maxgeom) {
+    ++dropped;
+    return nullptr;
+  }
   mjvGeom* g = scn.geoms + scn.ngeom;
   std::memset(g, 0, sizeof(mjvGeom));
   g->objtype = mjOBJ_UNKNOWN;
@@ -25,21 +29,14 @@ mjvGeom* nextGeom(mjvScene& scn) {
 // Each adder counts in `dropped` what does not fit in the scene.
 void addGeom(mjvScene& scn, int& dropped, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
              const float rgba[4]) {
-  if (scn.ngeom >= scn.maxgeom) {
-    ++dropped;
-    return;
-  }
-  mjv_initGeom(nextGeom(scn), type, size, pos, mat, rgba);
+  if (mjvGeom* g = nextGeom(scn, dropped)) mjv_initGeom(g, type, size, pos, mat, rgba);
 }
 
 void addSegment(mjvScene& scn, int& dropped, const Vec2& a, double za, const Vec2& b, double zb, double width,
                 const float rgba[4]) {
   if ((a - b).norm() < 1e-9) return;
-  if (scn.ngeom >= scn.maxgeom) {
-    ++dropped;
-    return;
-  }
-  mjvGeom* g = nextGeom(scn);
+  mjvGeom* g = nextGeom(scn, dropped);
+  if (!g) return;
   mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
   mjv_makeConnector(g, mjGEOM_CAPSULE, width, a.x(), a.y(), za, b.x(), b.y(), zb);
 }

@@ -207,9 +207,7 @@ TEST(GenMaps, TrafficObstaclesMoveSmoothlyClearOfWallsObstaclesStartAndGoal) {
   // stays inside the room and out of every static obstacle, never jumps (also where a repeated loop starts over),
   // faces its way of motion while it moves, starts clear of the robot at the start and never comes within 1 m of
   // the robot's disc at the goal; with those at rest that come to rest, the room stays passable.
-  const TrafficMotion motions[] = {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow,
-                                   TrafficMotion::Patrol};
-  for (TrafficMotion motion : motions) {
+  for (TrafficMotion motion : kTrafficMotions) {
     TrafficSceneOptions opt;
     opt.motion = motion;
     int placed = 0;

@@ -352,8 +352,7 @@ TEST(SweptSafety, NoEntriesOnGeneratedTrafficScenes) {
   // ellipse between step instants, measured); most reach the goal (on the 40 rooms of seed 201: 37 reached, 1
   // stuck, 2 infeasible).
   int reached = 0, scenes = 0;
-  for (TrafficMotion motion : {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow,
-                               TrafficMotion::Patrol}) {
+  for (TrafficMotion motion : kTrafficMotions) {
     TrafficSceneOptions opt;
     opt.motion = motion;
     for (int i = 0; i < 5; ++i, ++scenes) {

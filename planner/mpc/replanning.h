@@ -44,11 +44,9 @@ class ReplanningMpc {
     else if (unscheduled_since_ < 0) unscheduled_since_ = t;
     return s;
   }
-  /// s: the time of the first of the solves since which the path timing has found no schedule that arrives
-  /// (CorridorMpc::scheduleArrives), over re-plans; -1 while it has one or needs none.
-  double unscheduledSince() const { return unscheduled_since_; }
   /// For an outcome's reason: "; no schedule along the corridor clears the moving obstacles since t = X s (path
-  /// timing)" when unscheduledSince() >= 0, else empty.
+  /// timing)", X the time of the first of the solves since which the path timing has found no schedule that
+  /// arrives (CorridorMpc::scheduleArrives), over re-plans; empty while it has one or needs none.
   std::string unscheduledNote() const;
   int advance(const LipState& x) { return mpc_->advance(x); }
   int index() const { return mpc_->index(); }

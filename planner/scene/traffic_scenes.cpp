@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "planner/geometry/ellipse_distance.h"
 #include "planner/geometry/polyline.h"
@@ -206,6 +207,13 @@ const char* toString(TrafficMotion m) {
     case TrafficMotion::Patrol: return "patrol";
   }
   return "bend";
+}
+
+std::optional<TrafficMotion> trafficMotionNamed(const std::string& name) {
+  for (TrafficMotion m : kTrafficMotions)
+    if (name == toString(m)) return m;
+  if (name == "random") return std::nullopt;
+  throw std::invalid_argument("unknown motion \"" + name + "\" (expected bend, headon, follow, patrol, random)");
 }
 
 Scene generateTrafficScene(int index, unsigned seed, const TrafficSceneOptions& opt) {

@@ -14,13 +14,19 @@
 // goal, and with every obstacle that comes to rest at rest the room stays passable.
 #include <optional>
 #include <random>
+#include <string>
 
 #include "planner/scene/room.h"
 
 namespace stride {
 
 enum class TrafficMotion { Bend, HeadOn, Follow, Patrol };
+inline constexpr TrafficMotion kTrafficMotions[] = {TrafficMotion::Bend, TrafficMotion::HeadOn, TrafficMotion::Follow,
+                                                    TrafficMotion::Patrol};
 const char* toString(TrafficMotion m);
+/// The motion named `name` (toString's names), or nullopt for "random" (drawn per obstacle); throws
+/// std::invalid_argument naming the expected names otherwise.
+std::optional<TrafficMotion> trafficMotionNamed(const std::string& name);
 
 struct TrafficSceneOptions {
   RoomOptions room;
