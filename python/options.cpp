@@ -34,7 +34,8 @@ void bindCorridorOptions(pyb::module_& m) {
   OptionClass<GridSearchOptions>(m, "GridSearchOptions", "Theta*'s grids.", "planner/corridor/grid_seed_path.h")
       .field("grid_cell", &GridSearchOptions::grid_cell, "m, the first grid's cell")
       .field("min_grid_cell", &GridSearchOptions::min_grid_cell, "m, the finest cell tried before 'no path'")
-      .field("max_grid_cells", &GridSearchOptions::max_grid_cells, "bound on one grid's cells");
+      .field("max_grid_cells", &GridSearchOptions::max_grid_cells, "bound on one grid's cells")
+      .field("heuristic_weight", &GridSearchOptions::heuristic_weight, "w of f = g + w h (1: the shortest grid path)");
   OptionClass<ClearanceSeedOptions>(m, "ClearanceSeedOptions", "Theta*'s seed points at the clearance maxima.",
                                     "planner/corridor/seed_clearance.h")
       .field("enabled", &ClearanceSeedOptions::enabled, "add the clearance maxima to the Theta* seed path")

@@ -2,6 +2,7 @@
 // references: the map generator's passability flood fill, RRT*'s path length, exact segment checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "planner/corridor/free_grid.h"
@@ -37,7 +38,8 @@ TEST(FreeGrid, FreeCellsMissAndSolidCellsLieInTheObstacles) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     const Scene s = test::randomScene(seed, 15, 25, 3);
     const ObstacleSet set = inflateObstacles(s, 0.1);
-    const FreeGrid grid(set, 0.15);
+    const ObstacleIndex index(set);
+    const FreeGrid grid(index, 0.15);
     int free = 0, solid = 0;
     for (int j = 0; j < grid.ny(); ++j)
       for (int i = 0; i < grid.nx(); ++i) {
@@ -62,6 +64,60 @@ TEST(FreeGrid, FreeCellsMissAndSolidCellsLieInTheObstacles) {
     EXPECT_GT(free, grid.nx() * grid.ny() / 4);
     EXPECT_GT(solid, 0);
   }
+}
+
+// Tiles are rasterized when first asked about, from the obstacles the index finds near them: a grid asked cell by
+// cell from the far corner, or in a random order, has the same states as one asked row by row, and a new grid has
+// filled nothing.
+TEST(FreeGrid, TilesFilledWhenFirstAskedInAnyOrderGiveTheSameCells) {
+  std::mt19937 rng(5);
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Scene s = test::randomScene(seed, 30 + 10 * seed, 40, 3);
+    const ObstacleSet set = inflateObstacles(s, 0.1);
+    const ObstacleIndex index(set);
+    const FreeGrid rows(index, 0.15), back(index, 0.15), shuffled(index, 0.15);
+    EXPECT_EQ(rows.tilesFilled(), 0);
+    std::vector<std::pair<int, int>> cells;
+    for (int j = 0; j < rows.ny(); ++j)
+      for (int i = 0; i < rows.nx(); ++i) cells.push_back({i, j});
+    auto state = [](const FreeGrid& g, int i, int j) { return g.free(i, j) ? 0 : g.solid(i, j) ? 2 : 1; };
+    std::vector<int> a, b(cells.size()), c(cells.size());
+    for (const auto& [i, j] : cells) a.push_back(state(rows, i, j));
+    for (size_t k = cells.size(); k-- > 0;) b[k] = state(back, cells[k].first, cells[k].second);
+    std::vector<size_t> order(cells.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::shuffle(order.begin(), order.end(), rng);
+    for (size_t k : order) c[k] = state(shuffled, cells[k].first, cells[k].second);
+    EXPECT_EQ(a, b) << s.name;
+    EXPECT_EQ(a, c) << s.name;
+    EXPECT_EQ(std::count(a.begin(), a.end(), 2) > 0, true) << s.name;
+  }
+}
+
+// The weighted heuristic's bound: the grid path found is at most w times as long as the shortest (w = 1), on the
+// sample maps and random maps.
+TEST(GridSeedPath, AWeightedSearchIsAtMostWTimesTheShortest) {
+  std::vector<Scene> scenes;
+  for (const std::string& f : test::sampleMaps()) scenes.push_back(loadScene(f));
+  for (unsigned seed = 1; seed <= 12; ++seed) scenes.push_back(test::randomScene(seed, 30, 40, 3));
+  int searched = 0;
+  for (const Scene& s : scenes) {
+    SeedPathOptions shortest = thetaStar(), weighted = thetaStar();
+    shortest.grid.heuristic_weight = 1;
+    const SeedPathResult a = planSeedPath(s, shortest), b = planSeedPath(s, weighted);
+    ASSERT_EQ(a.found, b.found) << s.name;
+    if (!a.found || a.raw_path.size() <= 2) continue;
+    auto length = [](const std::vector<Vec2>& p) {
+      double l = 0;
+      for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+      return l;
+    };
+    EXPECT_LE(length(b.raw_path), weighted.grid.heuristic_weight * length(a.raw_path) + 1e-9) << s.name;
+    EXPECT_GE(length(b.raw_path), length(a.raw_path) - 1e-9) << s.name;
+    EXPECT_LE(b.iterations, a.iterations) << s.name;
+    ++searched;
+  }
+  EXPECT_GE(searched, 30);
 }
 
 // The seed path keeps radius + clearance (c); the generator's flood fill (cell centres, 4-connected) with
@@ -93,16 +149,19 @@ TEST(GridSeedPath, AgreesWithAFloodFillOnRandomFencedMaps) {
   EXPECT_GE(proven, 5);
 }
 
-// On the sample maps Theta* + shortcutting is within 2% of RRT*'s shortcut path or shorter, and exactly the same
-// when run again.
+// On the sample maps Theta* + shortcutting is within 2% of RRT*'s shortcut path or shorter with the shortest grid
+// path (w = 1), within 5% with the default weight, free, and exactly the same when run again.
 TEST(GridSeedPath, ShortFreeAndDeterministicOnSampleMaps) {
+  SeedPathOptions shortest = thetaStar();
+  shortest.grid.heuristic_weight = 1;
   for (const std::string& f : test::sampleMaps()) {
     const Scene s = loadScene(f);
     const SeedPathResult theta = planSeedPath(s, thetaStar()), rrt = planSeedPath(s);
     ASSERT_TRUE(theta.found) << s.name << ": " << theta.reason;
     ASSERT_TRUE(rrt.found) << s.name;
     expectFreePath(s, theta.path, theta.clearance_used);
-    EXPECT_LE(theta.length(), 1.02 * rrt.length()) << s.name;
+    EXPECT_LE(planSeedPath(s, shortest).length(), 1.02 * rrt.length()) << s.name;
+    EXPECT_LE(theta.length(), 1.05 * rrt.length()) << s.name;
     EXPECT_EQ(planSeedPath(s, thetaStar()).path, theta.path) << s.name;
   }
 }

@@ -36,44 +36,69 @@ Interval xExtent(const ConvexPolygon& poly, double ya, double yb) {
   return out;
 }
 
-}  // namespace
+int cellsAlong(double length, double cell) { return std::max(1, static_cast<int>(std::ceil(length / cell))); }
 
-FreeGrid::FreeGrid(const ObstacleSet& obstacles, double cell, double margin)
-    : origin_(obstacles.bounds.min), cell_(cell) {
-  const Vec2 size = obstacles.bounds.size();
-  nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell)));
-  state_.assign(static_cast<size_t>(nx_) * ny_, kFree);
-  // Cells not entirely inside the workspace (with the margin) are not free.
-  const Box2& b = obstacles.bounds;
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i) {
-      const Vec2 lo = origin_ + cell_ * Vec2(i, j), hi = lo + Vec2(cell_, cell_);
-      if (lo.x() < b.min.x() + margin || lo.y() < b.min.y() + margin || hi.x() > b.max.x() - margin ||
-          hi.y() > b.max.y() - margin)
-        state_[index(i, j)] = kTouched;
-    }
-  for (const auto& poly : obstacles.polygons) rasterize(poly, margin);
+// The smallest b with 2^b >= n.
+int bitsFor(int n) {
+  int b = 0;
+  while ((1 << b) < n) ++b;
+  return b;
 }
 
-// Per row of cells: the cells meeting the polygon grown by `margin` are touched (the polygon's part in the row's
-// strip is convex, so its x-extent decides), and those whose square grown by `margin` has its four corners in the
-// polygon are solid (convexity: the corners decide).
-void FreeGrid::rasterize(const ConvexPolygon& poly, double margin) {
+}  // namespace
+
+FreeGrid::FreeGrid(const ObstacleIndex& obstacles, double cell, double margin)
+    : obstacles_(obstacles),
+      origin_(obstacles.obstacles().bounds.min),
+      cell_(cell),
+      margin_(margin),
+      nx_(cellsAlong(obstacles.obstacles().bounds.size().x(), cell)),
+      ny_(cellsAlong(obstacles.obstacles().bounds.size().y(), cell)),
+      tiles_y_((ny_ + kTile - 1) / kTile),
+      row_bits_(bitsFor((nx_ + kTile - 1) / kTile)),
+      cells_(ids()),
+      filled_(static_cast<size_t>(tiles_y_) << row_bits_, 0) {}
+
+// The tile's cells not entirely inside the workspace (with the margin) are touched; then every obstacle whose box
+// meets the tile grown by the margin is rasterized into the tile's rows and columns.
+void FreeGrid::fill(int tile) const {
+  filled_[tile] = 1;
+  ++tiles_filled_;
+  const int i0 = (tile & ((1 << row_bits_) - 1)) * kTile, j0 = (tile >> row_bits_) * kTile;
+  const int i1 = std::min(nx_, i0 + kTile) - 1, j1 = std::min(ny_, j0 + kTile) - 1;
+  const Box2& b = obstacles_.obstacles().bounds;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const Vec2 lo = origin_ + cell_ * Vec2(i, j), hi = lo + Vec2(cell_, cell_);
+      if (lo.x() < b.min.x() + margin_ || lo.y() < b.min.y() + margin_ || hi.x() > b.max.x() - margin_ ||
+          hi.y() > b.max.y() - margin_)
+        cells_[index(i, j)] = kTouched;
+    }
+  const Vec2 grow = Vec2::Constant(2 * margin_ + 1e-9 * (1 + b.min.cwiseAbs().cwiseMax(b.max.cwiseAbs()).maxCoeff()));
+  const Box2 box{origin_ + cell_ * Vec2(i0, j0) - grow, origin_ + cell_ * Vec2(i1 + 1, j1 + 1) + grow};
+  for (int k : obstacles_.boxesMeeting(box)) rasterize(obstacles_.obstacles().polygons[k], i0, i1, j0, j1);
+}
+
+// Per row of cells: the cells meeting the polygon grown by the margin are touched (the polygon's part in the row's
+// strip is convex, so its x-extent decides), and those whose square grown by the margin has its four corners in
+// the polygon are solid (convexity: the corners decide). Only the cells of columns i0..i1 and rows j0..j1 are
+// written; each row's extents are those of the whole polygon, so a cell's state does not depend on the tiling.
+void FreeGrid::rasterize(const ConvexPolygon& poly, int ci0, int ci1, int cj0, int cj1) const {
+  const double margin = margin_;
   const Box2 box = boundingBox(poly.vertices);
-  const int j0 = std::max(0, static_cast<int>(std::floor((box.min.y() - margin - origin_.y()) / cell_)));
-  const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((box.max.y() + margin - origin_.y()) / cell_)));
+  const int j0 = std::max(cj0, static_cast<int>(std::floor((box.min.y() - margin - origin_.y()) / cell_)));
+  const int j1 = std::min(cj1, static_cast<int>(std::floor((box.max.y() + margin - origin_.y()) / cell_)));
   for (int j = j0; j <= j1; ++j) {
     const double ya = origin_.y() + j * cell_, yb = ya + cell_;
     const Interval touch = xExtent(poly, ya - margin, yb + margin);
     if (touch.empty()) continue;
     const Interval bottom = xExtent(poly, ya - margin, ya - margin), top = xExtent(poly, yb + margin, yb + margin);
     const double in_lo = std::max(bottom.lo, top.lo), in_hi = std::min(bottom.hi, top.hi);
-    const int i0 = std::max(0, static_cast<int>(std::floor((touch.lo - margin - origin_.x()) / cell_)));
-    const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((touch.hi + margin - origin_.x()) / cell_)));
+    const int i0 = std::max(ci0, static_cast<int>(std::floor((touch.lo - margin - origin_.x()) / cell_)));
+    const int i1 = std::min(ci1, static_cast<int>(std::floor((touch.hi + margin - origin_.x()) / cell_)));
     for (int i = i0; i <= i1; ++i) {
       const double xa = origin_.x() + i * cell_, xb = xa + cell_;
-      State& s = state_[index(i, j)];
+      State& s = cells_[index(i, j)];
       if (xa - margin >= in_lo && xb + margin <= in_hi) s = kSolid;
       else if (s != kSolid && xb >= touch.lo - margin && xa <= touch.hi + margin) s = kTouched;
     }

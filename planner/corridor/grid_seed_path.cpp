@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <functional>
-#include <new>
 #include <limits>
 #include <queue>
 
 #include "planner/corridor/free_grid.h"
+#include "planner/corridor/zeroed_array.h"
 
 namespace stride {
 namespace {
@@ -31,24 +30,6 @@ std::vector<int> terminalCells(const FreeGrid& grid, const ObstacleIndex& obstac
   return out;
 }
 
-// An array of n zeros whose memory the system provides on first touch (calloc of a large block maps fresh zero
-// pages): a search that visits a part of a big grid pays for that part only, in time and in memory.
-template <class T>
-class ZeroedArray {
- public:
-  explicit ZeroedArray(size_t n) : p_(static_cast<T*>(std::calloc(std::max<size_t>(n, 1), sizeof(T)))) {
-    if (!p_) throw std::bad_alloc();
-  }
-  ~ZeroedArray() { std::free(p_); }
-  ZeroedArray(const ZeroedArray&) = delete;
-  ZeroedArray& operator=(const ZeroedArray&) = delete;
-  T& operator[](size_t i) { return p_[i]; }
-  const T& operator[](size_t i) const { return p_[i]; }
-
- private:
-  T* p_;
-};
-
 // Lazy Theta* (A. Nash, S. Koenig and C. Tovey, "Lazy Theta*: Any-Angle Path Planning and Path Length Analysis in
 // 3D", AAAI 2010): a cell takes its predecessor's parent as its own, and the line of sight is checked only when the
 // cell is expanded (one check per expansion instead of one per neighbour). From the cells `sources` (cost: their
@@ -59,6 +40,7 @@ struct ThetaStar {
   Vec2 start, goal;
   ProgressSink* progress;
   long expansions_before;  // on the coarser grids, for the progress reports
+  double weight;           // of the heuristic (GridSearchOptions::heuristic_weight)
   ZeroedArray<double> g;       // valid where kHasG
   ZeroedArray<int> parent;     // valid where kHasG
   ZeroedArray<std::uint8_t> flags;
@@ -67,21 +49,23 @@ struct ThetaStar {
   using Item = std::pair<double, int>;  // (f, cell): ties broken by the cell index, so the search is deterministic
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
 
-  ThetaStar(const FreeGrid& grid, const Vec2& start, const Vec2& goal, ProgressSink* progress, long before)
+  ThetaStar(const FreeGrid& grid, const Vec2& start, const Vec2& goal, ProgressSink* progress, long before,
+            double weight)
       : grid(grid),
         start(start),
         goal(goal),
         progress(progress),
         expansions_before(before),
+        weight(weight),
         g(cells()),
         parent(cells()),
         flags(cells()) {}
-  size_t cells() const { return static_cast<size_t>(grid.nx()) * grid.ny(); }
+  size_t cells() const { return grid.ids(); }
 
   double gOf(int c) const { return flags[c] & kHasG ? g[c] : kInf; }
   bool closed(int c) const { return flags[c] & kClosed; }
   void setG(int c, double v, int p) { g[c] = v, parent[c] = p, flags[c] |= kHasG; }
-  double h(const Vec2& centre) const { return (centre - goal).norm(); }
+  double h(const Vec2& centre) const { return weight * (centre - goal).norm(); }
   double h(int c) const { return h(grid.center(c)); }
 
   // f(cell, its centre) for each free neighbour of s.
@@ -111,7 +95,10 @@ struct ThetaStar {
       if ((++expansions & 4095) == 0)
         reportProgress(progress, "corridor: seed path", double(expansions_before + expansions), 0);
       setVertex(s);
-      if ((flags[s] & kSink) && g[s] + h(s) < best) best = g[s] + h(s), best_sink = s;
+      if (flags[s] & kSink) {  // the goal, entered from s, costs g + |s - goal| (its f: h(goal) = 0)
+        const double via = g[s] + (grid.center(s) - goal).norm();
+        if (via < best) best = via, best_sink = s;
+      }
       const int p = parent[s];
       const Vec2 cp = grid.center(p);
       forNeighbours(s, [&](int nb, const Vec2& cnb) {
@@ -149,7 +136,7 @@ struct ThetaStar {
 
 // Whether the start's region of non-solid cells (8-connected: a path may cross a grid corner) holds the goal.
 bool reachable(const FreeGrid& grid, const Vec2& start, const Vec2& goal) {
-  std::vector<std::uint8_t> seen(static_cast<size_t>(grid.nx()) * grid.ny(), 0);
+  ZeroedArray<std::uint8_t> seen(grid.ids());
   std::vector<int> stack;
   auto around = [&](const Vec2& p, const std::function<void(int)>& f) {
     const int c = grid.cellOf(p);
@@ -195,9 +182,9 @@ GridSearchResult gridSearch(const ObstacleIndex& obstacles, const Vec2& start, c
                     " grid would exceed max_grid_cells = " + std::to_string(opt.max_grid_cells);
       return res;
     }
-    const FreeGrid grid(obstacles.obstacles(), cell);
+    const FreeGrid grid(obstacles, cell);
     reportProgress(progress, "corridor: seed path", double(res.expansions), 0);
-    ThetaStar search(grid, start, goal, progress, res.expansions);
+    ThetaStar search(grid, start, goal, progress, res.expansions, opt.heuristic_weight);
     const int last = search.run(terminalCells(grid, obstacles, start), terminalCells(grid, obstacles, goal));
     res.expansions += search.expansions;
     if (last >= 0) {

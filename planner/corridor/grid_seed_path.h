@@ -2,8 +2,8 @@
 // The grid seed path (beyond the paper, for maps of any size): Theta* (A. Nash, K. Daniel, S. Koenig and A. Felner,
 // "Theta*: Any-Angle Path Planning on Grids", AAAI 2007), in its lazy form (Nash, Koenig and Tovey 2010), over the
 // free cells of planner/corridor/free_grid.h, entered from the start and left to the goal through free cells they
-// see exactly. Complete in this sense: if
-// Theta* finds nothing, a flood fill over the non-solid cells either proves that the goal cannot be reached (the
+// see exactly, with a weighted heuristic (GridSearchOptions::heuristic_weight). Complete in this sense: if Theta*
+// finds nothing, a flood fill over the non-solid cells either proves that the goal cannot be reached (the
 // start's region of non-solid cells misses the goal) or the search is repeated on a grid of half the cell size,
 // down to `min_grid_cell` and `max_grid_cells`, the bound reported when hit.
 #include <string>
@@ -24,6 +24,11 @@ struct GridSearchOptions {
   /// Bound on a grid's cells: 2^25 cells = a 1 km square at 0.2 m (1 byte each for the grid, and 13 bytes for
   /// each cell the search reaches; the search's memory is taken on first touch).
   long max_grid_cells = 1L << 25;
+  /// Weight w of the distance-to-goal heuristic (weighted A*, I. Pohl, "Heuristic search viewed as path finding
+  /// in a graph", Artificial Intelligence 1970): f = g + w h, so the path found is at most w times the shortest
+  /// grid path. 1 gives the shortest. 1.5 expands 2-5x fewer cells on the 50 m and 200 m maps for a seed path 1 %
+  /// longer (median; 2.5 % on 200 m maps) and a corridor as large (docs/RESULTS.md, "Seed path searches").
+  double heuristic_weight = 1.5;
 };
 
 struct GridSearchResult {

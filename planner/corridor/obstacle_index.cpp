@@ -64,6 +64,14 @@ bool ObstacleIndex::segmentFree(const Vec2& p, const Vec2& q) const {
   return true;
 }
 
+std::vector<int> ObstacleIndex::boxesMeeting(const Box2& b) const {
+  std::vector<int> out;
+  const Box box(Point(b.min.x(), b.min.y()), Point(b.max.x(), b.max.y()));
+  for (auto it = tree_->boxes.qbegin(bgi::intersects(box)); it != tree_->boxes.qend(); ++it)
+    out.push_back(it->second);
+  return out;
+}
+
 struct NearestObstacles::Query {
   BoxTree::Nearest nearest;
 };

@@ -6,6 +6,7 @@
 // then look only at the obstacles whose box meets the point or segment; the answers are ObstacleSet's, whose
 // per-polygon tests they run.
 #include <memory>
+#include <vector>
 
 #include "planner/corridor/obstacle_set.h"
 
@@ -21,6 +22,8 @@ class ObstacleIndex {
   bool pointFree(const Vec2& p) const;
   /// ObstacleSet::segmentFree, through the index.
   bool segmentFree(const Vec2& p, const Vec2& q) const;
+  /// The obstacles whose bounding boxes meet `box` (and perhaps a few whose boxes are within rounding of it).
+  std::vector<int> boxesMeeting(const Box2& box) const;
 
   struct Tree;
   const Tree& tree() const { return *tree_; }
