@@ -71,7 +71,12 @@ TEST(Bounds, UnreachableGoalIsAReportedFailureWithinTheIterationBound) {
     EXPECT_FALSE(res.ok);
     EXPECT_FALSE(res.seed_path.found);
     EXPECT_NE(res.reason.find("no seed path"), std::string::npos) << res.reason;
-    if (method == SeedPathMethod::RrtStar) EXPECT_LE(res.seed_path.iterations, opt.seed_path.max_iterations);
+    if (method == SeedPathMethod::RrtStar) {
+      EXPECT_LE(res.seed_path.iterations, opt.seed_path.max_iterations);
+      EXPECT_NE(res.reason.find("the Theta* seed path searches its grid to the end"), std::string::npos) << res.reason;
+    } else {
+      EXPECT_NE(res.reason.find("the goal is unreachable"), std::string::npos) << res.reason;
+    }
     EXPECT_LT(t, kBoundSeconds) << "took " << t << " s";
     std::printf("[ bounds ] unreachable goal, %s: %.3f s, %d iterations: %s\n", toString(method), t,
                 res.seed_path.iterations, res.reason.c_str());

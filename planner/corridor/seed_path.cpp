@@ -150,8 +150,10 @@ void rrtStar(const Scene& scene, const ObstacleIndex& index, const SeedPathOptio
   }
   res.iterations = std::min(count, budget);
   if (!pdef->hasExactSolution()) {
-    res.reason = timed_out ? "RRT* found no path within the time limit"
-                           : "RRT* found no path in " + std::to_string(res.iterations) + " iterations";
+    res.reason = (timed_out ? "RRT* found no path within the time limit"
+                            : "RRT* found no path in " + std::to_string(res.iterations) + " iterations") +
+                 std::string(" (the Theta* seed path searches its grid to the end: it finds a path or proves that "
+                             "none exists)");
     return;
   }
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
