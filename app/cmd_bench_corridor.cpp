@@ -112,16 +112,17 @@ void runAll(const std::vector<std::string>& files, const std::vector<size_t>& to
 void writeCsv(const std::string& path, const std::vector<Row>& rows, bool liu) {
     std::string csv =
         "map,obstacles,ok,seed_path_ms,corridor_ms,polytopes,iris_calls,union_area_m2,min_overlap_radius_m,"
-        "thin_overlaps,exact_valid,problem";
+        "thin_overlaps,exact_valid,seed_iterations,seed_length_m,problem";
     if (liu)
       csv += ",liu_ok,liu_ms,liu_cloud_ms,liu_cloud_points,liu_polytopes,liu_union_area_m2,liu_min_overlap_radius_m,"
              "liu_leak_pairs,liu_leak_depth_m,liu_leak_area_m2,liu_problem";
     csv += "\n";
     for (const auto& r : rows) {
       char buf[512];
-      std::snprintf(buf, sizeof buf, "%s,%d,%d,%.4f,%.4f,%d,%d,%.3f,%.4f,%d,%d,\"%s\"", r.name.c_str(),
+      std::snprintf(buf, sizeof buf, "%s,%d,%d,%.4f,%.4f,%d,%d,%.3f,%.4f,%d,%d,%d,%.3f,\"%s\"", r.name.c_str(),
                     r.obstacles, r.ok, r.seed_ms, r.corridor_ms, r.polytopes, r.iris_calls, r.union_area,
-                    r.min_overlap, r.thin_overlaps, r.exact_ok, (r.ok ? r.exact_problem : r.reason).c_str());
+                    r.min_overlap, r.thin_overlaps, r.exact_ok, r.seed_iterations, r.seed_length,
+                    (r.ok ? r.exact_problem : r.reason).c_str());
       csv += buf;
       if (liu) {
         std::snprintf(buf, sizeof buf, ",%d,%.4f,%.4f,%d,%d,%.3f,%.4f,%d,%.5f,%.6f,\"%s\"", r.liu_ok, r.liu_ms,

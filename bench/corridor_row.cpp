@@ -81,6 +81,8 @@ CorridorRow measureCorridor(const std::string& path, const CorridorPipelineOptio
   }
   r.seed_ms = res.timing.seed_path_ms;
   r.seed_found = res.seed_path.found;
+  r.seed_iterations = res.seed_path.iterations;
+  r.seed_length = res.seed_path.found ? res.seed_path.length() : 0;
   if (liu && res.seed_path.found) runLiu(r, res, *liu, repeat, exact);
   if (!run_iris) {
     r.reason = res.reason;

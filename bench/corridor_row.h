@@ -19,6 +19,8 @@ struct CorridorRow {
   bool ok = false;
   std::string reason;
   double seed_ms = 0, corridor_ms = 0;
+  int seed_iterations = 0;  ///< RRT* iterations or Theta* cell expansions (SeedPathResult::iterations)
+  double seed_length = 0;   ///< the seed path's length after shortcutting (m)
   int polytopes = 0, iris_calls = 0;
   double union_area = 0, min_overlap = 0;
   int thin_overlaps = 0;  ///< overlaps below CorridorOptions::min_overlap_radius (CorridorResult::thin_overlaps)
@@ -35,8 +37,8 @@ struct CorridorRow {
   std::vector<double> liu_pair_depths;  ///< penetration depth (m) of every leaking pair
 };
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CorridorRow, name, obstacles, ok, reason, seed_ms, corridor_ms, polytopes,
-                                   iris_calls, union_area, min_overlap, thin_overlaps, exact_ok, exact_problem,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CorridorRow, name, obstacles, ok, reason, seed_ms, corridor_ms, seed_iterations,
+                                   seed_length, polytopes, iris_calls, union_area, min_overlap, thin_overlaps, exact_ok, exact_problem,
                                    seed_found, liu_run, liu_ok, liu_reason, liu_ms, liu_cloud_ms, liu_union_area,
                                    liu_min_overlap, liu_polytopes, liu_cloud_points, liu_leak_pairs, liu_leak_depth,
                                    liu_leak_area, liu_pair_depths)
