@@ -52,11 +52,11 @@ class FreeGrid {
   bool cellContains(int id, const Vec2& p) const;
   /// Every cell the segment between the centres of cells a and b passes through is free (supercover walk).
   bool lineOfSight(int a, int b) const;
-  /// Tiles rasterized so far, of tiles_x * tiles_y.
+  /// Tiles rasterized so far.
   long tilesFilled() const { return tiles_filled_; }
 
  private:
-  static constexpr int kTileBits = 4, kTile = 1 << kTileBits, kTileCells = kTile * kTile;
+  static constexpr int kTileBits = 4, kTile = 1 << kTileBits;
   enum State : std::uint8_t { kFree = 0, kTouched, kSolid };  // kFree = 0: a fresh tile's zero memory
   State state(int id) const {
     const int tile = id >> (2 * kTileBits);  // the tile's index in filled_

@@ -23,11 +23,11 @@ SeedPathMethod seedPathMethodFromString(const std::string& s);
 const char* toString(SeedPathMethod m);
 
 struct SeedPathOptions {
-  /// RRT*, the paper's, by default. Theta* gives the larger corridor on the 600 paper maps (union area 1.017x,
-  /// median per map) at a tenth of the time, finds the paths of 200 m maps that RRT* gives up on, and proves an
-  /// unreachable goal (docs/RESULTS.md, "Seed path searches"); but with its corridors Digit touched a crossing
-  /// disc on 3 of 42 generated rooms where it touched none with RRT*'s (docs/RESULTS.md, "Moving obstacles on
-  /// crossing rooms"), so it is not the default yet (--seed-path thetastar).
+  /// RRT*, the paper's, by default. Theta* gives the larger corridor on the 600 paper maps (union area 1.021x,
+  /// median per map) at a twentieth of the time, finds the paths of 200 m maps that RRT* gives up on, and proves
+  /// an unreachable goal (docs/RESULTS.md, "Seed path searches"); but Digit does not do as well on its corridors
+  /// among moving obstacles and pushes (docs/RESULTS.md, "Moving obstacles on crossing rooms"), so it is not the
+  /// default (--seed-path thetastar).
   SeedPathMethod method = SeedPathMethod::RrtStar;
   /// Theta*'s grids.
   GridSearchOptions grid;
