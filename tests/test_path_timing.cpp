@@ -4,7 +4,6 @@
 // at the waiting robot or comes along the passage at the walking one.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -85,44 +84,6 @@ TEST(PathTiming, SchedulePathPointsAndProjection) {
   EXPECT_NEAR(p.project(Vec2(3.5, 1), 4, 2), 4, 1e-12);
   // Only the arc lengths within reach of `near` are candidates: near 0, the second leg is out of reach.
   EXPECT_NEAR(p.project(Vec2(3.5, 3), 0, 2), 2, 1e-12);
-}
-
-// With passages the path goes on backwards behind its first point, as far as the first passage holds it.
-TEST(PathTiming, ThePathsWayBackRunsBehindItsStartInsideTheFirstPassage) {
-  const HPolytope first = boxPolytope(Box2{{-2, -1}, {4, 1}}), second = boxPolytope(Box2{{2, -1}, {4, 5}});
-  const SchedulePath p({Vec2(0, 0), Vec2(3, 0), Vec2(3, 4)}, {&first, &second});
-  EXPECT_DOUBLE_EQ(p.start(), -2);
-  EXPECT_TRUE(p.pointAt(-1.5).isApprox(Vec2(-1.5, 0)));
-  EXPECT_TRUE(p.pointAt(-5).isApprox(Vec2(-2, 0)));
-  EXPECT_NEAR(p.project(Vec2(-1.2, 0.5), 0, 2), -1.2, 1e-12);
-  const auto [a, b] = p.chordAt(-1, 3);
-  EXPECT_TRUE(a.isApprox(Vec2(-1, -1)));
-  EXPECT_TRUE(b.isApprox(Vec2(-1, 1)));
-  EXPECT_DOUBLE_EQ(SchedulePath({Vec2(0, 0), Vec2(3, 0)}).start(), 0);  // no passages: no way back
-}
-
-// A corridor is (re)planned from where the robot stands. When a disc walks back and forth for good down a narrow
-// passage to just before that point (no schedule arrives), the schedule steps the robot back along the way back
-// and keeps it clear; a path that ends at its first point leaves it in the disc's way.
-TEST(PathTiming, ARobotWhosePathStartsInADiscsWayStepsBackBehindTheStart) {
-  Scene s;
-  MovingObstacle o;
-  o.semi_axes = Vec2(0.3, 0.3);
-  o.path = {{0, Vec2(5, 0), 0}, {10, Vec2(0.8, 0), 0}};
-  o.loop = LoopMode::PingPong;
-  s.moving_obstacles.push_back(o);
-  const HPolytope passage = boxPolytope(Box2{{-3, -0.5}, {7, 0.5}});
-  const SchedulePath path({Vec2(0, 0), Vec2(6, 0)}, {&passage}), alone({Vec2(0, 0), Vec2(6, 0)});
-  PathTimingOptions opt;
-  opt.retreat = 1;  // Digit's
-  const PathSchedule q = searchSchedule(s, path, kRadius, kSpeed, 0, 0, opt);
-  ASSERT_FALSE(q.s.empty());
-  EXPECT_FALSE(q.arrives);
-  EXPECT_GE(sampledClearance(s, path, q, 0, (q.s.size() - 1) * opt.dt), opt.clearance - 1e-9);
-  EXPECT_LT(*std::min_element(q.s.begin(), q.s.end()), -0.3);
-  EXPECT_GE(*std::min_element(q.s.begin(), q.s.end()), -opt.retreat - 1e-9);
-  const PathSchedule stuck = searchSchedule(s, alone, kRadius, kSpeed, 0, 0, opt);
-  EXPECT_LT(sampledClearance(s, alone, stuck, 0, 20), 0);
 }
 
 TEST(PathTiming, WithoutObstaclesTheScheduleWalksAtFullSpeed) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 namespace stride {
@@ -24,17 +23,6 @@ SchedulePath::SchedulePath(std::vector<Vec2> points, std::vector<const HPolytope
   if (static_cast<int>(passages_.size()) != segments()) passages_.clear();
   cum_.push_back(0);
   for (size_t k = 1; k < points_.size(); ++k) cum_.push_back(cum_.back() + (points_[k] - points_[k - 1]).norm());
-  const Vec2 e = points_[1] - points_[0];
-  if (passages_.empty() || e.norm() <= 0) return;
-  // The way back: points_[0] - lambda e / |e| inside the first passage, lambda in [0, back_].
-  const HPolytope& h = *passages_[0];
-  double back = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < h.faces(); ++j) {
-    const double a = -h.P.row(j).dot(e) / e.norm(), room = h.b(j) - h.P.row(j).dot(points_[0]);
-    if (room < 0) return;  // the first point outside its passage: no way back
-    if (a > 1e-12) back = std::min(back, room / a);
-  }
-  back_ = std::isfinite(back) ? back : 0;
 }
 
 int SchedulePath::segmentAt(double s) const {
@@ -43,8 +31,7 @@ int SchedulePath::segmentAt(double s) const {
 }
 
 Vec2 SchedulePath::pointAt(double s) const {
-  s = std::clamp(s, start(), length());
-  if (s < 0) return points_[0] + s / cum_[1] * (points_[1] - points_[0]);  // the way back (cum_[1] > 0 there)
+  s = std::clamp(s, 0.0, length());
   const int k = segmentAt(s);
   const double len = cum_[k + 1] - cum_[k];
   return len > 0 ? points_[k] + (s - cum_[k]) / len * (points_[k + 1] - points_[k]) : points_[k];
@@ -71,13 +58,12 @@ std::pair<Vec2, Vec2> SchedulePath::chordAt(double s, double half_width) const {
 }
 
 double SchedulePath::project(const Vec2& y, double near, double reach) const {
-  double best = 1e300, s = std::clamp(near, start(), length());
+  double best = 1e300, s = std::clamp(near, 0.0, length());
   for (int k = 0; k < segments(); ++k) {
-    if (cum_[k + 1] < near - reach || cum_[k] + (k == 0 ? start() : 0.0) > near + reach) continue;
+    if (cum_[k + 1] < near - reach || cum_[k] > near + reach) continue;
     const Vec2 a = points_[k], e = points_[k + 1] - a;
-    const double first = k == 0 ? start() / std::max(e.norm(), 1e-12) : 0.0;  // the way back on segment 0
-    const double lo = std::clamp((near - reach - cum_[k]) / std::max(e.norm(), 1e-12), first, 1.0);
-    const double hi = std::clamp((near + reach - cum_[k]) / std::max(e.norm(), 1e-12), first, 1.0);
+    const double lo = std::clamp((near - reach - cum_[k]) / std::max(e.norm(), 1e-12), 0.0, 1.0);
+    const double hi = std::clamp((near + reach - cum_[k]) / std::max(e.norm(), 1e-12), 0.0, 1.0);
     const double u = e.squaredNorm() > 0 ? std::clamp((y - a).dot(e) / e.squaredNorm(), lo, hi) : 0.0;
     if (const double d = (a + u * e - y).norm(); d < best) best = d, s = cum_[k] + u * e.norm();
   }
@@ -149,7 +135,7 @@ class ScheduleGrid {
   ScheduleGrid(const Scene& scene, const SchedulePath& path, double radius, double speed, double s0, double t0,
                const PathTimingOptions& o)
       : scene_(scene), t0_(t0), dt_(o.dt), ds_(std::max(speed * o.dt, 1e-3)), robot_radius_(radius) {
-    s_lo_ = std::max(path.start(), s0 - o.retreat);
+    s_lo_ = std::max(0.0, s0 - o.retreat);
     s_hi_ = std::min(path.length(), s0 + o.window);
     cells_ = static_cast<int>(std::ceil((s_hi_ - s_lo_) / ds_ - 1e-9)) + 1;
     layers_ = static_cast<int>(std::ceil(o.horizon / o.dt));

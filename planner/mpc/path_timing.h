@@ -86,25 +86,19 @@ struct PathSchedule {
 };
 
 /// The path the schedule runs along, with arc lengths, and for each segment the passage it runs in: the corridor
-/// polytope the robot is kept in there (none: the path alone). With passages the path also has a way back behind
-/// its first point: its first segment continued backwards as far as the first passage holds it, at arc lengths
-/// start() <= s < 0. The path starts where the robot stands when the corridor is (re)planned, and a robot that a
-/// moving obstacle comes at there must still be able to step back.
+/// polytope the robot is kept in there (none: the path alone).
 class SchedulePath {
  public:
   /// `passages[k]`: segment k's passage, which must outlive the path (the corridor's polytopes); without one per
   /// segment, the path has no passages.
   explicit SchedulePath(std::vector<Vec2> points, std::vector<const HPolytope*> passages = {});
-  /// The smallest arc length: minus the way back's length (0 without passages).
-  double start() const { return -back_; }
   double length() const { return cum_.back(); }
   int segments() const { return static_cast<int>(points_.size()) - 1; }
   Vec2 pointAt(double s) const;
   /// The passage's cross-section at s: the chord through pointAt(s), normal to the path, inside the segment's
   /// polytope, at most `half_width` m to each side (the point twice without passages).
   std::pair<Vec2, Vec2> chordAt(double s, double half_width) const;
-  /// Arc length of the point nearest to y among the path's points (the way back's too) within `reach` m of arc
-  /// length from `near`.
+  /// Arc length of the point nearest to y among the path's points within `reach` m of arc length from `near`.
   double project(const Vec2& y, double near, double reach) const;
   const std::vector<Vec2>& points() const { return points_; }
 
@@ -113,7 +107,6 @@ class SchedulePath {
   std::vector<Vec2> points_;
   std::vector<const HPolytope*> passages_;  // per segment, or empty
   std::vector<double> cum_;
-  double back_ = 0;  // m: the way back's length
 };
 
 /// The search of one schedule from arc length s0 at time t0, on `scene`'s moving obstacles, for a disc of `radius`
