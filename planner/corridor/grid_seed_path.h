@@ -21,8 +21,8 @@ struct GridSearchOptions {
   /// Finest cell side (m) tried before reporting that no path was found (passages narrower than about two
   /// cells may be missed; a proof of "no path" does not depend on it).
   double min_grid_cell = 0.025;
-  /// Bound on a grid's cells: 2^25 cells = a 1 km square at 0.2 m (1 byte each for the grid, and 13 bytes for
-  /// each cell the search reaches; the search's memory is taken on first touch).
+  /// Bound on a grid's cells: 2^25 cells = a 1 km square at 0.2 m (14 bytes for each cell in the tiles the search
+  /// reaches, the grid's byte included; the memory is taken on first touch).
   long max_grid_cells = 1L << 25;
   /// Weight w of the distance-to-goal heuristic (weighted A*, I. Pohl, "Heuristic search viewed as path finding
   /// in a graph", Artificial Intelligence 1970): f = g + w h, so the path found is at most w times the shortest
