@@ -38,10 +38,10 @@ struct CorridorRow {
 };
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CorridorRow, name, obstacles, ok, reason, seed_ms, corridor_ms, seed_iterations,
-                                   seed_length, polytopes, iris_calls, union_area, min_overlap, thin_overlaps, exact_ok, exact_problem,
-                                   seed_found, liu_run, liu_ok, liu_reason, liu_ms, liu_cloud_ms, liu_union_area,
-                                   liu_min_overlap, liu_polytopes, liu_cloud_points, liu_leak_pairs, liu_leak_depth,
-                                   liu_leak_area, liu_pair_depths)
+                                   seed_length, polytopes, iris_calls, union_area, min_overlap, thin_overlaps,
+                                   exact_ok, exact_problem, seed_found, liu_run, liu_ok, liu_reason, liu_ms,
+                                   liu_cloud_ms, liu_union_area, liu_min_overlap, liu_polytopes, liu_cloud_points,
+                                   liu_leak_pairs, liu_leak_depth, liu_leak_area, liu_pair_depths)
 
 /// The row of the map file `path`: the seed path and (`iris`) Algorithm 1 with `options`, the corridor timed as the
 /// median of `repeat` runs (at least 1) on the same seed path; with `liu` also Liu et al.'s corridor on that seed

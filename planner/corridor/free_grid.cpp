@@ -67,16 +67,22 @@ void FreeGrid::fill(int tile) const {
   const int i0 = (tile & ((1 << row_bits_) - 1)) * kTile, j0 = (tile >> row_bits_) * kTile;
   const int i1 = std::min(nx_, i0 + kTile) - 1, j1 = std::min(ny_, j0 + kTile) - 1;
   const Box2& b = obstacles_.obstacles().bounds;
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const Vec2 lo = origin_ + cell_ * Vec2(i, j), hi = lo + Vec2(cell_, cell_);
-      if (lo.x() < b.min.x() + margin_ || lo.y() < b.min.y() + margin_ || hi.x() > b.max.x() - margin_ ||
-          hi.y() > b.max.y() - margin_)
-        cells_[index(i, j)] = kTouched;
-    }
-  const Vec2 grow = Vec2::Constant(2 * margin_ + 1e-9 * (1 + b.min.cwiseAbs().cwiseMax(b.max.cwiseAbs()).maxCoeff()));
-  const Box2 box{origin_ + cell_ * Vec2(i0, j0) - grow, origin_ + cell_ * Vec2(i1 + 1, j1 + 1) + grow};
-  for (int k : obstacles_.boxesMeeting(box)) rasterize(obstacles_.obstacles().polygons[k], i0, i1, j0, j1);
+  const auto outside = [&](const Vec2& lo, const Vec2& hi) {
+    return lo.x() < b.min.x() + margin_ || lo.y() < b.min.y() + margin_ || hi.x() > b.max.x() - margin_ ||
+           hi.y() > b.max.y() - margin_;
+  };
+  const Box2 tile_box{origin_ + cell_ * Vec2(i0, j0), origin_ + cell_ * Vec2(i1 + 1, j1 + 1)};
+  if (outside(tile_box.min, tile_box.max))  // a tile on the workspace's border
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const Vec2 lo = origin_ + cell_ * Vec2(i, j);
+        if (outside(lo, lo + Vec2(cell_, cell_))) cells_[index(i, j)] = kTouched;
+      }
+  // A polygon changes a cell only if it meets the cell grown by the margin (rasterize); the index's boxes are
+  // padded for rounding.
+  const Vec2 grow = Vec2::Constant(margin_);
+  for (int k : obstacles_.boxesMeeting({tile_box.min - grow, tile_box.max + grow}))
+    rasterize(obstacles_.obstacles().polygons[k], i0, i1, j0, j1);
 }
 
 // Per row of cells: the cells meeting the polygon grown by the margin are touched (the polygon's part in the row's
